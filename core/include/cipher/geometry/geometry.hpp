@@ -1,0 +1,48 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+
+#include "cipher/model/problem.hpp"
+
+namespace cipher::geometry {
+
+/// Euclidean distance from a point to an axis-aligned box (0 inside).
+double pointBoxDistance(const Eigen::Vector2d& p, const Box& box);
+
+/// Smallest distance between the segment [a, b] and a box (0 if they intersect).
+double segmentBoxDistance(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Box& box);
+
+/// Smallest distance between a point and the segment [a, b].
+double pointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b);
+
+/// Two points moving linearly over the same interval s in [0, 1], from a0 to a1 and b0 to b1:
+/// the smallest distance between them and the s at which it occurs.
+struct ClosestApproach {
+  double distance = 0.0;
+  double s = 0.0;
+};
+ClosestApproach closestApproach(const Eigen::Vector2d& a0, const Eigen::Vector2d& a1,
+                                const Eigen::Vector2d& b0, const Eigen::Vector2d& b1);
+
+/// True if a disk of `radius` at `p` touches no obstacle (distance >= radius to every box).
+bool diskClearOfObstacles(const Eigen::Vector2d& p, double radius, const Workspace& ws);
+
+/// True if a disk of `radius` swept along [a, b] touches no obstacle.
+bool sweptDiskClearOfObstacles(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double radius,
+                               const Workspace& ws);
+
+/// Earliest s in [0, 1] at which a point moving linearly from a (s = 0) to b (s = 1) is within
+/// `distance` of the box (distance <= `distance`), or nullopt if it never is. Exact: the set of
+/// points within `distance` of a box is the union of two expanded rectangles and four corner
+/// disks, and the first entry into a union is the earliest entry into any of its parts.
+std::optional<double> firstContactSegmentBox(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                                             const Box& box, double distance);
+
+/// Earliest s in [0, 1] at which two points moving linearly over the same interval (a0 to a1,
+/// b0 to b1) are within `distance` of each other, or nullopt if they never are. Exact (quadratic).
+std::optional<double> firstContactMovingPoints(const Eigen::Vector2d& a0, const Eigen::Vector2d& a1,
+                                               const Eigen::Vector2d& b0, const Eigen::Vector2d& b1,
+                                               double distance);
+
+}  // namespace cipher::geometry

@@ -1,0 +1,42 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace cipher {
+
+/// Outcome of a planning request, as written in plan files.
+enum class PlanStatus { Solved, Failed, Timeout, Cancelled, InvalidRequest };
+
+const char* toString(PlanStatus status);
+/// Parses "solved", "failed", ...; returns false for anything else.
+bool parsePlanStatus(const std::string& text, PlanStatus& out);
+
+/// One robot's time-stamped motion: state k is the pose at time k * dt.
+struct Trajectory {
+  std::vector<Eigen::VectorXd> states;
+  std::vector<Eigen::VectorXd> actions;  ///< kinodynamic plans only: states.size() - 1
+
+  /// Position at time t, linear between samples, resting at the last state afterwards.
+  Eigen::Vector2d positionAt(double t, double dt) const;
+  /// Sum of the straight segments between consecutive positions.
+  double pathLength() const;
+};
+
+/// A plan file's content.
+struct Plan {
+  PlanStatus status = PlanStatus::Failed;
+  std::string planner;
+  double planningTimeS = 0.0;
+  double dt = 0.1;
+  std::string reason;  ///< why it is not solved (empty when solved)
+  std::vector<Trajectory> result;
+
+  /// (longest states.size() - 1) * dt.
+  double makespan() const;
+  /// Sum over robots of path length.
+  double sumOfCosts() const;
+};
+
+}  // namespace cipher

@@ -1,0 +1,58 @@
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "cipher/model/plan.hpp"
+#include "cipher/model/problem.hpp"
+#include "cipher/planning/parameters.hpp"
+#include "cipher/planning/progress.hpp"
+#include "cipher/planning/stop_condition.hpp"
+
+namespace cipher {
+
+/// Everything a planner is handed for one run. Planners are created per request, so one
+/// planner object is used by one thread; the Problem is read-only and may be shared.
+struct PlanningContext {
+  StopCondition stop;
+  std::uint64_t seed = 1;
+  ProgressObserver* observer = nullptr;  ///< may be null
+
+  void emit(const ProgressEvent& event) const {
+    if (observer != nullptr) observer->onEvent(event);
+  }
+};
+
+/// What a planner returns: a status, a reason when not solved, and the trajectories it found.
+/// `plan.status` is the planner's claim; runPlanner() only lets Solved through if the validator
+/// agrees.
+struct PlannerOutput {
+  PlanStatus status = PlanStatus::Failed;
+  std::string reason;
+  double dt = 0.1;
+  std::vector<Trajectory> trajectories;
+};
+
+/// Contract shared by every planner (baselines, CIPHER, kinodynamic variants): declared
+/// parameters, then one solve() that polls `context.stop` and never throws for planning
+/// failures.
+class Planner {
+ public:
+  virtual ~Planner() = default;
+
+  virtual std::string name() const = 0;
+  ParameterSet& params() { return params_; }
+
+  /// Whether this planner can plan for the given robot type; the entry point refuses others with
+  /// UnsupportedRobotType before solve() is called.
+  virtual bool supports(const RobotType& type) const { return type.geometricSupported; }
+
+  virtual PlannerOutput solve(const Problem& problem, const PlanningContext& context) = 0;
+
+ protected:
+  ParameterSet params_;
+};
+
+}  // namespace cipher

@@ -1,0 +1,30 @@
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+
+#include "cipher/model/plan.hpp"
+#include "cipher/model/problem.hpp"
+#include "cipher/planning/progress.hpp"
+#include "cipher/planning/stop_condition.hpp"
+
+namespace cipher {
+
+struct PlanRequest {
+  std::string planner = "decoupled-rrt";
+  double timeLimitS = 60.0;
+  std::uint64_t seed = 1;
+  std::map<std::string, std::string> options;  ///< planner parameters by name
+  double goalTolerance = 0.1;
+};
+
+/// The single entry point every front end uses (CLI, server, benchmark): checks the problem,
+/// creates the planner, runs it under the time limit and cancel token, times it, and validates
+/// the result. A plan comes back Solved only if the validator passes; otherwise its status says
+/// why not and `reason` names the first violation. Bad requests throw InputError before any
+/// planning starts.
+Plan runPlanner(const Problem& problem, const PlanRequest& request, ProgressObserver* observer = nullptr,
+                CancelToken cancel = {});
+
+}  // namespace cipher

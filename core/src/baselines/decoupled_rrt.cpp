@@ -1,0 +1,136 @@
+#include "cipher/baselines/decoupled_rrt.hpp"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+#include <numeric>
+
+#include "cipher/baselines/single_robot.hpp"
+#include "cipher/baselines/time_parameterization.hpp"
+
+namespace cipher {
+
+DecoupledRrtPlanner::DecoupledRrtPlanner() {
+  params_.declare("dt", settings_.dt, 0.01, 1.0, "plan time step (s)");
+  params_.declare("clearance", settings_.clearance, 0.0, 1.0, "extra distance kept from obstacles and robots (m)");
+  params_.declare("rrt_range", settings_.rrtRange, 0.0, 1e6, "RRT-Connect step length (m); 0 = OMPL default");
+  params_.declare("robot_time_limit", settings_.robotTimeLimit, 0.01, 1e6, "RRT-Connect seconds per robot");
+  params_.declare("simplify_time", settings_.simplifyTime, 0.0, 1e6, "path simplification seconds per robot");
+  params_.declare("max_restarts", settings_.maxRestarts, 0, 1000000, "priority reorderings before giving up");
+  params_.declare("horizon_factor", settings_.horizonFactor, 1, 1000,
+                  "space-time search horizon, in path lengths beyond the last arrival");
+}
+
+namespace {
+
+using StaticDisk = omplx::DiskSet::StaticDisk;
+
+std::uint64_t robotSeed(std::uint64_t seed, int attempt, int robot) {
+  return seed * 1000003ULL + static_cast<std::uint64_t>(attempt) * 7919ULL + static_cast<std::uint64_t>(robot);
+}
+
+// Disks the path of robot `robot` keeps away from: goals of robots already planned (they rest
+// there for ever) and starts of robots still to come (they may wait there), minus any that would
+// make the robot's own start or goal unreachable.
+std::vector<StaticDisk> pathConstraints(const Problem& problem, const std::vector<int>& order, std::size_t position,
+                                        double clearance) {
+  const Robot& self = problem.robots[static_cast<std::size_t>(order[position])];
+  const double reach = self.radius() + clearance;
+  std::vector<StaticDisk> disks;
+  auto add = [&](const Eigen::Vector2d& c, double r) {
+    const double keep = reach + r;
+    if ((c - self.startPosition()).norm() < keep || (c - self.goalPosition()).norm() < keep) return;
+    disks.push_back({c, r});
+  };
+  for (std::size_t p = 0; p < order.size(); ++p) {
+    if (p == position) continue;
+    const Robot& other = problem.robots[static_cast<std::size_t>(order[p])];
+    add(p < position ? other.goalPosition() : other.startPosition(), other.radius());
+  }
+  return disks;
+}
+
+}  // namespace
+
+PlannerOutput DecoupledRrtPlanner::solve(const Problem& problem, const PlanningContext& context) {
+  const std::size_t n = problem.robots.size();
+  PlannerOutput out;
+  out.dt = settings_.dt;
+  const StopCondition& stop = context.stop;
+
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  PathPlanningOptions pathOptions;
+  pathOptions.clearance = settings_.clearance;
+  pathOptions.range = settings_.rrtRange;
+  pathOptions.simplifyTime = settings_.simplifyTime;
+  VelocityTuningOptions tuning;
+  tuning.dt = settings_.dt;
+  tuning.clearance = settings_.clearance;
+  tuning.horizonFactor = settings_.horizonFactor;
+
+  std::string lastFailure = "no attempt finished";
+  for (int attempt = 0; attempt <= settings_.maxRestarts; ++attempt) {
+    std::vector<Trajectory> trajectories(n);
+    std::vector<MovingDisk> placed;
+    placed.reserve(n);
+    int failedAt = -1;
+    for (std::size_t pos = 0; pos < n && failedAt < 0; ++pos) {
+      if (stop.shouldStop()) break;
+      const int robot = order[pos];
+      const Robot& r = problem.robots[static_cast<std::size_t>(robot)];
+      const auto robotStarted = std::chrono::steady_clock::now();
+      const std::uint64_t seed = robotSeed(context.seed, attempt, robot);
+      const StopCondition robotStop = stop.withBudget(settings_.robotTimeLimit);
+
+      auto path = planDiskPath(problem.workspace, r.radius(), r.startPosition(), r.goalPosition(),
+                               pathConstraints(problem, order, pos, settings_.clearance), pathOptions, seed, robotStop);
+      if (!path) {
+        // The constraints are a heuristic; the space-time search enforces the real ones.
+        path = planDiskPath(problem.workspace, r.radius(), r.startPosition(), r.goalPosition(), {}, pathOptions, seed,
+                            robotStop);
+      }
+      std::optional<Trajectory> trajectory;
+      if (path) {
+        const auto samples = discretizePolyline(*path, r.type->maxSpeed * settings_.dt * (1.0 - 1e-9));
+        trajectory = tuneVelocity(samples, r.radius(), r.start, r.type->yawIndex, placed, tuning, stop);
+      }
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - robotStarted).count();
+      if (!trajectory) {
+        if (stop.shouldStop()) break;
+        failedAt = static_cast<int>(pos);
+        lastFailure = path ? fmt::format("robot {}: no collision-free schedule along its path", robot)
+                           : fmt::format("robot {}: RRT-Connect found no path", robot);
+        context.emit(events::RobotPlanned{robot, seconds, 0.0, false});
+        break;
+      }
+      trajectories[static_cast<std::size_t>(robot)] = std::move(*trajectory);
+      placed.push_back({&trajectories[static_cast<std::size_t>(robot)], r.radius()});
+      context.emit(events::RobotPlanned{robot, seconds, trajectories[static_cast<std::size_t>(robot)].pathLength(),
+                                        true});
+    }
+    if (stop.shouldStop()) {
+      out.status = stop.reason() == StopReason::Cancelled ? PlanStatus::Cancelled : PlanStatus::Timeout;
+      out.reason = fmt::format("stopped after {} priority restarts; last failure: {}", attempt, lastFailure);
+      return out;
+    }
+    if (failedAt < 0) {
+      out.status = PlanStatus::Solved;
+      out.trajectories = std::move(trajectories);
+      return out;
+    }
+    // Give the robot that could not be placed the highest priority and start over.
+    const int failedRobot = order[static_cast<std::size_t>(failedAt)];
+    order.erase(order.begin() + failedAt);
+    order.insert(order.begin(), failedRobot);
+    context.emit(events::Message{fmt::format("{}; restarting with robot {} first", lastFailure, failedRobot)});
+    spdlog::debug("decoupled-rrt: {}; restart {}", lastFailure, attempt + 1);
+  }
+  out.status = PlanStatus::Failed;
+  out.reason = fmt::format("gave up after {} priority restarts; last failure: {}", settings_.maxRestarts, lastFailure);
+  return out;
+}
+
+}  // namespace cipher

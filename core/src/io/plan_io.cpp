@@ -1,0 +1,115 @@
+#include "cipher/io/plan_io.hpp"
+
+#include <fmt/format.h>
+
+#include <fstream>
+
+#include "yaml_util.hpp"
+
+namespace cipher {
+
+namespace {
+
+void appendList(std::string& out, const char* key, const std::vector<Eigen::VectorXd>& rows) {
+  out += fmt::format("    {}: [", key);
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    if (k > 0) out += ", ";
+    out += yamlutil::flowVector(rows[k]);
+  }
+  out += "]\n";
+}
+
+std::string quoted(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (c == '\n') {
+      out += "\\n";
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
+std::string formatPlan(const Plan& plan) {
+  std::string out;
+  out += fmt::format("status: {}\n", toString(plan.status));
+  out += fmt::format("planner: {}\n", plan.planner.empty() ? "unknown" : plan.planner);
+  out += fmt::format("planning_time_s: {:.6f}\n", plan.planningTimeS);
+  out += fmt::format("dt: {}\n", plan.dt);
+  if (!plan.reason.empty()) out += fmt::format("reason: {}\n", quoted(plan.reason));
+  if (plan.result.empty()) {
+    out += "result: []\n";
+    return out;
+  }
+  out += "result:\n";
+  for (const Trajectory& t : plan.result) {
+    out += "  -\n";
+    appendList(out, "states", t.states);
+    if (!t.actions.empty()) appendList(out, "actions", t.actions);
+  }
+  return out;
+}
+
+void writePlan(const Plan& plan, const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw InputError(InputErrorCode::FileNotFound, "", -1, "cannot write plan file", path);
+  out << formatPlan(plan);
+  if (!out) throw InputError(InputErrorCode::FileNotFound, "", -1, "failed writing plan file", path);
+}
+
+namespace {
+
+std::vector<Eigen::VectorXd> parseRows(const YAML::Node& node, const char* field, int robot) {
+  if (!node.IsSequence()) throw InputError(InputErrorCode::InvalidValue, field, robot, "expected a list of lists");
+  std::vector<Eigen::VectorXd> rows;
+  rows.reserve(node.size());
+  for (std::size_t k = 0; k < node.size(); ++k) {
+    rows.push_back(yamlutil::toVector(node[k], fmt::format("{}[{}]", field, k), robot, -1));
+  }
+  return rows;
+}
+
+Plan parseRoot(const YAML::Node& root) {
+  using namespace yamlutil;
+  Plan plan;
+  const std::string status = toString(require(root, "status", "status", -1), "status", -1);
+  if (!parsePlanStatus(status, plan.status)) {
+    throw InputError(InputErrorCode::InvalidValue, "status", -1, fmt::format("unknown status '{}'", status));
+  }
+  if (root["planner"]) plan.planner = toString(root["planner"], "planner", -1);
+  if (root["planning_time_s"]) plan.planningTimeS = toDouble(root["planning_time_s"], "planning_time_s", -1);
+  if (root["reason"]) plan.reason = toString(root["reason"], "reason", -1);
+  plan.dt = toDouble(require(root, "dt", "dt", -1), "dt", -1);
+  const YAML::Node result = root["result"];
+  if (!result.IsDefined() || result.IsNull()) {
+    if (plan.status == PlanStatus::Solved) throw InputError(InputErrorCode::MissingField, "result", -1, "missing");
+    return plan;
+  }
+  if (!result.IsSequence()) throw InputError(InputErrorCode::InvalidValue, "result", -1, "expected a list");
+  for (std::size_t i = 0; i < result.size(); ++i) {
+    const int idx = static_cast<int>(i);
+    const YAML::Node entry = result[i];
+    if (!entry.IsMap()) throw InputError(InputErrorCode::InvalidValue, "result", idx, "expected a mapping");
+    Trajectory t;
+    t.states = parseRows(require(entry, "states", "states", idx), "states", idx);
+    if (entry["actions"]) t.actions = parseRows(entry["actions"], "actions", idx);
+    plan.result.push_back(std::move(t));
+  }
+  return plan;
+}
+
+}  // namespace
+
+Plan parsePlan(const std::string& yaml, const std::string& source) {
+  return yamlutil::attributeTo(source, [&] { return parseRoot(yamlutil::loadString(yaml, source)); });
+}
+
+Plan loadPlan(const std::string& path) {
+  return yamlutil::attributeTo(path, [&] { return parseRoot(yamlutil::loadFile(path)); });
+}
+
+}  // namespace cipher

@@ -1,0 +1,91 @@
+#include "cipher/planning/run.hpp"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cmath>
+
+#include "cipher/planning/registry.hpp"
+#include "cipher/validate/validate.hpp"
+
+namespace cipher {
+
+namespace {
+PlanStatus statusFor(StopReason reason) {
+  switch (reason) {
+    case StopReason::Cancelled: return PlanStatus::Cancelled;
+    case StopReason::Deadline: return PlanStatus::Timeout;
+    case StopReason::None: break;
+  }
+  return PlanStatus::Failed;
+}
+}  // namespace
+
+Plan runPlanner(const Problem& problem, const PlanRequest& request, ProgressObserver* observer, CancelToken cancel) {
+  const auto started = std::chrono::steady_clock::now();
+  checkProblem(problem);
+  if (!(request.timeLimitS > 0.0) || !std::isfinite(request.timeLimitS)) {
+    throw InputError(InputErrorCode::InvalidValue, "time_limit", -1,
+                     fmt::format("time limit must be a positive number of seconds, got {}", request.timeLimitS));
+  }
+  std::unique_ptr<Planner> planner = PlannerRegistry::builtin().create(request.planner);
+  planner->params().setAll(request.options);
+  for (std::size_t i = 0; i < problem.robots.size(); ++i) {
+    if (!planner->supports(*problem.robots[i].type)) {
+      throw InputError(InputErrorCode::UnsupportedRobotType, "type", static_cast<int>(i),
+                       fmt::format("unsupported robot type '{}' for planner {}", problem.robots[i].type->name,
+                                   request.planner));
+    }
+  }
+
+  PlanningContext context{StopCondition(started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                      std::chrono::duration<double>(request.timeLimitS)),
+                                        cancel),
+                          request.seed, observer};
+
+  PlannerOutput output;
+  try {
+    output = planner->solve(problem, context);
+  } catch (const std::exception& e) {
+    // Planners report failure through their status; an exception is a bug, but it must not take
+    // the process (or a server worker) down.
+    spdlog::error("planner {} threw: {}", request.planner, e.what());
+    output = PlannerOutput{};
+    output.status = PlanStatus::Failed;
+    output.reason = fmt::format("internal error: {}", e.what());
+  }
+
+  Plan plan;
+  plan.planner = request.planner;
+  plan.dt = output.dt;
+  plan.status = output.status;
+  plan.reason = output.reason;
+  if (output.status == PlanStatus::Solved) {
+    plan.result = std::move(output.trajectories);
+    ValidationOptions vopts;
+    vopts.goalTolerance = request.goalTolerance;
+    const ValidationReport report = validatePlan(problem, plan, vopts);
+    events::PlanValidated ev;
+    ev.valid = report.valid();
+    ev.violations = static_cast<int>(report.violations.size());
+    if (!report.valid()) ev.firstViolation = report.violations.front().message;
+    if (observer != nullptr) observer->onEvent(ev);
+    if (!report.valid()) {
+      spdlog::error("planner {} produced an invalid plan: {}", request.planner, ev.firstViolation);
+      plan.status = PlanStatus::Failed;
+      plan.reason = fmt::format("plan rejected by the validator ({} violations): {}", ev.violations,
+                                ev.firstViolation);
+      plan.result.clear();
+    }
+  } else if (plan.reason.empty()) {
+    plan.reason = output.status == PlanStatus::Failed ? "no plan found" : toString(output.status);
+  }
+  if (plan.status == PlanStatus::Failed && context.stop.shouldStop() && output.status != PlanStatus::Solved) {
+    plan.status = statusFor(context.stop.reason());
+  }
+  plan.planningTimeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return plan;
+}
+
+}  // namespace cipher

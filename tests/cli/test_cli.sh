@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# End-to-end checks of the `cipher` executable: exit codes, files written, error messages.
+# Usage: test_cli.sh PATH/TO/cipher PATH/TO/instances
+set -uo pipefail
+cipher=$1
+instances=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+passed=0
+failed=0
+
+check() {  # check NAME EXPECTED_EXIT PATTERN -- command...
+  local name=$1 expected=$2 pattern=$3
+  shift 4
+  local output rc
+  output=$("$@" 2>&1)
+  rc=$?
+  if [ "$rc" -ne "$expected" ]; then
+    echo "FAIL $name: exit $rc, expected $expected"; echo "$output" | tail -5; failed=$((failed + 1)); return
+  fi
+  if [ -n "$pattern" ] && ! grep -qE -- "$pattern" <<<"$output"; then
+    echo "FAIL $name: output lacks /$pattern/"; echo "$output" | tail -5; failed=$((failed + 1)); return
+  fi
+  echo "ok   $name"; passed=$((passed + 1))
+}
+
+ex4=$instances/examples/simple_4_robots.yaml
+check help 0 "--local" -- "$cipher" plan --help
+check plan_solves 0 "^status: solved" -- "$cipher" plan "$ex4" --local -q -o "$work/p4.yaml" --svg "$work/p4.svg"
+check plan_file_valid 0 "^valid: 4 robots" -- "$cipher" validate "$ex4" "$work/p4.yaml"
+check svg_written 0 "<svg" -- head -c 200 "$work/p4.svg"
+check plan_deterministic 0 "" -- cmp <("$cipher" plan "$ex4" --local -q --seed 7 -o /dev/stdout | grep -v planning_time) \
+                                      <("$cipher" plan "$ex4" --local -q --seed 7 -o /dev/stdout | grep -v planning_time)
+check coupled_solves 0 "^status: solved" -- "$cipher" plan "$instances/examples/simple_2_robots.yaml" --local -q \
+    --planner coupled-rrt -o "$work/c2.yaml"
+check coupled_valid 0 "^valid: 2 robots" -- "$cipher" validate "$instances/examples/simple_2_robots.yaml" "$work/c2.yaml"
+check server_mode_unavailable 3 "pass --local" -- "$cipher" plan "$ex4" -o "$work/x.yaml"
+check missing_instance 2 "nope.yaml.*no such file" -- "$cipher" plan "$work/nope.yaml" --local
+printf 'environment: [unclosed\n' > "$work/bad.yaml"
+check malformed_yaml 2 "bad.yaml.*YAML syntax error.*malformed_yaml" -- "$cipher" plan "$work/bad.yaml" --local
+sed 's/start: \[28.0, 2.0, 0.0\]/start: [10.0, 10.0, 0.0]/' "$ex4" > "$work/occupied.yaml"
+check start_in_obstacle 2 "robot 1: field 'start'.*start_in_obstacle" -- "$cipher" plan "$work/occupied.yaml" --local
+check unknown_planner 2 "unknown planner 'nope'" -- "$cipher" plan "$ex4" --local --planner nope
+check bad_option 2 "field 'clearance'.*invalid_option" -- "$cipher" plan "$ex4" --local --option clearance=-3
+check unsupported_type 2 "robot 0: field 'type'.*unsupported robot type" -- \
+    "$cipher" plan "$instances/open_70x70_second/seeds/2/1.yaml" --local
+check timeout_reported 1 "^status: timeout" -- "$cipher" plan "$instances/examples/simple_16_robots.yaml" --local -q \
+    --planner coupled-rrt --time-limit 0.2 -o "$work/t.yaml"
+check timeout_plan_file 0 "^status: timeout" -- cat "$work/t.yaml"
+sed '0,/states: \[\[/s//states: [[0.5, 0.5, 0], [/' "$work/p4.yaml" > "$work/tampered.yaml"
+check validate_rejects 1 "start_mismatch: robot 0" -- "$cipher" validate "$ex4" "$work/tampered.yaml"
+check validate_unreadable 2 "missing.yaml" -- "$cipher" validate "$ex4" "$work/missing.yaml"
+check render_scene 0 "^svg: " -- "$cipher" render "$ex4" -o "$work/scene.svg"
+check render_plan 0 "^svg: " -- "$cipher" render "$ex4" "$work/p4.yaml" -o "$work/plan.svg"
+check planners_listed 0 "decoupled-rrt" -- "$cipher" planners
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
