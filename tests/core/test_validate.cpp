@@ -74,14 +74,6 @@ std::string describe(const ValidationReport& report) {
   return text.empty() ? "(no violations)" : text;
 }
 
-std::vector<Violation> ofKind(const ValidationReport& report, ViolationKind kind) {
-  std::vector<Violation> out;
-  for (const Violation& v : report.violations) {
-    if (v.kind == kind) out.push_back(v);
-  }
-  return out;
-}
-
 /// Passes if the report is not empty and every violation in it is of `kind`.
 ::testing::AssertionResult onlyKind(const ValidationReport& report, ViolationKind kind) {
   if (report.violations.empty()) {

@@ -23,13 +23,18 @@ PlanStatus statusFor(StopReason reason) {
 }  // namespace
 
 Plan runPlanner(const Problem& problem, const PlanRequest& request, ProgressObserver* observer, CancelToken cancel) {
+  return runPlanner(problem, request, PlannerRegistry::builtin(), observer, std::move(cancel));
+}
+
+Plan runPlanner(const Problem& problem, const PlanRequest& request, const PlannerRegistry& registry,
+                ProgressObserver* observer, CancelToken cancel) {
   const auto started = std::chrono::steady_clock::now();
   checkProblem(problem);
   if (!(request.timeLimitS > 0.0) || !std::isfinite(request.timeLimitS)) {
     throw InputError(InputErrorCode::InvalidValue, "time_limit", -1,
                      fmt::format("time limit must be a positive number of seconds, got {}", request.timeLimitS));
   }
-  std::unique_ptr<Planner> planner = PlannerRegistry::builtin().create(request.planner);
+  std::unique_ptr<Planner> planner = registry.create(request.planner);
   planner->params().setAll(request.options);
   for (std::size_t i = 0; i < problem.robots.size(); ++i) {
     if (!planner->supports(*problem.robots[i].type)) {

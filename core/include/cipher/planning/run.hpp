@@ -27,4 +27,9 @@ struct PlanRequest {
 Plan runPlanner(const Problem& problem, const PlanRequest& request, ProgressObserver* observer = nullptr,
                 CancelToken cancel = {});
 
+class PlannerRegistry;
+/// The same with planners looked up in `registry` instead of the built-in one.
+Plan runPlanner(const Problem& problem, const PlanRequest& request, const PlannerRegistry& registry,
+                ProgressObserver* observer = nullptr, CancelToken cancel = {});
+
 }  // namespace cipher

@@ -1,0 +1,171 @@
+// The baseline planners, run through the same entry point every front end uses.
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <chrono>
+#include <thread>
+
+#include "cipher/planning/run.hpp"
+#include "cipher/validate/validate.hpp"
+#include "test_helpers.hpp"
+
+namespace cipher {
+namespace {
+
+class CountingObserver : public ProgressObserver {
+ public:
+  void onEvent(const ProgressEvent& event) override {
+    if (const auto* e = std::get_if<events::RobotPlanned>(&event); e != nullptr && e->success) ++robotsPlanned;
+    if (const auto* e = std::get_if<events::PlanValidated>(&event)) validated = e->valid;
+  }
+  int robotsPlanned = 0;
+  bool validated = false;
+};
+
+Plan plan(const Problem& problem, const std::string& planner, double timeLimit = 30.0, std::uint64_t seed = 1,
+          ProgressObserver* observer = nullptr) {
+  PlanRequest request;
+  request.planner = planner;
+  request.timeLimitS = timeLimit;
+  request.seed = seed;
+  return runPlanner(problem, request, observer);
+}
+
+void expectSolvedAndValid(const Problem& problem, const Plan& result) {
+  ASSERT_EQ(result.status, PlanStatus::Solved) << result.reason;
+  ASSERT_EQ(result.result.size(), problem.robots.size());
+  const ValidationReport report = validatePlan(problem, result);
+  EXPECT_TRUE(report.valid()) << (report.valid() ? "" : report.violations.front().message);
+}
+
+bool sameTrajectories(const Plan& a, const Plan& b) {
+  if (a.result.size() != b.result.size()) return false;
+  for (std::size_t i = 0; i < a.result.size(); ++i) {
+    if (a.result[i].states.size() != b.result[i].states.size()) return false;
+    for (std::size_t k = 0; k < a.result[i].states.size(); ++k) {
+      if (a.result[i].states[k] != b.result[i].states[k]) return false;
+    }
+  }
+  return true;
+}
+
+TEST(DecoupledRrt, SolvesTheSixteenRobotExampleWithAValidPlan) {
+  const Problem problem = test::loadShared("examples/simple_16_robots.yaml");
+  CountingObserver observer;
+  const Plan result = plan(problem, "decoupled-rrt", 30.0, 1, &observer);
+  expectSolvedAndValid(problem, result);
+  EXPECT_GE(observer.robotsPlanned, 16);
+  EXPECT_TRUE(observer.validated);
+  EXPECT_EQ(result.planner, "decoupled-rrt");
+  EXPECT_GT(result.planningTimeS, 0.0);
+}
+
+TEST(DecoupledRrt, SolvesEightRobotsInEveryFiftyMetreFamily) {
+  for (const char* family : {"open", "rooms", "low_clutter", "medium_clutter", "high_clutter"}) {
+    SCOPED_TRACE(family);
+    const Problem problem = test::loadShared(std::string(family) + "/seeds/8/1.yaml");
+    expectSolvedAndValid(problem, plan(problem, "decoupled-rrt"));
+  }
+}
+
+TEST(DecoupledRrt, SameSeedGivesTheSamePlan) {
+  const Problem problem = test::loadShared("high_clutter/seeds/8/2.yaml");
+  const Plan a = plan(problem, "decoupled-rrt", 30.0, 42);
+  const Plan b = plan(problem, "decoupled-rrt", 30.0, 42);
+  ASSERT_EQ(a.status, PlanStatus::Solved);
+  EXPECT_TRUE(sameTrajectories(a, b));
+}
+
+TEST(DecoupledRrt, LowerPriorityRobotWaitsForACrossingRobot) {
+  // Robot 0 crosses robot 1's straight path; robot 1 must yield at some instant, and the plan
+  // must still be valid.
+  Problem problem = test::openProblem(20.0);
+  problem.robots = {test::diskRobot(2.0, 10.0, 18.0, 10.0), test::diskRobot(10.0, 2.0, 10.0, 18.0)};
+  const Plan result = plan(problem, "decoupled-rrt");
+  expectSolvedAndValid(problem, result);
+}
+
+// A goal sealed off by four walls: no planner can succeed, so only the deadline or a cancel ends it.
+Problem sealedGoalProblem() {
+  Problem problem = test::openProblem(20.0);
+  for (const auto& [cx, cy, w, h] : {std::array<double, 4>{15.0, 12.5, 10.0, 1.0}, {15.0, 7.5, 10.0, 1.0},
+                                     {10.5, 10.0, 1.0, 6.0}, {19.5, 10.0, 1.0, 6.0}}) {
+    problem.workspace.obstacles.push_back({Eigen::Vector2d(cx, cy), Eigen::Vector2d(w, h)});
+  }
+  problem.robots = {test::diskRobot(2.0, 2.0, 15.0, 10.0), test::diskRobot(5.0, 2.0, 2.0, 18.0)};
+  return problem;
+}
+
+TEST(DecoupledRrt, ReportsTimeoutWithinTheDeadline) {
+  const Problem problem = sealedGoalProblem();
+  const auto started = std::chrono::steady_clock::now();
+  const Plan result = plan(problem, "decoupled-rrt", 0.5);
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  EXPECT_EQ(result.status, PlanStatus::Timeout) << result.reason;
+  EXPECT_TRUE(result.result.empty());
+  EXPECT_LT(elapsed, 0.5 + 0.1);
+}
+
+TEST(CoupledRrt, SolvesTwoAndFourRobotInstancesWithValidPlans) {
+  for (const char* file : {"rooms/seeds/2/1.yaml", "high_clutter/seeds/4/1.yaml", "examples/simple_4_robots.yaml"}) {
+    SCOPED_TRACE(file);
+    const Problem problem = test::loadShared(file);
+    expectSolvedAndValid(problem, plan(problem, "coupled-rrt"));
+  }
+}
+
+TEST(CoupledRrt, SameSeedGivesTheSamePlan) {
+  const Problem problem = test::loadShared("medium_clutter/seeds/4/3.yaml");
+  const Plan a = plan(problem, "coupled-rrt", 30.0, 9);
+  const Plan b = plan(problem, "coupled-rrt", 30.0, 9);
+  ASSERT_EQ(a.status, PlanStatus::Solved) << a.reason;
+  EXPECT_TRUE(sameTrajectories(a, b));
+}
+
+TEST(CoupledRrt, HeadOnSwapInACorridorIsSolved) {
+  // Two robots swap ends of a corridor with a side bay: only simultaneous motion with one robot
+  // stepping aside solves it, which the composite planner must find.
+  Problem problem = test::openProblem(12.0);
+  problem.workspace.obstacles = {{Eigen::Vector2d(6.0, 3.0), Eigen::Vector2d(12.0, 4.2)},
+                                 {Eigen::Vector2d(3.0, 8.5), Eigen::Vector2d(6.0, 5.0)},
+                                 {Eigen::Vector2d(9.5, 8.5), Eigen::Vector2d(5.0, 5.0)}};
+  problem.robots = {test::diskRobot(1.0, 5.55, 11.0, 5.55), test::diskRobot(11.0, 5.55, 1.0, 5.55)};
+  const Plan result = plan(problem, "coupled-rrt", 30.0);
+  expectSolvedAndValid(problem, result);
+}
+
+TEST(CoupledRrt, CancelStopsPlanningPromptly) {
+  const Problem problem = sealedGoalProblem();
+  PlanRequest request;
+  request.planner = "coupled-rrt";
+  request.timeLimitS = 60.0;
+  CancelToken cancel;
+  std::thread canceller([cancel] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    cancel.cancel();
+  });
+  const auto started = std::chrono::steady_clock::now();
+  const Plan result = runPlanner(problem, request, nullptr, cancel);
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  canceller.join();
+  EXPECT_EQ(result.status, PlanStatus::Cancelled) << result.reason;
+  EXPECT_LT(elapsed, 0.2 + 0.2);
+}
+
+TEST(Planners, RejectUnsupportedRobotTypesBeforePlanning) {
+  const Problem problem = test::loadShared("open_70x70_double/seeds/2/1.yaml");
+  for (const char* planner : {"decoupled-rrt", "coupled-rrt"}) {
+    try {
+      plan(problem, planner);
+      FAIL() << "expected UnsupportedRobotType";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.code(), InputErrorCode::UnsupportedRobotType);
+      EXPECT_EQ(e.robot(), 0);
+      EXPECT_EQ(e.field(), "type");
+    }
+  }
+}
+
+}  // namespace
+}  // namespace cipher
