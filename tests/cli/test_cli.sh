@@ -52,6 +52,29 @@ check validate_rejects 1 "start_mismatch: robot 0" -- "$cipher" validate "$ex4" 
 check validate_unreadable 2 "missing.yaml" -- "$cipher" validate "$ex4" "$work/missing.yaml"
 check render_scene 0 "^svg: " -- "$cipher" render "$ex4" -o "$work/scene.svg"
 check render_plan 0 "^svg: " -- "$cipher" render "$ex4" "$work/p4.yaml" -o "$work/plan.svg"
+cat > "$work/sealed.yaml" <<'YAML'
+environment:
+  min: [0, 0]
+  max: [20, 20]
+  obstacles:
+    - {type: box, center: [15, 12.5], size: [10, 1]}
+    - {type: box, center: [15, 7.5], size: [10, 1]}
+    - {type: box, center: [10.5, 10], size: [1, 6]}
+    - {type: box, center: [19.5, 10], size: [1, 6]}
+robots:
+  - {type: unicycle_first_order_0_sphere, start: [2, 2, 0], goal: [15, 10, 0]}
+YAML
+interrupted() {
+  "$cipher" plan "$work/sealed.yaml" --local -q --time-limit 60 -o "$work/int.yaml" &
+  local pid=$!
+  sleep 1
+  kill -INT "$pid"
+  wait "$pid"
+  local rc=$?
+  grep -q "^status: cancelled" "$work/int.yaml" && return "$rc"
+  return 99
+}
+check sigint_cancels 1 "" -- interrupted
 check planners_listed 0 "decoupled-rrt" -- "$cipher" planners
 
 echo "$passed passed, $failed failed"

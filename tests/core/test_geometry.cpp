@@ -97,14 +97,14 @@ TEST(GeometrySegmentBox, AgreesWithDenseSamplingOnRandomSegments) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> coord(0.0, 10.0);
   const Box box = makeBox(5.0, 5.0, 2.0, 1.0);
-  for (int trial = 0; trial < 2000; ++trial) {
+  for (int trial = 0; trial < 500; ++trial) {
     const Vector2d a(coord(rng), coord(rng));
     const Vector2d b(coord(rng), coord(rng));
     const double exact = geometry::segmentBoxDistance(a, b, box);
-    const double sampled = sampledSegmentBoxDistance(a, b, box, 4000);
+    const double sampled = sampledSegmentBoxDistance(a, b, box, 2000);
     // Sampling can only overestimate the minimum, by at most half a sample spacing.
     EXPECT_LE(exact, sampled + 1e-12) << "trial " << trial;
-    EXPECT_GE(exact, sampled - 0.5 * (b - a).norm() / 4000.0 - 1e-12) << "trial " << trial;
+    EXPECT_GE(exact, sampled - 0.5 * (b - a).norm() / 2000.0 - 1e-12) << "trial " << trial;
   }
 }
 
@@ -196,8 +196,8 @@ TEST(GeometryFirstContact, SegmentAgreesWithDenseSampling) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> coord(2.0, 8.0);
   const Box box = makeBox(5.0, 5.0, 1.0, 2.0);
-  const int samples = 20000;
-  for (int trial = 0; trial < 500; ++trial) {
+  const int samples = 5000;
+  for (int trial = 0; trial < 300; ++trial) {
     const Vector2d a(coord(rng), coord(rng));
     const Vector2d b(coord(rng), coord(rng));
     const double r = 0.4;

@@ -77,6 +77,24 @@ TEST(DecoupledRrt, SameSeedGivesTheSamePlan) {
   EXPECT_TRUE(sameTrajectories(a, b));
 }
 
+TEST(DecoupledRrt, ConcurrentRequestsGiveTheSamePlansAsSequentialOnes) {
+  // The server runs planners on several worker threads at once; seeding must stay per request.
+  const Problem a = test::loadShared("medium_clutter/seeds/8/4.yaml");
+  const Problem b = test::loadShared("rooms/seeds/8/5.yaml");
+  const Plan sequentialA = plan(a, "decoupled-rrt", 30.0, 5);
+  const Plan sequentialB = plan(b, "decoupled-rrt", 30.0, 6);
+  Plan concurrentA;
+  Plan concurrentB;
+  std::thread ta([&] { concurrentA = plan(a, "decoupled-rrt", 30.0, 5); });
+  std::thread tb([&] { concurrentB = plan(b, "decoupled-rrt", 30.0, 6); });
+  ta.join();
+  tb.join();
+  ASSERT_EQ(concurrentA.status, PlanStatus::Solved);
+  ASSERT_EQ(concurrentB.status, PlanStatus::Solved);
+  EXPECT_TRUE(sameTrajectories(sequentialA, concurrentA));
+  EXPECT_TRUE(sameTrajectories(sequentialB, concurrentB));
+}
+
 TEST(DecoupledRrt, LowerPriorityRobotWaitsForACrossingRobot) {
   // Robot 0 crosses robot 1's straight path; robot 1 must yield at some instant, and the plan
   // must still be valid.

@@ -23,7 +23,7 @@ Problem parseRoot(const YAML::Node& root, const ProblemLimits& limits) {
     const YAML::Node ob = obstacles[i];
     const std::string type = toString(require(ob, "type", field + ".type", -1), field + ".type", -1);
     if (type != "box") {
-      throw InputError(InputErrorCode::InvalidValue, field + ".type", -1,
+      throw InputError(InputErrorCode::InvalidObstacle, field + ".type", -1,
                        fmt::format("unknown obstacle type '{}' (only 'box')", type));
     }
     Box box;

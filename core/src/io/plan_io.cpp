@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cctype>
 #include <fstream>
 
 #include "yaml_util.hpp"
@@ -19,7 +21,18 @@ void appendList(std::string& out, const char* key, const std::vector<Eigen::Vect
   out += "]\n";
 }
 
-std::string quoted(const std::string& text) {
+// Plain YAML scalar when it is a simple word (planner ids), quoted otherwise.
+std::string scalar(const std::string& text) {
+  static const char* const keywords[] = {"true", "false", "null", "yes", "no", "on", "off", "y", "n"};
+  std::string lower(text);
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](char c) { return static_cast<char>(std::tolower(c)); });
+  const bool word = !text.empty() && std::isalpha(static_cast<unsigned char>(text.front())) != 0 &&
+                    std::all_of(text.begin(), text.end(), [](char c) {
+                      return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '-' || c == '_' || c == '.';
+                    });
+  if (word && std::none_of(std::begin(keywords), std::end(keywords), [&](const char* k) { return lower == k; })) {
+    return text;
+  }
   std::string out = "\"";
   for (char c : text) {
     if (c == '"' || c == '\\') out += '\\';
@@ -37,10 +50,10 @@ std::string quoted(const std::string& text) {
 std::string formatPlan(const Plan& plan) {
   std::string out;
   out += fmt::format("status: {}\n", toString(plan.status));
-  out += fmt::format("planner: {}\n", plan.planner.empty() ? "unknown" : plan.planner);
-  out += fmt::format("planning_time_s: {:.6f}\n", plan.planningTimeS);
+  out += fmt::format("planner: {}\n", scalar(plan.planner.empty() ? "unknown" : plan.planner));
+  out += fmt::format("planning_time_s: {}\n", plan.planningTimeS);
   out += fmt::format("dt: {}\n", plan.dt);
-  if (!plan.reason.empty()) out += fmt::format("reason: {}\n", quoted(plan.reason));
+  if (!plan.reason.empty()) out += fmt::format("reason: {}\n", scalar(plan.reason));
   if (plan.result.empty()) {
     out += "result: []\n";
     return out;
