@@ -1,9 +1,9 @@
 // `cipher`: plan, validate and render multi-robot plans from the command line.
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
 #include <csignal>
 #include <fstream>
@@ -18,17 +18,19 @@
 namespace {
 
 // Exit codes, shared by every subcommand.
-constexpr int kSolved = 0;       // plan solved / plan valid / picture written
-constexpr int kNotSolved = 1;    // planning failed, timed out or was cancelled / plan invalid
-constexpr int kBadInput = 2;     // unreadable or invalid instance, plan or option
-constexpr int kTransport = 3;    // no server reachable (server mode)
+constexpr int kSolved = 0;     // plan solved / plan valid / picture written
+constexpr int kNotSolved = 1;  // planning failed, timed out or was cancelled / plan invalid
+constexpr int kBadInput = 2;   // unreadable or invalid instance, plan or option
+constexpr int kTransport = 3;  // no server reachable (server mode)
 
 cipher::CancelToken& interruptToken() {
   static cipher::CancelToken token;
   return token;
 }
 
-extern "C" void onInterrupt(int /*signal*/) { interruptToken().cancel(); }
+extern "C" void onInterrupt(int /*signal*/) {
+  interruptToken().cancel();
+}
 
 // Prints progress events as plain log lines on stderr.
 class LogObserver : public cipher::ProgressObserver {
@@ -44,7 +46,8 @@ double straightLineSum(const cipher::Problem& problem) {
 
 void writeSvg(const cipher::Problem& problem, const cipher::Plan* plan, const std::string& path) {
   std::ofstream out(path);
-  if (!out) throw cipher::InputError(cipher::InputErrorCode::FileNotFound, "", -1, "cannot write picture", path);
+  if (!out)
+    throw cipher::InputError(cipher::InputErrorCode::FileNotFound, "", -1, "cannot write picture", path);
   out << cipher::renderSvg(problem, plan);
 }
 
@@ -63,8 +66,9 @@ struct PlanArgs {
 
 int runPlan(const PlanArgs& args) {
   if (!args.local) {
-    spdlog::error("planning through the DDS server is not available in this build yet; pass --local to plan "
-                  "in-process");
+    spdlog::error(
+        "planning through the DDS server is not available in this build yet; pass --local to plan "
+        "in-process");
     return kTransport;
   }
   const cipher::Problem problem = cipher::loadInstance(args.instance);
@@ -83,9 +87,10 @@ int runPlan(const PlanArgs& args) {
   std::signal(SIGINT, onInterrupt);
   std::signal(SIGTERM, onInterrupt);
   LogObserver observer;
-  spdlog::info("planning {} robots with {} (time limit {} s, seed {})", problem.robots.size(), request.planner,
-               request.timeLimitS, request.seed);
-  const cipher::Plan plan = cipher::runPlanner(problem, request, args.quiet ? nullptr : &observer, interruptToken());
+  spdlog::info("planning {} robots with {} (time limit {} s, seed {})", problem.robots.size(),
+               request.planner, request.timeLimitS, request.seed);
+  const cipher::Plan plan =
+      cipher::runPlanner(problem, request, args.quiet ? nullptr : &observer, interruptToken());
   cipher::writePlan(plan, args.output);
   if (!args.svg.empty()) writeSvg(problem, &plan, args.svg);
 
@@ -114,8 +119,8 @@ int runValidate(const std::string& instancePath, const std::string& planPath, do
   options.goalTolerance = goalTolerance;
   const cipher::ValidationReport report = cipher::validatePlan(problem, plan, options);
   if (report.valid()) {
-    fmt::print("valid: {} robots, makespan {:.1f} s, sum of costs {:.2f}\n", problem.robots.size(), plan.makespan(),
-               plan.sumOfCosts());
+    fmt::print("valid: {} robots, makespan {:.1f} s, sum of costs {:.2f}\n", problem.robots.size(),
+               plan.makespan(), plan.sumOfCosts());
     return kSolved;
   }
   for (const auto& v : report.violations) fmt::print("{}: {}\n", cipher::toString(v.kind), v.message);
@@ -164,12 +169,16 @@ int main(int argc, char** argv) {
   plan->add_option("instance", planArgs.instance, "instance file (FORMATS.md)")->required();
   plan->add_option("-o,--output", planArgs.output, "plan file to write")->capture_default_str();
   plan->add_option("--svg", planArgs.svg, "also write an animated SVG picture of the plan");
-  plan->add_option("--planner", planArgs.planner, "planner id (see `cipher planners`)")->capture_default_str();
-  plan->add_option("--time-limit", planArgs.timeLimit, "seconds before the planner gives up")->capture_default_str();
-  plan->add_option("--seed", planArgs.seed, "random seed; the same seed gives the same plan")->capture_default_str();
+  plan->add_option("--planner", planArgs.planner, "planner id (see `cipher planners`)")
+      ->capture_default_str();
+  plan->add_option("--time-limit", planArgs.timeLimit, "seconds before the planner gives up")
+      ->capture_default_str();
+  plan->add_option("--seed", planArgs.seed, "random seed; the same seed gives the same plan")
+      ->capture_default_str();
   plan->add_option("--option", planArgs.options, "planner parameter NAME=VALUE (repeatable)");
   plan->add_flag("--local", planArgs.local, "plan in this process instead of through a DDS server");
-  plan->add_option("--domain", planArgs.domain, "DDS domain id of the server (server mode)")->capture_default_str();
+  plan->add_option("--domain", planArgs.domain, "DDS domain id of the server (server mode)")
+      ->capture_default_str();
   plan->add_flag("-q,--quiet", planArgs.quiet, "no progress lines");
   plan->footer(
       "Exit codes: 0 solved (valid plan written), 1 not solved (plan file with status and reason),\n"
@@ -178,10 +187,12 @@ int main(int argc, char** argv) {
   std::string valInstance;
   std::string valPlan;
   double valTolerance = 0.1;
-  CLI::App* validate = app.add_subcommand("validate", "Check a plan file against an instance (FORMATS.md rules)");
+  CLI::App* validate =
+      app.add_subcommand("validate", "Check a plan file against an instance (FORMATS.md rules)");
   validate->add_option("instance", valInstance, "instance file")->required();
   validate->add_option("plan", valPlan, "plan file")->required();
-  validate->add_option("--goal-tolerance", valTolerance, "final position tolerance (m)")->capture_default_str();
+  validate->add_option("--goal-tolerance", valTolerance, "final position tolerance (m)")
+      ->capture_default_str();
   validate->footer("Exit codes: 0 valid, 1 invalid (each violation printed), 2 unreadable input.");
 
   std::string renInstance;

@@ -9,9 +9,13 @@
 
 namespace cipher::test {
 
-inline std::string instancePath(const std::string& relative) { return std::string(CIPHER_INSTANCES_DIR) + "/" + relative; }
+inline std::string instancePath(const std::string& relative) {
+  return std::string(CIPHER_INSTANCES_DIR) + "/" + relative;
+}
 
-inline Problem loadShared(const std::string& relative) { return loadInstance(instancePath(relative)); }
+inline Problem loadShared(const std::string& relative) {
+  return loadInstance(instancePath(relative));
+}
 
 inline Robot diskRobot(double sx, double sy, double gx, double gy) {
   Robot r;

@@ -16,7 +16,8 @@ namespace {
 class CountingObserver : public ProgressObserver {
  public:
   void onEvent(const ProgressEvent& event) override {
-    if (const auto* e = std::get_if<events::RobotPlanned>(&event); e != nullptr && e->success) ++robotsPlanned;
+    if (const auto* e = std::get_if<events::RobotPlanned>(&event); e != nullptr && e->success)
+      ++robotsPlanned;
     if (const auto* e = std::get_if<events::PlanValidated>(&event)) validated = e->valid;
   }
   int robotsPlanned = 0;
@@ -107,8 +108,10 @@ TEST(DecoupledRrt, LowerPriorityRobotWaitsForACrossingRobot) {
 // A goal sealed off by four walls: no planner can succeed, so only the deadline or a cancel ends it.
 Problem sealedGoalProblem() {
   Problem problem = test::openProblem(20.0);
-  for (const auto& [cx, cy, w, h] : {std::array<double, 4>{15.0, 12.5, 10.0, 1.0}, {15.0, 7.5, 10.0, 1.0},
-                                     {10.5, 10.0, 1.0, 6.0}, {19.5, 10.0, 1.0, 6.0}}) {
+  for (const auto& [cx, cy, w, h] : {std::array<double, 4>{15.0, 12.5, 10.0, 1.0},
+                                     {15.0, 7.5, 10.0, 1.0},
+                                     {10.5, 10.0, 1.0, 6.0},
+                                     {19.5, 10.0, 1.0, 6.0}}) {
     problem.workspace.obstacles.push_back({Eigen::Vector2d(cx, cy), Eigen::Vector2d(w, h)});
   }
   problem.robots = {test::diskRobot(2.0, 2.0, 15.0, 10.0), test::diskRobot(5.0, 2.0, 2.0, 18.0)};
@@ -126,7 +129,8 @@ TEST(DecoupledRrt, ReportsTimeoutWithinTheDeadline) {
 }
 
 TEST(CoupledRrt, SolvesTwoAndFourRobotInstancesWithValidPlans) {
-  for (const char* file : {"rooms/seeds/2/1.yaml", "high_clutter/seeds/4/1.yaml", "examples/simple_4_robots.yaml"}) {
+  for (const char* file :
+       {"rooms/seeds/2/1.yaml", "high_clutter/seeds/4/1.yaml", "examples/simple_4_robots.yaml"}) {
     SCOPED_TRACE(file);
     const Problem problem = test::loadShared(file);
     expectSolvedAndValid(problem, plan(problem, "coupled-rrt"));

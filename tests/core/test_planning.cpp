@@ -45,8 +45,11 @@ TEST(Parameters, SetFromStringsWithinTheirRange) {
   EXPECT_FALSE(simplify);
   EXPECT_EQ(params.specs().front().defaultValue, "0.02");
 
-  for (const auto& [name, value] : std::vector<std::pair<std::string, std::string>>{
-           {"clearance", "2"}, {"clearance", "abc"}, {"restarts", "2.5"}, {"simplify", "maybe"}, {"nope", "1"}}) {
+  for (const auto& [name, value] : std::vector<std::pair<std::string, std::string>>{{"clearance", "2"},
+                                                                                    {"clearance", "abc"},
+                                                                                    {"restarts", "2.5"},
+                                                                                    {"simplify", "maybe"},
+                                                                                    {"nope", "1"}}) {
     try {
       params.set(name, value);
       FAIL() << name << "=" << value << " accepted";

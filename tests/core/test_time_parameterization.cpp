@@ -21,7 +21,8 @@ Trajectory stationary(const Eigen::Vector2d& p) {
 
 Trajectory straightLine(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   Trajectory t;
-  for (const Eigen::Vector2d& p : discretizePolyline({a, b}, kStep)) t.states.push_back(Eigen::Vector3d(p.x(), p.y(), 0.0));
+  for (const Eigen::Vector2d& p : discretizePolyline({a, b}, kStep))
+    t.states.push_back(Eigen::Vector3d(p.x(), p.y(), 0.0));
   return t;
 }
 
@@ -39,11 +40,12 @@ double minimumSeparation(const Trajectory& a, const Trajectory& b) {
 }
 
 TEST(DiscretizePolyline, KeepsEveryVertexAndNeverStepsTooFar) {
-  const std::vector<Eigen::Vector2d> polyline = {{0.0, 0.0}, {1.0, 0.0}, {1.0, 0.33}, {1.0, 0.33}, {0.0, 2.0}};
+  const std::vector<Eigen::Vector2d> polyline = {
+      {0.0, 0.0}, {1.0, 0.0}, {1.0, 0.33}, {1.0, 0.33}, {0.0, 2.0}};
   const auto samples = discretizePolyline(polyline, kStep);
   for (const Eigen::Vector2d& v : polyline) {
-    const bool found =
-        std::any_of(samples.begin(), samples.end(), [&](const Eigen::Vector2d& s) { return (s - v).norm() == 0.0; });
+    const bool found = std::any_of(samples.begin(), samples.end(),
+                                   [&](const Eigen::Vector2d& s) { return (s - v).norm() == 0.0; });
     EXPECT_TRUE(found) << v.transpose();
   }
   for (std::size_t k = 1; k < samples.size(); ++k) {
@@ -56,7 +58,8 @@ TEST(DiscretizePolyline, KeepsEveryVertexAndNeverStepsTooFar) {
 
 TEST(TuneVelocity, GoesStraightWhenNobodyIsInTheWay) {
   const auto samples = discretizePolyline({{0.0, 0.0}, {2.0, 0.0}}, kStep);
-  const auto t = tuneVelocity(samples, kRadius, Eigen::Vector3d(0.0, 0.0, 0.3), 2, {}, {}, StopCondition::after(5.0));
+  const auto t =
+      tuneVelocity(samples, kRadius, Eigen::Vector3d(0.0, 0.0, 0.3), 2, {}, {}, StopCondition::after(5.0));
   ASSERT_TRUE(t.has_value());
   EXPECT_EQ(t->states.size(), samples.size());  // one sample per step: full speed, no waiting
   EXPECT_EQ(t->states.front(), Eigen::VectorXd(Eigen::Vector3d(0.0, 0.0, 0.3)));
@@ -67,7 +70,8 @@ TEST(TuneVelocity, WaitsForACrossingRobotInsteadOfTouchingIt) {
   const Trajectory crossing = straightLine({5.0, -3.0}, {5.0, 3.0});
   const auto samples = discretizePolyline({{2.0, 0.0}, {8.0, 0.0}}, kStep);
   const std::vector<MovingDisk> others = {{&crossing, kRadius}};
-  const auto t = tuneVelocity(samples, kRadius, Eigen::Vector3d(2.0, 0.0, 0.0), 2, others, {}, StopCondition::after(5.0));
+  const auto t = tuneVelocity(samples, kRadius, Eigen::Vector3d(2.0, 0.0, 0.0), 2, others, {},
+                              StopCondition::after(5.0));
   ASSERT_TRUE(t.has_value());
   EXPECT_GT(t->states.size(), samples.size());  // it had to wait
   EXPECT_GE(minimumSeparation(*t, crossing), 2 * kRadius);
@@ -83,7 +87,8 @@ TEST(TuneVelocity, DoesNotStopWhereARobotWillPassLater) {
   }
   const auto samples = discretizePolyline({{2.0, 0.0}, {5.0, 0.0}}, kStep);
   const std::vector<MovingDisk> others = {{&late, kRadius}};
-  const auto t = tuneVelocity(samples, kRadius, Eigen::Vector3d(2.0, 0.0, 0.0), 2, others, {}, StopCondition::after(5.0));
+  const auto t = tuneVelocity(samples, kRadius, Eigen::Vector3d(2.0, 0.0, 0.0), 2, others, {},
+                              StopCondition::after(5.0));
   ASSERT_TRUE(t.has_value());
   EXPECT_GE(t->states.size(), late.states.size() - 100);
   EXPECT_GE(minimumSeparation(*t, late), 2 * kRadius);

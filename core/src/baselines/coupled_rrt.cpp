@@ -17,7 +17,8 @@ namespace cipher {
 
 CoupledRrtPlanner::CoupledRrtPlanner() {
   params_.declare("dt", settings_.dt, 0.01, 1.0, "plan time step (s)");
-  params_.declare("clearance", settings_.clearance, 0.0, 1.0, "extra distance kept from obstacles and robots (m)");
+  params_.declare("clearance", settings_.clearance, 0.0, 1.0,
+                  "extra distance kept from obstacles and robots (m)");
   params_.declare("rrt_range", settings_.rrtRange, 0.0, 1e6, "RRT-Connect step length (m); 0 = OMPL default");
   params_.declare("simplify_time", settings_.simplifyTime, 0.0, 1e6, "path simplification seconds");
 }
@@ -27,8 +28,8 @@ namespace {
 // Every composite waypoint lands on a sample time: each segment takes a whole number of steps,
 // enough for its longest single-robot move at that robot's speed, and every robot moves linearly
 // over it. The samples then lie on the exactly checked composite motion.
-std::vector<Trajectory> timeParameterize(const Problem& problem, const std::vector<Eigen::VectorXd>& waypoints,
-                                         double dt) {
+std::vector<Trajectory> timeParameterize(const Problem& problem,
+                                         const std::vector<Eigen::VectorXd>& waypoints, double dt) {
   const std::size_t n = problem.robots.size();
   std::vector<Trajectory> trajectories(n);
   for (std::size_t i = 0; i < n; ++i) trajectories[i].states.push_back(problem.robots[i].start);
@@ -37,7 +38,9 @@ std::vector<Trajectory> timeParameterize(const Problem& problem, const std::vect
     const Eigen::VectorXd& b = waypoints[w];
     int steps = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      const double d = (b.segment<2>(static_cast<Eigen::Index>(2 * i)) - a.segment<2>(static_cast<Eigen::Index>(2 * i))).norm();
+      const double d =
+          (b.segment<2>(static_cast<Eigen::Index>(2 * i)) - a.segment<2>(static_cast<Eigen::Index>(2 * i)))
+              .norm();
       const double maxStep = problem.robots[i].type->maxSpeed * dt * (1.0 - 1e-9);
       steps = std::max(steps, static_cast<int>(std::ceil(d / maxStep)));
     }
@@ -86,8 +89,9 @@ PlannerOutput CoupledRrtPlanner::solve(const Problem& problem, const PlanningCon
   }
   if (!si->isValid(start.get()) || !si->isValid(goal.get())) {
     out.status = PlanStatus::Failed;
-    out.reason = fmt::format("the composite start or goal is within the clearance ({} m) of an obstacle or robot",
-                             settings_.clearance);
+    out.reason =
+        fmt::format("the composite start or goal is within the clearance ({} m) of an obstacle or robot",
+                    settings_.clearance);
     return out;
   }
 
@@ -109,11 +113,12 @@ PlannerOutput CoupledRrtPlanner::solve(const Problem& problem, const PlanningCon
     if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) {
       context.emit(events::PhaseFinished{"coupled-rrt", seconds, false});
       const StopReason why = context.stop.reason();
-      out.status = why == StopReason::Cancelled ? PlanStatus::Cancelled
+      out.status = why == StopReason::Cancelled  ? PlanStatus::Cancelled
                    : why == StopReason::Deadline ? PlanStatus::Timeout
                                                  : PlanStatus::Failed;
-      out.reason = fmt::format("RRT-Connect in the {}-dimensional composite space found no exact solution ({})",
-                               2 * n, status.asString());
+      out.reason =
+          fmt::format("RRT-Connect in the {}-dimensional composite space found no exact solution ({})", 2 * n,
+                      status.asString());
       return out;
     }
     og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());

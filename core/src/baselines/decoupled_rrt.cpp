@@ -14,7 +14,8 @@ namespace cipher {
 
 DecoupledRrtPlanner::DecoupledRrtPlanner() {
   params_.declare("dt", settings_.dt, 0.01, 1.0, "plan time step (s)");
-  params_.declare("clearance", settings_.clearance, 0.0, 1.0, "extra distance kept from obstacles and robots (m)");
+  params_.declare("clearance", settings_.clearance, 0.0, 1.0,
+                  "extra distance kept from obstacles and robots (m)");
   params_.declare("rrt_range", settings_.rrtRange, 0.0, 1e6, "RRT-Connect step length (m); 0 = OMPL default");
   params_.declare("robot_time_limit", settings_.robotTimeLimit, 0.01, 1e6, "RRT-Connect seconds per robot");
   params_.declare("simplify_time", settings_.simplifyTime, 0.0, 1e6, "path simplification seconds per robot");
@@ -28,14 +29,15 @@ namespace {
 using StaticDisk = omplx::DiskSet::StaticDisk;
 
 std::uint64_t robotSeed(std::uint64_t seed, int attempt, int robot) {
-  return seed * 1000003ULL + static_cast<std::uint64_t>(attempt) * 7919ULL + static_cast<std::uint64_t>(robot);
+  return seed * 1000003ULL + static_cast<std::uint64_t>(attempt) * 7919ULL +
+         static_cast<std::uint64_t>(robot);
 }
 
 // Disks the path of robot `robot` keeps away from: goals of robots already planned (they rest
 // there for ever) and starts of robots still to come (they may wait there), minus any that would
 // make the robot's own start or goal unreachable.
-std::vector<StaticDisk> pathConstraints(const Problem& problem, const std::vector<int>& order, std::size_t position,
-                                        double clearance) {
+std::vector<StaticDisk> pathConstraints(const Problem& problem, const std::vector<int>& order,
+                                        std::size_t position, double clearance) {
   const Robot& self = problem.robots[static_cast<std::size_t>(order[position])];
   const double reach = self.radius() + clearance;
   std::vector<StaticDisk> disks;
@@ -86,18 +88,20 @@ PlannerOutput DecoupledRrtPlanner::solve(const Problem& problem, const PlanningC
       const StopCondition robotStop = stop.withBudget(settings_.robotTimeLimit);
 
       auto path = planDiskPath(problem.workspace, r.radius(), r.startPosition(), r.goalPosition(),
-                               pathConstraints(problem, order, pos, settings_.clearance), pathOptions, seed, robotStop);
+                               pathConstraints(problem, order, pos, settings_.clearance), pathOptions, seed,
+                               robotStop);
       if (!path) {
         // The constraints are a heuristic; the space-time search enforces the real ones.
-        path = planDiskPath(problem.workspace, r.radius(), r.startPosition(), r.goalPosition(), {}, pathOptions, seed,
-                            robotStop);
+        path = planDiskPath(problem.workspace, r.radius(), r.startPosition(), r.goalPosition(), {},
+                            pathOptions, seed, robotStop);
       }
       std::optional<Trajectory> trajectory;
       if (path) {
         const auto samples = discretizePolyline(*path, r.type->maxSpeed * settings_.dt * (1.0 - 1e-9));
         trajectory = tuneVelocity(samples, r.radius(), r.start, r.type->yawIndex, placed, tuning, stop);
       }
-      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - robotStarted).count();
+      const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - robotStarted).count();
       if (!trajectory) {
         if (stop.shouldStop()) break;
         failedAt = static_cast<int>(pos);
@@ -108,8 +112,8 @@ PlannerOutput DecoupledRrtPlanner::solve(const Problem& problem, const PlanningC
       }
       trajectories[static_cast<std::size_t>(robot)] = std::move(*trajectory);
       placed.push_back({&trajectories[static_cast<std::size_t>(robot)], r.radius()});
-      context.emit(events::RobotPlanned{robot, seconds, trajectories[static_cast<std::size_t>(robot)].pathLength(),
-                                        true});
+      context.emit(events::RobotPlanned{robot, seconds,
+                                        trajectories[static_cast<std::size_t>(robot)].pathLength(), true});
     }
     if (stop.shouldStop()) {
       out.status = stop.reason() == StopReason::Cancelled ? PlanStatus::Cancelled : PlanStatus::Timeout;
@@ -125,11 +129,13 @@ PlannerOutput DecoupledRrtPlanner::solve(const Problem& problem, const PlanningC
     const int failedRobot = order[static_cast<std::size_t>(failedAt)];
     order.erase(order.begin() + failedAt);
     order.insert(order.begin(), failedRobot);
-    context.emit(events::Message{fmt::format("{}; restarting with robot {} first", lastFailure, failedRobot)});
+    context.emit(
+        events::Message{fmt::format("{}; restarting with robot {} first", lastFailure, failedRobot)});
     spdlog::debug("decoupled-rrt: {}; restart {}", lastFailure, attempt + 1);
   }
   out.status = PlanStatus::Failed;
-  out.reason = fmt::format("gave up after {} priority restarts; last failure: {}", settings_.maxRestarts, lastFailure);
+  out.reason =
+      fmt::format("gave up after {} priority restarts; last failure: {}", settings_.maxRestarts, lastFailure);
   return out;
 }
 

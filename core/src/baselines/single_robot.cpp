@@ -9,11 +9,10 @@ namespace og = ompl::geometric;
 
 namespace cipher {
 
-std::optional<std::vector<Eigen::Vector2d>> planDiskPath(const Workspace& ws, double radius,
-                                                         const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
-                                                         const std::vector<omplx::DiskSet::StaticDisk>& staticDisks,
-                                                         const PathPlanningOptions& options, std::uint64_t seed,
-                                                         const StopCondition& stop) {
+std::optional<std::vector<Eigen::Vector2d>> planDiskPath(
+    const Workspace& ws, double radius, const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
+    const std::vector<omplx::DiskSet::StaticDisk>& staticDisks, const PathPlanningOptions& options,
+    std::uint64_t seed, const StopCondition& stop) {
   omplx::installLogBridge();
   auto space = omplx::makePositionSpace(ws, 1);
   omplx::seedSamplers(*space, seed);

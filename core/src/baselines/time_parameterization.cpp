@@ -8,7 +8,8 @@
 
 namespace cipher {
 
-std::vector<Eigen::Vector2d> discretizePolyline(const std::vector<Eigen::Vector2d>& polyline, double maxStep) {
+std::vector<Eigen::Vector2d> discretizePolyline(const std::vector<Eigen::Vector2d>& polyline,
+                                                double maxStep) {
   std::vector<Eigen::Vector2d> samples;
   if (polyline.empty()) return samples;
   samples.push_back(polyline.front());
@@ -32,8 +33,8 @@ Eigen::Vector2d positionAtStep(const Trajectory& t, std::size_t k) {
 
 class SpaceTimeSearch {
  public:
-  SpaceTimeSearch(const std::vector<Eigen::Vector2d>& samples, double radius, const std::vector<MovingDisk>& others,
-                  const VelocityTuningOptions& options)
+  SpaceTimeSearch(const std::vector<Eigen::Vector2d>& samples, double radius,
+                  const std::vector<MovingDisk>& others, const VelocityTuningOptions& options)
       : p_(samples), radius_(radius), others_(others), options_(options) {}
 
   // Moving from sample a to sample b during step k -> k+1 touches nobody.
@@ -95,7 +96,8 @@ class SpaceTimeSearch {
       closed[key] = true;
       if (node.sample == m - 1 && node.step >= freeFrom) {
         std::vector<std::size_t> schedule;
-        for (std::int64_t i = static_cast<std::int64_t>(index); i >= 0; i = nodes[static_cast<std::size_t>(i)].parent) {
+        for (std::int64_t i = static_cast<std::int64_t>(index); i >= 0;
+             i = nodes[static_cast<std::size_t>(i)].parent) {
           schedule.push_back(nodes[static_cast<std::size_t>(i)].sample);
         }
         std::reverse(schedule.begin(), schedule.end());
@@ -125,8 +127,8 @@ class SpaceTimeSearch {
 
 std::optional<Trajectory> tuneVelocity(const std::vector<Eigen::Vector2d>& samples, double radius,
                                        const Eigen::VectorXd& startState, int yawIndex,
-                                       const std::vector<MovingDisk>& others, const VelocityTuningOptions& options,
-                                       const StopCondition& stop) {
+                                       const std::vector<MovingDisk>& others,
+                                       const VelocityTuningOptions& options, const StopCondition& stop) {
   if (samples.empty()) return std::nullopt;
   SpaceTimeSearch search(samples, radius, others, options);
   auto schedule = search.run(stop);

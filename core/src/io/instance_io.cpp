@@ -16,7 +16,8 @@ Problem parseRoot(const YAML::Node& root, const ProblemLimits& limits) {
   problem.workspace.max = toVector(require(env, "max", "environment.max", -1), "environment.max", -1, 2);
   YAML::Node obstacles = require(env, "obstacles", "environment.obstacles", -1);
   if (!obstacles.IsSequence()) {
-    throw InputError(InputErrorCode::InvalidValue, "environment.obstacles", -1, "expected a list (may be [])");
+    throw InputError(InputErrorCode::InvalidValue, "environment.obstacles", -1,
+                     "expected a list (may be [])");
   }
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     const std::string field = fmt::format("environment.obstacles[{}]", i);
@@ -42,7 +43,8 @@ Problem parseRoot(const YAML::Node& root, const ProblemLimits& limits) {
     const std::string typeName = toString(require(node, "type", "type", idx), "type", idx);
     robot.type = findRobotType(typeName);
     if (robot.type == nullptr) {
-      throw InputError(InputErrorCode::UnknownRobotType, "type", idx, fmt::format("unknown robot type '{}'", typeName));
+      throw InputError(InputErrorCode::UnknownRobotType, "type", idx,
+                       fmt::format("unknown robot type '{}'", typeName));
     }
     const int dim = robot.type->stateDim;
     robot.start = toVector(require(node, "start", "start", idx), "start", idx, dim);
@@ -72,14 +74,14 @@ std::string formatInstance(const Problem& problem) {
   } else {
     out += "  obstacles:\n";
     for (const Box& b : ws.obstacles) {
-      out += fmt::format("    - type: box\n      center: {}\n      size: {}\n", yamlutil::flowVector(b.center),
-                         yamlutil::flowVector(b.size));
+      out += fmt::format("    - type: box\n      center: {}\n      size: {}\n",
+                         yamlutil::flowVector(b.center), yamlutil::flowVector(b.size));
     }
   }
   out += "robots:\n";
   for (const Robot& r : problem.robots) {
-    out += fmt::format("  - type: {}\n    start: {}\n    goal: {}\n", r.type->name, yamlutil::flowVector(r.start),
-                       yamlutil::flowVector(r.goal));
+    out += fmt::format("  - type: {}\n    start: {}\n    goal: {}\n", r.type->name,
+                       yamlutil::flowVector(r.start), yamlutil::flowVector(r.goal));
   }
   return out;
 }

@@ -25,12 +25,15 @@ void appendList(std::string& out, const char* key, const std::vector<Eigen::Vect
 std::string scalar(const std::string& text) {
   static const char* const keywords[] = {"true", "false", "null", "yes", "no", "on", "off", "y", "n"};
   std::string lower(text);
-  std::transform(lower.begin(), lower.end(), lower.begin(), [](char c) { return static_cast<char>(std::tolower(c)); });
-  const bool word = !text.empty() && std::isalpha(static_cast<unsigned char>(text.front())) != 0 &&
-                    std::all_of(text.begin(), text.end(), [](char c) {
-                      return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '-' || c == '_' || c == '.';
-                    });
-  if (word && std::none_of(std::begin(keywords), std::end(keywords), [&](const char* k) { return lower == k; })) {
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](char c) { return static_cast<char>(std::tolower(c)); });
+  const bool word =
+      !text.empty() && std::isalpha(static_cast<unsigned char>(text.front())) != 0 &&
+      std::all_of(text.begin(), text.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '-' || c == '_' || c == '.';
+      });
+  if (word &&
+      std::none_of(std::begin(keywords), std::end(keywords), [&](const char* k) { return lower == k; })) {
     return text;
   }
   std::string out = "\"";
@@ -77,7 +80,8 @@ void writePlan(const Plan& plan, const std::string& path) {
 namespace {
 
 std::vector<Eigen::VectorXd> parseRows(const YAML::Node& node, const char* field, int robot) {
-  if (!node.IsSequence()) throw InputError(InputErrorCode::InvalidValue, field, robot, "expected a list of lists");
+  if (!node.IsSequence())
+    throw InputError(InputErrorCode::InvalidValue, field, robot, "expected a list of lists");
   std::vector<Eigen::VectorXd> rows;
   rows.reserve(node.size());
   for (std::size_t k = 0; k < node.size(); ++k) {
@@ -99,7 +103,8 @@ Plan parseRoot(const YAML::Node& root) {
   plan.dt = toDouble(require(root, "dt", "dt", -1), "dt", -1);
   const YAML::Node result = root["result"];
   if (!result.IsDefined() || result.IsNull()) {
-    if (plan.status == PlanStatus::Solved) throw InputError(InputErrorCode::MissingField, "result", -1, "missing");
+    if (plan.status == PlanStatus::Solved)
+      throw InputError(InputErrorCode::MissingField, "result", -1, "missing");
     return plan;
   }
   if (!result.IsSequence()) throw InputError(InputErrorCode::InvalidValue, "result", -1, "expected a list");

@@ -28,10 +28,10 @@ YAML::Node loadString(const std::string& text, const std::string& source) {
     }
     return root;
   } catch (const YAML::Exception& e) {
-    throw InputError(InputErrorCode::MalformedYaml, "", -1,
-                     fmt::format("YAML syntax error at line {}, column {}: {}", e.mark.line + 1, e.mark.column + 1,
-                                 e.msg),
-                     source);
+    throw InputError(
+        InputErrorCode::MalformedYaml, "", -1,
+        fmt::format("YAML syntax error at line {}, column {}: {}", e.mark.line + 1, e.mark.column + 1, e.msg),
+        source);
   }
 }
 
@@ -60,7 +60,8 @@ std::string toString(const YAML::Node& node, const std::string& field, int robot
 }
 
 Eigen::VectorXd toVector(const YAML::Node& node, const std::string& field, int robot, int expected) {
-  if (!node.IsSequence()) throw InputError(InputErrorCode::InvalidValue, field, robot, "expected a list of numbers");
+  if (!node.IsSequence())
+    throw InputError(InputErrorCode::InvalidValue, field, robot, "expected a list of numbers");
   const auto n = static_cast<int>(node.size());
   if ((expected >= 0 && n != expected) || n == 0) {
     throw InputError(InputErrorCode::InvalidValue, field, robot,

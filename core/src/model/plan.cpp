@@ -7,11 +7,16 @@ namespace cipher {
 
 const char* toString(PlanStatus status) {
   switch (status) {
-    case PlanStatus::Solved: return "solved";
-    case PlanStatus::Failed: return "failed";
-    case PlanStatus::Timeout: return "timeout";
-    case PlanStatus::Cancelled: return "cancelled";
-    case PlanStatus::InvalidRequest: return "invalid_request";
+    case PlanStatus::Solved:
+      return "solved";
+    case PlanStatus::Failed:
+      return "failed";
+    case PlanStatus::Timeout:
+      return "timeout";
+    case PlanStatus::Cancelled:
+      return "cancelled";
+    case PlanStatus::InvalidRequest:
+      return "invalid_request";
   }
   return "failed";
 }
@@ -40,7 +45,8 @@ Eigen::Vector2d Trajectory::positionAt(double t, double dt) const {
 
 double Trajectory::pathLength() const {
   double length = 0.0;
-  for (std::size_t k = 1; k < states.size(); ++k) length += (states[k].head<2>() - states[k - 1].head<2>()).norm();
+  for (std::size_t k = 1; k < states.size(); ++k)
+    length += (states[k].head<2>() - states[k - 1].head<2>()).norm();
   return length;
 }
 

@@ -56,20 +56,22 @@ void checkProblem(const Problem& problem, const ProblemLimits& limits) {
     throw InputError(InputErrorCode::NoRobots, "robots", -1, "the instance has no robots");
   }
   if (problem.robots.size() > limits.maxRobots) {
-    throw InputError(InputErrorCode::TooManyRobots, "robots", -1,
-                     fmt::format("{} robots exceed the limit of {}", problem.robots.size(), limits.maxRobots));
+    throw InputError(
+        InputErrorCode::TooManyRobots, "robots", -1,
+        fmt::format("{} robots exceed the limit of {}", problem.robots.size(), limits.maxRobots));
   }
 
   for (std::size_t i = 0; i < problem.robots.size(); ++i) {
     const Robot& r = problem.robots[i];
     const int idx = static_cast<int>(i);
-    if (r.type == nullptr) throw InputError(InputErrorCode::UnknownRobotType, "type", idx, "robot has no type");
+    if (r.type == nullptr)
+      throw InputError(InputErrorCode::UnknownRobotType, "type", idx, "robot has no type");
     for (const auto& [field, state] : {std::pair<const char*, const Eigen::VectorXd*>{"start", &r.start},
                                        std::pair<const char*, const Eigen::VectorXd*>{"goal", &r.goal}}) {
       if (state->size() != r.type->stateDim) {
         throw InputError(InputErrorCode::InvalidValue, field, idx,
-                         fmt::format("expected {} numbers for type {}, got {}", r.type->stateDim, r.type->name,
-                                     state->size()));
+                         fmt::format("expected {} numbers for type {}, got {}", r.type->stateDim,
+                                     r.type->name, state->size()));
       }
       requireFinite(*state, field, idx);
     }

@@ -19,18 +19,26 @@ namespace {
 
 class SpdlogOutputHandler : public ompl::msg::OutputHandler {
  public:
-  void log(const std::string& text, ompl::msg::LogLevel level, const char* /*filename*/, int /*line*/) override {
+  void log(const std::string& text, ompl::msg::LogLevel level, const char* /*filename*/,
+           int /*line*/) override {
     switch (level) {
-      case ompl::msg::LOG_ERROR: spdlog::warn("ompl: {}", text); break;  // planners recover from these
-      case ompl::msg::LOG_WARN: spdlog::debug("ompl: {}", text); break;
-      default: spdlog::trace("ompl: {}", text); break;
+      case ompl::msg::LOG_ERROR:
+        spdlog::warn("ompl: {}", text);
+        break;  // planners recover from these
+      case ompl::msg::LOG_WARN:
+        spdlog::debug("ompl: {}", text);
+        break;
+      default:
+        spdlog::trace("ompl: {}", text);
+        break;
     }
   }
 };
 
 class SeededRealVectorSampler : public ob::RealVectorStateSampler {
  public:
-  SeededRealVectorSampler(const ob::StateSpace* space, std::uint_fast32_t seed) : ob::RealVectorStateSampler(space) {
+  SeededRealVectorSampler(const ob::StateSpace* space, std::uint_fast32_t seed)
+      : ob::RealVectorStateSampler(space) {
     rng_.setLocalSeed(seed);
   }
 };
@@ -72,7 +80,8 @@ class DiskSetMotionValidator : public ob::MotionValidator {
 
   // The last valid point is found by bisection on the exact check (rarely used by the planners
   // Cipher runs; RRT-Connect and the simplifier call the two-state version).
-  bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& lastValid) const override {
+  bool checkMotion(const ob::State* s1, const ob::State* s2,
+                   std::pair<ob::State*, double>& lastValid) const override {
     if (checkMotion(s1, s2)) return true;
     double lo = 0.0;
     double hi = 1.0;
@@ -93,7 +102,9 @@ class DiskSetMotionValidator : public ob::MotionValidator {
   }
 
  private:
-  static const double* values(const ob::State* s) { return s->as<ob::RealVectorStateSpace::StateType>()->values; }
+  static const double* values(const ob::State* s) {
+    return s->as<ob::RealVectorStateSpace::StateType>()->values;
+  }
   std::shared_ptr<const DiskSet> disks_;
 };
 
@@ -132,7 +143,8 @@ void seedSamplers(ob::StateSpace& space, std::uint64_t seed) {
   });
 }
 
-SeededRRTConnect::SeededRRTConnect(const ob::SpaceInformationPtr& si, std::uint64_t seed) : og::RRTConnect(si) {
+SeededRRTConnect::SeededRRTConnect(const ob::SpaceInformationPtr& si, std::uint64_t seed)
+    : og::RRTConnect(si) {
   rng_.setLocalSeed(mix(seed, 1000));
 }
 
@@ -177,7 +189,8 @@ bool DiskSet::motionValid(const double* a, const double* b) const {
     for (int j = i + 1; j < k; ++j) {
       const Eigen::Vector2d b0(a[2 * j], a[2 * j + 1]);
       const Eigen::Vector2d b1(b[2 * j], b[2 * j + 1]);
-      if (geometry::closestApproach(a0, a1, b0, b1).distance < r + radii_[static_cast<std::size_t>(j)]) return false;
+      if (geometry::closestApproach(a0, a1, b0, b1).distance < r + radii_[static_cast<std::size_t>(j)])
+        return false;
     }
   }
   return true;

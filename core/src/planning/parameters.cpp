@@ -31,7 +31,8 @@ void ParameterSet::declare(const std::string& name, double& target, double lo, d
                     [&target] { return fmt::format("{}", target); }});
 }
 
-void ParameterSet::declare(const std::string& name, int& target, int lo, int hi, const std::string& description) {
+void ParameterSet::declare(const std::string& name, int& target, int lo, int hi,
+                           const std::string& description) {
   specs_.push_back({name, description, fmt::format("{}", target), fmt::format("[{}, {}]", lo, hi),
                     [&target, lo, hi](const std::string& text) {
                       double v = 0.0;

@@ -6,7 +6,9 @@ namespace cipher {
 
 namespace {
 struct Describer {
-  std::string operator()(const events::PhaseStarted& e) const { return fmt::format("phase {} started", e.phase); }
+  std::string operator()(const events::PhaseStarted& e) const {
+    return fmt::format("phase {} started", e.phase);
+  }
   std::string operator()(const events::PhaseFinished& e) const {
     return fmt::format("phase {} {} in {:.3f} s", e.phase, e.success ? "finished" : "failed", e.seconds);
   }
@@ -19,12 +21,15 @@ struct Describer {
   }
   std::string operator()(const events::PlanValidated& e) const {
     if (e.valid) return "plan validated";
-    return fmt::format("plan rejected by the validator: {} violation(s), first: {}", e.violations, e.firstViolation);
+    return fmt::format("plan rejected by the validator: {} violation(s), first: {}", e.violations,
+                       e.firstViolation);
   }
   std::string operator()(const events::Message& e) const { return e.text; }
 };
 }  // namespace
 
-std::string describe(const ProgressEvent& event) { return std::visit(Describer{}, event); }
+std::string describe(const ProgressEvent& event) {
+  return std::visit(Describer{}, event);
+}
 
 }  // namespace cipher

@@ -14,15 +14,19 @@ namespace cipher {
 namespace {
 PlanStatus statusFor(StopReason reason) {
   switch (reason) {
-    case StopReason::Cancelled: return PlanStatus::Cancelled;
-    case StopReason::Deadline: return PlanStatus::Timeout;
-    case StopReason::None: break;
+    case StopReason::Cancelled:
+      return PlanStatus::Cancelled;
+    case StopReason::Deadline:
+      return PlanStatus::Timeout;
+    case StopReason::None:
+      break;
   }
   return PlanStatus::Failed;
 }
 }  // namespace
 
-Plan runPlanner(const Problem& problem, const PlanRequest& request, ProgressObserver* observer, CancelToken cancel) {
+Plan runPlanner(const Problem& problem, const PlanRequest& request, ProgressObserver* observer,
+                CancelToken cancel) {
   return runPlanner(problem, request, PlannerRegistry::builtin(), observer, std::move(cancel));
 }
 
@@ -31,8 +35,9 @@ Plan runPlanner(const Problem& problem, const PlanRequest& request, const Planne
   const auto started = std::chrono::steady_clock::now();
   checkProblem(problem);
   if (!(request.timeLimitS > 0.0) || !std::isfinite(request.timeLimitS)) {
-    throw InputError(InputErrorCode::InvalidValue, "time_limit", -1,
-                     fmt::format("time limit must be a positive number of seconds, got {}", request.timeLimitS));
+    throw InputError(
+        InputErrorCode::InvalidValue, "time_limit", -1,
+        fmt::format("time limit must be a positive number of seconds, got {}", request.timeLimitS));
   }
   std::unique_ptr<Planner> planner = registry.create(request.planner);
   planner->params().setAll(request.options);
@@ -44,10 +49,11 @@ Plan runPlanner(const Problem& problem, const PlanRequest& request, const Planne
     }
   }
 
-  PlanningContext context{StopCondition(started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                      std::chrono::duration<double>(request.timeLimitS)),
-                                        cancel),
-                          request.seed, observer};
+  PlanningContext context{
+      StopCondition(started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                  std::chrono::duration<double>(request.timeLimitS)),
+                    cancel),
+      request.seed, observer};
 
   PlannerOutput output;
   try {
@@ -79,8 +85,8 @@ Plan runPlanner(const Problem& problem, const PlanRequest& request, const Planne
     if (!report.valid()) {
       spdlog::error("planner {} produced an invalid plan: {}", request.planner, ev.firstViolation);
       plan.status = PlanStatus::Failed;
-      plan.reason = fmt::format("plan rejected by the validator ({} violations): {}", ev.violations,
-                                ev.firstViolation);
+      plan.reason =
+          fmt::format("plan rejected by the validator ({} violations): {}", ev.violations, ev.firstViolation);
       plan.result.clear();
     }
   } else if (plan.reason.empty()) {

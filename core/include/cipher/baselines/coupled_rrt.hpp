@@ -17,8 +17,8 @@ class CoupledRrtPlanner : public Planner {
   struct Settings {
     double dt = 0.1;
     double clearance = 0.02;
-    double rrtRange = 0.0;       ///< 0 lets OMPL choose
-    double simplifyTime = 1.0;   ///< seconds of path simplification at most
+    double rrtRange = 0.0;      ///< 0 lets OMPL choose
+    double simplifyTime = 1.0;  ///< seconds of path simplification at most
   };
 
  private:

@@ -17,13 +17,13 @@ class DecoupledRrtPlanner : public Planner {
   PlannerOutput solve(const Problem& problem, const PlanningContext& context) override;
 
   struct Settings {
-    double dt = 0.1;                ///< plan time step
-    double clearance = 0.02;        ///< extra distance kept from obstacles and robots
-    double rrtRange = 0.0;          ///< RRT-Connect step; 0 lets OMPL choose
-    double robotTimeLimit = 5.0;    ///< seconds of RRT-Connect per robot and attempt
-    double simplifyTime = 0.1;      ///< seconds of path simplification per robot
-    int maxRestarts = 1000;         ///< priority reorderings before giving up
-    int horizonFactor = 4;          ///< the space-time search looks this many path-lengths ahead
+    double dt = 0.1;              ///< plan time step
+    double clearance = 0.02;      ///< extra distance kept from obstacles and robots
+    double rrtRange = 0.0;        ///< RRT-Connect step; 0 lets OMPL choose
+    double robotTimeLimit = 5.0;  ///< seconds of RRT-Connect per robot and attempt
+    double simplifyTime = 0.1;    ///< seconds of path simplification per robot
+    int maxRestarts = 1000;       ///< priority reorderings before giving up
+    int horizonFactor = 4;        ///< the space-time search looks this many path-lengths ahead
   };
   const Settings& settings() const { return settings_; }
 

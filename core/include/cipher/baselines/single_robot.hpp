@@ -12,18 +12,17 @@
 namespace cipher {
 
 struct PathPlanningOptions {
-  double clearance = 0.02;     ///< kept from obstacles and static disks
-  double range = 0.0;          ///< RRT-Connect step; 0 lets OMPL choose
-  double simplifyTime = 0.1;   ///< seconds of OMPL path simplification
+  double clearance = 0.02;    ///< kept from obstacles and static disks
+  double range = 0.0;         ///< RRT-Connect step; 0 lets OMPL choose
+  double simplifyTime = 0.1;  ///< seconds of OMPL path simplification
 };
 
 /// A collision-free polyline for one disk robot from `start` to `goal` among the workspace's boxes
 /// and `staticDisks`, planned with OMPL's RRT-Connect and simplified with OMPL's PathSimplifier.
 /// Only exact solutions count. Empty when none is found before `stop` fires.
-std::optional<std::vector<Eigen::Vector2d>> planDiskPath(const Workspace& ws, double radius,
-                                                         const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
-                                                         const std::vector<omplx::DiskSet::StaticDisk>& staticDisks,
-                                                         const PathPlanningOptions& options, std::uint64_t seed,
-                                                         const StopCondition& stop);
+std::optional<std::vector<Eigen::Vector2d>> planDiskPath(
+    const Workspace& ws, double radius, const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
+    const std::vector<omplx::DiskSet::StaticDisk>& staticDisks, const PathPlanningOptions& options,
+    std::uint64_t seed, const StopCondition& stop);
 
 }  // namespace cipher

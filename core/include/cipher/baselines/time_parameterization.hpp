@@ -33,7 +33,7 @@ struct VelocityTuningOptions {
 /// if no schedule exists within the horizon or the stop condition fires.
 std::optional<Trajectory> tuneVelocity(const std::vector<Eigen::Vector2d>& samples, double radius,
                                        const Eigen::VectorXd& startState, int yawIndex,
-                                       const std::vector<MovingDisk>& others, const VelocityTuningOptions& options,
-                                       const StopCondition& stop);
+                                       const std::vector<MovingDisk>& others,
+                                       const VelocityTuningOptions& options, const StopCondition& stop);
 
 }  // namespace cipher

@@ -37,8 +37,8 @@ struct RobotType {
   double maxSpeed = 0.0;                ///< v_max: the geometric speed limit of the position
   std::vector<double> actionLower;      ///< per-component action bounds, empty if no actions
   std::vector<double> actionUpper;
-  Propagator propagate;                 ///< empty when the dynamics are not implemented
-  bool geometricSupported = false;      ///< geometric planners and the validator handle it
+  Propagator propagate;             ///< empty when the dynamics are not implemented
+  bool geometricSupported = false;  ///< geometric planners and the validator handle it
 };
 
 /// The table of known types. Unknown names return nullptr.

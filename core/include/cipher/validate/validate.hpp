@@ -33,16 +33,16 @@ const char* toString(ViolationKind kind);
 
 struct Violation {
   ViolationKind kind;
-  int robot = -1;        ///< -1 when not about one robot
-  int otherRobot = -1;   ///< the second robot of a RobotCollision
-  double time = 0.0;     ///< seconds from the plan's start
+  int robot = -1;       ///< -1 when not about one robot
+  int otherRobot = -1;  ///< the second robot of a RobotCollision
+  double time = 0.0;    ///< seconds from the plan's start
   Eigen::Vector2d position = Eigen::Vector2d::Zero();
-  std::string message;   ///< one human-readable line naming robot(s), time and position
+  std::string message;  ///< one human-readable line naming robot(s), time and position
 };
 
 struct ValidationOptions {
-  double goalTolerance = 0.1;     ///< position distance, FORMATS.md
-  double startTolerance = 1e-6;   ///< states[0] vs start, per component
+  double goalTolerance = 0.1;    ///< position distance, FORMATS.md
+  double startTolerance = 1e-6;  ///< states[0] vs start, per component
   double dynamicsTolerance = 1e-3;
   /// Tolerance on geometric tests (contact, step length), to absorb floating-point noise only.
   double epsilon = 1e-9;
@@ -55,6 +55,7 @@ struct ValidationReport {
 };
 
 /// Checks `plan` against `problem` with every FORMATS.md rule, continuously in time.
-ValidationReport validatePlan(const Problem& problem, const Plan& plan, const ValidationOptions& options = {});
+ValidationReport validatePlan(const Problem& problem, const Plan& plan,
+                              const ValidationOptions& options = {});
 
 }  // namespace cipher
