@@ -10,7 +10,7 @@ PACKAGES=(
   libspdlog-dev libfmt-dev libyaml-cpp-dev libcli11-dev
   libgtest-dev libgmock-dev googletest
   libfastrtps-dev libfastcdr-dev fastddsgen libssl-dev
-  librsvg2-bin
+  librsvg2-bin clang-format
 )
 
 missing=()
