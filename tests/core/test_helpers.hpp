@@ -2,6 +2,10 @@
 
 // Small builders shared by the core tests.
 
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <optional>
 #include <string>
 
 #include "cipher/io/instance_io.hpp"
@@ -30,6 +34,43 @@ inline Problem openProblem(double size) {
   p.workspace.min = Eigen::Vector2d(0.0, 0.0);
   p.workspace.max = Eigen::Vector2d(size, size);
   return p;
+}
+
+inline bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+/// The InputError `action` throws; a test failure (and nullopt) if it throws none.
+inline std::optional<InputError> thrown(const std::function<void()>& action) {
+  try {
+    action();
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "expected an InputError, nothing was thrown";
+  return std::nullopt;
+}
+
+/// Checks every attribute of the error and that its message names the file, robot and field.
+inline void expectError(const std::optional<InputError>& e, InputErrorCode code, int robot,
+                        const std::string& field, const std::string& file) {
+  ASSERT_TRUE(e.has_value());
+  const std::string what = e->what();
+  EXPECT_EQ(e->code(), code) << "got " << toString(e->code()) << ", expected " << toString(code) << ": "
+                             << what;
+  EXPECT_EQ(e->robot(), robot) << what;
+  EXPECT_EQ(e->field(), field) << what;
+  EXPECT_EQ(e->file(), file) << what;
+  if (robot >= 0) {
+    EXPECT_TRUE(contains(what, "robot " + std::to_string(robot) + ":")) << what;
+  }
+  if (!field.empty()) {
+    EXPECT_TRUE(contains(what, "'" + field + "'")) << what;
+  }
+  if (!file.empty()) {
+    EXPECT_TRUE(contains(what, file)) << what;
+  }
+  EXPECT_TRUE(contains(what, toString(code))) << what;
 }
 
 }  // namespace cipher::test

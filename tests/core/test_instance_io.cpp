@@ -20,11 +20,15 @@
 #include "cipher/model/errors.hpp"
 #include "cipher/model/problem.hpp"
 #include "cipher/model/robot_types.hpp"
+#include "test_helpers.hpp"
 
 namespace cipher {
 namespace {
 
 namespace fs = std::filesystem;
+using test::contains;
+using test::expectError;
+using test::thrown;
 
 const char* const kSource = "test.yaml";
 
@@ -70,43 +74,6 @@ std::string replaced(const std::string& text, const std::string& from, const std
 
 std::string base(const std::string& from, const std::string& to) {
   return replaced(kBase, from, to);
-}
-
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
-
-/// The InputError `action` throws; a test failure (and nullopt) if it throws none.
-std::optional<InputError> thrown(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "expected an InputError, nothing was thrown";
-  return std::nullopt;
-}
-
-/// Checks every attribute of the error and that its message names the file, robot and field.
-void expectError(const std::optional<InputError>& e, InputErrorCode code, int robot, const std::string& field,
-                 const std::string& file) {
-  ASSERT_TRUE(e.has_value());
-  const std::string what = e->what();
-  EXPECT_EQ(e->code(), code) << "got " << toString(e->code()) << ", expected " << toString(code) << ": "
-                             << what;
-  EXPECT_EQ(e->robot(), robot) << what;
-  EXPECT_EQ(e->field(), field) << what;
-  EXPECT_EQ(e->file(), file) << what;
-  if (robot >= 0) {
-    EXPECT_TRUE(contains(what, "robot " + std::to_string(robot) + ":")) << what;
-  }
-  if (!field.empty()) {
-    EXPECT_TRUE(contains(what, "'" + field + "'")) << what;
-  }
-  if (!file.empty()) {
-    EXPECT_TRUE(contains(what, file)) << what;
-  }
-  EXPECT_TRUE(contains(what, toString(code))) << what;
 }
 
 /// parseInstance(yaml, "test.yaml") must throw exactly this error.

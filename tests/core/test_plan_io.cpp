@@ -22,11 +22,15 @@
 #include "cipher/io/plan_io.hpp"
 #include "cipher/model/errors.hpp"
 #include "cipher/model/plan.hpp"
+#include "test_helpers.hpp"
 
 namespace cipher {
 namespace {
 
 namespace fs = std::filesystem;
+using test::contains;
+using test::expectError;
+using test::thrown;
 
 const char* const kSource = "plan.yaml";
 
@@ -35,10 +39,6 @@ Eigen::VectorXd row(std::initializer_list<double> values) {
   Eigen::Index i = 0;
   for (double x : values) v[i++] = x;
   return v;
-}
-
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
 }
 
 std::uint64_t bits(double v) {
@@ -81,36 +81,6 @@ std::vector<std::string> topLevelKeys(const std::string& text) {
     begin = end + 1;
   }
   return keys;
-}
-
-std::optional<InputError> thrown(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "expected an InputError, nothing was thrown";
-  return std::nullopt;
-}
-
-void expectError(const std::optional<InputError>& e, InputErrorCode code, int robot, const std::string& field,
-                 const std::string& file) {
-  ASSERT_TRUE(e.has_value());
-  const std::string what = e->what();
-  EXPECT_EQ(e->code(), code) << "got " << toString(e->code()) << ", expected " << toString(code) << ": "
-                             << what;
-  EXPECT_EQ(e->robot(), robot) << what;
-  EXPECT_EQ(e->field(), field) << what;
-  EXPECT_EQ(e->file(), file) << what;
-  if (robot >= 0) {
-    EXPECT_TRUE(contains(what, "robot " + std::to_string(robot) + ":")) << what;
-  }
-  if (!field.empty()) {
-    EXPECT_TRUE(contains(what, "'" + field + "'")) << what;
-  }
-  if (!file.empty()) {
-    EXPECT_TRUE(contains(what, file)) << what;
-  }
 }
 
 void expectRefused(const std::string& yaml, InputErrorCode code, int robot, const std::string& field) {

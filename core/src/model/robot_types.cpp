@@ -20,59 +20,40 @@ Eigen::VectorXd propagateUnicycleFirstOrder(const Eigen::VectorXd& s, const Eige
   return next;
 }
 
+RobotType row(std::string name, Footprint footprint, std::vector<std::string> stateNames, int yawIndex,
+              double maxSpeed, std::vector<double> actionLower, std::vector<double> actionUpper,
+              Propagator propagate, bool geometricSupported) {
+  RobotType t;
+  t.name = std::move(name);
+  t.footprint = footprint;
+  t.stateDim = static_cast<int>(stateNames.size());
+  t.stateNames = std::move(stateNames);
+  t.yawIndex = yawIndex;
+  t.maxSpeed = maxSpeed;
+  t.actionLower = std::move(actionLower);
+  t.actionUpper = std::move(actionUpper);
+  t.propagate = std::move(propagate);
+  t.geometricSupported = geometricSupported;
+  return t;
+}
+
 // Parameters follow the public dynobench model files of each type. Types without a propagator
-// are known (their instances load) but no planner accepts them yet.
+// are known (their instances load) but no planner accepts them yet. The shared instance files
+// give four numbers for the second-order unicycle; issue 5 pins down their meaning.
 std::vector<RobotType> makeTable() {
-  std::vector<RobotType> table;
-
-  RobotType unicycle1;
-  unicycle1.name = "unicycle_first_order_0_sphere";
-  unicycle1.footprint = {FootprintShape::Disk, 0.4, 0.0, 0.0};
-  unicycle1.stateDim = 3;
-  unicycle1.stateNames = {"x", "y", "yaw"};
-  unicycle1.yawIndex = 2;
-  unicycle1.maxSpeed = 0.5;
-  unicycle1.actionLower = {-0.5, -0.5};
-  unicycle1.actionUpper = {0.5, 0.5};
-  unicycle1.propagate = propagateUnicycleFirstOrder;
-  unicycle1.geometricSupported = true;
-  table.push_back(unicycle1);
-
-  RobotType unicycle2;
-  unicycle2.name = "unicycle_second_order_0";
-  unicycle2.footprint = {FootprintShape::Box, 0.0, 0.5, 0.25};
-  // The shared instance files give four numbers for this type; issue 5 pins down their meaning.
-  unicycle2.stateDim = 4;
-  unicycle2.stateNames = {"x", "y", "yaw", "v"};
-  unicycle2.yawIndex = 2;
-  unicycle2.maxSpeed = 0.5;
-  unicycle2.actionLower = {-0.25, -0.25};
-  unicycle2.actionUpper = {0.25, 0.25};
-  table.push_back(unicycle2);
-
-  RobotType doubleIntegrator;
-  doubleIntegrator.name = "double_integrator_0";
-  doubleIntegrator.footprint = {FootprintShape::Disk, 0.1, 0.0, 0.0};
-  doubleIntegrator.stateDim = 4;
-  doubleIntegrator.stateNames = {"x", "y", "vx", "vy"};
-  doubleIntegrator.yawIndex = -1;
-  doubleIntegrator.maxSpeed = 0.5;
-  doubleIntegrator.actionLower = {-2.0, -2.0};
-  doubleIntegrator.actionUpper = {2.0, 2.0};
-  table.push_back(doubleIntegrator);
-
-  RobotType car;
-  car.name = "car_first_order_0";
-  car.footprint = {FootprintShape::Box, 0.0, 0.5, 0.25};
-  car.stateDim = 3;
-  car.stateNames = {"x", "y", "yaw"};
-  car.yawIndex = 2;
-  car.maxSpeed = 0.5;
-  car.actionLower = {-0.1, -M_PI / 3.0};
-  car.actionUpper = {0.5, M_PI / 3.0};
-  table.push_back(car);
-
-  return table;
+  const Footprint disk04{FootprintShape::Disk, 0.4, 0.0, 0.0};
+  const Footprint disk01{FootprintShape::Disk, 0.1, 0.0, 0.0};
+  const Footprint box{FootprintShape::Box, 0.0, 0.5, 0.25};
+  return {
+      row("unicycle_first_order_0_sphere", disk04, {"x", "y", "yaw"}, 2, 0.5, {-0.5, -0.5}, {0.5, 0.5},
+          propagateUnicycleFirstOrder, true),
+      row("unicycle_second_order_0", box, {"x", "y", "yaw", "v"}, 2, 0.5, {-0.25, -0.25}, {0.25, 0.25}, {},
+          false),
+      row("double_integrator_0", disk01, {"x", "y", "vx", "vy"}, -1, 0.5, {-2.0, -2.0}, {2.0, 2.0}, {},
+          false),
+      row("car_first_order_0", box, {"x", "y", "yaw"}, 2, 0.5, {-0.1, -M_PI / 3.0}, {0.5, M_PI / 3.0}, {},
+          false),
+  };
 }
 
 }  // namespace
