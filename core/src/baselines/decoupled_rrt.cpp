@@ -7,7 +7,7 @@
 #include <chrono>
 #include <numeric>
 
-#include "cipher/baselines/single_robot.hpp"
+#include "cipher/guided/guided_path.hpp"
 #include "cipher/baselines/time_parameterization.hpp"
 
 namespace cipher {

@@ -136,10 +136,17 @@ std::shared_ptr<ob::RealVectorStateSpace> makePositionSpace(const Workspace& ws,
   return space;
 }
 
-void seedSamplers(ob::StateSpace& space, std::uint64_t seed) {
+void seedSamplers(ob::StateSpace& space, std::uint64_t seed, SamplerFactory factory) {
+  if (!factory) {
+    factory = [](const ob::StateSpace* s, std::uint_fast32_t local) -> ob::StateSamplerPtr {
+      return std::make_shared<SeededRealVectorSampler>(s, local);
+    };
+  }
+  // Samplers are allocated in a fixed order by one planning thread, so a counter gives each its
+  // own reproducible stream.
   auto counter = std::make_shared<std::uint64_t>(0);
-  space.setStateSamplerAllocator([seed, counter](const ob::StateSpace* s) -> ob::StateSamplerPtr {
-    return std::make_shared<SeededRealVectorSampler>(s, mix(seed, (*counter)++));
+  space.setStateSamplerAllocator([seed, counter, factory](const ob::StateSpace* s) -> ob::StateSamplerPtr {
+    return factory(s, mix(seed, (*counter)++));
   });
 }
 

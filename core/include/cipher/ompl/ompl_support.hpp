@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -30,9 +31,14 @@ ompl::base::PlannerTerminationCondition toOmpl(const StopCondition& stop);
 /// A real vector space of `2 * k` dimensions: k planar positions, each within the workspace.
 std::shared_ptr<ompl::base::RealVectorStateSpace> makePositionSpace(const Workspace& ws, int k);
 
+/// Makes a sampler for `space` whose random stream starts from `seed`.
+using SamplerFactory =
+    std::function<ompl::base::StateSamplerPtr(const ompl::base::StateSpace* space, std::uint_fast32_t seed)>;
+
 /// Makes every sampler of `space` draw from a stream fixed by `seed` (OMPL's default samplers
 /// share a process-wide seed sequence, which is neither per-request nor thread-independent).
-void seedSamplers(ompl::base::StateSpace& space, std::uint64_t seed);
+/// `factory` builds the samplers (default: uniform real-vector sampling).
+void seedSamplers(ompl::base::StateSpace& space, std::uint64_t seed, SamplerFactory factory = {});
 
 /// RRT-Connect whose own random choices follow `seed`.
 class SeededRRTConnect : public ompl::geometric::RRTConnect {

@@ -1,4 +1,4 @@
-#include "cipher/baselines/single_robot.hpp"
+#include "cipher/guided/guided_path.hpp"
 
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
@@ -9,13 +9,48 @@ namespace og = ompl::geometric;
 
 namespace cipher {
 
+namespace {
+
+// Draws a share of its samples inside the robot's region-path cells, the rest uniformly.
+class RegionGuidedSampler : public ob::RealVectorStateSampler {
+ public:
+  RegionGuidedSampler(const ob::StateSpace* space, const RegionGuide& guide, std::uint_fast32_t seed)
+      : ob::RealVectorStateSampler(space), guide_(guide) {
+    rng_.setLocalSeed(seed);
+  }
+
+  void sampleUniform(ob::State* state) override {
+    if (guide_.cells.empty() || rng_.uniform01() >= guide_.bias) {
+      ob::RealVectorStateSampler::sampleUniform(state);
+      return;
+    }
+    const int last = static_cast<int>(guide_.cells.size()) - 1;
+    const Eigen::AlignedBox2d& cell = guide_.cells[static_cast<std::size_t>(rng_.uniformInt(0, last))];
+    double* v = state->as<ob::RealVectorStateSpace::StateType>()->values;
+    v[0] = rng_.uniformReal(cell.min().x(), cell.max().x());
+    v[1] = rng_.uniformReal(cell.min().y(), cell.max().y());
+  }
+
+ private:
+  const RegionGuide& guide_;
+};
+
+}  // namespace
+
 std::optional<std::vector<Eigen::Vector2d>> planDiskPath(
     const Workspace& ws, double radius, const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
     const std::vector<omplx::DiskSet::StaticDisk>& staticDisks, const PathPlanningOptions& options,
     std::uint64_t seed, const StopCondition& stop) {
   omplx::installLogBridge();
   auto space = omplx::makePositionSpace(ws, 1);
-  omplx::seedSamplers(*space, seed);
+  if (options.guide != nullptr && !options.guide->cells.empty()) {
+    const RegionGuide& guide = *options.guide;
+    omplx::seedSamplers(*space, seed, [&guide](const ob::StateSpace* sp, std::uint_fast32_t local) {
+      return std::make_shared<RegionGuidedSampler>(sp, guide, local);
+    });
+  } else {
+    omplx::seedSamplers(*space, seed);
+  }
   auto si = std::make_shared<ob::SpaceInformation>(space);
   auto disks = std::make_shared<omplx::DiskSet>(ws, std::vector<double>{radius}, options.clearance);
   disks->setStaticDisks(staticDisks);
