@@ -115,6 +115,7 @@ PlannerOutput DecoupledRrtPlanner::solve(const Problem& problem, const PlanningC
       context.emit(events::RobotPlanned{robot, seconds,
                                         trajectories[static_cast<std::size_t>(robot)].pathLength(), true});
     }
+    out.stats["restarts"] = attempt;
     if (stop.shouldStop()) {
       out.status = stop.reason() == StopReason::Cancelled ? PlanStatus::Cancelled : PlanStatus::Timeout;
       out.reason = fmt::format("stopped after {} priority restarts; last failure: {}", attempt, lastFailure);

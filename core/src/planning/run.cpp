@@ -72,6 +72,7 @@ Plan runPlanner(const Problem& problem, const PlanRequest& request, const Planne
   plan.dt = output.dt;
   plan.status = output.status;
   plan.reason = output.reason;
+  plan.stats = std::move(output.stats);
   if (output.status == PlanStatus::Solved) {
     plan.result = std::move(output.trajectories);
     ValidationOptions vopts;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,9 @@ struct Plan {
   double dt = 0.1;
   std::string reason;  ///< why it is not solved (empty when solved)
   std::vector<Trajectory> result;
+  /// Planner statistics by name (e.g. "conflicts", "refinements", "fallback"); not part of the
+  /// plan file, reported by benchmarks and the service.
+  std::map<std::string, double> stats;
 
   /// (longest states.size() - 1) * dt.
   double makespan() const;

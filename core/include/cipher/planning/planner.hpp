@@ -33,6 +33,7 @@ struct PlannerOutput {
   std::string reason;
   double dt = 0.1;
   std::vector<Trajectory> trajectories;
+  std::map<std::string, double> stats;  ///< copied into Plan::stats
 };
 
 /// Contract shared by every planner (baselines, CIPHER, kinodynamic variants): declared
