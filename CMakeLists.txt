@@ -40,3 +40,7 @@ if(CIPHER_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
