@@ -1,34 +1,21 @@
 #pragma once
 
+#include "cipher/baselines/prioritized.hpp"
 #include "cipher/planning/planner.hpp"
 
 namespace cipher {
 
-/// Prioritized planning: robots in priority order, each given a geometric path by OMPL's
-/// RRT-Connect (static obstacles, plus the goals of robots already planned and the starts of those
-/// still to come), simplified with OMPL's PathSimplifier, then time-parameterized by a space-time
-/// search along the path so that it avoids, at every instant, every earlier robot's trajectory and
-/// its resting position after arrival. When a robot cannot be placed, it moves to the front of the
-/// order and planning restarts, until the deadline.
+/// `decoupled-rrt`: prioritized planning (planPrioritized) with unguided RRT-Connect paths.
 class DecoupledRrtPlanner : public Planner {
  public:
-  DecoupledRrtPlanner();
+  DecoupledRrtPlanner() { settings_.declare(params_); }
   std::string name() const override { return "decoupled-rrt"; }
-  PlannerOutput solve(const Problem& problem, const PlanningContext& context) override;
-
-  struct Settings {
-    double dt = 0.1;              ///< plan time step
-    double clearance = 0.02;      ///< extra distance kept from obstacles and robots
-    double rrtRange = 0.0;        ///< RRT-Connect step; 0 lets OMPL choose
-    double robotTimeLimit = 5.0;  ///< seconds of RRT-Connect per robot and attempt
-    double simplifyTime = 0.1;    ///< seconds of path simplification per robot
-    int maxRestarts = 1000;       ///< priority reorderings before giving up
-    int horizonFactor = 4;        ///< the space-time search looks this many path-lengths ahead
-  };
-  const Settings& settings() const { return settings_; }
+  PlannerOutput solve(const Problem& problem, const PlanningContext& context) override {
+    return planPrioritized(problem, context, settings_);
+  }
 
  private:
-  Settings settings_;
+  PrioritizedSettings settings_;
 };
 
 }  // namespace cipher

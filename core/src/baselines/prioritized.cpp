@@ -1,4 +1,4 @@
-#include "cipher/baselines/decoupled_rrt.hpp"
+#include "cipher/baselines/prioritized.hpp"
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -7,21 +7,20 @@
 #include <chrono>
 #include <numeric>
 
-#include "cipher/guided/guided_path.hpp"
 #include "cipher/baselines/time_parameterization.hpp"
+#include "cipher/guided/guided_path.hpp"
 
 namespace cipher {
 
-DecoupledRrtPlanner::DecoupledRrtPlanner() {
-  params_.declare("dt", settings_.dt, 0.01, 1.0, "plan time step (s)");
-  params_.declare("clearance", settings_.clearance, 0.0, 1.0,
-                  "extra distance kept from obstacles and robots (m)");
-  params_.declare("rrt_range", settings_.rrtRange, 0.0, 1e6, "RRT-Connect step length (m); 0 = OMPL default");
-  params_.declare("robot_time_limit", settings_.robotTimeLimit, 0.01, 1e6, "RRT-Connect seconds per robot");
-  params_.declare("simplify_time", settings_.simplifyTime, 0.0, 1e6, "path simplification seconds per robot");
-  params_.declare("max_restarts", settings_.maxRestarts, 0, 1000000, "priority reorderings before giving up");
-  params_.declare("horizon_factor", settings_.horizonFactor, 1, 1000,
-                  "space-time search horizon, in path lengths beyond the last arrival");
+void PrioritizedSettings::declare(ParameterSet& params) {
+  params.declare("dt", dt, 0.01, 1.0, "plan time step (s)");
+  params.declare("clearance", clearance, 0.0, 1.0, "extra distance kept from obstacles and robots (m)");
+  params.declare("rrt_range", rrtRange, 0.0, 1e6, "RRT-Connect step length (m); 0 = OMPL default");
+  params.declare("robot_time_limit", robotTimeLimit, 0.01, 1e6, "RRT-Connect seconds per robot");
+  params.declare("simplify_time", simplifyTime, 0.0, 1e6, "path simplification seconds per robot");
+  params.declare("max_restarts", maxRestarts, 0, 1000000, "priority reorderings before giving up");
+  params.declare("horizon_factor", horizonFactor, 1, 1000,
+                 "space-time search horizon, in path lengths beyond the last arrival");
 }
 
 namespace {
@@ -56,25 +55,29 @@ std::vector<StaticDisk> pathConstraints(const Problem& problem, const std::vecto
 
 }  // namespace
 
-PlannerOutput DecoupledRrtPlanner::solve(const Problem& problem, const PlanningContext& context) {
+PlannerOutput planPrioritized(const Problem& problem, const PlanningContext& context,
+                              const PrioritizedSettings& settings, const GuideProvider& guides,
+                              std::vector<int> order) {
   const std::size_t n = problem.robots.size();
   PlannerOutput out;
-  out.dt = settings_.dt;
+  out.dt = settings.dt;
   const StopCondition& stop = context.stop;
 
-  std::vector<int> order(n);
-  std::iota(order.begin(), order.end(), 0);
+  if (order.size() != n) {
+    order.resize(n);
+    std::iota(order.begin(), order.end(), 0);
+  }
   PathPlanningOptions pathOptions;
-  pathOptions.clearance = settings_.clearance;
-  pathOptions.range = settings_.rrtRange;
-  pathOptions.simplifyTime = settings_.simplifyTime;
+  pathOptions.clearance = settings.clearance;
+  pathOptions.range = settings.rrtRange;
+  pathOptions.simplifyTime = settings.simplifyTime;
   VelocityTuningOptions tuning;
-  tuning.dt = settings_.dt;
-  tuning.clearance = settings_.clearance;
-  tuning.horizonFactor = settings_.horizonFactor;
+  tuning.dt = settings.dt;
+  tuning.clearance = settings.clearance;
+  tuning.horizonFactor = settings.horizonFactor;
 
   std::string lastFailure = "no attempt finished";
-  for (int attempt = 0; attempt <= settings_.maxRestarts; ++attempt) {
+  for (int attempt = 0; attempt <= settings.maxRestarts; ++attempt) {
     std::vector<Trajectory> trajectories(n);
     std::vector<MovingDisk> placed;
     placed.reserve(n);
@@ -85,19 +88,21 @@ PlannerOutput DecoupledRrtPlanner::solve(const Problem& problem, const PlanningC
       const Robot& r = problem.robots[static_cast<std::size_t>(robot)];
       const auto robotStarted = std::chrono::steady_clock::now();
       const std::uint64_t seed = robotSeed(context.seed, attempt, robot);
-      const StopCondition robotStop = stop.withBudget(settings_.robotTimeLimit);
+      const StopCondition robotStop = stop.withBudget(settings.robotTimeLimit);
 
+      PathPlanningOptions robotPathOptions = pathOptions;
+      robotPathOptions.guide = guides ? guides(robot) : nullptr;
       auto path = planDiskPath(problem.workspace, r.radius(), r.startPosition(), r.goalPosition(),
-                               pathConstraints(problem, order, pos, settings_.clearance), pathOptions, seed,
-                               robotStop);
+                               pathConstraints(problem, order, pos, settings.clearance), robotPathOptions,
+                               seed, robotStop);
       if (!path) {
         // The constraints are a heuristic; the space-time search enforces the real ones.
         path = planDiskPath(problem.workspace, r.radius(), r.startPosition(), r.goalPosition(), {},
-                            pathOptions, seed, robotStop);
+                            robotPathOptions, seed, robotStop);
       }
       std::optional<Trajectory> trajectory;
       if (path) {
-        const auto samples = discretizePolyline(*path, r.type->maxSpeed * settings_.dt * (1.0 - 1e-9));
+        const auto samples = discretizePolyline(*path, r.type->maxSpeed * settings.dt * (1.0 - 1e-9));
         trajectory = tuneVelocity(samples, r.radius(), r.start, r.type->yawIndex, placed, tuning, stop);
       }
       const double seconds =
@@ -136,7 +141,7 @@ PlannerOutput DecoupledRrtPlanner::solve(const Problem& problem, const PlanningC
   }
   out.status = PlanStatus::Failed;
   out.reason =
-      fmt::format("gave up after {} priority restarts; last failure: {}", settings_.maxRestarts, lastFailure);
+      fmt::format("gave up after {} priority restarts; last failure: {}", settings.maxRestarts, lastFailure);
   return out;
 }
 

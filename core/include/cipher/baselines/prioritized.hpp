@@ -1,0 +1,37 @@
+#pragma once
+
+#include <functional>
+
+#include "cipher/guided/guided_path.hpp"
+#include "cipher/planning/planner.hpp"
+
+namespace cipher {
+
+struct PrioritizedSettings {
+  double dt = 0.1;              ///< plan time step
+  double clearance = 0.02;      ///< extra distance kept from obstacles and robots
+  double rrtRange = 0.0;        ///< RRT-Connect step; 0 lets OMPL choose
+  double robotTimeLimit = 5.0;  ///< seconds of RRT-Connect per robot and attempt
+  double simplifyTime = 0.1;    ///< seconds of path simplification per robot
+  int maxRestarts = 1000;       ///< priority reorderings before giving up
+  int horizonFactor = 4;        ///< the space-time search looks this many path-lengths ahead
+
+  /// Declares these settings as parameters of `params` (names: dt, clearance, rrt_range, ...).
+  void declare(ParameterSet& params);
+};
+
+/// The region guide for a robot's path, or null for unguided sampling.
+using GuideProvider = std::function<const RegionGuide*(int robot)>;
+
+/// Prioritized planning: robots in priority order, each given a geometric path by OMPL's
+/// RRT-Connect (boxes, plus the goals of robots already planned and the starts of those still to
+/// come; region-guided when `guides` gives a guide), then time-parameterized by a space-time
+/// search along the path so that it avoids, at every instant, every earlier robot's trajectory
+/// and its resting position after arrival. When a robot cannot be placed, it moves to the front
+/// of the order and planning restarts, up to `settings.maxRestarts` times or the deadline.
+/// `order` is the initial priority order (empty = index order).
+PlannerOutput planPrioritized(const Problem& problem, const PlanningContext& context,
+                              const PrioritizedSettings& settings, const GuideProvider& guides = {},
+                              std::vector<int> order = {});
+
+}  // namespace cipher
