@@ -41,6 +41,4 @@ if(CIPHER_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
-  add_subdirectory(bench)
-endif()
+add_subdirectory(bench)

@@ -1,0 +1,309 @@
+#include "generator.hpp"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <random>
+#include <stdexcept>
+
+#include "cipher/io/instance_io.hpp"
+#include "cipher/model/problem.hpp"
+
+namespace bench {
+
+namespace {
+
+constexpr const char* kRobotType = "unicycle_first_order_0_sphere";
+constexpr double kMargin = 0.1;          ///< extra clearance to obstacles, borders and other robots (m)
+constexpr double kBoxGap = 2.0;          ///< minimum gap between two clutter boxes (m)
+constexpr int kTriesPerBox = 2000;       ///< placements tried per clutter box
+constexpr int kTriesPerPosition = 4000;  ///< placements tried per start or goal
+constexpr double kPi = 3.14159265358979323846;
+
+/// Uniform numbers from std::mt19937_64 through explicit arithmetic (the standard distributions'
+/// algorithms differ between standard libraries, this does not).
+class Random {
+ public:
+  explicit Random(std::seed_seq& seq) : engine_(seq) {}
+  /// Uniform in [0, 1).
+  double unit() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
+  double uniform(double lo, double hi) { return lo + (hi - lo) * unit(); }
+  /// Uniform in [0, n), n > 0.
+  std::size_t below(std::size_t n) { return static_cast<std::size_t>(unit() * static_cast<double>(n)) % n; }
+
+ private:
+  std::mt19937_64 engine_;
+};
+
+double rounded(double value, double step) {
+  return std::round(value / step) * step;
+}
+double round6(double value) {
+  return std::round(value * 1e6) / 1e6;
+}
+
+cipher::Box makeBox(double cx, double cy, double w, double h) {
+  cipher::Box box;
+  box.center = Eigen::Vector2d(round6(cx), round6(cy));
+  box.size = Eigen::Vector2d(round6(w), round6(h));
+  return box;
+}
+
+double distanceToBox(const cipher::Box& box, const Eigen::Vector2d& p) {
+  const Eigen::Vector2d d = ((p - box.center).cwiseAbs() - 0.5 * box.size).cwiseMax(0.0);
+  return d.norm();
+}
+
+/// Distance from `p` to the nearest obstacle or workspace border.
+double clearance(const cipher::Workspace& ws, const Eigen::Vector2d& p) {
+  double c = std::min({p.x() - ws.min.x(), ws.max.x() - p.x(), p.y() - ws.min.y(), ws.max.y() - p.y()});
+  for (const cipher::Box& box : ws.obstacles) c = std::min(c, distanceToBox(box, p));
+  return c;
+}
+
+double clutterFraction(InstanceKind kind) {
+  switch (kind) {
+    case InstanceKind::LowClutter:
+      return 0.08;
+    case InstanceKind::MediumClutter:
+      return 0.16;
+    case InstanceKind::HighClutter:
+      return 0.24;
+    default:
+      return 0.0;
+  }
+}
+
+/// The obstacles of one draw; nullopt when the boxes could not be placed apart.
+std::optional<std::vector<cipher::Box>> drawObstacles(InstanceKind kind, double size, Random& random) {
+  std::vector<cipher::Box> boxes;
+  if (kind == InstanceKind::Open) return boxes;
+  if (kind == InstanceKind::Rooms) {
+    // As the shared rooms families: walls 0.04 * size thick and 0.28 * size long from the middle
+    // of every border, four rooms meeting in an open centre.
+    const double t = 0.04 * size;
+    const double l = 0.28 * size;
+    const double mid = 0.5 * size;
+    boxes.push_back(makeBox(mid, 0.5 * l, t, l));
+    boxes.push_back(makeBox(mid, size - 0.5 * l, t, l));
+    boxes.push_back(makeBox(0.5 * l, mid, l, t));
+    boxes.push_back(makeBox(size - 0.5 * l, mid, l, t));
+    return boxes;
+  }
+  // Clutter: five squares as in the shared low/medium/high_clutter families, placed at random.
+  const double side = round6(clutterFraction(kind) * size);
+  for (int b = 0; b < 5; ++b) {
+    bool placed = false;
+    for (int attempt = 0; attempt < kTriesPerBox && !placed; ++attempt) {
+      const double cx = std::clamp(rounded(random.uniform(0.5 * side, size - 0.5 * side), 0.1), 0.5 * side,
+                                   size - 0.5 * side);
+      const double cy = std::clamp(rounded(random.uniform(0.5 * side, size - 0.5 * side), 0.1), 0.5 * side,
+                                   size - 0.5 * side);
+      const cipher::Box candidate = makeBox(cx, cy, side, side);
+      placed = std::all_of(boxes.begin(), boxes.end(), [&](const cipher::Box& other) {
+        const Eigen::Vector2d gap =
+            (candidate.center - other.center).cwiseAbs() - 0.5 * (candidate.size + other.size);
+        return gap.maxCoeff() >= kBoxGap;
+      });
+      if (placed) boxes.push_back(candidate);
+    }
+    if (!placed) return std::nullopt;
+  }
+  return boxes;
+}
+
+/// The free cells of the largest 4-connected component of an occupancy grid of the workspace. A
+/// cell is free when its centre is clear of every obstacle and border by radius + margin + cell
+/// size, so that the straight moves between neighbouring free cells, and a point anywhere in a free
+/// cell, stay clear by more than radius + margin.
+struct FreeSpace {
+  double cell = 0.1;
+  int columns = 0;
+  std::vector<std::size_t> cells;  ///< index = row * columns + column
+
+  Eigen::Vector2d centre(std::size_t index, const cipher::Workspace& ws) const {
+    const auto column = static_cast<double>(index % static_cast<std::size_t>(columns));
+    const auto row = static_cast<double>(index / static_cast<std::size_t>(columns));
+    return ws.min + Eigen::Vector2d((column + 0.5) * cell, (row + 0.5) * cell);
+  }
+};
+
+FreeSpace largestFreeComponent(const cipher::Workspace& ws, double radius) {
+  FreeSpace space;
+  const double extent = std::max(ws.max.x() - ws.min.x(), ws.max.y() - ws.min.y());
+  space.cell = std::max(0.1, extent / 1500.0);
+  space.columns = static_cast<int>(std::floor((ws.max.x() - ws.min.x()) / space.cell));
+  const int rows = static_cast<int>(std::floor((ws.max.y() - ws.min.y()) / space.cell));
+  const std::size_t count =
+      static_cast<std::size_t>(space.columns) * static_cast<std::size_t>(std::max(rows, 0));
+  const double needed = radius + kMargin + space.cell;
+  std::vector<int> label(count, -1);  // -2 blocked, -1 free and unlabelled, >= 0 component
+  for (std::size_t i = 0; i < count; ++i) {
+    if (clearance(ws, space.centre(i, ws)) < needed) label[i] = -2;
+  }
+  int best = -1;
+  std::size_t bestSize = 0;
+  int next = 0;
+  std::vector<std::size_t> queue;
+  const auto cols = static_cast<std::size_t>(space.columns);
+  for (std::size_t seed = 0; seed < count; ++seed) {
+    if (label[seed] != -1) continue;
+    queue.assign(1, seed);
+    label[seed] = next;
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      const std::size_t c = queue[head];
+      const std::size_t column = c % cols;
+      auto visit = [&](std::size_t n) {
+        if (label[n] == -1) {
+          label[n] = next;
+          queue.push_back(n);
+        }
+      };
+      if (column > 0) visit(c - 1);
+      if (column + 1 < cols) visit(c + 1);
+      if (c >= cols) visit(c - cols);
+      if (c + cols < count) visit(c + cols);
+    }
+    if (queue.size() > bestSize) {
+      bestSize = queue.size();
+      best = next;
+    }
+    ++next;
+  }
+  for (std::size_t i = 0; i < count; ++i) {
+    if (label[i] == best) space.cells.push_back(i);
+  }
+  return space;
+}
+
+/// `n` positions in the free component, pairwise at least `separation` apart; nullopt when the
+/// tries run out.
+std::optional<std::vector<Eigen::Vector2d>> drawPositions(int n, const FreeSpace& space,
+                                                          const cipher::Workspace& ws, double radius,
+                                                          double separation, Random& random) {
+  std::vector<Eigen::Vector2d> positions;
+  if (space.cells.empty()) return std::nullopt;
+  for (int robot = 0; robot < n; ++robot) {
+    bool placed = false;
+    for (int attempt = 0; attempt < kTriesPerPosition && !placed; ++attempt) {
+      const Eigen::Vector2d centre = space.centre(space.cells[random.below(space.cells.size())], ws);
+      const double jx = random.uniform(-0.5, 0.5) * space.cell;
+      const double jy = random.uniform(-0.5, 0.5) * space.cell;
+      const Eigen::Vector2d p = centre + Eigen::Vector2d(jx, jy);
+      if (clearance(ws, p) < radius + kMargin) continue;
+      placed = std::all_of(positions.begin(), positions.end(),
+                           [&](const Eigen::Vector2d& q) { return (p - q).norm() >= separation; });
+      if (placed) positions.push_back(p);
+    }
+    if (!placed) return std::nullopt;
+  }
+  return positions;
+}
+
+}  // namespace
+
+const char* toString(InstanceKind kind) {
+  switch (kind) {
+    case InstanceKind::Open:
+      return "open";
+    case InstanceKind::Rooms:
+      return "rooms";
+    case InstanceKind::LowClutter:
+      return "low_clutter";
+    case InstanceKind::MediumClutter:
+      return "medium_clutter";
+    case InstanceKind::HighClutter:
+      return "high_clutter";
+  }
+  return "unknown";
+}
+
+const std::vector<InstanceKind>& allInstanceKinds() {
+  static const std::vector<InstanceKind> kinds = {InstanceKind::Open, InstanceKind::Rooms,
+                                                  InstanceKind::LowClutter, InstanceKind::MediumClutter,
+                                                  InstanceKind::HighClutter};
+  return kinds;
+}
+
+bool parseInstanceKind(const std::string& text, InstanceKind& out) {
+  for (const InstanceKind kind : allInstanceKinds()) {
+    if (text == toString(kind)) {
+      out = kind;
+      return true;
+    }
+  }
+  return false;
+}
+
+std::string generateInstance(const GeneratorOptions& options) {
+  const cipher::ProblemLimits limits;
+  if (options.size < 5 || options.size > 10000) {
+    throw std::invalid_argument(fmt::format("--size must be in [5, 10000], got {}", options.size));
+  }
+  if (options.robots < 1 || static_cast<std::size_t>(options.robots) > limits.maxRobots) {
+    throw std::invalid_argument(
+        fmt::format("--robots must be in [1, {}], got {}", limits.maxRobots, options.robots));
+  }
+  const cipher::RobotType* type = cipher::findRobotType(kRobotType);
+  if (type == nullptr) throw std::runtime_error(fmt::format("robot type {} is not known", kRobotType));
+  const double radius = type->footprint.boundingRadius();
+  const double size = options.size;
+
+  // One engine per (seed, kind, robots, size): a different family never reuses the same stream.
+  std::seed_seq sequence{static_cast<std::uint32_t>(options.seed & 0xffffffffU),
+                         static_cast<std::uint32_t>(options.seed >> 32),
+                         static_cast<std::uint32_t>(options.kind), static_cast<std::uint32_t>(options.robots),
+                         static_cast<std::uint32_t>(options.size)};
+  Random random(sequence);
+
+  std::string lastError = "no attempt made";
+  for (int attempt = 1; attempt <= std::max(1, options.maxAttempts); ++attempt) {
+    cipher::Problem problem;
+    problem.workspace.min = Eigen::Vector2d(0.0, 0.0);
+    problem.workspace.max = Eigen::Vector2d(size, size);
+    auto boxes = drawObstacles(options.kind, size, random);
+    if (!boxes) {
+      lastError = "could not place the boxes apart";
+      continue;
+    }
+    problem.workspace.obstacles = std::move(*boxes);
+    const FreeSpace space = largestFreeComponent(problem.workspace, radius);
+    const double separation = 2.0 * radius + kMargin;
+    const auto starts = drawPositions(options.robots, space, problem.workspace, radius, separation, random);
+    const auto goals =
+        starts ? drawPositions(options.robots, space, problem.workspace, radius, separation, random)
+               : std::nullopt;
+    if (!starts || !goals) {
+      lastError = fmt::format("no room for {} robots in the free space", options.robots);
+      spdlog::debug("generate: attempt {} failed: {}", attempt, lastError);
+      continue;
+    }
+    for (std::size_t i = 0; i < starts->size(); ++i) {
+      cipher::Robot robot;
+      robot.type = type;
+      robot.start = Eigen::Vector3d((*starts)[i].x(), (*starts)[i].y(), random.uniform(-kPi, kPi));
+      robot.goal = Eigen::Vector3d((*goals)[i].x(), (*goals)[i].y(), random.uniform(-kPi, kPi));
+      problem.robots.push_back(std::move(robot));
+    }
+    const std::string text = cipher::formatInstance(problem);
+    try {
+      // The file must read back as a valid problem, exactly as every consumer will read it.
+      const cipher::Problem parsed = cipher::parseInstance(text, "<generated>", limits);
+      cipher::checkProblem(parsed, limits);
+      if (parsed.robots.size() != problem.robots.size())
+        throw std::runtime_error("robot count changed on read-back");
+      return text;
+    } catch (const std::exception& e) {
+      lastError = e.what();
+      spdlog::debug("generate: attempt {} rejected: {}", attempt, lastError);
+    }
+  }
+  throw GenerationError(fmt::format("no valid {} instance with {} robots on {}x{} after {} draws: {}",
+                                    toString(options.kind), options.robots, options.size, options.size,
+                                    options.maxAttempts, lastError));
+}
+
+}  // namespace bench

@@ -1,0 +1,336 @@
+// `cipher-bench`: benchmarks planners over instance sets (each run isolated in a child process,
+// every plan validated here), writes results.csv, summary.md and SVG plots, and generates seeded
+// instance sets.
+
+#include <fmt/format.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <stdexcept>
+#include <thread>
+
+#include "cipher/model/errors.hpp"
+#include "cipher/planning/registry.hpp"
+#include "generator.hpp"
+#include "instances.hpp"
+#include "report.hpp"
+#include "runner.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kOk = 0;
+constexpr int kFailure = 1;   // unexpected error
+constexpr int kBadInput = 2;  // bad arguments, unknown planner or option, nothing to run
+constexpr int kInterrupted = 130;
+
+/// A usage error: printed as one line, exit code 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct RunArgs {
+  std::vector<std::string> planners = {"decoupled-rrt", "coupled-rrt"};
+  double timeLimit = 60.0;
+  unsigned jobs = std::max(1U, std::thread::hardware_concurrency());
+  std::uint64_t seed = 1;
+  std::vector<std::string> options;
+  std::string baseline;
+  std::string out = "bench-results";
+  bool keepPlans = false;
+  std::vector<std::string> paths;
+};
+
+struct RunOneArgs {
+  std::string instance;
+  std::string planner;
+  double timeLimit = 60.0;
+  std::uint64_t seed = 1;
+  std::vector<std::string> options;
+  std::string outDir;
+};
+
+struct GenerateArgs {
+  std::string kind = "rooms";
+  int size = 100;
+  int robots = 128;
+  std::uint64_t seed = 1;
+  std::string output;
+};
+
+struct GenerateSetArgs {
+  std::vector<std::string> kinds;
+  int size = 100;
+  std::vector<int> robots = {128};
+  int seeds = 10;
+  std::string out;
+};
+
+std::string knownPlanners() {
+  std::vector<std::string> names;
+  for (const auto& e : cipher::PlannerRegistry::builtin().entries()) names.push_back(e.name);
+  return fmt::format("{}", fmt::join(names, ", "));
+}
+
+/// Splits NAME=VALUE; throws UsageError naming `what`.
+std::pair<std::string, std::string> splitAssignment(const std::string& text, const std::string& what) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw UsageError(fmt::format("{} '{}' is not NAME=VALUE", what, text));
+  return {text.substr(0, eq), text.substr(eq + 1)};
+}
+
+void writeText(const fs::path& path, const std::string& text) {
+  if (path.has_parent_path()) fs::create_directories(path.parent_path());
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  if (!out) throw std::runtime_error(fmt::format("cannot write {}", path.string()));
+}
+
+int runCommand(const RunArgs& args, const std::string& logLevel) {
+  const cipher::PlannerRegistry& registry = cipher::PlannerRegistry::builtin();
+  bench::RunSettings settings;
+  if (args.planners.empty()) throw UsageError("--planners is empty");
+  for (const std::string& planner : args.planners) {
+    if (!registry.contains(planner)) {
+      throw UsageError(fmt::format("unknown planner '{}' (known: {})", planner, knownPlanners()));
+    }
+    if (std::find(settings.planners.begin(), settings.planners.end(), planner) == settings.planners.end()) {
+      settings.planners.push_back(planner);
+    }
+  }
+  if (!(args.timeLimit > 0.0) || !std::isfinite(args.timeLimit)) {
+    throw UsageError(
+        fmt::format("--time-limit must be a positive number of seconds, got {}", args.timeLimit));
+  }
+  if (args.jobs < 1) throw UsageError("--jobs must be at least 1");
+  const std::string baseline = args.baseline.empty() ? settings.planners.front() : args.baseline;
+  if (std::find(settings.planners.begin(), settings.planners.end(), baseline) == settings.planners.end()) {
+    throw UsageError(fmt::format("--baseline {} is not one of --planners", baseline));
+  }
+  for (const std::string& option : args.options) {
+    const auto colon = option.find(':');
+    if (colon == std::string::npos || colon == 0) {
+      throw UsageError(fmt::format("--option '{}' is not PLANNER:NAME=VALUE", option));
+    }
+    const std::string planner = option.substr(0, colon);
+    if (std::find(settings.planners.begin(), settings.planners.end(), planner) == settings.planners.end()) {
+      throw UsageError(
+          fmt::format("--option '{}' is for planner {}, which is not in --planners", option, planner));
+    }
+    const auto [name, value] = splitAssignment(option.substr(colon + 1), "--option");
+    // Refuse unknown names and out-of-range values now rather than in every run.
+    registry.create(planner)->params().set(name, value);
+    settings.options[planner][name] = value;
+  }
+  settings.timeLimitS = args.timeLimit;
+  settings.seed = args.seed;
+  settings.jobs = args.jobs;
+  settings.logLevel = logLevel;
+  if (args.keepPlans) settings.keepPlansDir = (fs::path(args.out) / "plans").string();
+
+  const std::vector<std::string> files = bench::collectInstanceFiles(args.paths);
+  if (files.empty()) throw UsageError("no instance files (*.yaml) found in the given paths");
+  std::vector<bench::Instance> instances;
+  instances.reserve(files.size());
+  for (const std::string& file : files) {
+    instances.push_back(bench::loadBenchInstance(file));
+    if (!instances.back().problem) spdlog::warn("{}: {}", file, instances.back().loadError);
+  }
+  fs::create_directories(args.out);
+  spdlog::info("{} instance(s) x {} planner(s), time limit {} s, {} parallel run(s), results in {}",
+               instances.size(), settings.planners.size(), settings.timeLimitS, settings.jobs, args.out);
+
+  bool interrupted = false;
+  const std::vector<bench::RunResult> runs = bench::runBenchmark(instances, settings, interrupted);
+
+  bench::ReportSettings report;
+  report.planners = settings.planners;
+  report.baseline = baseline;
+  report.timeLimitS = settings.timeLimitS;
+  report.hardLimitS = settings.timeLimitS + settings.graceS;
+  report.seed = settings.seed;
+  report.jobs = settings.jobs;
+  report.interrupted = interrupted;
+  const bench::Groups groups = bench::groupRuns(instances, runs, settings.timeLimitS);
+  const fs::path out(args.out);
+  writeText(out / "results.csv", bench::formatResultsCsv(instances, runs));
+  const std::vector<std::string> plots = bench::writePlots(groups, report, args.out);
+  writeText(out / "summary.md", bench::formatSummaryMarkdown(instances, runs, groups, report, plots));
+
+  fmt::print("{}", bench::formatSummaryTable(groups, report));
+  fmt::print(
+      "\nsuccess = solved, valid and within the time limit; 'ok' times over successful runs, 'all' times\n"
+      "count failures as the time limit; vs {} = median all / baseline's median all\n",
+      baseline);
+  fmt::print("results: {}\nsummary: {}\nplots: {} file(s) in {}\n", (out / "results.csv").string(),
+             (out / "summary.md").string(), plots.size(), args.out);
+  if (interrupted) {
+    spdlog::warn("interrupted: the outputs hold only the {} run(s) that finished", runs.size());
+    return kInterrupted;
+  }
+  return kOk;
+}
+
+int runOneCommand(const RunOneArgs& args) {
+  std::map<std::string, std::string> options;
+  for (const std::string& option : args.options) {
+    const auto [name, value] = splitAssignment(option, "--option");
+    options[name] = value;
+  }
+  return bench::runOne(args.instance, args.planner, args.timeLimit, args.seed, options, args.outDir);
+}
+
+bench::InstanceKind kindFrom(const std::string& text) {
+  bench::InstanceKind kind{};
+  if (!bench::parseInstanceKind(text, kind)) {
+    throw UsageError(
+        fmt::format("unknown kind '{}' (open, rooms, low_clutter, medium_clutter, high_clutter)", text));
+  }
+  return kind;
+}
+
+int generateCommand(const GenerateArgs& args) {
+  bench::GeneratorOptions options;
+  options.kind = kindFrom(args.kind);
+  options.size = args.size;
+  options.robots = args.robots;
+  options.seed = args.seed;
+  writeText(args.output, bench::generateInstance(options));
+  fmt::print("instance: {} ({} {}x{}, {} robots, seed {})\n", args.output, args.kind, args.size, args.size,
+             args.robots, args.seed);
+  return kOk;
+}
+
+int generateSetCommand(const GenerateSetArgs& args) {
+  std::vector<bench::InstanceKind> kinds;
+  for (const std::string& k : args.kinds) kinds.push_back(kindFrom(k));
+  if (kinds.empty()) kinds = bench::allInstanceKinds();
+  if (args.seeds < 1) throw UsageError("--seeds must be at least 1");
+  int written = 0;
+  for (const bench::InstanceKind kind : kinds) {
+    const std::string family = fmt::format("{}_{}x{}", bench::toString(kind), args.size, args.size);
+    for (const int robots : args.robots) {
+      for (int seed = 1; seed <= args.seeds; ++seed) {
+        bench::GeneratorOptions options;
+        options.kind = kind;
+        options.size = args.size;
+        options.robots = robots;
+        options.seed = static_cast<std::uint64_t>(seed);
+        const fs::path path =
+            fs::path(args.out) / family / "seeds" / std::to_string(robots) / fmt::format("{}.yaml", seed);
+        writeText(path, bench::generateInstance(options));
+        ++written;
+      }
+      spdlog::info("{}: {} robots, seeds 1..{}", family, robots, args.seeds);
+    }
+  }
+  fmt::print("instances: {} written under {}\n", written, args.out);
+  return kOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  auto logger = spdlog::stderr_color_mt("cipher-bench");
+  spdlog::set_default_logger(logger);
+  spdlog::set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
+
+  CLI::App app{"cipher-bench: benchmark Cipher's planners and generate instance sets"};
+  app.require_subcommand(1);
+  std::string logLevel = "info";
+  app.add_option("--log-level", logLevel, "trace, debug, info, warn, error, off")->capture_default_str();
+
+  RunArgs runArgs;
+  CLI::App* run = app.add_subcommand("run", "Run planners over instance files and folders, validate, report");
+  run->add_option("paths", runArgs.paths, "instance files or folders (recursed for *.yaml)")->required();
+  run->add_option("--planners", runArgs.planners, "planner ids, comma-separated")
+      ->delimiter(',')
+      ->capture_default_str();
+  run->add_option("--time-limit", runArgs.timeLimit, "seconds per run (killed as hang 2 s later)")
+      ->capture_default_str();
+  run->add_option("--jobs", runArgs.jobs, "runs at once (default: the number of cores)")
+      ->capture_default_str();
+  run->add_option("--seed", runArgs.seed, "random seed of every run")->capture_default_str();
+  run->add_option("--option", runArgs.options, "planner parameter PLANNER:NAME=VALUE (repeatable)");
+  run->add_option("--baseline", runArgs.baseline,
+                  "planner the time ratios refer to (default: the first planner)");
+  run->add_option("--out", runArgs.out, "output folder")->capture_default_str();
+  run->add_flag("--keep-plans", runArgs.keepPlans, "also keep every plan file under OUT/plans/");
+  run->footer(
+      "Writes OUT/results.csv, OUT/summary.md, OUT/time_<family>.svg and OUT/success_<family>.svg.\n"
+      "Exit codes: 0 benchmark completed (whatever the planners achieved), 2 bad arguments, 130 "
+      "interrupted.");
+
+  RunOneArgs oneArgs;
+  CLI::App* runOne = app.add_subcommand("run-one", "Internal: one isolated run (used by `run`)");
+  runOne->group("");  // hidden
+  runOne->add_option("instance", oneArgs.instance)->required();
+  runOne->add_option("planner", oneArgs.planner)->required();
+  runOne->add_option("--time-limit", oneArgs.timeLimit);
+  runOne->add_option("--seed", oneArgs.seed);
+  runOne->add_option("--option", oneArgs.options);
+  runOne->add_option("--out-dir", oneArgs.outDir)->required();
+
+  GenerateArgs genArgs;
+  CLI::App* generate = app.add_subcommand("generate", "Write one seeded random instance file");
+  generate->add_option("--kind", genArgs.kind, "open, rooms, low_clutter, medium_clutter or high_clutter")
+      ->capture_default_str();
+  generate->add_option("--size", genArgs.size, "side of the square workspace (m)")->capture_default_str();
+  generate->add_option("--robots", genArgs.robots, "number of robots")->capture_default_str();
+  generate->add_option("--seed", genArgs.seed, "random seed; the same seed gives the same file")
+      ->capture_default_str();
+  generate->add_option("-o,--output", genArgs.output, "instance file to write")->required();
+
+  GenerateSetArgs setArgs;
+  CLI::App* generateSet =
+      app.add_subcommand("generate-set", "Write OUT/<kind>_<S>x<S>/seeds/<N>/<seed>.yaml for seeds 1..K");
+  generateSet->add_option("--kinds", setArgs.kinds, "kinds, comma-separated (default: all five)")
+      ->delimiter(',');
+  generateSet->add_option("--size", setArgs.size, "side of the square workspace (m)")->capture_default_str();
+  generateSet->add_option("--robots", setArgs.robots, "robot counts, comma-separated")
+      ->delimiter(',')
+      ->capture_default_str();
+  generateSet->add_option("--seeds", setArgs.seeds, "seeds 1..K per kind and robot count")
+      ->capture_default_str();
+  generateSet->add_option("--out", setArgs.out, "output folder")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kOk : kBadInput;
+  }
+  spdlog::set_level(spdlog::level::from_str(logLevel));
+
+  try {
+    if (*run) return runCommand(runArgs, logLevel);
+    if (*runOne) return runOneCommand(oneArgs);
+    if (*generate) return generateCommand(genArgs);
+    if (*generateSet) return generateSetCommand(setArgs);
+  } catch (const UsageError& e) {
+    spdlog::error("{}", e.what());
+    return kBadInput;
+  } catch (const bench::GenerationError& e) {
+    spdlog::error("{}", e.what());
+    return kFailure;
+  } catch (const std::invalid_argument& e) {
+    spdlog::error("{}", e.what());
+    return kBadInput;
+  } catch (const cipher::InputError& e) {
+    spdlog::error("{}", e.what());
+    return kBadInput;
+  } catch (const std::exception& e) {
+    spdlog::critical("{}", e.what());
+    return kFailure;
+  }
+  return kBadInput;
+}
