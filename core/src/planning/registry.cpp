@@ -6,6 +6,7 @@
 
 #include "cipher/baselines/coupled_rrt.hpp"
 #include "cipher/baselines/decoupled_rrt.hpp"
+#include "cipher/planners/pp_rg_rrt.hpp"
 
 namespace cipher {
 
@@ -16,6 +17,8 @@ PlannerRegistry makeBuiltin() {
                [] { return std::make_unique<DecoupledRrtPlanner>(); });
   registry.add("coupled-rrt", "RRT-Connect in the composite space of all robots (few robots only)",
                [] { return std::make_unique<CoupledRrtPlanner>(); });
+  registry.add("pp-rg-rrt", "CIPHER phases 1-3 with prioritized planning (region-guided RRT-Connect)",
+               [] { return std::make_unique<PpRgRrtPlanner>(); });
   return registry;
 }
 }  // namespace

@@ -1,0 +1,24 @@
+#pragma once
+
+#include "cipher/baselines/prioritized.hpp"
+#include "cipher/planners/region_guidance.hpp"
+
+namespace cipher {
+
+/// `pp-rg-rrt`: CIPHER's phases 1-3 with prioritized planning instead of conflict resolution.
+/// The workspace is decomposed, MAPF on the region graph gives each robot a region path, and
+/// robots are planned in order with region-guided RRT-Connect, each treating the trajectories of
+/// earlier robots as moving obstacles. As published it does not reorder (max_restarts = 0), so it
+/// fails when an early robot blocks a later one; raise max_restarts to let it reorder.
+class PpRgRrtPlanner : public Planner {
+ public:
+  PpRgRrtPlanner();
+  std::string name() const override { return "pp-rg-rrt"; }
+  PlannerOutput solve(const Problem& problem, const PlanningContext& context) override;
+
+ private:
+  RegionSettings regions_;
+  PrioritizedSettings prioritized_;
+};
+
+}  // namespace cipher

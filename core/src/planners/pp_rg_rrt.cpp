@@ -1,0 +1,31 @@
+#include "cipher/planners/pp_rg_rrt.hpp"
+
+#include <chrono>
+
+namespace cipher {
+
+PpRgRrtPlanner::PpRgRrtPlanner() {
+  prioritized_.maxRestarts = 0;
+  regions_.declare(params_);
+  prioritized_.declare(params_);
+}
+
+PlannerOutput PpRgRrtPlanner::solve(const Problem& problem, const PlanningContext& context) {
+  const RegionPlan regions = planRegions(problem, regions_, context);
+  const auto started = std::chrono::steady_clock::now();
+  context.emit(events::PhaseStarted{"guided-planning"});
+  PlannerOutput out =
+      planPrioritized(problem, context, prioritized_, [&regions](int robot) -> const RegionGuide* {
+        return &regions.guides[static_cast<std::size_t>(robot)];
+      });
+  context.emit(events::PhaseFinished{
+      "guided-planning", std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(),
+      out.status == PlanStatus::Solved});
+  out.stats["mapf_solved"] = regions.mapf.solved ? 1.0 : 0.0;
+  out.stats["mapf_sum_of_costs"] = regions.mapf.sumOfCosts;
+  out.stats["mapf_high_level_nodes"] = static_cast<double>(regions.mapf.stats.highLevelExpanded);
+  out.stats["cells"] = regions.decomposition->leafCount();
+  return out;
+}
+
+}  // namespace cipher

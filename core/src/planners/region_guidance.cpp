@@ -1,0 +1,122 @@
+#include "cipher/planners/region_guidance.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+
+namespace cipher {
+
+void RegionSettings::declare(ParameterSet& params) {
+  params.declare("region_size", regionSize, 1.3, 1000.0, "decomposition cell side, in robot diameters");
+  params.declare("blocked_threshold", blockedThreshold, 0.0, 1.0, "obstacle fraction that blocks a cell");
+  params.declare("min_cell_factor", minCellFactor, 1.0, 1000.0, "smallest cell side, in robot diameters");
+  params.declare("cell_capacity", cellCapacity, 1, 1000, "robots per cell per MAPF step");
+  params.declare("mapf_share", mapfShare, 0.01, 1.0, "share of the time limit for MAPF");
+  params.declare("mapf_suboptimality", mapfSuboptimality, 1.0, 10.0, "ECBS suboptimality bound");
+  params.declare("guide_bias", guideBias, 0.0, 1.0, "probability of sampling inside the region path");
+}
+
+namespace {
+
+double seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+// The leaf holding p, refined while it is blocked and may still be split: a start or goal is
+// always in free space, so a fine enough cell around it is free too.
+int freeCellAt(Decomposition& dec, const Eigen::Vector2d& p) {
+  int cell = dec.cellAt(p);
+  while (cell >= 0 && dec.cell(cell).blocked) {
+    if (dec.refine(cell).empty()) break;
+    cell = dec.cellAt(p);
+  }
+  return cell;
+}
+
+}  // namespace
+
+RegionPlan planRegions(const Problem& problem, const RegionSettings& settings,
+                       const PlanningContext& context) {
+  RegionPlan plan;
+  const std::size_t n = problem.robots.size();
+  double diameter = 0.0;
+  for (const Robot& r : problem.robots) diameter = std::max(diameter, 2.0 * r.radius());
+
+  auto started = std::chrono::steady_clock::now();
+  context.emit(events::PhaseStarted{"decomposition"});
+  plan.decomposition =
+      std::make_unique<Decomposition>(problem.workspace, settings.regionSize * diameter,
+                                      settings.blockedThreshold, settings.minCellFactor * diameter);
+  Decomposition& dec = *plan.decomposition;
+  for (const Robot& r : problem.robots) {
+    plan.startCells.push_back(freeCellAt(dec, r.startPosition()));
+    plan.goalCells.push_back(freeCellAt(dec, r.goalPosition()));
+  }
+  // Refining a goal cell may have split a start cell found earlier (and vice versa).
+  for (std::size_t i = 0; i < n; ++i) {
+    plan.startCells[i] = dec.cellAt(problem.robots[i].startPosition());
+    plan.goalCells[i] = dec.cellAt(problem.robots[i].goalPosition());
+  }
+  context.emit(events::PhaseFinished{"decomposition", seconds(started), true});
+
+  // Capacity: the configured value, raised so that robots sharing a start (or goal) cell fit.
+  std::vector<int> capacity(static_cast<std::size_t>(dec.cellCount()), 0);
+  std::vector<int> starts(capacity.size(), 0);
+  std::vector<int> goals(capacity.size(), 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (plan.startCells[i] >= 0) ++starts[static_cast<std::size_t>(plan.startCells[i])];
+    if (plan.goalCells[i] >= 0) ++goals[static_cast<std::size_t>(plan.goalCells[i])];
+  }
+  for (int leaf : dec.leaves()) {
+    const auto v = static_cast<std::size_t>(leaf);
+    if (dec.cell(leaf).blocked && starts[v] == 0 && goals[v] == 0) continue;
+    capacity[v] = std::max({settings.cellCapacity, starts[v], goals[v]});
+  }
+  CapacityGraph graph(dec, capacity);
+
+  started = std::chrono::steady_clock::now();
+  context.emit(events::PhaseStarted{"mapf"});
+  mapf::Problem mp;
+  bool allPlaced = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    mapf::Agent agent;
+    agent.start = plan.startCells[i];
+    agent.goal = plan.goalCells[i];
+    allPlaced = allPlaced && agent.start >= 0 && agent.goal >= 0;
+    mp.agents.push_back(agent);
+  }
+  if (allPlaced) {
+    mapf::Options options;
+    options.suboptimality = settings.mapfSuboptimality;
+    options.seed = context.seed;
+    plan.mapf = mapf::solve(graph, mp, options,
+                            context.stop.withBudget(settings.mapfShare * context.stop.secondsLeft()));
+  } else {
+    plan.mapf.message = "a start or goal lies outside every cell";
+  }
+  context.emit(events::PhaseFinished{"mapf", seconds(started), plan.mapf.solved});
+  if (plan.mapf.solved) {
+    context.emit(events::Message{
+        fmt::format("region MAPF solved: sum of costs {}, makespan {}, {} high-level nodes",
+                    plan.mapf.sumOfCosts, plan.mapf.makespan, plan.mapf.stats.highLevelExpanded)});
+  } else {
+    context.emit(events::Message{
+        fmt::format("region MAPF not solved ({}); robots sample unguided", plan.mapf.message)});
+  }
+
+  plan.guides.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    plan.guides[i].bias = settings.guideBias;
+    if (!plan.mapf.solved) continue;
+    int previous = -1;
+    for (int cell : plan.mapf.paths[i]) {
+      if (cell == previous) continue;  // waits add nothing to the spatial guide
+      plan.guides[i].cells.push_back(dec.cell(cell).bounds);
+      previous = cell;
+    }
+  }
+  return plan;
+}
+
+}  // namespace cipher

@@ -1,0 +1,93 @@
+// Phases 1-2 (decomposition + region MAPF) and the PP-RG-RRT planner built on them.
+
+#include <gtest/gtest.h>
+
+#include "cipher/planners/region_guidance.hpp"
+#include "cipher/planning/run.hpp"
+#include "cipher/validate/validate.hpp"
+#include "test_helpers.hpp"
+
+namespace cipher {
+namespace {
+
+class PhaseRecorder : public ProgressObserver {
+ public:
+  void onEvent(const ProgressEvent& event) override {
+    if (const auto* e = std::get_if<events::PhaseFinished>(&event)) finished.push_back(e->phase);
+  }
+  std::vector<std::string> finished;
+};
+
+PlanningContext contextFor(double seconds, ProgressObserver* observer = nullptr) {
+  return PlanningContext{StopCondition::after(seconds), 1, observer};
+}
+
+TEST(RegionGuidance, EveryRobotGetsARegionPathFromItsStartCellToItsGoalCell) {
+  const Problem problem = test::loadShared("rooms/seeds/16/1.yaml");
+  PhaseRecorder recorder;
+  const RegionPlan plan = planRegions(problem, RegionSettings{}, contextFor(10.0, &recorder));
+  ASSERT_TRUE(plan.mapf.solved) << plan.mapf.message;
+  ASSERT_EQ(plan.mapf.paths.size(), problem.robots.size());
+  for (std::size_t i = 0; i < problem.robots.size(); ++i) {
+    EXPECT_EQ(plan.mapf.paths[i].front(), plan.startCells[i]);
+    EXPECT_EQ(plan.mapf.paths[i].back(), plan.goalCells[i]);
+    ASSERT_FALSE(plan.guides[i].cells.empty());
+    EXPECT_TRUE(plan.guides[i].cells.front().contains(problem.robots[i].startPosition()));
+    EXPECT_TRUE(plan.guides[i].cells.back().contains(problem.robots[i].goalPosition()));
+  }
+  EXPECT_EQ(recorder.finished, (std::vector<std::string>{"decomposition", "mapf"}));
+}
+
+TEST(RegionGuidance, RobotsSharingAStartCellAreSolvable) {
+  // Four robots start in one 4 m cell: with capacity 1 the region MAPF would be unsolvable at
+  // t = 0, so the capacity of that cell is raised to fit them.
+  Problem problem = test::openProblem(20.0);
+  problem.robots = {test::diskRobot(0.6, 0.6, 18.0, 18.0), test::diskRobot(2.0, 0.6, 18.0, 2.0),
+                    test::diskRobot(0.6, 2.0, 2.0, 18.0), test::diskRobot(2.0, 2.0, 10.0, 10.0)};
+  const RegionPlan plan = planRegions(problem, RegionSettings{}, contextFor(10.0));
+  ASSERT_TRUE(plan.mapf.solved) << plan.mapf.message;
+  EXPECT_EQ(plan.startCells[0], plan.startCells[3]);
+}
+
+TEST(RegionGuidance, StartInAMostlyBlockedCellIsReachedByRefining) {
+  // The start sits on a strip of a 4 m cell that an obstacle covers by 65%; one refinement
+  // gives it a free 2 m cell.
+  Problem problem = test::openProblem(20.0);
+  problem.workspace.obstacles = {{Eigen::Vector2d(2.0, 1.3), Eigen::Vector2d(4.0, 2.6)}};
+  problem.robots = {test::diskRobot(1.0, 3.4, 18.0, 18.0)};
+  const RegionPlan plan = planRegions(problem, RegionSettings{}, contextFor(10.0));
+  ASSERT_GE(plan.startCells[0], 0);
+  EXPECT_FALSE(plan.decomposition->cell(plan.startCells[0]).blocked);
+  EXPECT_TRUE(plan.mapf.solved) << plan.mapf.message;
+}
+
+TEST(PpRgRrt, SolvesSixteenRobotsInEveryFiftyMetreFamilyWithValidPlans) {
+  for (const char* family : {"open", "rooms", "low_clutter", "medium_clutter", "high_clutter"}) {
+    SCOPED_TRACE(family);
+    const Problem problem = test::loadShared(std::string(family) + "/seeds/16/1.yaml");
+    PlanRequest request;
+    request.planner = "pp-rg-rrt";
+    request.timeLimitS = 60.0;
+    request.options = {{"max_restarts", "20"}};
+    const Plan plan = runPlanner(problem, request);
+    ASSERT_EQ(plan.status, PlanStatus::Solved) << plan.reason;
+    EXPECT_TRUE(validatePlan(problem, plan).valid());
+    EXPECT_EQ(plan.stats.at("mapf_solved"), 1.0);
+  }
+}
+
+TEST(PpRgRrt, SameSeedGivesTheSamePlan) {
+  const Problem problem = test::loadShared("medium_clutter/seeds/8/1.yaml");
+  PlanRequest request;
+  request.planner = "pp-rg-rrt";
+  request.seed = 3;
+  request.options = {{"max_restarts", "20"}};
+  const Plan a = runPlanner(problem, request);
+  const Plan b = runPlanner(problem, request);
+  ASSERT_EQ(a.status, PlanStatus::Solved) << a.reason;
+  ASSERT_EQ(a.result.size(), b.result.size());
+  for (std::size_t i = 0; i < a.result.size(); ++i) EXPECT_EQ(a.result[i].states, b.result[i].states);
+}
+
+}  // namespace
+}  // namespace cipher
