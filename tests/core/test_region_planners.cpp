@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <chrono>
+
 #include "cipher/planners/region_guidance.hpp"
 #include "cipher/planning/run.hpp"
 #include "cipher/validate/validate.hpp"
@@ -87,6 +90,61 @@ TEST(PpRgRrt, SameSeedGivesTheSamePlan) {
   ASSERT_EQ(a.status, PlanStatus::Solved) << a.reason;
   ASSERT_EQ(a.result.size(), b.result.size());
   for (std::size_t i = 0; i < a.result.size(); ++i) EXPECT_EQ(a.result[i].states, b.result[i].states);
+}
+
+}  // namespace
+}  // namespace cipher
+
+namespace cipher {
+namespace {
+
+TEST(Cipher, SolvesSixteenRobotsOnSeventyMetreMapsWithValidPlans) {
+  for (const char* family : {"open_70x70", "rooms_70x70", "high_clutter_70x70"}) {
+    SCOPED_TRACE(family);
+    const Problem problem = test::loadShared(std::string(family) + "/seeds/16/1.yaml");
+    PlanRequest request;
+    request.planner = "cipher";
+    request.timeLimitS = 60.0;
+    const Plan plan = runPlanner(problem, request);
+    ASSERT_EQ(plan.status, PlanStatus::Solved) << plan.reason;
+    EXPECT_TRUE(validatePlan(problem, plan).valid());
+    EXPECT_EQ(plan.stats.at("mapf_solved"), 1.0);
+    EXPECT_TRUE(plan.stats.count("conflicts") == 1);
+  }
+}
+
+TEST(Cipher, SameSeedGivesTheSamePlan) {
+  const Problem problem = test::loadShared("rooms/seeds/16/2.yaml");
+  PlanRequest request;
+  request.planner = "cipher";
+  request.seed = 5;
+  const Plan a = runPlanner(problem, request);
+  const Plan b = runPlanner(problem, request);
+  ASSERT_EQ(a.status, PlanStatus::Solved) << a.reason;
+  ASSERT_EQ(a.result.size(), b.result.size());
+  for (std::size_t i = 0; i < a.result.size(); ++i) EXPECT_EQ(a.result[i].states, b.result[i].states);
+}
+
+TEST(Cipher, FallsBackWhenARobotCannotBePlannedAloneAndStillHonoursTheDeadline) {
+  // Robot 1's goal is sealed off: guided planning fails, the fallbacks cannot succeed either, and
+  // the deadline ends the run with a timeout rather than a wrong plan.
+  Problem problem = test::openProblem(20.0);
+  for (const auto& [cx, cy, w, h] : {std::array<double, 4>{15.0, 12.5, 10.0, 1.0},
+                                     {15.0, 7.5, 10.0, 1.0},
+                                     {10.5, 10.0, 1.0, 6.0},
+                                     {19.5, 10.0, 1.0, 6.0}}) {
+    problem.workspace.obstacles.push_back({Eigen::Vector2d(cx, cy), Eigen::Vector2d(w, h)});
+  }
+  problem.robots = {test::diskRobot(2.0, 2.0, 2.0, 18.0), test::diskRobot(5.0, 2.0, 15.0, 10.0)};
+  PlanRequest request;
+  request.planner = "cipher";
+  request.timeLimitS = 1.0;
+  const auto started = std::chrono::steady_clock::now();
+  const Plan plan = runPlanner(problem, request);
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  EXPECT_EQ(plan.status, PlanStatus::Timeout) << plan.reason;
+  EXPECT_TRUE(plan.result.empty());
+  EXPECT_LT(elapsed, 1.0 + 0.1);
 }
 
 }  // namespace

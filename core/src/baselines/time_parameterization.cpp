@@ -39,11 +39,15 @@ class SpaceTimeSearch {
 
   // Moving from sample a to sample b during step k -> k+1 touches nobody.
   bool safe(std::size_t a, std::size_t b, std::size_t k) const {
+    const double ownStep = (p_[b] - p_[a]).norm();
     for (const MovingDisk& o : others_) {
       const Eigen::Vector2d o0 = positionAtStep(*o.trajectory, k);
       const Eigen::Vector2d o1 = positionAtStep(*o.trajectory, k + 1);
-      const geometry::ClosestApproach c = geometry::closestApproach(p_[a], p_[b], o0, o1);
       const double contact = radius_ + o.radius;
+      // Broad phase: two points that start this far apart cannot close the gap within one step.
+      const double reach = contact + options_.clearance + ownStep + (o1 - o0).norm();
+      if ((p_[a] - o0).squaredNorm() > reach * reach) continue;
+      const geometry::ClosestApproach c = geometry::closestApproach(p_[a], p_[b], o0, o1);
       if (c.distance >= contact + options_.clearance) continue;
       // Inside the clearance band but not touching: allowed only while separating (two robots
       // that start closer than the clearance must still be able to leave).
@@ -76,12 +80,15 @@ class SpaceTimeSearch {
       std::int64_t parent;
     };
     std::vector<Node> nodes;
-    // (f, -sample) ordering: lowest arrival-time bound first, then the node farthest along.
-    using Entry = std::pair<std::pair<std::size_t, std::int64_t>, std::size_t>;
+    nodes.reserve(4 * m);
+    // (f, -sample) ordering: lowest (weighted) arrival-time estimate first, then the node farthest
+    // along.
+    using Entry = std::pair<std::pair<double, std::int64_t>, std::size_t>;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
     auto push = [&](std::size_t sample, std::size_t step, std::int64_t parent) {
       nodes.push_back({sample, step, parent});
-      const std::size_t f = step + (m - 1 - sample);
+      const double f =
+          static_cast<double>(step) + options_.heuristicWeight * static_cast<double>(m - 1 - sample);
       open.push({{f, -static_cast<std::int64_t>(sample)}, nodes.size() - 1});
     };
     push(0, 0, -1);

@@ -6,6 +6,7 @@
 
 #include "cipher/baselines/coupled_rrt.hpp"
 #include "cipher/baselines/decoupled_rrt.hpp"
+#include "cipher/planners/cipher_planner.hpp"
 #include "cipher/planners/pp_rg_rrt.hpp"
 
 namespace cipher {
@@ -17,6 +18,9 @@ PlannerRegistry makeBuiltin() {
                [] { return std::make_unique<DecoupledRrtPlanner>(); });
   registry.add("coupled-rrt", "RRT-Connect in the composite space of all robots (few robots only)",
                [] { return std::make_unique<CoupledRrtPlanner>(); });
+  registry.add("cipher",
+               "CIPHER: region MAPF, guided RRT-Connect, conflict repair, prioritized/coupled fallback",
+               [] { return std::make_unique<CipherPlanner>(); });
   registry.add("pp-rg-rrt", "CIPHER phases 1-3 with prioritized planning (region-guided RRT-Connect)",
                [] { return std::make_unique<PpRgRrtPlanner>(); });
   return registry;

@@ -23,6 +23,9 @@ struct VelocityTuningOptions {
   double dt = 0.1;
   double clearance = 0.02;
   int horizonFactor = 4;
+  /// Weight of the distance-to-go in the search's priority: 1 finds the earliest arrival, more
+  /// trades arrival time for far fewer expansions.
+  double heuristicWeight = 1.0;
 };
 
 /// Space-time search along a fixed path (samples at most v_max * dt apart): at each time step the
