@@ -8,9 +8,13 @@
 #include <iterator>
 #include <set>
 
+#include "cipher/render/svg.hpp"
+
 namespace bench {
 
 namespace {
+
+using cipher::escapeXml;
 
 constexpr double kWidth = 720.0;
 constexpr double kHeight = 440.0;
@@ -91,33 +95,6 @@ std::string marker(int shape, double x, double y, const char* colour) {
 }
 
 }  // namespace
-
-std::string xmlEscape(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 std::string renderLinePlot(const PlotSpec& spec, const std::vector<Series>& series) {
   // Data ranges.
@@ -203,7 +180,7 @@ std::string renderLinePlot(const PlotSpec& spec, const std::vector<Series>& seri
   fmt::format_to(it,
                  R"(<text x="{:.1f}" y="24" text-anchor="middle" font-size="15" font-weight="bold">{}</text>)"
                  "\n",
-                 (kLeft + kRight) / 2.0, xmlEscape(spec.title));
+                 (kLeft + kRight) / 2.0, escapeXml(spec.title));
 
   // Grid.
   for (const double t : yMinorTicks) {
@@ -240,7 +217,7 @@ std::string renderLinePlot(const PlotSpec& spec, const std::vector<Series>& seri
     fmt::format_to(it,
                    R"(<text x="{:.2f}" y="{:.2f}" text-anchor="end" fill="#555555" font-size="11">{}</text>)"
                    "\n",
-                   kRight - 4.0, y < kTop + 16.0 ? y + 13.0 : y - 4.0, xmlEscape(spec.hline->second));
+                   kRight - 4.0, y < kTop + 16.0 ? y + 13.0 : y - 4.0, escapeXml(spec.hline->second));
   }
 
   // Series: lines, then markers on top.
@@ -301,20 +278,20 @@ std::string renderLinePlot(const PlotSpec& spec, const std::vector<Series>& seri
     fmt::format_to(it,
                    R"(<text x="{:.2f}" y="{:.2f}" text-anchor="end">{}{}</text>)"
                    "\n",
-                   kLeft - 9.0, y + 4.0, tickLabel(t), xmlEscape(spec.yUnitSuffix));
+                   kLeft - 9.0, y + 4.0, tickLabel(t), escapeXml(spec.yUnitSuffix));
   }
 
   // Axis labels.
   fmt::format_to(it,
                  R"(<text x="{:.2f}" y="{:.2f}" text-anchor="middle" font-size="13">{}</text>)"
                  "\n",
-                 (kLeft + kRight) / 2.0, kBottom + 44.0, xmlEscape(spec.xLabel));
+                 (kLeft + kRight) / 2.0, kBottom + 44.0, escapeXml(spec.xLabel));
   const double yMid = (kTop + kBottom) / 2.0;
   fmt::format_to(it,
                  R"(<text x="{0:.2f}" y="{1:.2f}" text-anchor="middle" font-size="13" )"
                  R"svg(transform="rotate(-90 {0:.2f} {1:.2f})">{2}</text>)svg"
                  "\n",
-                 20.0, yMid, xmlEscape(spec.yLabel));
+                 20.0, yMid, escapeXml(spec.yLabel));
 
   // Legend.
   const double legendX = kRight + 18.0;
@@ -335,7 +312,7 @@ std::string renderLinePlot(const PlotSpec& spec, const std::vector<Series>& seri
     fmt::format_to(it,
                    R"(<text x="{:.2f}" y="{:.2f}">{}</text>)"
                    "\n",
-                   legendX + 36.0, y + 4.0, xmlEscape(series[i].name));
+                   legendX + 36.0, y + 4.0, escapeXml(series[i].name));
   }
   out += "</svg>\n";
   return out;

@@ -36,6 +36,17 @@ inline Problem openProblem(double size) {
   return p;
 }
 
+/// A 20 x 20 m workspace whose box [11, 19] x [8, 12] is sealed off by four walls: a goal inside
+/// it can never be reached.
+inline Problem sealedGoalWorkspace() {
+  Problem problem = openProblem(20.0);
+  problem.workspace.obstacles = {{Eigen::Vector2d(15.0, 12.5), Eigen::Vector2d(10.0, 1.0)},
+                                 {Eigen::Vector2d(15.0, 7.5), Eigen::Vector2d(10.0, 1.0)},
+                                 {Eigen::Vector2d(10.5, 10.0), Eigen::Vector2d(1.0, 6.0)},
+                                 {Eigen::Vector2d(19.5, 10.0), Eigen::Vector2d(1.0, 6.0)}};
+  return problem;
+}
+
 inline bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }

@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <array>
 #include <chrono>
 #include <thread>
 
@@ -109,13 +108,7 @@ TEST(DecoupledRrt, LowerPriorityRobotWaitsForACrossingRobot) {
 
 // A goal sealed off by four walls: no planner can succeed, so only the deadline or a cancel ends it.
 Problem sealedGoalProblem() {
-  Problem problem = test::openProblem(20.0);
-  for (const auto& [cx, cy, w, h] : {std::array<double, 4>{15.0, 12.5, 10.0, 1.0},
-                                     {15.0, 7.5, 10.0, 1.0},
-                                     {10.5, 10.0, 1.0, 6.0},
-                                     {19.5, 10.0, 1.0, 6.0}}) {
-    problem.workspace.obstacles.push_back({Eigen::Vector2d(cx, cy), Eigen::Vector2d(w, h)});
-  }
+  Problem problem = test::sealedGoalWorkspace();
   problem.robots = {test::diskRobot(2.0, 2.0, 15.0, 10.0), test::diskRobot(5.0, 2.0, 2.0, 18.0)};
   return problem;
 }

@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <array>
 #include <chrono>
 
 #include "cipher/planners/region_guidance.hpp"
@@ -128,13 +127,7 @@ TEST(Cipher, SameSeedGivesTheSamePlan) {
 TEST(Cipher, FallsBackWhenARobotCannotBePlannedAloneAndStillHonoursTheDeadline) {
   // Robot 1's goal is sealed off: guided planning fails, the fallbacks cannot succeed either, and
   // the deadline ends the run with a timeout rather than a wrong plan.
-  Problem problem = test::openProblem(20.0);
-  for (const auto& [cx, cy, w, h] : {std::array<double, 4>{15.0, 12.5, 10.0, 1.0},
-                                     {15.0, 7.5, 10.0, 1.0},
-                                     {10.5, 10.0, 1.0, 6.0},
-                                     {19.5, 10.0, 1.0, 6.0}}) {
-    problem.workspace.obstacles.push_back({Eigen::Vector2d(cx, cy), Eigen::Vector2d(w, h)});
-  }
+  Problem problem = test::sealedGoalWorkspace();
   problem.robots = {test::diskRobot(2.0, 2.0, 2.0, 18.0), test::diskRobot(5.0, 2.0, 15.0, 10.0)};
   PlanRequest request;
   request.planner = "cipher";

@@ -42,35 +42,6 @@ std::string num(double value, int decimals = 2) {
   return text;
 }
 
-/// Escapes text for element content and attribute values.
-std::string escapeXml(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        // Control characters are not allowed in XML 1.0; drop them.
-        if (static_cast<unsigned char>(c) >= 0x20 || c == '\t' || c == '\n') out += c;
-    }
-  }
-  return out;
-}
-
 /// HSL (h in degrees, s and l in [0, 1]) to "#rrggbb".
 std::string hslToHex(double h, double s, double l) {
   const double c = (1.0 - std::abs(2.0 * l - 1.0)) * s;
@@ -490,6 +461,34 @@ std::string renderSvg(const Problem& problem, const Plan* plan, const SvgOptions
   out.append(labels);
   put(out, "</svg>");
   return fmt::to_string(out);
+}
+
+std::string escapeXml(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        // Control characters are not allowed in XML 1.0; drop them.
+        if (static_cast<unsigned char>(c) >= 0x20 || c == '\t' || c == '\n') out += c;
+    }
+  }
+  return out;
 }
 
 }  // namespace cipher

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "cipher/model/plan.hpp"
 #include "cipher/model/problem.hpp"
@@ -17,5 +18,8 @@ struct SvgOptions {
 /// each robot's path in its own colour and, when `plan` has trajectories, the robots moving
 /// along them as a looping SMIL animation that plays in a browser. `plan` may be null.
 std::string renderSvg(const Problem& problem, const Plan* plan, const SvgOptions& options = {});
+
+/// Escapes text for SVG/XML element content and attribute values (control characters dropped).
+std::string escapeXml(std::string_view text);
 
 }  // namespace cipher
