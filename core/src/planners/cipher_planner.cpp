@@ -173,8 +173,13 @@ PlannerOutput CipherPlanner::solve(const Problem& problem, const PlanningContext
     context.emit(events::PhaseStarted{"conflict-resolution"});
     auto conflicts = findConflicts(trajectoryPointers(pipe.trajectories), pipe.radii, pipe.query());
     out.stats["conflicts"] = static_cast<double>(conflicts.size());
-    context.emit(
-        events::Message{fmt::format("{} conflicting pair(s) after guided planning", conflicts.size())});
+    events::ConflictsFound found;
+    found.count = static_cast<int>(conflicts.size());
+    for (std::size_t k = 0; k < conflicts.size() && k < 3; ++k) {
+      found.first.push_back(
+          {conflicts[k].robotA, conflicts[k].robotB, conflicts[k].time, conflicts[k].position});
+    }
+    context.emit(found);
     int repairs = 0;
     int round = 1;
     while (!conflicts.empty() && repairs < maxRepairs_ && !context.stop.shouldStop()) {
