@@ -5,7 +5,11 @@
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <csignal>
+#include <cstdio>
 #include <fstream>
 
 #include "cipher/io/instance_io.hpp"
@@ -32,10 +36,42 @@ extern "C" void onInterrupt(int /*signal*/) {
   interruptToken().cancel();
 }
 
-// Prints progress events as plain log lines on stderr.
-class LogObserver : public cipher::ProgressObserver {
+// Shows progress events: on a terminal as one status line rewritten in place (phase changes,
+// fallbacks and the verdict stay on screen), otherwise as plain log lines on stderr.
+class ProgressDisplay : public cipher::ProgressObserver {
  public:
-  void onEvent(const cipher::ProgressEvent& event) override { spdlog::info("{}", cipher::describe(event)); }
+  explicit ProgressDisplay(bool terminal) : terminal_(terminal) {}
+  ~ProgressDisplay() override { finish(); }
+  ProgressDisplay(const ProgressDisplay&) = delete;
+  ProgressDisplay& operator=(const ProgressDisplay&) = delete;
+
+  void onEvent(const cipher::ProgressEvent& event) override {
+    const std::string text = cipher::describe(event);
+    if (!terminal_) {
+      spdlog::info("{}", text);
+      return;
+    }
+    const bool keep = std::holds_alternative<cipher::events::PhaseFinished>(event) ||
+                      std::holds_alternative<cipher::events::FallbackEntered>(event) ||
+                      std::holds_alternative<cipher::events::MapfSolved>(event) ||
+                      std::holds_alternative<cipher::events::ConflictsFound>(event) ||
+                      std::holds_alternative<cipher::events::PlanValidated>(event);
+    std::string line = text.substr(0, 110);
+    line.resize(std::max(line.size(), width_), ' ');
+    fmt::print(stderr, "\r{}", line);
+    width_ = keep ? 0 : text.substr(0, 110).size();
+    if (keep) fmt::print(stderr, "\n");
+    std::fflush(stderr);
+  }
+
+  void finish() {
+    if (terminal_ && width_ > 0) fmt::print(stderr, "\n");
+    width_ = 0;
+  }
+
+ private:
+  bool terminal_;
+  std::size_t width_ = 0;
 };
 
 double straightLineSum(const cipher::Problem& problem) {
@@ -86,7 +122,7 @@ int runPlan(const PlanArgs& args) {
   }
   std::signal(SIGINT, onInterrupt);
   std::signal(SIGTERM, onInterrupt);
-  LogObserver observer;
+  ProgressDisplay observer(isatty(fileno(stderr)) != 0);
   spdlog::info("planning {} robots with {} (time limit {} s, seed {})", problem.robots.size(),
                request.planner, request.timeLimitS, request.seed);
   const cipher::Plan plan =
