@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <queue>
+#include <random>
 
 #include "cipher/baselines/time_parameterization.hpp"
 #include "cipher/geometry/geometry.hpp"
@@ -37,6 +39,99 @@ double minimumSeparation(const Trajectory& a, const Trajectory& b) {
     best = std::min(best, geometry::closestApproach(at(a, k), at(a, k + 1), at(b, k), at(b, k + 1)).distance);
   }
   return best;
+}
+
+// The search as first written (closed set on expansion, duplicate queue entries, a scan of every
+// other robot per step): the fast search must return exactly the same schedules.
+std::optional<std::vector<std::size_t>> referenceSchedule(const std::vector<Eigen::Vector2d>& p,
+                                                          double radius,
+                                                          const std::vector<MovingDisk>& others,
+                                                          const VelocityTuningOptions& options) {
+  auto at = [](const Trajectory& t, std::size_t k) -> Eigen::Vector2d {
+    return t.states[std::min(k, t.states.size() - 1)].head<2>();
+  };
+  auto safe = [&](std::size_t a, std::size_t b, std::size_t k) {
+    for (const MovingDisk& o : others) {
+      const Eigen::Vector2d o0 = at(*o.trajectory, k);
+      const Eigen::Vector2d o1 = at(*o.trajectory, k + 1);
+      const double contact = radius + o.radius;
+      const geometry::ClosestApproach c = geometry::closestApproach(p[a], p[b], o0, o1);
+      if (c.distance >= contact + options.clearance) continue;
+      if (c.distance >= contact + 1e-9 && c.distance >= (p[a] - o0).norm() - 1e-12) continue;
+      return false;
+    }
+    return true;
+  };
+  const std::size_t m = p.size();
+  std::size_t horizon = 0;
+  for (const MovingDisk& o : others) horizon = std::max(horizon, o.trajectory->states.size());
+  std::size_t freeFrom = 0;
+  for (std::size_t k = horizon + 1; k-- > 0;) {
+    if (!safe(m - 1, m - 1, k)) {
+      freeFrom = k + 1;
+      break;
+    }
+  }
+  const std::size_t kMax = freeFrom + static_cast<std::size_t>(options.horizonFactor) * m + 100;
+  std::vector<bool> closed(m * (kMax + 1), false);
+  struct Node {
+    std::size_t sample, step;
+    std::int64_t parent;
+  };
+  std::vector<Node> nodes;
+  using Entry = std::pair<std::pair<double, std::int64_t>, std::size_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  auto push = [&](std::size_t sample, std::size_t step, std::int64_t parent) {
+    nodes.push_back({sample, step, parent});
+    const double f =
+        static_cast<double>(step) + options.heuristicWeight * static_cast<double>(m - 1 - sample);
+    open.push({{f, -static_cast<std::int64_t>(sample)}, nodes.size() - 1});
+  };
+  push(0, 0, -1);
+  while (!open.empty()) {
+    const std::size_t index = open.top().second;
+    open.pop();
+    const Node node = nodes[index];
+    if (closed[node.step * m + node.sample]) continue;
+    closed[node.step * m + node.sample] = true;
+    if (node.sample == m - 1 && node.step >= freeFrom) {
+      std::vector<std::size_t> schedule;
+      for (auto i = static_cast<std::int64_t>(index); i >= 0; i = nodes[static_cast<std::size_t>(i)].parent) {
+        schedule.push_back(nodes[static_cast<std::size_t>(i)].sample);
+      }
+      std::reverse(schedule.begin(), schedule.end());
+      return schedule;
+    }
+    if (node.step >= kMax) continue;
+    for (int delta : {1, 0, -1}) {
+      if (delta < 0 && node.sample == 0) continue;
+      const std::size_t to = delta > 0 ? node.sample + 1 : (delta == 0 ? node.sample : node.sample - 1);
+      if (to >= m || closed[(node.step + 1) * m + to]) continue;
+      if (safe(node.sample, to, node.step)) push(to, node.step + 1, static_cast<std::int64_t>(index));
+    }
+  }
+  return std::nullopt;
+}
+
+// A robot that goes along a random polyline, sometimes pausing, sometimes backing up a little.
+Trajectory wanderer(std::mt19937& rng, double size) {
+  std::uniform_real_distribution<double> coordinate(0.0, size);
+  std::uniform_int_distribution<int> pause(0, 40);
+  std::vector<Eigen::Vector2d> polyline;
+  for (int v = 0; v < 4; ++v) polyline.emplace_back(coordinate(rng), coordinate(rng));
+  const auto points = discretizePolyline(polyline, kStep * 0.9);
+  Trajectory t;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    t.states.push_back(Eigen::Vector3d(points[i].x(), points[i].y(), 0.0));
+    if (i % 37 == 5) {
+      for (int w = pause(rng); w > 0; --w) t.states.push_back(t.states.back());
+    }
+    if (i % 53 == 11 && i >= 2) {
+      t.states.push_back(Eigen::Vector3d(points[i - 1].x(), points[i - 1].y(), 0.0));
+      t.states.push_back(Eigen::Vector3d(points[i].x(), points[i].y(), 0.0));
+    }
+  }
+  return t;
 }
 
 TEST(DiscretizePolyline, KeepsEveryVertexAndNeverStepsTooFar) {
@@ -103,6 +198,63 @@ TEST(TuneVelocity, FailsWhenARobotRestsOnThePathForEver) {
   EXPECT_FALSE(tuneVelocity(samples, kRadius, Eigen::Vector3d(2.0, 0.0, 0.0), 2, others, options,
                             StopCondition::after(5.0))
                    .has_value());
+}
+
+TEST(TuneVelocity, MatchesTheReferenceSearchExactly) {
+  // Crowded random scenes, several weights and clearances: the same schedule as the plain search
+  // (so also the same arrival times), and never closer than the radii to anybody.
+  std::mt19937 rng(12345);
+  std::uniform_real_distribution<double> coordinate(0.0, 8.0);
+  int solved = 0;
+  int waited = 0;
+  for (int scene = 0; scene < 24; ++scene) {
+    std::vector<Trajectory> trajectories;
+    trajectories.reserve(6);
+    for (int o = 0; o < 6; ++o) trajectories.push_back(wanderer(rng, 8.0));
+    std::vector<MovingDisk> others;
+    for (const Trajectory& t : trajectories) others.push_back({&t, kRadius * (0.5 + 0.1 * (scene % 5))});
+    const std::vector<Eigen::Vector2d> polyline = {{coordinate(rng), coordinate(rng)},
+                                                   {coordinate(rng), coordinate(rng)},
+                                                   {coordinate(rng), coordinate(rng)}};
+    const auto samples = discretizePolyline(polyline, kStep);
+    VelocityTuningOptions options;
+    options.clearance = scene % 3 == 0 ? 0.0 : 0.05;
+    options.heuristicWeight = scene % 4 == 3 ? 2.0 : 1.0;
+    options.horizonFactor = 2;
+    const auto expected = referenceSchedule(samples, kRadius * 0.5, others, options);
+    const auto t =
+        tuneVelocity(samples, kRadius * 0.5, Eigen::Vector3d(polyline[0].x(), polyline[0].y(), 0.0), 2,
+                     others, options, StopCondition::after(30.0));
+    ASSERT_EQ(expected.has_value(), t.has_value()) << "scene " << scene;
+    if (!t) continue;
+    ++solved;
+    ASSERT_EQ(t->states.size(), expected->size()) << "scene " << scene;
+    for (std::size_t k = 0; k < expected->size(); ++k) {
+      ASSERT_EQ(Eigen::Vector2d(t->states[k].head<2>()), samples[(*expected)[k]])
+          << "scene " << scene << " step " << k;
+    }
+    if (t->states.size() > samples.size()) ++waited;
+    for (const MovingDisk& o : others) {
+      EXPECT_GE(minimumSeparation(*t, *o.trajectory), kRadius * 0.5 + o.radius - 1e-9) << "scene " << scene;
+    }
+  }
+  EXPECT_GE(solved, 12);
+  EXPECT_GE(waited, 4);  // the scenes do make robots wait, so the comparison means something
+}
+
+TEST(TuneVelocity, HeavierHeuristicStillAvoidsEverybody) {
+  const Trajectory crossing = straightLine({5.0, -3.0}, {5.0, 3.0});
+  const Trajectory back = straightLine({6.0, 3.0}, {6.0, -3.0});
+  const auto samples = discretizePolyline({{2.0, 0.0}, {8.0, 0.0}}, kStep);
+  const std::vector<MovingDisk> others = {{&crossing, kRadius}, {&back, kRadius}};
+  VelocityTuningOptions options;
+  options.heuristicWeight = 2.0;
+  const auto t = tuneVelocity(samples, kRadius, Eigen::Vector3d(2.0, 0.0, 0.0), 2, others, options,
+                              StopCondition::after(5.0));
+  ASSERT_TRUE(t.has_value());
+  EXPECT_GE(minimumSeparation(*t, crossing), 2 * kRadius);
+  EXPECT_GE(minimumSeparation(*t, back), 2 * kRadius);
+  EXPECT_EQ(Eigen::Vector2d(t->states.back().head<2>()), samples.back());
 }
 
 TEST(TuneVelocity, HonoursTheStopCondition) {

@@ -1,8 +1,10 @@
 #include "cipher/baselines/time_parameterization.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <queue>
+#include <cstdint>
+#include <limits>
 
 #include "cipher/geometry/geometry.hpp"
 
@@ -27,107 +29,351 @@ std::vector<Eigen::Vector2d> discretizePolyline(const std::vector<Eigen::Vector2
 
 namespace {
 
-Eigen::Vector2d positionAtStep(const Trajectory& t, std::size_t k) {
-  return t.states[std::min(k, t.states.size() - 1)].head<2>();
-}
+// Positions of one other robot, step by step; it rests at the last one for ever.
+struct OtherTrack {
+  std::vector<Eigen::Vector2d> positions;
+  double radius = 0.0;
+  Eigen::Vector2d at(std::size_t k) const { return positions[std::min(k, positions.size() - 1)]; }
+};
+
+// Steps [begin, end] during which robot `other` may be within reach of one path sample.
+struct NearInterval {
+  std::size_t other;
+  std::size_t begin;
+  std::size_t end;
+};
+
+constexpr std::size_t kForever = std::numeric_limits<std::size_t>::max();
 
 class SpaceTimeSearch {
  public:
   SpaceTimeSearch(const std::vector<Eigen::Vector2d>& samples, double radius,
                   const std::vector<MovingDisk>& others, const VelocityTuningOptions& options)
-      : p_(samples), radius_(radius), others_(others), options_(options) {}
+      : p_(samples), radius_(radius), options_(options) {
+    tracks_.reserve(others.size());
+    for (const MovingDisk& o : others) {
+      if (o.trajectory == nullptr || o.trajectory->states.empty()) continue;
+      OtherTrack track;
+      track.radius = o.radius;
+      track.positions.reserve(o.trajectory->states.size());
+      for (const Eigen::VectorXd& s : o.trajectory->states) track.positions.push_back(s.head<2>());
+      horizon_ = std::max(horizon_, o.trajectory->states.size());
+      tracks_.push_back(std::move(track));
+    }
+    buildNearLists();
+  }
 
   // Moving from sample a to sample b during step k -> k+1 touches nobody.
   bool safe(std::size_t a, std::size_t b, std::size_t k) const {
-    const double ownStep = (p_[b] - p_[a]).norm();
-    for (const MovingDisk& o : others_) {
-      const Eigen::Vector2d o0 = positionAtStep(*o.trajectory, k);
-      const Eigen::Vector2d o1 = positionAtStep(*o.trajectory, k + 1);
-      const double contact = radius_ + o.radius;
-      // Broad phase: two points that start this far apart cannot close the gap within one step.
-      const double reach = contact + options_.clearance + ownStep + (o1 - o0).norm();
-      if ((p_[a] - o0).squaredNorm() > reach * reach) continue;
-      const geometry::ClosestApproach c = geometry::closestApproach(p_[a], p_[b], o0, o1);
-      if (c.distance >= contact + options_.clearance) continue;
-      // Inside the clearance band but not touching: allowed only while separating (two robots
-      // that start closer than the clearance must still be able to leave).
-      const double startDistance = (p_[a] - o0).norm();
-      if (c.distance >= contact + 1e-9 && c.distance >= startDistance - 1e-12) continue;
-      return false;
+    for (const NearInterval& near : near_[a]) {
+      if (k < near.begin || k > near.end) continue;
+      if (!safeAgainst(tracks_[near.other], a, b, k)) return false;
     }
     return true;
   }
 
   // First step from which resting at the last sample is safe for ever.
   std::size_t goalFreeFrom() const {
-    std::size_t horizon = 0;
-    for (const MovingDisk& o : others_) horizon = std::max(horizon, o.trajectory->states.size());
     const std::size_t last = p_.size() - 1;
-    for (std::size_t k = horizon + 1; k-- > 0;) {
+    for (std::size_t k = horizon_ + 1; k-- > 0;) {
       if (!safe(last, last, k)) return k + 1;
     }
     return 0;
   }
 
   std::optional<std::vector<std::size_t>> run(const StopCondition& stop) {
+    // With weight 1, f = step + samples to go is an integer that never decreases along an edge
+    // (advance: same f, wait: +1, back up: +2), so a bucket queue gives the same order as a heap.
+    if (options_.heuristicWeight == 1.0) {
+      BucketQueue open(p_.size());
+      return search(open, stop);
+    }
+    HeapQueue open(p_.size(), options_.heuristicWeight);
+    return search(open, stop);
+  }
+
+ private:
+  // Both queues hold (sample, step) states and pop them in (f, -sample) order: lowest (weighted)
+  // arrival-time estimate first, then the one farthest along. No state is queued twice, and f
+  // and sample determine the step, so that order is total.
+  struct State {
+    std::size_t sample;
+    std::size_t step;
+  };
+
+  class HeapQueue {
+   public:
+    HeapQueue(std::size_t m, double weight) : m_(m), weight_(weight) { heap_.reserve(4 * m); }
+    bool empty() const { return heap_.empty(); }
+    void push(std::size_t sample, std::size_t step) {
+      const double f = static_cast<double>(step) + weight_ * static_cast<double>(m_ - 1 - sample);
+      heap_.push_back({f, sample, step});
+      std::push_heap(heap_.begin(), heap_.end(), later);
+    }
+    State pop() {
+      std::pop_heap(heap_.begin(), heap_.end(), later);
+      const State s{heap_.back().sample, heap_.back().step};
+      heap_.pop_back();
+      return s;
+    }
+
+   private:
+    struct Entry {
+      double f;
+      std::size_t sample;
+      std::size_t step;
+    };
+    static bool later(const Entry& x, const Entry& y) {
+      if (x.f != y.f) return x.f > y.f;
+      if (x.sample != y.sample) return x.sample < y.sample;
+      return x.step > y.step;
+    }
+    std::size_t m_;
+    double weight_;
+    std::vector<Entry> heap_;
+  };
+
+  // Weight 1: f = step + samples to go. Pushes only ever go to the current f, f + 1 or f + 2, so
+  // three buckets suffice. A bucket holds distinct samples, as a bit set; the largest is popped
+  // first.
+  class BucketQueue {
+   public:
+    explicit BucketQueue(std::size_t m) : m_(m) {
+      for (std::vector<std::uint64_t>& b : bits_) b.assign((m + 63) / 64, 0);
+    }
+    bool empty() const { return size_ == 0; }
+    void push(std::size_t sample, std::size_t step) {
+      const std::size_t f = step + (m_ - 1 - sample);
+      if (!started_) {
+        current_ = f;
+        started_ = true;
+      }
+      const std::size_t b = f % 3;
+      bits_[b][sample / 64] |= std::uint64_t{1} << (sample % 64);
+      top_[b] = std::max(top_[b], sample / 64);
+      ++count_[b];
+      ++size_;
+    }
+    State pop() {
+      while (count_[current_ % 3] == 0) ++current_;
+      const std::size_t b = current_ % 3;
+      std::vector<std::uint64_t>& bits = bits_[b];
+      std::size_t word = top_[b];
+      while (bits[word] == 0) --word;
+      const std::size_t sample = 64 * word + highestBit(bits[word]);
+      bits[word] &= ~(std::uint64_t{1} << (sample % 64));
+      top_[b] = --count_[b] == 0 ? 0 : word;
+      --size_;
+      return {sample, current_ + sample - (m_ - 1)};
+    }
+
+   private:
+    static std::size_t highestBit(std::uint64_t word) {
+      std::size_t bit = 0;
+      for (std::size_t shift = 32; shift > 0; shift /= 2) {
+        if ((word >> shift) != 0) {
+          word >>= shift;
+          bit += shift;
+        }
+      }
+      return bit;
+    }
+    std::size_t m_;
+    std::size_t current_ = 0;
+    std::size_t size_ = 0;
+    bool started_ = false;
+    std::array<std::vector<std::uint64_t>, 3> bits_;
+    std::array<std::size_t, 3> top_{};
+    std::array<std::size_t, 3> count_{};
+  };
+
+  // How each queued state was reached (2 bits per state, one row of samples per step; rows are
+  // added as the search reaches new steps, so the unused part of the horizon costs nothing).
+  class Arrivals {
+   public:
+    enum Move : std::uint64_t { kUnseen = 0, kAdvanced = 1, kWaited = 2, kBackedUp = 3 };
+    Arrivals(std::size_t m, std::size_t maxStep) : words_((2 * m + 63) / 64) {
+      bits_.reserve(words_ * (maxStep + 1));
+    }
+    Move at(std::size_t step, std::size_t sample) const {
+      const std::size_t word = step * words_ + sample / 32;
+      if (word >= bits_.size()) return kUnseen;
+      return static_cast<Move>((bits_[word] >> (2 * (sample % 32))) & 3U);
+    }
+    void set(std::size_t step, std::size_t sample, Move move) {
+      const std::size_t word = step * words_ + sample / 32;
+      if (word >= bits_.size()) bits_.resize((step + 1) * words_, 0);
+      bits_[word] |= static_cast<std::uint64_t>(move) << (2 * (sample % 32));
+    }
+
+   private:
+    std::size_t words_;
+    std::vector<std::uint64_t> bits_;
+  };
+
+  template <class Queue>
+  std::optional<std::vector<std::size_t>> search(Queue& open, const StopCondition& stop) const {
     const std::size_t m = p_.size();
     const std::size_t freeFrom = goalFreeFrom();
     const std::size_t kMax = freeFrom + static_cast<std::size_t>(options_.horizonFactor) * m + 100;
-    std::vector<bool> closed(m * (kMax + 1), false);
-    struct Node {
-      std::size_t sample;
-      std::size_t step;
-      std::int64_t parent;
-    };
-    std::vector<Node> nodes;
-    nodes.reserve(4 * m);
-    // (f, -sample) ordering: lowest (weighted) arrival-time estimate first, then the node farthest
-    // along.
-    using Entry = std::pair<std::pair<double, std::int64_t>, std::size_t>;
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-    auto push = [&](std::size_t sample, std::size_t step, std::int64_t parent) {
-      nodes.push_back({sample, step, parent});
-      const double f =
-          static_cast<double>(step) + options_.heuristicWeight * static_cast<double>(m - 1 - sample);
-      open.push({{f, -static_cast<std::int64_t>(sample)}, nodes.size() - 1});
-    };
-    push(0, 0, -1);
+    // The first copy of a state to be queued is always expanded before any later one (same
+    // priority, and ties went by queue order), so a state is marked when first queued and never
+    // queued again: the search expands exactly the states, with the same parents, that a search
+    // with a closed set and duplicate queue entries would.
+    Arrivals arrivals(m, kMax);
+    arrivals.set(0, 0, Arrivals::kWaited);
+    open.push(0, 0);
     std::size_t polls = 0;
     while (!open.empty()) {
       if ((++polls & 1023U) == 0 && stop.shouldStop()) return std::nullopt;
-      const std::size_t index = open.top().second;
-      open.pop();
-      const Node node = nodes[index];
-      const std::size_t key = node.step * m + node.sample;
-      if (closed[key]) continue;
-      closed[key] = true;
-      if (node.sample == m - 1 && node.step >= freeFrom) {
-        std::vector<std::size_t> schedule;
-        for (std::int64_t i = static_cast<std::int64_t>(index); i >= 0;
-             i = nodes[static_cast<std::size_t>(i)].parent) {
-          schedule.push_back(nodes[static_cast<std::size_t>(i)].sample);
+      const State s = open.pop();
+      if (s.sample == m - 1 && s.step >= freeFrom) {
+        std::vector<std::size_t> schedule(s.step + 1);
+        std::size_t sample = s.sample;
+        for (std::size_t k = s.step + 1; k-- > 0;) {
+          schedule[k] = sample;
+          if (k == 0) break;
+          const Arrivals::Move move = arrivals.at(k, sample);
+          if (move == Arrivals::kAdvanced) {
+            --sample;
+          } else if (move == Arrivals::kBackedUp) {
+            ++sample;
+          }
         }
-        std::reverse(schedule.begin(), schedule.end());
         return schedule;
       }
-      if (node.step >= kMax) continue;
-      const std::size_t next = node.step + 1;
+      if (s.step >= kMax) continue;
+      const std::size_t next = s.step + 1;
       for (int delta : {1, 0, -1}) {
-        if (delta < 0 && node.sample == 0) continue;
-        const std::size_t to = delta > 0 ? node.sample + 1 : (delta == 0 ? node.sample : node.sample - 1);
-        if (to >= m || closed[next * m + to]) continue;
-        if (!safe(node.sample, to, node.step)) continue;
-        push(to, next, static_cast<std::int64_t>(index));
+        if (delta < 0 && s.sample == 0) continue;
+        const std::size_t to = delta > 0 ? s.sample + 1 : (delta == 0 ? s.sample : s.sample - 1);
+        if (to >= m || arrivals.at(next, to) != Arrivals::kUnseen) continue;
+        if (!safe(s.sample, to, s.step)) continue;
+        arrivals.set(
+            next, to,
+            delta > 0 ? Arrivals::kAdvanced : (delta == 0 ? Arrivals::kWaited : Arrivals::kBackedUp));
+        open.push(to, next);
       }
     }
     return std::nullopt;
   }
 
- private:
+  // The exact test of one step against one other robot.
+  bool safeAgainst(const OtherTrack& o, std::size_t a, std::size_t b, std::size_t k) const {
+    const double ownStep = (p_[b] - p_[a]).norm();
+    const Eigen::Vector2d o0 = o.at(k);
+    const Eigen::Vector2d o1 = o.at(k + 1);
+    const double contact = radius_ + o.radius;
+    // Broad phase: two points that start this far apart cannot close the gap within one step.
+    const double reach = contact + options_.clearance + ownStep + (o1 - o0).norm();
+    if ((p_[a] - o0).squaredNorm() > reach * reach) return true;
+    const geometry::ClosestApproach c = geometry::closestApproach(p_[a], p_[b], o0, o1);
+    if (c.distance >= contact + options_.clearance) return true;
+    // Inside the clearance band but not touching: allowed only while separating (two robots
+    // that start closer than the clearance must still be able to leave).
+    const double startDistance = (p_[a] - o0).norm();
+    return c.distance >= contact + 1e-9 && c.distance >= startDistance - 1e-12;
+  }
+
+  // For every path sample, the steps during which each other robot is close enough to it that
+  // the exact test could fail: beyond the reach of the broad phase above (own step and the other
+  // robot's step bounded by their largest), a robot never matters, so safe() skips it.
+  void buildNearLists() {
+    const std::size_t m = p_.size();
+    near_.assign(m, {});
+    if (tracks_.empty() || m == 0) return;
+    double ownMax = 0.0;
+    for (std::size_t i = 1; i < m; ++i) ownMax = std::max(ownMax, (p_[i] - p_[i - 1]).norm());
+    std::vector<double> reach(tracks_.size());
+    double cell = 0.0;
+    for (std::size_t j = 0; j < tracks_.size(); ++j) {
+      const OtherTrack& o = tracks_[j];
+      double otherMax = 0.0;
+      for (std::size_t k = 1; k < o.positions.size(); ++k) {
+        otherMax = std::max(otherMax, (o.positions[k] - o.positions[k - 1]).norm());
+      }
+      // A little slack so rounding can never make the filter stricter than the exact test.
+      reach[j] = (radius_ + o.radius + options_.clearance + ownMax + otherMax) * (1.0 + 1e-6) + 1e-6;
+      cell = std::max(cell, reach[j]);
+    }
+    // Uniform grid over the samples, cells at least as large as any reach (so a query touches at
+    // most 3 x 3 cells), and not too many of them.
+    Eigen::Vector2d lo = p_.front();
+    Eigen::Vector2d hi = p_.front();
+    for (const Eigen::Vector2d& q : p_) {
+      lo = lo.cwiseMin(q);
+      hi = hi.cwiseMax(q);
+    }
+    constexpr double kMaxCellsPerSide = 1024.0;
+    cell = std::max({cell, (hi.x() - lo.x()) / kMaxCellsPerSide, (hi.y() - lo.y()) / kMaxCellsPerSide, 1e-9});
+    const auto nx = static_cast<std::int64_t>(std::floor((hi.x() - lo.x()) / cell)) + 1;
+    const auto ny = static_cast<std::int64_t>(std::floor((hi.y() - lo.y()) / cell)) + 1;
+    auto cellOf = [&](double v, double origin, std::int64_t n) {
+      return std::clamp(static_cast<std::int64_t>(std::floor((v - origin) / cell)), std::int64_t{-1}, n);
+    };
+    std::vector<std::size_t> cellStart(static_cast<std::size_t>(nx * ny) + 1, 0);
+    std::vector<std::size_t> sampleCell(m);
+    for (std::size_t i = 0; i < m; ++i) {
+      sampleCell[i] = static_cast<std::size_t>(cellOf(p_[i].y(), lo.y(), ny - 1) * nx +
+                                               cellOf(p_[i].x(), lo.x(), nx - 1));
+      ++cellStart[sampleCell[i] + 1];
+    }
+    for (std::size_t c = 1; c < cellStart.size(); ++c) cellStart[c] += cellStart[c - 1];
+    std::vector<std::size_t> cellSamples(m);
+    {
+      std::vector<std::size_t> fill(cellStart.begin(), cellStart.end() - 1);
+      for (std::size_t i = 0; i < m; ++i) cellSamples[fill[sampleCell[i]]++] = i;
+    }
+    std::vector<std::size_t> lastStep(m, kForever);
+    for (std::size_t j = 0; j < tracks_.size(); ++j) {
+      const OtherTrack& o = tracks_[j];
+      const double r2 = reach[j] * reach[j];
+      std::fill(lastStep.begin(), lastStep.end(), kForever);
+      const std::size_t steps = o.positions.size();
+      std::vector<std::size_t> previous;  // the samples near the position of the step before
+      for (std::size_t k = 0; k < steps; ++k) {
+        const Eigen::Vector2d& q = o.positions[k];
+        // The last position stands for every step after it too.
+        const std::size_t end = k + 1 == steps ? kForever : k;
+        if (k > 0 && q == o.positions[k - 1]) {
+          // Waiting: the same samples are near, and their intervals go on.
+          for (std::size_t i : previous) {
+            near_[i].back().end = end;
+            lastStep[i] = k;
+          }
+          continue;
+        }
+        previous.clear();
+        const std::int64_t x0 = cellOf(q.x() - reach[j], lo.x(), nx);
+        const std::int64_t x1 = cellOf(q.x() + reach[j], lo.x(), nx);
+        const std::int64_t y0 = cellOf(q.y() - reach[j], lo.y(), ny);
+        const std::int64_t y1 = cellOf(q.y() + reach[j], lo.y(), ny);
+        for (std::int64_t y = std::max<std::int64_t>(y0, 0); y <= std::min(y1, ny - 1); ++y) {
+          for (std::int64_t x = std::max<std::int64_t>(x0, 0); x <= std::min(x1, nx - 1); ++x) {
+            const auto c = static_cast<std::size_t>(y * nx + x);
+            for (std::size_t s = cellStart[c]; s < cellStart[c + 1]; ++s) {
+              const std::size_t i = cellSamples[s];
+              if ((p_[i] - q).squaredNorm() > r2) continue;
+              previous.push_back(i);
+              if (lastStep[i] != kForever && lastStep[i] + 1 == k) {
+                near_[i].back().end = end;
+              } else {
+                near_[i].push_back({j, k, end});
+              }
+              lastStep[i] = k;
+            }
+          }
+        }
+      }
+    }
+  }
+
   const std::vector<Eigen::Vector2d>& p_;
   double radius_;
-  const std::vector<MovingDisk>& others_;
   VelocityTuningOptions options_;
+  std::vector<OtherTrack> tracks_;
+  std::size_t horizon_ = 0;
+  std::vector<std::vector<NearInterval>> near_;
 };
 
 }  // namespace
