@@ -226,6 +226,7 @@ class SpaceTimeSearch {
     std::size_t polls = 0;
     while (!open.empty()) {
       if ((++polls & 1023U) == 0 && stop.shouldStop()) return std::nullopt;
+      if (options_.maxExpansions != 0 && polls > options_.maxExpansions) return std::nullopt;
       const State s = open.pop();
       if (s.sample == m - 1 && s.step >= freeFrom) {
         std::vector<std::size_t> schedule(s.step + 1);

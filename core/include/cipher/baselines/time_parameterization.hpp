@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <optional>
 #include <vector>
 
@@ -26,6 +27,9 @@ struct VelocityTuningOptions {
   /// Weight of the distance-to-go in the search's priority: 1 finds the earliest arrival, more
   /// trades arrival time for far fewer expansions.
   double heuristicWeight = 1.0;
+  /// Give up after this many expanded states (0 = no limit). A count, not a time, so that a
+  /// bounded search still gives the same answer on every machine.
+  std::size_t maxExpansions = 0;
 };
 
 /// Space-time search along a fixed path (samples at most v_max * dt apart): at each time step the
