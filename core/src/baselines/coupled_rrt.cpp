@@ -109,13 +109,10 @@ PlannerOutput CoupledRrtPlanner::solve(const Problem& problem, const PlanningCon
     planner->setProblemDefinition(pdef);
     planner->setup();
     const ob::PlannerStatus status = planner->solve(omplx::toOmpl(context.stop));
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const double seconds = secondsSince(started);
     if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) {
       context.emit(events::PhaseFinished{"coupled-rrt", seconds, false});
-      const StopReason why = context.stop.reason();
-      out.status = why == StopReason::Cancelled  ? PlanStatus::Cancelled
-                   : why == StopReason::Deadline ? PlanStatus::Timeout
-                                                 : PlanStatus::Failed;
+      out.status = statusFor(context.stop.reason());
       out.reason =
           fmt::format("RRT-Connect in the {}-dimensional composite space found no exact solution ({})", 2 * n,
                       status.asString());
@@ -126,7 +123,7 @@ PlannerOutput CoupledRrtPlanner::solve(const Problem& problem, const PlanningCon
     simplifier.simplify(path, omplx::toOmpl(context.stop.withBudget(settings_.simplifyTime)));
     waypoints = omplx::pathStates(path, 2 * n);
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const double seconds = secondsSince(started);
   context.emit(events::PhaseFinished{"coupled-rrt", seconds, true});
 
   out.trajectories = timeParameterize(problem, waypoints, settings_.dt);

@@ -105,8 +105,7 @@ PlannerOutput planPrioritized(const Problem& problem, const PlanningContext& con
         const auto samples = discretizePolyline(*path, r.type->maxSpeed * settings.dt * (1.0 - 1e-9));
         trajectory = tuneVelocity(samples, r.radius(), r.start, r.type->yawIndex, placed, tuning, stop);
       }
-      const double seconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - robotStarted).count();
+      const double seconds = secondsSince(robotStarted);
       if (!trajectory) {
         if (stop.shouldStop()) break;
         failedAt = static_cast<int>(pos);
@@ -122,7 +121,7 @@ PlannerOutput planPrioritized(const Problem& problem, const PlanningContext& con
     }
     out.stats["restarts"] = attempt;
     if (stop.shouldStop()) {
-      out.status = stop.reason() == StopReason::Cancelled ? PlanStatus::Cancelled : PlanStatus::Timeout;
+      out.status = statusFor(stop.reason());
       out.reason = fmt::format("stopped after {} priority restarts; last failure: {}", attempt, lastFailure);
       return out;
     }

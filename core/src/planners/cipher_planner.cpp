@@ -32,10 +32,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
-
 std::uint64_t robotSeed(std::uint64_t seed, int round, int robot) {
   return seed * 6364136223846793005ULL + static_cast<std::uint64_t>(round) * 1442695040888963407ULL +
          static_cast<std::uint64_t>(robot);
@@ -452,10 +448,6 @@ struct Pipeline {
   }
 };
 
-PlanStatus stoppedStatus(const StopCondition& stop) {
-  return stop.reason() == StopReason::Cancelled ? PlanStatus::Cancelled : PlanStatus::Timeout;
-}
-
 }  // namespace
 
 PlannerOutput CipherPlanner::solve(const Problem& problem, const PlanningContext& context) {
@@ -485,12 +477,12 @@ PlannerOutput CipherPlanner::solve(const Problem& problem, const PlanningContext
   for (std::size_t i = 0; i < n && allPlanned; ++i) {
     const auto robotStarted = Clock::now();
     allPlanned = pipe.planAlone(static_cast<int>(i));
-    context.emit(events::RobotPlanned{static_cast<int>(i), since(robotStarted),
+    context.emit(events::RobotPlanned{static_cast<int>(i), secondsSince(robotStarted),
                                       pipe.trajectories[i].pathLength(), allPlanned});
   }
-  context.emit(events::PhaseFinished{"guided-planning", since(started), allPlanned});
+  context.emit(events::PhaseFinished{"guided-planning", secondsSince(started), allPlanned});
   if (context.stop.shouldStop()) {
-    out.status = stoppedStatus(context.stop);
+    out.status = statusFor(context.stop.reason());
     out.reason = "stopped during guided planning";
     return out;
   }
@@ -530,7 +522,7 @@ PlannerOutput CipherPlanner::solve(const Problem& problem, const PlanningContext
     out.stats["expansions"] = pipe.expansions;
     out.stats["escalations"] = pipe.escalated;
     resolved = conflicts.empty();
-    context.emit(events::PhaseFinished{"conflict-resolution", since(started), resolved});
+    context.emit(events::PhaseFinished{"conflict-resolution", secondsSince(started), resolved});
   }
   if (resolved) {
     out.status = PlanStatus::Solved;
@@ -538,7 +530,7 @@ PlannerOutput CipherPlanner::solve(const Problem& problem, const PlanningContext
     return out;
   }
   if (context.stop.shouldStop()) {
-    out.status = stoppedStatus(context.stop);
+    out.status = statusFor(context.stop.reason());
     out.reason = "stopped during conflict resolution";
     return out;
   }

@@ -18,9 +18,8 @@ PlannerOutput PpRgRrtPlanner::solve(const Problem& problem, const PlanningContex
       planPrioritized(problem, context, prioritized_, [&regions](int robot) -> const RegionGuide* {
         return &regions.guides[static_cast<std::size_t>(robot)];
       });
-  context.emit(events::PhaseFinished{
-      "guided-planning", std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(),
-      out.status == PlanStatus::Solved});
+  context.emit(
+      events::PhaseFinished{"guided-planning", secondsSince(started), out.status == PlanStatus::Solved});
   out.stats["mapf_solved"] = regions.mapf.solved ? 1.0 : 0.0;
   out.stats["mapf_sum_of_costs"] = regions.mapf.sumOfCosts;
   out.stats["mapf_high_level_nodes"] = static_cast<double>(regions.mapf.stats.highLevelExpanded);

@@ -19,10 +19,6 @@ void RegionSettings::declare(ParameterSet& params) {
 
 namespace {
 
-double seconds(std::chrono::steady_clock::time_point since) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-}
-
 // The leaf holding p, refined while it is blocked and may still be split: a start or goal is
 // always in free space, so a fine enough cell around it is free too.
 int freeCellAt(Decomposition& dec, const Eigen::Vector2d& p) {
@@ -58,7 +54,7 @@ RegionPlan planRegions(const Problem& problem, const RegionSettings& settings,
     plan.startCells[i] = dec.cellAt(problem.robots[i].startPosition());
     plan.goalCells[i] = dec.cellAt(problem.robots[i].goalPosition());
   }
-  context.emit(events::PhaseFinished{"decomposition", seconds(started), true});
+  context.emit(events::PhaseFinished{"decomposition", secondsSince(started), true});
 
   // Capacity: the configured value, raised so that robots sharing a start (or goal) cell fit.
   std::vector<int> capacity(static_cast<std::size_t>(dec.cellCount()), 0);
@@ -95,7 +91,7 @@ RegionPlan planRegions(const Problem& problem, const RegionSettings& settings,
   } else {
     plan.mapf.message = "a start or goal lies outside every cell";
   }
-  context.emit(events::PhaseFinished{"mapf", seconds(started), plan.mapf.solved});
+  context.emit(events::PhaseFinished{"mapf", secondsSince(started), plan.mapf.solved});
   if (plan.mapf.solved) {
     context.emit(events::Message{
         fmt::format("region MAPF solved: sum of costs {}, makespan {}, {} high-level nodes",

@@ -11,20 +11,6 @@
 
 namespace cipher {
 
-namespace {
-PlanStatus statusFor(StopReason reason) {
-  switch (reason) {
-    case StopReason::Cancelled:
-      return PlanStatus::Cancelled;
-    case StopReason::Deadline:
-      return PlanStatus::Timeout;
-    case StopReason::None:
-      break;
-  }
-  return PlanStatus::Failed;
-}
-}  // namespace
-
 Plan runPlanner(const Problem& problem, const PlanRequest& request, ProgressObserver* observer,
                 CancelToken cancel) {
   return runPlanner(problem, request, PlannerRegistry::builtin(), observer, std::move(cancel));
@@ -96,7 +82,7 @@ Plan runPlanner(const Problem& problem, const PlanRequest& request, const Planne
   if (plan.status == PlanStatus::Failed && context.stop.shouldStop() && output.status != PlanStatus::Solved) {
     plan.status = statusFor(context.stop.reason());
   }
-  plan.planningTimeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  plan.planningTimeS = secondsSince(started);
   return plan;
 }
 

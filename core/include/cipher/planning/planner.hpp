@@ -36,6 +36,19 @@ struct PlannerOutput {
   std::map<std::string, double> stats;  ///< copied into Plan::stats
 };
 
+/// The status of a run that `reason` stopped: Cancelled, Timeout, or Failed when nothing stopped it.
+inline PlanStatus statusFor(StopReason reason) {
+  switch (reason) {
+    case StopReason::Cancelled:
+      return PlanStatus::Cancelled;
+    case StopReason::Deadline:
+      return PlanStatus::Timeout;
+    case StopReason::None:
+      break;
+  }
+  return PlanStatus::Failed;
+}
+
 /// Contract shared by every planner (baselines, CIPHER, kinodynamic variants): declared
 /// parameters, then one solve() that polls `context.stop` and never throws for planning
 /// failures.

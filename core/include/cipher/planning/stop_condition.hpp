@@ -52,4 +52,9 @@ class StopCondition {
   CancelToken cancel_;
 };
 
+/// Wall-clock seconds since `start`, for timing phases and events.
+inline double secondsSince(StopCondition::Clock::time_point start) {
+  return std::chrono::duration<double>(StopCondition::Clock::now() - start).count();
+}
+
 }  // namespace cipher
