@@ -200,6 +200,31 @@ TEST(TuneVelocity, FailsWhenARobotRestsOnThePathForEver) {
                    .has_value());
 }
 
+TEST(TuneVelocity, PassesARobotThatComesToRestOnThePathOnlyIfItGetsThereFirst) {
+  // The blocker drives down onto (5, 0) and stays there. The robot needs about 60 steps to pass
+  // x = 5: it gets through when the blocker arrives at step 400 and not when it arrives at step 20.
+  // Both answers are the plain reference search's.
+  const auto samples = discretizePolyline({{2.0, 0.0}, {8.0, 0.0}}, kStep);
+  for (const std::size_t arrival : {std::size_t{20}, std::size_t{400}}) {
+    Trajectory blocker;
+    for (std::size_t k = 0; k <= arrival; ++k) {
+      const double y = 3.0 * (1.0 - static_cast<double>(k) / static_cast<double>(arrival));
+      blocker.states.push_back(Eigen::Vector3d(5.0, y, 0.0));
+    }
+    const std::vector<MovingDisk> others = {{&blocker, kRadius}};
+    VelocityTuningOptions options;
+    options.horizonFactor = 2;
+    const auto expected = referenceSchedule(samples, kRadius, others, options);
+    const auto t = tuneVelocity(samples, kRadius, Eigen::Vector3d(2.0, 0.0, 0.0), 2, others, options,
+                                StopCondition::after(30.0));
+    ASSERT_EQ(t.has_value(), arrival == 400) << "arrival " << arrival;
+    ASSERT_EQ(expected.has_value(), t.has_value());
+    if (!t) continue;
+    ASSERT_EQ(t->states.size(), expected->size());
+    EXPECT_GE(minimumSeparation(*t, blocker), 2 * kRadius);
+  }
+}
+
 TEST(TuneVelocity, MatchesTheReferenceSearchExactly) {
   // Crowded random scenes, several weights and clearances: the same schedule as the plain search
   // (so also the same arrival times), and never closer than the radii to anybody.
@@ -258,7 +283,11 @@ TEST(TuneVelocity, HeavierHeuristicStillAvoidsEverybody) {
 }
 
 TEST(TuneVelocity, HonoursTheStopCondition) {
-  const Trajectory blocker = stationary({5.0, 0.0});
+  // The blocker sits on the path for 50000 steps and then leaves: the search would have to
+  // expand millions of waiting states before it found the way through.
+  Trajectory blocker = stationary({5.0, 0.0});
+  blocker.states.resize(50000, blocker.states.front());
+  blocker.states.push_back(Eigen::Vector3d(5.0, 0.04, 0.0));
   const auto samples = discretizePolyline({{2.0, 0.0}, {8.0, 0.0}}, kStep);
   const std::vector<MovingDisk> others = {{&blocker, kRadius}};
   CancelToken cancel;

@@ -61,6 +61,7 @@ class SpaceTimeSearch {
       tracks_.push_back(std::move(track));
     }
     buildNearLists();
+    buildRestDeadlines();
   }
 
   // Moving from sample a to sample b during step k -> k+1 touches nobody.
@@ -220,6 +221,8 @@ class SpaceTimeSearch {
     // priority, and ties went by queue order), so a state is marked when first queued and never
     // queued again: the search expands exactly the states, with the same parents, that a search
     // with a closed set and duplicate queue entries would.
+    const std::vector<std::size_t> limit = deadlines(kMax);
+    if (limit[0] == 0) return std::nullopt;
     Arrivals arrivals(m, kMax);
     arrivals.set(0, 0, Arrivals::kWaited);
     open.push(0, 0);
@@ -248,7 +251,7 @@ class SpaceTimeSearch {
       for (int delta : {1, 0, -1}) {
         if (delta < 0 && s.sample == 0) continue;
         const std::size_t to = delta > 0 ? s.sample + 1 : (delta == 0 ? s.sample : s.sample - 1);
-        if (to >= m || arrivals.at(next, to) != Arrivals::kUnseen) continue;
+        if (to >= m || next >= limit[to] || arrivals.at(next, to) != Arrivals::kUnseen) continue;
         if (!safe(s.sample, to, s.step)) continue;
         arrivals.set(
             next, to,
@@ -257,6 +260,42 @@ class SpaceTimeSearch {
       }
     }
     return std::nullopt;
+  }
+
+  // A sample that another robot covers while it rests at its end (closer than the sum of radii)
+  // cannot be occupied from the step that robot comes to rest: every move out of it, waiting
+  // included, fails the exact test. The path's later samples must be passed before then, one per
+  // step at best.
+  void buildRestDeadlines() {
+    const std::size_t m = p_.size();
+    restDeadline_.assign(m, kForever);
+    for (const OtherTrack& o : tracks_) {
+      const Eigen::Vector2d& rest = o.positions.back();
+      std::size_t restsFrom = o.positions.size() - 1;
+      while (restsFrom > 0 && o.positions[restsFrom - 1] == rest) --restsFrom;
+      const double contact = radius_ + o.radius;
+      for (std::size_t i = 0; i < m; ++i) {
+        if ((p_[i] - rest).squaredNorm() < contact * contact) {
+          restDeadline_[i] = std::min(restDeadline_[i], restsFrom);
+        }
+      }
+    }
+  }
+
+  // First step from which a state at each sample can no longer reach the goal: it has to pass
+  // every later sample blocked by a resting robot before that robot rests, and it has to arrive
+  // by step kMax, one sample per step at best. Such states have no successor that could, and no
+  // goal among their descendants, so not queueing them changes no result: it only makes a search
+  // that is going to fail fail after the states that could still succeed, not after all of them.
+  std::vector<std::size_t> deadlines(std::size_t kMax) const {
+    const std::size_t m = p_.size();
+    std::vector<std::size_t> limit(m);
+    std::size_t next = kMax + 1;  // the goal sample may be reached at step kMax at the latest
+    for (std::size_t i = m; i-- > 0;) {
+      limit[i] = std::min(next, restDeadline_[i]);
+      next = limit[i] == 0 ? 0 : limit[i] - 1;
+    }
+    return limit;
   }
 
   // The exact test of one step against one other robot.
@@ -375,6 +414,7 @@ class SpaceTimeSearch {
   std::vector<OtherTrack> tracks_;
   std::size_t horizon_ = 0;
   std::vector<std::vector<NearInterval>> near_;
+  std::vector<std::size_t> restDeadline_;  ///< first step a resting robot blocks each sample
 };
 
 }  // namespace
