@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
 
 #include "cipher/geometry/geometry.hpp"
 
@@ -27,13 +28,31 @@ std::vector<Eigen::Vector2d> discretizePolyline(const std::vector<Eigen::Vector2
   return samples;
 }
 
+PositionTrack::PositionTrack(const Trajectory& trajectory) {
+  positions.reserve(trajectory.states.size());
+  for (const Eigen::VectorXd& s : trajectory.states) positions.push_back(s.head<2>());
+  if (positions.empty()) return;
+  lo = hi = positions.front();
+  for (std::size_t k = 1; k < positions.size(); ++k) {
+    lo = lo.cwiseMin(positions[k]);
+    hi = hi.cwiseMax(positions[k]);
+    maxStep = std::max(maxStep, (positions[k] - positions[k - 1]).norm());
+  }
+  restsFrom = positions.size() - 1;
+  while (restsFrom > 0 && positions[restsFrom - 1] == positions.back()) --restsFrom;
+}
+
 namespace {
 
-// Positions of one other robot, step by step; it rests at the last one for ever.
+// One other robot: its track (owned by the caller or by the search) and radius.
 struct OtherTrack {
-  std::vector<Eigen::Vector2d> positions;
+  const PositionTrack* track = nullptr;
   double radius = 0.0;
-  Eigen::Vector2d at(std::size_t k) const { return positions[std::min(k, positions.size() - 1)]; }
+  const std::vector<Eigen::Vector2d>& positions() const { return track->positions; }
+  Eigen::Vector2d at(std::size_t k) const {
+    const auto& p = track->positions;
+    return p[std::min(k, p.size() - 1)];
+  }
 };
 
 // Steps [begin, end] during which robot `other` may be within reach of one path sample.
@@ -52,13 +71,15 @@ class SpaceTimeSearch {
       : p_(samples), radius_(radius), options_(options) {
     tracks_.reserve(others.size());
     for (const MovingDisk& o : others) {
-      if (o.trajectory == nullptr || o.trajectory->states.empty()) continue;
-      OtherTrack track;
-      track.radius = o.radius;
-      track.positions.reserve(o.trajectory->states.size());
-      for (const Eigen::VectorXd& s : o.trajectory->states) track.positions.push_back(s.head<2>());
-      horizon_ = std::max(horizon_, o.trajectory->states.size());
-      tracks_.push_back(std::move(track));
+      const PositionTrack* track = o.track;
+      if (track == nullptr) {
+        if (o.trajectory == nullptr || o.trajectory->states.empty()) continue;
+        owned_.push_back(std::make_unique<PositionTrack>(*o.trajectory));
+        track = owned_.back().get();
+      }
+      if (track->positions.empty()) continue;
+      horizon_ = std::max(horizon_, track->positions.size());
+      tracks_.push_back({track, o.radius});
     }
     buildNearLists();
     buildRestDeadlines();
@@ -270,9 +291,8 @@ class SpaceTimeSearch {
     const std::size_t m = p_.size();
     restDeadline_.assign(m, kForever);
     for (const OtherTrack& o : tracks_) {
-      const Eigen::Vector2d& rest = o.positions.back();
-      std::size_t restsFrom = o.positions.size() - 1;
-      while (restsFrom > 0 && o.positions[restsFrom - 1] == rest) --restsFrom;
+      const Eigen::Vector2d& rest = o.positions().back();
+      const std::size_t restsFrom = o.track->restsFrom;
       const double contact = radius_ + o.radius;
       for (std::size_t i = 0; i < m; ++i) {
         if ((p_[i] - rest).squaredNorm() < contact * contact) {
@@ -328,12 +348,8 @@ class SpaceTimeSearch {
     double cell = 0.0;
     for (std::size_t j = 0; j < tracks_.size(); ++j) {
       const OtherTrack& o = tracks_[j];
-      double otherMax = 0.0;
-      for (std::size_t k = 1; k < o.positions.size(); ++k) {
-        otherMax = std::max(otherMax, (o.positions[k] - o.positions[k - 1]).norm());
-      }
       // A little slack so rounding can never make the filter stricter than the exact test.
-      reach[j] = (radius_ + o.radius + options_.clearance + ownMax + otherMax) * (1.0 + 1e-6) + 1e-6;
+      reach[j] = (radius_ + o.radius + options_.clearance + ownMax + o.track->maxStep) * (1.0 + 1e-6) + 1e-6;
       cell = std::max(cell, reach[j]);
     }
     // Uniform grid over the samples, cells at least as large as any reach (so a query touches at
@@ -368,14 +384,21 @@ class SpaceTimeSearch {
     for (std::size_t j = 0; j < tracks_.size(); ++j) {
       const OtherTrack& o = tracks_[j];
       const double r2 = reach[j] * reach[j];
+      // Positions farther than the reach from the samples' bounding box are near none of them.
+      const Eigen::Vector2d nearLo = lo.array() - reach[j];
+      const Eigen::Vector2d nearHi = hi.array() + reach[j];
+      if ((o.track->hi.array() < nearLo.array()).any() || (o.track->lo.array() > nearHi.array()).any()) {
+        continue;
+      }
       std::fill(lastStep.begin(), lastStep.end(), kForever);
-      const std::size_t steps = o.positions.size();
+      const std::vector<Eigen::Vector2d>& positions = o.positions();
+      const std::size_t steps = positions.size();
       std::vector<std::size_t> previous;  // the samples near the position of the step before
       for (std::size_t k = 0; k < steps; ++k) {
-        const Eigen::Vector2d& q = o.positions[k];
+        const Eigen::Vector2d& q = positions[k];
         // The last position stands for every step after it too.
         const std::size_t end = k + 1 == steps ? kForever : k;
-        if (k > 0 && q == o.positions[k - 1]) {
+        if (k > 0 && q == positions[k - 1]) {
           // Waiting: the same samples are near, and their intervals go on.
           for (std::size_t i : previous) {
             near_[i].back().end = end;
@@ -384,6 +407,7 @@ class SpaceTimeSearch {
           continue;
         }
         previous.clear();
+        if ((q.array() < nearLo.array()).any() || (q.array() > nearHi.array()).any()) continue;
         const std::int64_t x0 = cellOf(q.x() - reach[j], lo.x(), nx);
         const std::int64_t x1 = cellOf(q.x() + reach[j], lo.x(), nx);
         const std::int64_t y0 = cellOf(q.y() - reach[j], lo.y(), ny);
@@ -411,6 +435,7 @@ class SpaceTimeSearch {
   const std::vector<Eigen::Vector2d>& p_;
   double radius_;
   VelocityTuningOptions options_;
+  std::vector<std::unique_ptr<PositionTrack>> owned_;  ///< tracks of others given without one
   std::vector<OtherTrack> tracks_;
   std::size_t horizon_ = 0;
   std::vector<std::vector<NearInterval>> near_;

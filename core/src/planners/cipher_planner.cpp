@@ -54,6 +54,7 @@ struct Pipeline {
   StopCondition escalationStop;
   std::vector<std::vector<Eigen::Vector2d>> paths;
   std::vector<Trajectory> trajectories;
+  std::vector<PositionTrack> tracks;  ///< parallel to trajectories, kept current by setTrajectory
   std::vector<double> radii;
   int refinements = 0;
   int expansions = 0;
@@ -83,14 +84,22 @@ struct Pipeline {
     auto t = tuneVelocity(discretizePolyline(*path, maxStep(robot)), r.radius(), r.start, r.type->yawIndex,
                           {}, {}, context.stop);
     if (!t) return false;
-    trajectories[static_cast<std::size_t>(robot)] = std::move(*t);
+    setTrajectory(robot, std::move(*t));
     return true;
   }
+
+  // Every change of a trajectory goes through here, so that its position track stays current.
+  void setTrajectory(int robot, Trajectory t) {
+    trajectories[static_cast<std::size_t>(robot)] = std::move(t);
+    tracks[static_cast<std::size_t>(robot)] = PositionTrack(trajectories[static_cast<std::size_t>(robot)]);
+  }
+
+  MovingDisk movingDisk(std::size_t j) const { return {&trajectories[j], radii[j], &tracks[j]}; }
 
   std::vector<MovingDisk> othersThan(int robot) const {
     std::vector<MovingDisk> others;
     for (std::size_t j = 0; j < trajectories.size(); ++j) {
-      if (static_cast<int>(j) != robot) others.push_back({&trajectories[j], radii[j]});
+      if (static_cast<int>(j) != robot) others.push_back(movingDisk(j));
     }
     return others;
   }
@@ -99,6 +108,26 @@ struct Pipeline {
     ConflictQuery q;
     q.dt = settings.dt;
     return q;
+  }
+
+  // The conflicts after robots a and b (only they) changed: the other pairs' conflicts stay as
+  // they were, theirs are found again. The same list, in the same order, as findConflicts.
+  std::vector<Conflict> updatedConflicts(std::vector<Conflict> conflicts, int a, int b) const {
+    const auto involved = [a, b](const Conflict& c) {
+      return c.robotA == a || c.robotB == a || c.robotA == b || c.robotB == b;
+    };
+    conflicts.erase(std::remove_if(conflicts.begin(), conflicts.end(), involved), conflicts.end());
+    const auto pointers = trajectoryPointers(trajectories);
+    for (const Conflict& c : conflictsWith(a, pointers, radii, query())) conflicts.push_back(c);
+    for (const Conflict& c : conflictsWith(b, pointers, radii, query())) {
+      if (c.robotA != a && c.robotB != a) conflicts.push_back(c);
+    }
+    std::sort(conflicts.begin(), conflicts.end(), [](const Conflict& x, const Conflict& y) {
+      if (x.time != y.time) return x.time < y.time;
+      if (x.robotA != y.robotA) return x.robotA < y.robotA;
+      return x.robotB < y.robotB;
+    });
+    return conflicts;
   }
 
   bool conflictFree(int robot) const {
@@ -135,9 +164,9 @@ struct Pipeline {
     auto retimed = tuneVelocity(discretizePolyline(paths[static_cast<std::size_t>(robot)], maxStep(robot)),
                                 r.radius(), r.start, r.type->yawIndex, others, tuning, context.stop);
     if (retimed) {
-      trajectories[static_cast<std::size_t>(robot)] = std::move(*retimed);
+      setTrajectory(robot, std::move(*retimed));
       if (conflictFree(robot)) return true;
-      trajectories[static_cast<std::size_t>(robot)] = previous;
+      setTrajectory(robot, previous);
     }
     if (context.stop.shouldStop()) return false;
     const auto resting = restingDisks(robot);
@@ -148,12 +177,12 @@ struct Pipeline {
     auto rerouted = tuneVelocity(discretizePolyline(*path, maxStep(robot)), r.radius(), r.start,
                                  r.type->yawIndex, others, tuning, context.stop);
     if (!rerouted) return false;
-    trajectories[static_cast<std::size_t>(robot)] = std::move(*rerouted);
+    setTrajectory(robot, std::move(*rerouted));
     if (conflictFree(robot)) {
       paths[static_cast<std::size_t>(robot)] = std::move(*path);
       return true;
     }
-    trajectories[static_cast<std::size_t>(robot)] = std::move(previous);
+    setTrajectory(robot, std::move(previous));
     return false;
   }
 
@@ -382,7 +411,7 @@ struct Pipeline {
     tuning.maxExpansions = static_cast<std::size_t>(escalation.retimeExpansions);
     const auto restore = [&]() {
       for (std::size_t a = 0; a < windows.size(); ++a) {
-        trajectories[static_cast<std::size_t>(windows[a].robot)] = previous[a];
+        setTrajectory(windows[a].robot, previous[a]);
       }
     };
     // Re-time the agents one after another, each against everybody settled so far (robots not
@@ -405,12 +434,12 @@ struct Pipeline {
           for (std::size_t later = o; later < order.size(); ++later) {
             pending = pending || windows[order[later]].robot == static_cast<int>(j);
           }
-          if (!pending) others.push_back({&trajectories[j], radii[j]});
+          if (!pending) others.push_back(movingDisk(j));
         }
         auto timed = tuneVelocity(discretizePolyline(newPaths[a], maxStep(robot)), r.radius(), r.start,
                                   r.type->yawIndex, others, tuning, escalationStop);
         if (timed) {
-          trajectories[static_cast<std::size_t>(robot)] = std::move(*timed);
+          setTrajectory(robot, std::move(*timed));
         } else {
           timedAll = false;
         }
@@ -460,7 +489,8 @@ PlannerOutput CipherPlanner::solve(const Problem& problem, const PlanningContext
   out.stats["fallback"] = 0;
 
   Pipeline pipe{
-      problem, context, prioritized_, regions, *regions.decomposition, {}, context.stop, {}, {}, {}, 0, 0, 0};
+      problem, context, prioritized_, regions, *regions.decomposition, {}, context.stop, {}, {}, {}, {}, 0,
+      0,       0};
   pipe.escalation.refineLevels = refineLevels_;
   pipe.escalation.refineFactor = refineFactor_;
   pipe.escalation.maxRings = maxRings_;
@@ -469,6 +499,7 @@ PlannerOutput CipherPlanner::solve(const Problem& problem, const PlanningContext
   out.stats["expansions"] = 0;
   pipe.paths.resize(n);
   pipe.trajectories.resize(n);
+  pipe.tracks.resize(n);
   for (const Robot& r : problem.robots) pipe.radii.push_back(r.radius());
 
   auto started = Clock::now();
@@ -504,7 +535,7 @@ PlannerOutput CipherPlanner::solve(const Problem& problem, const PlanningContext
     int repairs = 0;
     int round = 1;
     while (!conflicts.empty() && repairs < maxRepairs_ && !context.stop.shouldStop()) {
-      const Conflict& c = conflicts.front();
+      const Conflict c = conflicts.front();
       ++repairs;
       const bool fixed = pipe.repair(c.robotB, round) ||
                          (!context.stop.shouldStop() && pipe.repair(c.robotA, round)) ||
@@ -515,7 +546,7 @@ PlannerOutput CipherPlanner::solve(const Problem& problem, const PlanningContext
                                                  c.robotA, c.robotB, c.time)});
         break;
       }
-      conflicts = findConflicts(trajectoryPointers(pipe.trajectories), pipe.radii, pipe.query());
+      conflicts = pipe.updatedConflicts(std::move(conflicts), c.robotA, c.robotB);
     }
     out.stats["repairs"] = repairs;
     out.stats["refinements"] = pipe.refinements;

@@ -10,10 +10,26 @@
 
 namespace cipher {
 
-/// A robot that has already been given a trajectory, as a moving obstacle.
+/// The positions of a trajectory step by step, with what the space-time search needs to know
+/// about them, computed once. Planners that re-time many robots against the same others keep one
+/// per robot instead of letting every search convert the trajectory again.
+struct PositionTrack {
+  std::vector<Eigen::Vector2d> positions;        ///< one per state; rests at the last for ever
+  Eigen::Vector2d lo = Eigen::Vector2d::Zero();  ///< bounding box of the positions
+  Eigen::Vector2d hi = Eigen::Vector2d::Zero();
+  double maxStep = 0.0;       ///< longest move between consecutive states
+  std::size_t restsFrom = 0;  ///< first state from which the position never changes
+
+  PositionTrack() = default;
+  explicit PositionTrack(const Trajectory& trajectory);
+};
+
+/// A robot that has already been given a trajectory, as a moving obstacle. `track`, when set,
+/// must describe `trajectory` (or stand in for it) and saves the search from converting it.
 struct MovingDisk {
   const Trajectory* trajectory = nullptr;
   double radius = 0.0;
+  const PositionTrack* track = nullptr;
 };
 
 /// Splits each segment of `polyline` into equal pieces no longer than `maxStep`, keeping every
