@@ -452,6 +452,40 @@ TEST(MapfDeadline, HardInstanceStopsAtTheDeadline) {
   EXPECT_EQ(cancelled.reason, FailureReason::Cancelled);
 }
 
+TEST(MapfBudget, ExpansionBudgetEndsAHopelessSearchWithItsOwnReason) {
+  // The unsolvable corridor again: with a budget of low-level expansions every solver gives up
+  // after that many, whatever the clock says, and says why.
+  const Grid grid(12, 1);
+  Problem problem;
+  for (int i = 0; i < 3; ++i) {
+    problem.agents.push_back(agent(i, 11 - i));
+    problem.agents.push_back(agent(11 - i, i));
+  }
+  for (const Solver solver : kAllSolvers) {
+    Options o = options(solver);
+    o.maxRestarts = 1000000000;
+    o.maxExpansions = 5000;
+    const Result result = solve(grid, problem, o, StopCondition::after(60.0));
+    EXPECT_FALSE(result.solved) << toString(solver);
+    EXPECT_EQ(result.reason, FailureReason::BudgetExhausted) << toString(solver) << ": " << result.message;
+    EXPECT_LE(result.stats.lowLevelExpansions, 5000) << toString(solver);
+    EXPECT_GE(result.stats.lowLevelExpansions, 4000) << toString(solver);
+  }
+}
+
+TEST(MapfBudget, AGenerousBudgetChangesNoAnswer) {
+  const Instance instance = randomInstance(10, 12, 10, 5);
+  for (const Solver solver : {Solver::Prioritized, Solver::Ecbs}) {
+    const Result unlimited = run(instance.grid, instance.problem, options(solver), 5.0);
+    ASSERT_TRUE(unlimited.solved) << toString(solver) << ": " << unlimited.message;
+    Options o = options(solver);
+    o.maxExpansions = unlimited.stats.lowLevelExpansions + 1;
+    const Result budgeted = run(instance.grid, instance.problem, o, 5.0);
+    ASSERT_TRUE(budgeted.solved) << toString(solver) << ": " << budgeted.message;
+    EXPECT_EQ(budgeted.paths, unlimited.paths) << toString(solver);
+  }
+}
+
 TEST(MapfScale, ThirtyTwoAgentsOnA14x14Grid) {
   const Instance instance = randomInstance(14, 32, 20, 7);
   for (const Solver solver : {Solver::Ecbs, Solver::Auto}) {

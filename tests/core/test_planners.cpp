@@ -5,6 +5,7 @@
 #include <chrono>
 #include <thread>
 
+#include "cipher/baselines/prioritized.hpp"
 #include "cipher/planning/run.hpp"
 #include "cipher/validate/validate.hpp"
 #include "test_helpers.hpp"
@@ -104,6 +105,42 @@ TEST(DecoupledRrt, LowerPriorityRobotWaitsForACrossingRobot) {
   problem.robots = {test::diskRobot(2.0, 10.0, 18.0, 10.0), test::diskRobot(10.0, 2.0, 10.0, 18.0)};
   const Plan result = plan(problem, "decoupled-rrt");
   expectSolvedAndValid(problem, result);
+}
+
+TEST(Prioritized, KeptRobotsKeepTheirTrajectoriesAndTheOthersArePlannedAroundThem) {
+  // Plan the eight-robot example once, then again (other seed) keeping robots 0-3, the first four
+  // in priority, as they were: those come back unchanged, the others are planned anew around
+  // them without a restart, and the whole plan is still valid.
+  const Problem problem = test::loadShared("examples/simple_8_robots.yaml");
+  PlanningContext context{StopCondition::after(30.0), 3, nullptr};
+  const PrioritizedSettings settings;
+  const PlannerOutput first = planPrioritized(problem, context, settings);
+  ASSERT_EQ(first.status, PlanStatus::Solved) << first.reason;
+  ASSERT_EQ(first.stats.at("restarts"), 0.0);
+  std::vector<const Trajectory*> keep(problem.robots.size(), nullptr);
+  for (std::size_t i = 0; i < 4; ++i) keep[i] = &first.trajectories[i];
+  context.seed = 4;
+  const PlannerOutput second = planPrioritized(problem, context, settings, {}, {}, keep);
+  ASSERT_EQ(second.status, PlanStatus::Solved) << second.reason;
+  EXPECT_EQ(second.stats.at("restarts"), 0.0);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(second.trajectories[i].states, first.trajectories[i].states) << "robot " << i;
+  }
+  bool replanned = false;
+  for (std::size_t i = 4; i < keep.size(); ++i) {
+    replanned = replanned || second.trajectories[i].states != first.trajectories[i].states;
+  }
+  EXPECT_TRUE(replanned);
+  Plan plan;
+  plan.status = PlanStatus::Solved;
+  plan.dt = second.dt;
+  plan.result = second.trajectories;
+  const ValidationReport report = validatePlan(problem, plan);
+  EXPECT_TRUE(report.valid()) << (report.valid() ? "" : report.violations.front().message);
+
+  EXPECT_THROW(
+      planPrioritized(problem, context, settings, {}, {}, std::vector<const Trajectory*>(2, nullptr)),
+      std::invalid_argument);
 }
 
 // A goal sealed off by four walls: no planner can succeed, so only the deadline or a cancel ends it.

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <numeric>
+#include <stdexcept>
 
 #include "cipher/baselines/time_parameterization.hpp"
 #include "cipher/guided/guided_path.hpp"
@@ -57,7 +58,7 @@ std::vector<StaticDisk> pathConstraints(const Problem& problem, const std::vecto
 
 PlannerOutput planPrioritized(const Problem& problem, const PlanningContext& context,
                               const PrioritizedSettings& settings, const GuideProvider& guides,
-                              std::vector<int> order) {
+                              std::vector<int> order, const std::vector<const Trajectory*>& keep) {
   const std::size_t n = problem.robots.size();
   PlannerOutput out;
   out.dt = settings.dt;
@@ -66,6 +67,17 @@ PlannerOutput planPrioritized(const Problem& problem, const PlanningContext& con
   if (order.size() != n) {
     order.resize(n);
     std::iota(order.begin(), order.end(), 0);
+  }
+  const auto kept = [&keep](int robot) {
+    return keep.empty() ? nullptr : keep[static_cast<std::size_t>(robot)];
+  };
+  std::size_t keptCount = 0;
+  if (!keep.empty()) {
+    if (keep.size() != n) throw std::invalid_argument("planPrioritized: keep needs one entry per robot");
+    // The kept robots come first, in their order; the first attempt does not re-plan them.
+    keptCount = static_cast<std::size_t>(
+        std::stable_partition(order.begin(), order.end(), [&](int robot) { return kept(robot) != nullptr; }) -
+        order.begin());
   }
   PathPlanningOptions pathOptions;
   pathOptions.clearance = settings.clearance;
@@ -86,6 +98,11 @@ PlannerOutput planPrioritized(const Problem& problem, const PlanningContext& con
       if (stop.shouldStop()) break;
       const int robot = order[pos];
       const Robot& r = problem.robots[static_cast<std::size_t>(robot)];
+      if (attempt == 0 && pos < keptCount) {
+        trajectories[static_cast<std::size_t>(robot)] = *kept(robot);
+        placed.push_back({&trajectories[static_cast<std::size_t>(robot)], r.radius()});
+        continue;
+      }
       const auto robotStarted = std::chrono::steady_clock::now();
       const std::uint64_t seed = robotSeed(context.seed, attempt, robot);
       const StopCondition robotStop = stop.withBudget(settings.robotTimeLimit);

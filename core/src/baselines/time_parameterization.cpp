@@ -40,6 +40,16 @@ PositionTrack::PositionTrack(const Trajectory& trajectory) {
   }
   restsFrom = positions.size() - 1;
   while (restsFrom > 0 && positions[restsFrom - 1] == positions.back()) --restsFrom;
+  for (std::size_t begin = 0; begin < positions.size(); begin += kChunk) {
+    Eigen::Vector2d chunkMin = positions[begin];
+    Eigen::Vector2d chunkMax = positions[begin];
+    for (std::size_t k = begin + 1; k < std::min(positions.size(), begin + kChunk); ++k) {
+      chunkMin = chunkMin.cwiseMin(positions[k]);
+      chunkMax = chunkMax.cwiseMax(positions[k]);
+    }
+    chunkLo.push_back(chunkMin);
+    chunkHi.push_back(chunkMax);
+  }
 }
 
 namespace {
@@ -110,12 +120,17 @@ class SpaceTimeSearch {
       BucketQueue open(p_.size());
       return search(open, stop);
     }
-    HeapQueue open(p_.size(), options_.heuristicWeight);
+    const double w = options_.heuristicWeight;
+    if (w == std::floor(w) && w <= 64.0) {
+      IntegerWeightQueue open(p_.size(), static_cast<std::size_t>(w));
+      return search(open, stop);
+    }
+    HeapQueue open(p_.size(), w);
     return search(open, stop);
   }
 
  private:
-  // Both queues hold (sample, step) states and pop them in (f, -sample) order: lowest (weighted)
+  // The queues hold (sample, step) states and pop them in (f, -sample) order: lowest (weighted)
   // arrival-time estimate first, then the one farthest along. No state is queued twice, and f
   // and sample determine the step, so that order is total.
   struct State {
@@ -153,6 +168,40 @@ class SpaceTimeSearch {
     std::size_t m_;
     double weight_;
     std::vector<Entry> heap_;
+  };
+
+  // Integer weight w: f = step + w * samples to go is an integer, but an advance lowers it by
+  // w - 1, so the smallest f may go down: one bucket per f value, a cursor at the smallest
+  // non-empty one, and in each bucket a max-heap of samples (distinct: f and sample fix the step).
+  class IntegerWeightQueue {
+   public:
+    IntegerWeightQueue(std::size_t m, std::size_t weight) : m_(m), weight_(weight) {}
+    bool empty() const { return size_ == 0; }
+    void push(std::size_t sample, std::size_t step) {
+      const std::size_t f = step + weight_ * (m_ - 1 - sample);
+      if (f >= buckets_.size()) buckets_.resize(f + 1 + buckets_.size() / 2);
+      std::vector<std::uint32_t>& bucket = buckets_[f];
+      bucket.push_back(static_cast<std::uint32_t>(sample));
+      std::push_heap(bucket.begin(), bucket.end());
+      if (size_ == 0 || f < current_) current_ = f;
+      ++size_;
+    }
+    State pop() {
+      while (buckets_[current_].empty()) ++current_;
+      std::vector<std::uint32_t>& bucket = buckets_[current_];
+      std::pop_heap(bucket.begin(), bucket.end());
+      const std::size_t sample = bucket.back();
+      bucket.pop_back();
+      --size_;
+      return {sample, current_ - weight_ * (m_ - 1 - sample)};
+    }
+
+   private:
+    std::size_t m_;
+    std::size_t weight_;
+    std::size_t current_ = 0;
+    std::size_t size_ = 0;
+    std::vector<std::vector<std::uint32_t>> buckets_;
   };
 
   // Weight 1: f = step + samples to go. Pushes only ever go to the current f, f + 1 or f + 2, so
@@ -395,6 +444,17 @@ class SpaceTimeSearch {
       const std::size_t steps = positions.size();
       std::vector<std::size_t> previous;  // the samples near the position of the step before
       for (std::size_t k = 0; k < steps; ++k) {
+        if (k % PositionTrack::kChunk == 0) {
+          // A whole chunk of positions far from every sample: skip it (nothing near, nothing to
+          // carry over into the next chunk).
+          const std::size_t chunk = k / PositionTrack::kChunk;
+          if ((o.track->chunkHi[chunk].array() < nearLo.array()).any() ||
+              (o.track->chunkLo[chunk].array() > nearHi.array()).any()) {
+            previous.clear();
+            k += PositionTrack::kChunk - 1;
+            continue;
+          }
+        }
         const Eigen::Vector2d& q = positions[k];
         // The last position stands for every step after it too.
         const std::size_t end = k + 1 == steps ? kForever : k;

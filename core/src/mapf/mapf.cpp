@@ -37,6 +37,8 @@ const char* toString(FailureReason reason) {
       return "timeout";
     case FailureReason::Cancelled:
       return "cancelled";
+    case FailureReason::BudgetExhausted:
+      return "expansion budget exhausted";
     case FailureReason::InvalidSolution:
       return "invalid solution";
   }

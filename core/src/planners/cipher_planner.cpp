@@ -24,6 +24,9 @@ CipherPlanner::CipherPlanner() {
   params_.declare("resolution_share", resolutionShare_, 0.0, 1.0,
                   "share of the time left at phase 5 for refinement and expansion");
   params_.declare(
+      "local_mapf_expansions", localMapfExpansions_, 1000, 1000000000,
+      "single-agent search expansions at most for each local MAPF solve of refinement or expansion");
+  params_.declare(
       "retime_expansions", retimeExpansions_, 1000, 1000000000,
       "search states at most for each re-timing of a robot re-planned by refinement or expansion");
 }
@@ -41,7 +44,8 @@ struct EscalationSettings {
   int refineLevels = 3;
   int refineFactor = 2;
   int maxRings = 1000;
-  int retimeExpansions = 300000;  ///< search states per re-timing (a count: same answer on every machine)
+  int retimeExpansions = 300000;     ///< search states per re-timing (a count: same answer on every machine)
+  int localMapfExpansions = 100000;  ///< low-level expansions per local MAPF solve (a count as well)
 };
 
 struct Pipeline {
@@ -363,6 +367,7 @@ struct Pipeline {
     CapacityGraph graph(dec, capacity);
     mapf::Options options;
     options.seed = robotSeed(context.seed, round, rings);
+    options.maxExpansions = escalation.localMapfExpansions;
     const auto solution =
         mapf::solve(graph, local, options, escalationStop.withBudget(0.25 * escalationStop.secondsLeft()));
     if (!solution.solved) return false;
@@ -495,6 +500,7 @@ PlannerOutput CipherPlanner::solve(const Problem& problem, const PlanningContext
   pipe.escalation.refineFactor = refineFactor_;
   pipe.escalation.maxRings = maxRings_;
   pipe.escalation.retimeExpansions = retimeExpansions_;
+  pipe.escalation.localMapfExpansions = localMapfExpansions_;
   out.stats["refinements"] = 0;
   out.stats["expansions"] = 0;
   pipe.paths.resize(n);
@@ -519,10 +525,11 @@ PlannerOutput CipherPlanner::solve(const Problem& problem, const PlanningContext
   }
 
   bool resolved = false;
+  std::vector<Conflict> conflicts;
   if (allPlanned) {
     started = Clock::now();
     context.emit(events::PhaseStarted{"conflict-resolution"});
-    auto conflicts = findConflicts(trajectoryPointers(pipe.trajectories), pipe.radii, pipe.query());
+    conflicts = findConflicts(trajectoryPointers(pipe.trajectories), pipe.radii, pipe.query());
     out.stats["conflicts"] = static_cast<double>(conflicts.size());
     events::ConflictsFound found;
     found.count = static_cast<int>(conflicts.size());
@@ -534,20 +541,32 @@ PlannerOutput CipherPlanner::solve(const Problem& problem, const PlanningContext
     pipe.escalationStop = context.stop.withBudget(resolutionShare_ * context.stop.secondsLeft());
     int repairs = 0;
     int round = 1;
-    while (!conflicts.empty() && repairs < maxRepairs_ && !context.stop.shouldStop()) {
-      const Conflict c = conflicts.front();
+    // Conflicts in time order; a pair that neither re-timing nor escalation can repair is left
+    // for the fallback and the next one is tried, so that the fallback has as few robots to
+    // re-plan as possible.
+    std::vector<std::pair<int, int>> givenUp;
+    const auto open = [&givenUp](const Conflict& c) {
+      return std::find(givenUp.begin(), givenUp.end(), std::make_pair(c.robotA, c.robotB)) == givenUp.end();
+    };
+    for (auto next = std::find_if(conflicts.begin(), conflicts.end(), open);
+         next != conflicts.end() && repairs < maxRepairs_ && !context.stop.shouldStop();
+         next = std::find_if(conflicts.begin(), conflicts.end(), open)) {
+      const Conflict c = *next;
       ++repairs;
       const bool fixed = pipe.repair(c.robotB, round) ||
                          (!context.stop.shouldStop() && pipe.repair(c.robotA, round)) ||
                          (!context.stop.shouldStop() && pipe.escalate(c, round));
       ++round;
       if (!fixed) {
-        context.emit(events::Message{fmt::format("conflict of robots {} and {} at t={:.1f} s not repaired",
-                                                 c.robotA, c.robotB, c.time)});
-        break;
+        context.emit(events::Message{
+            fmt::format("conflict of robots {} and {} at t={:.1f} s not repaired; left for the fallback",
+                        c.robotA, c.robotB, c.time)});
+        givenUp.emplace_back(c.robotA, c.robotB);
+        continue;
       }
       conflicts = pipe.updatedConflicts(std::move(conflicts), c.robotA, c.robotB);
     }
+    out.stats["unrepaired"] = static_cast<double>(conflicts.size());
     out.stats["repairs"] = repairs;
     out.stats["refinements"] = pipe.refinements;
     out.stats["expansions"] = pipe.expansions;
@@ -566,15 +585,38 @@ PlannerOutput CipherPlanner::solve(const Problem& problem, const PlanningContext
     return out;
   }
 
-  // Phase 6: prioritized planning with the region guides, then the composite planner.
+  // Phase 6: prioritized planning with the region guides, then the composite planner. Robots
+  // that are in no remaining conflict keep their trajectories (they are collision-free among
+  // themselves) and go first; at first only the robots still in conflict are planned around them.
+  std::vector<const Trajectory*> keep;
+  int replanned = static_cast<int>(n);
+  if (allPlanned) {
+    keep.assign(n, nullptr);
+    std::vector<char> inConflict(n, 0);
+    for (const Conflict& c : conflicts) {
+      inConflict[static_cast<std::size_t>(c.robotA)] = 1;
+      inConflict[static_cast<std::size_t>(c.robotB)] = 1;
+    }
+    replanned = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (inConflict[i] != 0) {
+        ++replanned;
+      } else {
+        keep[i] = &pipe.trajectories[i];
+      }
+    }
+  }
   context.emit(events::FallbackEntered{
-      "prioritized", allPlanned ? "conflicts remain after repair" : "a robot could not be planned alone"});
+      "prioritized", allPlanned ? fmt::format("conflicts remain after repair; re-planning the {} robot(s) in "
+                                              "them around the others first",
+                                              replanned)
+                                : "a robot could not be planned alone"});
   out.stats["fallback"] = 1;
   PlanningContext share = context;
   share.stop = context.stop.withBudget(fallbackShare_ * context.stop.secondsLeft());
-  PlannerOutput prioritized = planPrioritized(problem, share, prioritized_, [&regions](int robot) {
-    return &regions.guides[static_cast<std::size_t>(robot)];
-  });
+  PlannerOutput prioritized = planPrioritized(
+      problem, share, prioritized_,
+      [&regions](int robot) { return &regions.guides[static_cast<std::size_t>(robot)]; }, {}, keep);
   if (prioritized.status == PlanStatus::Solved || context.stop.shouldStop()) {
     prioritized.stats.insert(out.stats.begin(), out.stats.end());
     return prioritized;

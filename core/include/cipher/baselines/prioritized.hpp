@@ -30,8 +30,13 @@ using GuideProvider = std::function<const RegionGuide*(int robot)>;
 /// and its resting position after arrival. When a robot cannot be placed, it moves to the front
 /// of the order and planning restarts, up to `settings.maxRestarts` times or the deadline.
 /// `order` is the initial priority order (empty = index order).
+///
+/// `keep` (empty, or one pointer per robot) gives robots whose trajectories are already known and
+/// collision-free among each other: the first attempt places them first, unchanged, and plans
+/// only the others (in `order`) around them. If that attempt fails, the robot that could not be
+/// placed goes to the front and every robot is planned afresh, as above.
 PlannerOutput planPrioritized(const Problem& problem, const PlanningContext& context,
                               const PrioritizedSettings& settings, const GuideProvider& guides = {},
-                              std::vector<int> order = {});
+                              std::vector<int> order = {}, const std::vector<const Trajectory*>& keep = {});
 
 }  // namespace cipher

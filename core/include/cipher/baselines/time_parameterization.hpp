@@ -19,6 +19,10 @@ struct PositionTrack {
   Eigen::Vector2d hi = Eigen::Vector2d::Zero();
   double maxStep = 0.0;       ///< longest move between consecutive states
   std::size_t restsFrom = 0;  ///< first state from which the position never changes
+  /// Bounding boxes of the positions in consecutive chunks of kChunk states.
+  static constexpr std::size_t kChunk = 32;
+  std::vector<Eigen::Vector2d> chunkLo;
+  std::vector<Eigen::Vector2d> chunkHi;
 
   PositionTrack() = default;
   explicit PositionTrack(const Trajectory& trajectory);

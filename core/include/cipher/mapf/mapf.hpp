@@ -79,6 +79,7 @@ enum class FailureReason {
   RestartsExhausted,  ///< prioritized planning failed in every order it tried
   Timeout,
   Cancelled,
+  BudgetExhausted,  ///< Options::maxExpansions low-level expansions were spent
   InvalidSolution,  ///< internal error: a solver produced paths the checker rejects
 };
 
@@ -94,6 +95,9 @@ struct Options {
   /// long enough to be complete (last time anything around it changes + vertex count).
   int horizon = 0;
   std::uint64_t seed = 0;  ///< seeds the restart reorderings (std::mt19937_64)
+  /// Low-level expansions (summed over every single-agent search of the solve) before it gives
+  /// up with BudgetExhausted; 0 = no limit. A count, not a time: the same answer on every machine.
+  long long maxExpansions = 0;
 };
 
 struct Statistics {
@@ -223,11 +227,12 @@ struct PathRequest {
   const ReservationTable* avoid = nullptr;     ///< soft: conflicts counted by the focal heuristic
   double suboptimality = 1.0;                  ///< focal bound w: cost <= w * optimal
   int horizon = 0;                             ///< latest step; 0 = automatic (complete)
+  long long maxExpansions = 0;                 ///< stop (as if stopped) after this many; 0 = no limit
 };
 
 struct PathResult {
   bool found = false;
-  bool stopped = false;  ///< the stop condition fired
+  bool stopped = false;  ///< the stop condition fired, or the expansion budget ran out
   Path path;
   int cost = 0;        ///< path.size() - 1
   int lowerBound = 0;  ///< proven lower bound on the optimal cost (min f of the open list)
@@ -454,6 +459,10 @@ PathResult searchPath(const Graph& graph, const Agent& agent, const std::vector<
     }
 
     ++out.expansions;
+    if (request.maxExpansions > 0 && out.expansions >= request.maxExpansions) {
+      out.stopped = true;
+      return out;
+    }
     const int t1 = node.time + 1;
     if (t1 > horizon) continue;
     const auto consider = [&](int v) {
@@ -643,6 +652,14 @@ struct Context {
     dists_.resize(problem.agents.size());
   }
 
+  /// Why a search reported `stopped`: the stop condition, or else the expansion budget.
+  FailureReason stoppedReason(const StopCondition& stop) const {
+    if (!stop.shouldStop() && options.maxExpansions > 0 && stats.lowLevelExpansions >= options.maxExpansions) {
+      return FailureReason::BudgetExhausted;
+    }
+    return stopReason(stop);
+  }
+
   /// Hop distances to agent i's goal inside its mask; computed on first use, shared by the
   /// unmasked agents with the same goal.
   const std::vector<int>& distances(std::size_t i) {
@@ -667,6 +684,14 @@ struct Context {
     request.avoid = avoid;
     request.suboptimality = w;
     request.horizon = options.horizon;
+    if (options.maxExpansions > 0) {
+      request.maxExpansions = options.maxExpansions - stats.lowLevelExpansions;
+      if (request.maxExpansions <= 0) {
+        PathResult spent;
+        spent.stopped = true;
+        return spent;
+      }
+    }
     PathResult result =
         searchPath(graph, problem.agents[agent], masks[agent], distances(agent), request, stop);
     ++stats.lowLevelSearches;
@@ -786,7 +811,7 @@ Attempt solvePrioritized(Context<Graph>& ctx, const StopCondition& stop) {
       const std::size_t agent = order[k];
       PathResult result = ctx.plan(agent, nullptr, &reserved, nullptr, 1.0, stop);
       if (result.stopped) {
-        out.reason = stopReason(stop);
+        out.reason = ctx.stoppedReason(stop);
         out.message = "prioritized planning stopped after " + std::to_string(attempt) + " order(s)";
         return out;
       }
@@ -849,7 +874,7 @@ Attempt solveEcbs(Context<Graph>& ctx, const StopCondition& stop) {
   std::vector<Node> tree;
   HighLevelQueue queue(w);
   const auto stopped = [&](const char* where) {
-    out.reason = stopReason(stop);
+    out.reason = ctx.stoppedReason(stop);
     out.message = std::string("ECBS stopped ") + where + " after " +
                   std::to_string(ctx.stats.highLevelExpanded) + " constraint-tree node(s)";
     return out;

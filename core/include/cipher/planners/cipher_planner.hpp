@@ -46,6 +46,7 @@ class CipherPlanner : public Planner {
   int maxRings_ = 1000;            ///< rings of expansion at most (the workspace bounds it anyway)
   double resolutionShare_ = 0.5;   ///< share of the time left at phase 5 for refinement/expansion
   int retimeExpansions_ = 300000;  ///< search states per re-timing of a robot re-planned by escalation
+  int localMapfExpansions_ = 100000;  ///< single-agent search expansions per local MAPF solve
 };
 
 }  // namespace cipher
