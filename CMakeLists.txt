@@ -32,8 +32,13 @@ find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
 
 add_subdirectory(core)
+# The DDS service (issue 4): wire types, server, client library and CLI.
+add_subdirectory(idl)
+add_subdirectory(server)
 add_subdirectory(client)
 
 if(CIPHER_BUILD_TESTS)

@@ -1,0 +1,115 @@
+#pragma once
+
+// Fast DDS plumbing shared by the server and the client: RAII ownership of participants, topic
+// names, QoS (from the XML profiles when loaded, else the same values in code), the routing
+// content filter and GUID helpers.
+
+#include <fastdds/rtps/common/Guid.h>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/IContentFilterFactory.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+
+#include <memory>
+#include <string>
+
+namespace cipher::protocol {
+
+namespace dds = eprosima::fastdds::dds;
+using eprosima::fastrtps::rtps::GuidPrefix_t;
+
+/// Topic names (one per message type of idl/cipher_planning.idl).
+namespace topics {
+inline constexpr const char* kGoal = "cipher/goal";
+inline constexpr const char* kGoalResponse = "cipher/goal_response";
+inline constexpr const char* kFeedback = "cipher/feedback";
+inline constexpr const char* kResult = "cipher/result";
+inline constexpr const char* kResultRequest = "cipher/result_request";
+inline constexpr const char* kCancelRequest = "cipher/cancel_request";
+inline constexpr const char* kCancelResponse = "cipher/cancel_response";
+inline constexpr const char* kServerStatus = "cipher/server_status";
+}  // namespace topics
+
+/// Name of the routing content filter class (see RouteFilterFactory).
+inline constexpr const char* kRouteFilterClass = "CIPHER_ROUTE";
+/// A request addressed to every server.
+inline constexpr const char* kBroadcast = "*";
+
+/// Deletes a participant and everything it contains (topics, publishers, writers, ...): the one
+/// place where Fast DDS factory objects are released. Owners declare their listeners before the
+/// participant so the participant (and with it every reader calling them) goes first.
+struct ParticipantDeleter {
+  void operator()(dds::DomainParticipant* participant) const;
+};
+using ParticipantPtr = std::unique_ptr<dds::DomainParticipant, ParticipantDeleter>;
+
+/// Transport / discovery settings of a participant.
+struct TransportOptions {
+  int domain = 0;
+  /// Fast DDS XML profiles file (config/dds/profiles.xml); empty: the built-in defaults below.
+  std::string profilesFile;
+  /// Participant profile in that file: "cipher_participant" (shared memory + UDP) or
+  /// "cipher_participant_udp" (UDP only, for containers without a shared /dev/shm).
+  std::string participantProfile = "cipher_participant";
+  /// Built-in defaults when no file is given: UDP only instead of shared memory + UDP.
+  bool udpOnly = false;
+};
+
+/// Loads an XML profiles file once per process (later calls with the same path are no-ops).
+/// Returns false when the file cannot be loaded.
+bool loadProfiles(const std::string& path);
+
+/// Creates a participant named `name` on `options.domain` with the discovery settings every
+/// Cipher process uses (3 s lease, so a killed peer is noticed within a few seconds) and
+/// registers the routing filter factory. Throws std::runtime_error on failure.
+ParticipantPtr createParticipant(const TransportOptions& options, const std::string& name,
+                                 dds::DomainParticipantListener* listener = nullptr);
+
+/// Endpoint roles; each has a profile `cipher_<role>_writer` / `cipher_<role>_reader` in the XML.
+enum class Role { Request, Reply, Feedback, Result, Status };
+
+/// QoS of a writer (reader) for `role`: from the XML profile when loaded, else built in code with
+/// the same values (RELIABLE everywhere, dynamic memory for unbounded types, asynchronous
+/// publication for large results, TRANSIENT_LOCAL for the status).
+dds::DataWriterQos writerQos(dds::Publisher* publisher, Role role);
+dds::DataReaderQos readerQos(dds::Subscriber* subscriber, Role role);
+
+/// Creates (or finds) a topic of the registered type `typeName`. Throws on failure.
+dds::Topic* makeTopic(dds::DomainParticipant* participant, const std::string& name,
+                      const std::string& typeName);
+
+/// A topic filtered to samples whose routing field (first string member) equals `route` or "*".
+/// Evaluated on the writer side (the writer's participant registers the same factory), so no
+/// other client's (or server's) samples ever reach this process.
+dds::ContentFilteredTopic* makeRoutedTopic(dds::DomainParticipant* participant, dds::Topic* topic,
+                                           const std::string& route);
+
+/// The participant GUID prefix of a remote endpoint's instance handle.
+GuidPrefix_t prefixOf(const dds::InstanceHandle_t& handle);
+std::string toString(const GuidPrefix_t& prefix);
+
+// Fast DDS's filter interfaces have no virtual destructor (Fast DDS never deletes through them).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wnon-virtual-dtor"
+/// Filter on the first string member of a CDR payload (see cipher_planning.idl "Routing").
+class RouteFilterFactory final : public dds::IContentFilterFactory {
+ public:
+  ReturnCode_t create_content_filter(const char* filter_class_name, const char* type_name,
+                                     const dds::TopicDataType* data_type, const char* filter_expression,
+                                     const ParameterSeq& filter_parameters,
+                                     dds::IContentFilter*& filter_instance) override;
+  ReturnCode_t delete_content_filter(const char* filter_class_name,
+                                     dds::IContentFilter* filter_instance) override;
+
+  static RouteFilterFactory& instance();
+};
+#pragma GCC diagnostic pop
+
+/// The routing string (first CDR string member) of a serialized sample, or empty when the
+/// payload cannot be read.
+std::string routeOf(const eprosima::fastrtps::rtps::SerializedPayload_t& payload);
+
+}  // namespace cipher::protocol

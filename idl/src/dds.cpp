@@ -1,0 +1,242 @@
+#include "cipher/protocol/dds.hpp"
+
+#include <fastcdr/Cdr.h>
+#include <fastcdr/FastBuffer.h>
+#include <fastdds/rtps/common/InstanceHandle.h>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
+
+#include <mutex>
+#include <set>
+#include <stdexcept>
+
+namespace cipher::protocol {
+
+using eprosima::fastrtps::types::ReturnCode_t;
+
+void ParticipantDeleter::operator()(dds::DomainParticipant* participant) const {
+  if (participant == nullptr) return;
+  participant->set_listener(nullptr);
+  if (participant->delete_contained_entities() != ReturnCode_t::RETCODE_OK) {
+    spdlog::warn("dds: could not delete the entities of participant {}",
+                 participant->get_qos().name().to_string());
+  }
+  dds::DomainParticipantFactory::get_instance()->delete_participant(participant);
+}
+
+bool loadProfiles(const std::string& path) {
+  static std::mutex mutex;
+  static std::set<std::string> loaded;
+  std::lock_guard<std::mutex> lock(mutex);
+  if (loaded.count(path) != 0) return true;
+  if (dds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(path) !=
+      ReturnCode_t::RETCODE_OK) {
+    return false;
+  }
+  loaded.insert(path);
+  return true;
+}
+
+ParticipantPtr createParticipant(const TransportOptions& options, const std::string& name,
+                                 dds::DomainParticipantListener* listener) {
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  dds::DomainParticipantQos qos = factory->get_default_participant_qos();
+  bool fromProfile = false;
+  if (!options.profilesFile.empty()) {
+    if (!loadProfiles(options.profilesFile)) {
+      throw std::runtime_error(fmt::format("cannot load Fast DDS profiles {}", options.profilesFile));
+    }
+    if (factory->get_participant_qos_from_profile(options.participantProfile, qos) !=
+        ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error(
+          fmt::format("no participant profile '{}' in {}", options.participantProfile, options.profilesFile));
+    }
+    fromProfile = true;
+  }
+  if (!fromProfile) {
+    // The same values as config/dds/profiles.xml.
+    auto& discovery = qos.wire_protocol().builtin.discovery_config;
+    discovery.leaseDuration = eprosima::fastrtps::Duration_t(3, 0);
+    discovery.leaseDuration_announcementperiod = eprosima::fastrtps::Duration_t(1, 0);
+    if (options.udpOnly) {
+      qos.transport().use_builtin_transports = false;
+      qos.transport().user_transports.push_back(
+          std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
+    }
+  }
+  qos.name(name);
+  ParticipantPtr participant(
+      factory->create_participant(static_cast<dds::DomainId_t>(options.domain), qos, listener,
+                                  listener != nullptr ? dds::StatusMask::none() : dds::StatusMask::all()));
+  if (!participant) {
+    throw std::runtime_error(fmt::format("cannot create a DDS participant on domain {}", options.domain));
+  }
+  if (participant->register_content_filter_factory(kRouteFilterClass, &RouteFilterFactory::instance()) !=
+      ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error("cannot register the routing content filter");
+  }
+  return participant;
+}
+
+namespace {
+
+const char* roleName(Role role) {
+  switch (role) {
+    case Role::Request:
+      return "request";
+    case Role::Reply:
+      return "reply";
+    case Role::Feedback:
+      return "feedback";
+    case Role::Result:
+      return "result";
+    case Role::Status:
+      return "status";
+  }
+  return "request";
+}
+
+template <typename Qos>
+void applyCommon(Qos& qos, Role role) {
+  qos.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
+  qos.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(1, 0);
+  // Unbounded sequences make the generated max sizes huge; allocate by actual sample size.
+  qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE;
+  switch (role) {
+    case Role::Status:
+      qos.durability().kind = dds::TRANSIENT_LOCAL_DURABILITY_QOS;
+      qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+      qos.history().depth = 1;
+      break;
+    case Role::Feedback:
+      qos.durability().kind = dds::VOLATILE_DURABILITY_QOS;
+      qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+      qos.history().depth = 2000;
+      break;
+    case Role::Request:
+    case Role::Reply:
+    case Role::Result:
+      qos.durability().kind = dds::VOLATILE_DURABILITY_QOS;
+      qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+      qos.history().depth = 1000;
+      break;
+  }
+}
+
+}  // namespace
+
+dds::DataWriterQos writerQos(dds::Publisher* publisher, Role role) {
+  dds::DataWriterQos qos = publisher->get_default_datawriter_qos();
+  const std::string profile = fmt::format("cipher_{}_writer", roleName(role));
+  if (publisher->get_datawriter_qos_from_profile(profile, qos) == ReturnCode_t::RETCODE_OK) return qos;
+  applyCommon(qos, role);
+  if (role == Role::Result) qos.publish_mode().kind = dds::ASYNCHRONOUS_PUBLISH_MODE;
+  return qos;
+}
+
+dds::DataReaderQos readerQos(dds::Subscriber* subscriber, Role role) {
+  dds::DataReaderQos qos = subscriber->get_default_datareader_qos();
+  const std::string profile = fmt::format("cipher_{}_reader", roleName(role));
+  if (subscriber->get_datareader_qos_from_profile(profile, qos) == ReturnCode_t::RETCODE_OK) return qos;
+  applyCommon(qos, role);
+  return qos;
+}
+
+dds::Topic* makeTopic(dds::DomainParticipant* participant, const std::string& name,
+                      const std::string& typeName) {
+  dds::Topic* topic = participant->create_topic(name, typeName, dds::TOPIC_QOS_DEFAULT);
+  if (topic == nullptr) throw std::runtime_error(fmt::format("cannot create topic {}", name));
+  return topic;
+}
+
+dds::ContentFilteredTopic* makeRoutedTopic(dds::DomainParticipant* participant, dds::Topic* topic,
+                                           const std::string& route) {
+  // Filtered topic names are local to the participant; one per (topic, route).
+  const std::string name = fmt::format("{}/route/{}", topic->get_name(), route);
+  dds::ContentFilteredTopic* filtered =
+      participant->create_contentfilteredtopic(name, topic, "route", {route}, kRouteFilterClass);
+  if (filtered == nullptr) throw std::runtime_error(fmt::format("cannot create filtered topic {}", name));
+  return filtered;
+}
+
+GuidPrefix_t prefixOf(const dds::InstanceHandle_t& handle) {
+  return eprosima::fastrtps::rtps::iHandle2GUID(handle).guidPrefix;
+}
+
+std::string toString(const GuidPrefix_t& prefix) {
+  std::string text;
+  for (unsigned char byte : prefix.value) text += fmt::format("{:02x}", byte);
+  return text;
+}
+
+std::string routeOf(const eprosima::fastrtps::rtps::SerializedPayload_t& payload) {
+  if (payload.data == nullptr || payload.length < 8) return {};
+  try {
+    eprosima::fastcdr::FastBuffer buffer(reinterpret_cast<char*>(payload.data), payload.length);
+    eprosima::fastcdr::Cdr cdr(buffer, eprosima::fastcdr::Cdr::DEFAULT_ENDIAN,
+                               eprosima::fastcdr::Cdr::DDS_CDR);
+    cdr.read_encapsulation();
+    std::string route;
+    cdr >> route;
+    return route;
+  } catch (const std::exception&) {
+    return {};
+  }
+}
+
+namespace {
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wnon-virtual-dtor"
+class RouteFilter final : public dds::IContentFilter {
+ public:
+  explicit RouteFilter(std::string route) : route_(std::move(route)) {}
+  bool evaluate(const SerializedPayload& payload, const FilterSampleInfo& /*info*/,
+                const GUID_t& /*reader*/) const override {
+    const std::string route = routeOf(payload);
+    return route == route_ || route == kBroadcast;
+  }
+  void setRoute(std::string route) { route_ = std::move(route); }
+
+ private:
+  std::string route_;
+};
+#pragma GCC diagnostic pop
+
+}  // namespace
+
+ReturnCode_t RouteFilterFactory::create_content_filter(const char* /*filter_class_name*/,
+                                                       const char* /*type_name*/,
+                                                       const dds::TopicDataType* /*data_type*/,
+                                                       const char* /*filter_expression*/,
+                                                       const ParameterSeq& filter_parameters,
+                                                       dds::IContentFilter*& filter_instance) {
+  if (filter_parameters.length() != 1) return ReturnCode_t::RETCODE_BAD_PARAMETER;
+  std::string route = filter_parameters[0];
+  // Parameters arrive as written in the expression parameters, possibly quoted.
+  if (route.size() >= 2 && route.front() == '\'' && route.back() == '\'')
+    route = route.substr(1, route.size() - 2);
+  if (filter_instance != nullptr) {
+    static_cast<RouteFilter*>(filter_instance)->setRoute(std::move(route));
+  } else {
+    // Ownership passes to Fast DDS, which hands it back to delete_content_filter.
+    filter_instance = std::make_unique<RouteFilter>(std::move(route)).release();
+  }
+  return ReturnCode_t::RETCODE_OK;
+}
+
+ReturnCode_t RouteFilterFactory::delete_content_filter(const char* /*filter_class_name*/,
+                                                       dds::IContentFilter* filter_instance) {
+  std::unique_ptr<RouteFilter> owned(static_cast<RouteFilter*>(filter_instance));
+  return ReturnCode_t::RETCODE_OK;
+}
+
+RouteFilterFactory& RouteFilterFactory::instance() {
+  static RouteFilterFactory factory;
+  return factory;
+}
+
+}  // namespace cipher::protocol
