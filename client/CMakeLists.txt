@@ -1,4 +1,13 @@
-# The `cipher` command-line tool (plan, validate, render).
+# cipher_client: the DDS client library (wait for a server, send a goal with progress, future of
+# the result, cancel).
+add_library(cipher_client STATIC lib/src/client.cpp)
+target_include_directories(cipher_client PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/lib/include>
+                                                $<INSTALL_INTERFACE:include>)
+target_link_libraries(cipher_client PUBLIC cipher_protocol)
+set_target_properties(cipher_client PROPERTIES POSITION_INDEPENDENT_CODE ON)
+cipher_warnings(cipher_client)
+
+# The `cipher` command-line tool (plan, validate, render, status, cancel).
 add_executable(cipher cli/main.cpp)
-target_link_libraries(cipher PRIVATE cipher_core CLI11::CLI11)
+target_link_libraries(cipher PRIVATE cipher_core cipher_client CLI11::CLI11)
 cipher_warnings(cipher)

@@ -13,3 +13,6 @@ gtest_discover_tests(cipher_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 add_test(NAME cli.end_to_end
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:cipher> ${CIPHER_INSTANCES_DIR})
 set_tests_properties(cli.end_to_end PROPERTIES TIMEOUT 600)
+
+# The DDS planning service (server, client library), end to end.
+add_subdirectory(dds)

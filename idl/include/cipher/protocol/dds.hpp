@@ -7,12 +7,16 @@
 #include <fastdds/rtps/common/Guid.h>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/IContentFilterFactory.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -77,6 +81,12 @@ enum class Role { Request, Reply, Feedback, Result, Status };
 dds::DataWriterQos writerQos(dds::Publisher* publisher, Role role);
 dds::DataReaderQos readerQos(dds::Subscriber* subscriber, Role role);
 
+/// The type support of a generated PubSubType (TypeSupport owns it from here on).
+template <typename PubSubType>
+dds::TypeSupport makeType() {
+  return dds::TypeSupport(std::make_unique<PubSubType>().release());
+}
+
 /// Creates (or finds) a topic of the registered type `typeName`. Throws on failure.
 dds::Topic* makeTopic(dds::DomainParticipant* participant, const std::string& name,
                       const std::string& typeName);
@@ -86,6 +96,31 @@ dds::Topic* makeTopic(dds::DomainParticipant* participant, const std::string& na
 /// other client's (or server's) samples ever reach this process.
 dds::ContentFilteredTopic* makeRoutedTopic(dds::DomainParticipant* participant, dds::Topic* topic,
                                            const std::string& route);
+
+/// Reader listener forwarding to callbacks (data available, matched) so owners need no subclass.
+class ReaderListener : public dds::DataReaderListener {
+ public:
+  std::function<void(dds::DataReader*)> onData;
+  std::function<void(dds::DataReader*, const dds::SubscriptionMatchedStatus&)> onMatched;
+
+  void on_data_available(dds::DataReader* reader) override {
+    if (onData) onData(reader);
+  }
+  void on_subscription_matched(dds::DataReader* reader,
+                               const dds::SubscriptionMatchedStatus& status) override {
+    if (onMatched) onMatched(reader, status);
+  }
+};
+
+/// Writer listener forwarding publication-matched events.
+class WriterListener : public dds::DataWriterListener {
+ public:
+  std::function<void(dds::DataWriter*, const dds::PublicationMatchedStatus&)> onMatched;
+
+  void on_publication_matched(dds::DataWriter* writer, const dds::PublicationMatchedStatus& status) override {
+    if (onMatched) onMatched(writer, status);
+  }
+};
 
 /// The participant GUID prefix of a remote endpoint's instance handle.
 GuidPrefix_t prefixOf(const dds::InstanceHandle_t& handle);

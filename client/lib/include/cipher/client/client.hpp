@@ -1,0 +1,145 @@
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <future>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cipher/model/errors.hpp"
+#include "cipher/model/plan.hpp"
+#include "cipher/model/problem.hpp"
+#include "cipher/planning/progress.hpp"
+#include "cipher/planning/run.hpp"
+#include "cipher/protocol/dds.hpp"
+
+namespace cipher::client {
+
+using Millis = std::chrono::milliseconds;
+
+struct ClientOptions {
+  protocol::TransportOptions transport;
+  /// Routes every reply to this process; empty: "<hostname>-<pid>-<random>".
+  std::string clientId;
+};
+
+/// One server as its ServerStatus describes it.
+struct ServerInfo {
+  std::string id;
+  std::string version;
+  std::string hostname;
+  int pid = 0;
+  unsigned workers = 0;
+  unsigned queueCapacity = 0;
+  unsigned queueLength = 0;
+  unsigned activeGoals = 0;
+  unsigned maxRobots = 0;
+  unsigned long long goalsCompleted = 0;
+  bool accepting = false;
+  std::string defaultPlanner;
+  std::vector<std::string> planners;
+  /// (queued + running) per worker.
+  double load() const { return workers == 0 ? 1e9 : double(queueLength + activeGoals) / double(workers); }
+};
+
+/// How a goal ended, as the client sees it. TransportError: no server, server lost, or no answer
+/// within the timeouts (never a hang).
+enum class Outcome { Succeeded, Aborted, Canceled, TimedOut, Rejected, TransportError };
+const char* toString(Outcome outcome);
+
+struct GoalResult {
+  Outcome outcome = Outcome::TransportError;
+  std::string goalId;
+  std::string serverId;
+  /// Wire error code name ("start_in_obstacle", "queue_full", ...), "none" when succeeded.
+  std::string errorCode = "none";
+  /// The core input error when the goal was rejected for its content.
+  std::optional<InputErrorCode> inputError;
+  bool badInput = false;  ///< rejected because of the request itself (CLI exit code 2)
+  std::string errorField;
+  int errorRobot = -1;
+  std::string message;
+  Plan plan;  ///< status, timing, dt and (when succeeded) the validated trajectories
+  double makespanS = 0.0;
+  double sumOfCosts = 0.0;
+  unsigned long long feedbackSent = 0;      ///< as the server reports
+  unsigned long long feedbackReceived = 0;  ///< progress events delivered to the callback
+  double roundTripS = 0.0;                  ///< goal written -> result received
+};
+
+/// Called from a DDS thread for each progress event, in order (sequence 1, 2, ...).
+using ProgressCallback =
+    std::function<void(const ProgressEvent& event, unsigned long long sequence, double elapsedS)>;
+
+struct GoalOptions {
+  std::string serverId;          ///< empty: the least loaded accepting server
+  Millis serverTimeout{5000};    ///< to find a server and match its endpoints
+  Millis responseTimeout{5000};  ///< goal written -> GoalResponse
+  Millis resultMargin{10000};    ///< result expected by time limit + this after acceptance
+};
+
+class Client;
+
+/// A goal in flight. The future always becomes ready (result, rejection or transport error).
+class GoalHandle {
+ public:
+  const std::string& goalId() const { return goalId_; }
+  const std::string& serverId() const { return serverId_; }
+  std::shared_future<GoalResult> result() const { return result_; }
+  /// Asks the server to cancel; true when it accepted (the result then says CANCELED).
+  bool cancel(Millis timeout = Millis(2000)) const;
+
+ private:
+  friend class Client;
+  std::string goalId_;
+  std::string serverId_;
+  std::shared_future<GoalResult> result_;
+  Client* client_ = nullptr;
+};
+
+enum class CancelOutcome { Accepted, AlreadyDone, UnknownGoal, NoServer, NoAnswer };
+const char* toString(CancelOutcome outcome);
+
+/// The Cipher DDS client: discovers servers (ServerStatus), sends goals with a progress callback,
+/// returns a future of the result, cancels. Replies are routed to this client only (content
+/// filter on client_id, evaluated by the server's writers). Thread-safe.
+class Client {
+ public:
+  /// Throws std::runtime_error when the DDS entities cannot be created.
+  explicit Client(ClientOptions options = {});
+  ~Client();
+  Client(const Client&) = delete;
+  Client& operator=(const Client&) = delete;
+
+  const std::string& id() const;
+
+  /// Servers currently alive, least loaded first.
+  std::vector<ServerInfo> servers() const;
+  /// Waits until at least `count` accepting servers are known (and matched). False on timeout.
+  bool waitForServers(Millis timeout, std::size_t count = 1);
+
+  GoalHandle sendGoal(const Problem& problem, const PlanRequest& request, ProgressCallback progress = {},
+                      const GoalOptions& options = {});
+
+  /// Cancels a goal by id (from any client): to `serverId`, or to every server when empty.
+  CancelOutcome cancel(const std::string& goalId, const std::string& serverId = {},
+                       Millis timeout = Millis(2000));
+
+  /// Asks `serverId` for the result of a finished goal again (kept for a while by the server).
+  std::optional<GoalResult> fetchResult(const std::string& goalId, const std::string& serverId,
+                                        Millis timeout = Millis(2000));
+
+  /// Reply samples that reached this process but were addressed to another client (0 when the
+  /// routing filter works; for diagnostics and tests).
+  unsigned long long foreignSamples() const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace cipher::client

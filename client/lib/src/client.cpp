@@ -1,0 +1,693 @@
+#include "cipher/client/client.hpp"
+
+#include <cipher/msg/cipher_planningPubSubTypes.h>
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <condition_variable>
+#include <map>
+#include <mutex>
+#include <random>
+#include <thread>
+
+#include "cipher/protocol/convert.hpp"
+
+namespace cipher::client {
+
+namespace dds = eprosima::fastdds::dds;
+using Clock = std::chrono::steady_clock;
+using eprosima::fastrtps::types::ReturnCode_t;
+using protocol::GoalIdBytes;
+using protocol::GuidPrefix_t;
+
+const char* toString(Outcome outcome) {
+  switch (outcome) {
+    case Outcome::Succeeded:
+      return "succeeded";
+    case Outcome::Aborted:
+      return "aborted";
+    case Outcome::Canceled:
+      return "canceled";
+    case Outcome::TimedOut:
+      return "timed_out";
+    case Outcome::Rejected:
+      return "rejected";
+    case Outcome::TransportError:
+      return "transport_error";
+  }
+  return "transport_error";
+}
+
+const char* toString(CancelOutcome outcome) {
+  switch (outcome) {
+    case CancelOutcome::Accepted:
+      return "accepted";
+    case CancelOutcome::AlreadyDone:
+      return "already_done";
+    case CancelOutcome::UnknownGoal:
+      return "unknown_goal";
+    case CancelOutcome::NoServer:
+      return "no_server";
+    case CancelOutcome::NoAnswer:
+      return "no_answer";
+  }
+  return "no_answer";
+}
+
+namespace {
+
+std::string defaultClientId() {
+  char host[256] = {};
+  if (gethostname(host, sizeof(host) - 1) != 0) host[0] = '\0';
+  std::random_device device;
+  return fmt::format("{}-{}-{:08x}", host[0] != '\0' ? host : "client", getpid(), device());
+}
+
+Outcome outcomeOf(msg::GoalStatus status) {
+  switch (status) {
+    case msg::STATUS_SUCCEEDED:
+      return Outcome::Succeeded;
+    case msg::STATUS_CANCELED:
+      return Outcome::Canceled;
+    case msg::STATUS_TIMED_OUT:
+      return Outcome::TimedOut;
+    case msg::STATUS_REJECTED:
+      return Outcome::Rejected;
+    case msg::STATUS_ABORTED:
+      return Outcome::Aborted;
+    case msg::STATUS_UNKNOWN:
+      break;
+  }
+  return Outcome::TransportError;
+}
+
+void setError(GoalResult& out, msg::ErrorCode code, const std::string& field, int robot,
+              const std::string& message) {
+  out.errorCode = protocol::toString(code);
+  out.inputError = protocol::fromWire(code);
+  out.badInput = protocol::isInputError(code);
+  out.errorField = field;
+  out.errorRobot = robot;
+  out.message = message;
+}
+
+GoalResult fromResult(const msg::Result& result) {
+  GoalResult out;
+  out.goalId = protocol::toString(result.goal_id().uuid());
+  out.serverId = result.server_id();
+  out.outcome = outcomeOf(result.status());
+  setError(out, result.error_code(), result.error_field(), result.error_robot(), result.message());
+  try {
+    out.plan = protocol::planOf(result);
+  } catch (const InputError& e) {
+    out.outcome = Outcome::Aborted;
+    out.message = e.what();
+    out.plan = Plan{};
+  }
+  out.makespanS = result.makespan_s();
+  out.sumOfCosts = result.sum_of_costs();
+  out.feedbackSent = result.feedback_count();
+  return out;
+}
+
+}  // namespace
+
+struct Client::Impl {
+  struct Server {
+    ServerInfo info;
+    GuidPrefix_t prefix;
+    dds::InstanceHandle_t instance;
+    bool alive = false;
+  };
+
+  struct Pending {
+    GoalIdBytes id{};
+    std::string idText;
+    std::string serverId;
+    GuidPrefix_t serverPrefix;
+    ProgressCallback progress;
+    std::promise<GoalResult> promise;
+    Clock::time_point sent;
+    Clock::time_point deadline;
+    double timeLimitS = 0.0;
+    Millis resultMargin{0};
+    bool accepted = false;
+    unsigned long long nextSequence = 1;
+    unsigned long long feedbackReceived = 0;
+    std::optional<msg::Result> parked;  // result waiting for its last feedback samples
+    Clock::time_point parkedAt;
+    bool done = false;
+  };
+
+  ClientOptions options;
+  std::string id;
+
+  // Listeners before the participant (destroyed after it).
+  protocol::ReaderListener statusListener;
+  protocol::ReaderListener responseListener;
+  protocol::ReaderListener feedbackListener;
+  protocol::ReaderListener resultListener;
+  protocol::ReaderListener cancelResponseListener;
+  protocol::WriterListener writerListener;
+  protocol::ParticipantPtr participant;
+
+  dds::TypeSupport goalType = protocol::makeType<msg::GoalPubSubType>();
+  dds::TypeSupport goalResponseType = protocol::makeType<msg::GoalResponsePubSubType>();
+  dds::TypeSupport feedbackType = protocol::makeType<msg::FeedbackPubSubType>();
+  dds::TypeSupport resultType = protocol::makeType<msg::ResultPubSubType>();
+  dds::TypeSupport resultRequestType = protocol::makeType<msg::ResultRequestPubSubType>();
+  dds::TypeSupport cancelRequestType = protocol::makeType<msg::CancelRequestPubSubType>();
+  dds::TypeSupport cancelResponseType = protocol::makeType<msg::CancelResponsePubSubType>();
+  dds::TypeSupport statusType = protocol::makeType<msg::ServerStatusPubSubType>();
+
+  dds::Publisher* publisher = nullptr;
+  dds::Subscriber* subscriber = nullptr;
+  dds::DataWriter* goalWriter = nullptr;
+  dds::DataWriter* cancelWriter = nullptr;
+  dds::DataWriter* resultRequestWriter = nullptr;
+  dds::DataReader* statusReader = nullptr;
+  dds::DataReader* responseReader = nullptr;
+  dds::DataReader* feedbackReader = nullptr;
+  dds::DataReader* resultReader = nullptr;
+  dds::DataReader* cancelResponseReader = nullptr;
+
+  mutable std::mutex mutex;
+  std::condition_variable changed;
+  std::map<const void*, std::map<GuidPrefix_t, int>> matched;  // endpoint -> remote participants
+  std::map<std::string, Server> servers;
+  std::map<GoalIdBytes, std::shared_ptr<Pending>> pending;
+  std::map<std::string, int> outstanding;  // my goals in flight per server
+  std::map<GoalIdBytes, std::vector<msg::CancelResponse>> cancelReplies;
+  std::map<GoalIdBytes, std::optional<msg::Result>> fetches;
+  bool stopping = false;
+  std::atomic<unsigned long long> foreign{0};
+  std::thread housekeeper;
+
+  explicit Impl(ClientOptions o) : options(std::move(o)) {
+    id = options.clientId.empty() ? defaultClientId() : options.clientId;
+    createEntities();
+    housekeeper = std::thread([this] { housekeepingLoop(); });
+  }
+
+  ~Impl() {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      stopping = true;
+      changed.notify_all();
+    }
+    housekeeper.join();
+    participant.reset();
+    // Whatever is still pending fails instead of leaving a future that never becomes ready.
+    for (auto& [goalId, p] : pending) {
+      if (p->done) continue;
+      GoalResult r;
+      r.goalId = p->idText;
+      r.serverId = p->serverId;
+      r.message = "the client was destroyed";
+      p->promise.set_value(std::move(r));
+    }
+  }
+
+  void createEntities() {
+    participant = protocol::createParticipant(options.transport, "cipher-client/" + id);
+    for (const dds::TypeSupport* type :
+         {&goalType, &goalResponseType, &feedbackType, &resultType, &resultRequestType, &cancelRequestType,
+          &cancelResponseType, &statusType}) {
+      if (type->register_type(participant.get()) != ReturnCode_t::RETCODE_OK) {
+        throw std::runtime_error("cannot register DDS type " + type->get_type_name());
+      }
+    }
+    publisher = participant->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+    subscriber = participant->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+    if (publisher == nullptr || subscriber == nullptr)
+      throw std::runtime_error("cannot create publisher/subscriber");
+
+    auto onReaderMatched = [this](dds::DataReader* reader, const dds::SubscriptionMatchedStatus& status) {
+      std::lock_guard<std::mutex> lock(mutex);
+      auto& counts = matched[reader];
+      const GuidPrefix_t prefix = protocol::prefixOf(status.last_publication_handle);
+      counts[prefix] += status.current_count_change;
+      if (counts[prefix] <= 0) counts.erase(prefix);
+      changed.notify_all();
+    };
+    writerListener.onMatched = [this](dds::DataWriter* writer, const dds::PublicationMatchedStatus& status) {
+      std::lock_guard<std::mutex> lock(mutex);
+      auto& counts = matched[writer];
+      const GuidPrefix_t prefix = protocol::prefixOf(status.last_subscription_handle);
+      counts[prefix] += status.current_count_change;
+      if (counts[prefix] <= 0) counts.erase(prefix);
+      changed.notify_all();
+    };
+    for (protocol::ReaderListener* l :
+         {&statusListener, &responseListener, &feedbackListener, &resultListener, &cancelResponseListener}) {
+      l->onMatched = onReaderMatched;
+    }
+    statusListener.onData = [this](dds::DataReader* r) { onStatus(r); };
+    responseListener.onData = [this](dds::DataReader* r) { onResponse(r); };
+    feedbackListener.onData = [this](dds::DataReader* r) { onFeedback(r); };
+    resultListener.onData = [this](dds::DataReader* r) { onResult(r); };
+    cancelResponseListener.onData = [this](dds::DataReader* r) { onCancelResponse(r); };
+
+    auto topic = [&](const char* name, const dds::TypeSupport& type) {
+      return protocol::makeTopic(participant.get(), name, type.get_type_name());
+    };
+    auto reader = [&](dds::TopicDescription* t, protocol::Role role, protocol::ReaderListener* l) {
+      dds::DataReader* r =
+          subscriber->create_datareader(t, protocol::readerQos(subscriber, role), l, dds::StatusMask::all());
+      if (r == nullptr) throw std::runtime_error("cannot create reader on " + t->get_name());
+      return r;
+    };
+    auto routed = [&](const char* name, const dds::TypeSupport& type) {
+      return protocol::makeRoutedTopic(participant.get(), topic(name, type), id);
+    };
+    auto writer = [&](const char* name, const dds::TypeSupport& type) {
+      dds::DataWriter* w = publisher->create_datawriter(
+          topic(name, type), protocol::writerQos(publisher, protocol::Role::Request), &writerListener,
+          dds::StatusMask::all());
+      if (w == nullptr) throw std::runtime_error(std::string("cannot create writer on ") + name);
+      return w;
+    };
+    // Readers first: by the time a server matches our writers, our readers exist.
+    responseReader = reader(routed(protocol::topics::kGoalResponse, goalResponseType), protocol::Role::Reply,
+                            &responseListener);
+    feedbackReader = reader(routed(protocol::topics::kFeedback, feedbackType), protocol::Role::Feedback,
+                            &feedbackListener);
+    resultReader =
+        reader(routed(protocol::topics::kResult, resultType), protocol::Role::Result, &resultListener);
+    cancelResponseReader = reader(routed(protocol::topics::kCancelResponse, cancelResponseType),
+                                  protocol::Role::Reply, &cancelResponseListener);
+    statusReader =
+        reader(topic(protocol::topics::kServerStatus, statusType), protocol::Role::Status, &statusListener);
+    goalWriter = writer(protocol::topics::kGoal, goalType);
+    cancelWriter = writer(protocol::topics::kCancelRequest, cancelRequestType);
+    resultRequestWriter = writer(protocol::topics::kResultRequest, resultRequestType);
+  }
+
+  // ---- matching ----
+
+  bool has(const void* endpoint, const GuidPrefix_t& prefix) const {
+    auto it = matched.find(endpoint);
+    return it != matched.end() && it->second.count(prefix) != 0;
+  }
+
+  // Every endpoint pair with this server matched in both directions (called with the lock).
+  bool ready(const Server& server) const {
+    if (!server.alive) return false;
+    for (const void* e :
+         {static_cast<const void*>(goalWriter), static_cast<const void*>(cancelWriter),
+          static_cast<const void*>(resultRequestWriter), static_cast<const void*>(responseReader),
+          static_cast<const void*>(feedbackReader), static_cast<const void*>(resultReader),
+          static_cast<const void*>(cancelResponseReader)}) {
+      if (!has(e, server.prefix)) return false;
+    }
+    return true;
+  }
+
+  std::vector<ServerInfo> readyServers() const {
+    std::vector<ServerInfo> out;
+    for (const auto& [sid, server] : servers) {
+      if (ready(server)) out.push_back(server.info);
+    }
+    std::sort(out.begin(), out.end(),
+              [](const ServerInfo& a, const ServerInfo& b) { return a.load() < b.load(); });
+    return out;
+  }
+
+  // The least loaded accepting server, counting my own goals not yet reflected in its status.
+  const Server* pick(const std::string& wanted) const {
+    const Server* best = nullptr;
+    double bestLoad = 0.0;
+    for (const auto& [sid, server] : servers) {
+      if (!wanted.empty() && sid != wanted) continue;
+      if (!server.info.accepting || !ready(server)) continue;
+      auto it = outstanding.find(sid);
+      const double mine = it == outstanding.end() ? 0.0 : it->second;
+      const double load = (server.info.queueLength + server.info.activeGoals + mine) /
+                          std::max(1.0, static_cast<double>(server.info.workers));
+      if (best == nullptr || load < bestLoad) {
+        best = &server;
+        bestLoad = load;
+      }
+    }
+    return best;
+  }
+
+  // ---- incoming samples (DDS threads) ----
+
+  void onStatus(dds::DataReader* reader) {
+    msg::ServerStatus status;
+    dds::SampleInfo info;
+    std::lock_guard<std::mutex> lock(mutex);
+    while (reader->take_next_sample(&status, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) {
+        for (auto& [sid, server] : servers) {
+          if (server.instance == info.instance_handle) server.alive = false;
+        }
+        continue;
+      }
+      Server& server = servers[status.server_id()];
+      server.prefix = protocol::prefixOf(info.publication_handle);
+      server.instance = info.instance_handle;
+      server.alive = true;
+      ServerInfo& s = server.info;
+      s.id = status.server_id();
+      s.version = status.version();
+      s.hostname = status.hostname();
+      s.pid = status.pid();
+      s.workers = status.workers();
+      s.queueCapacity = status.queue_capacity();
+      s.queueLength = status.queue_length();
+      s.activeGoals = status.active_goals();
+      s.maxRobots = status.max_robots();
+      s.goalsCompleted = status.goals_completed();
+      s.accepting = status.accepting();
+      s.defaultPlanner = status.default_planner();
+      s.planners = status.planners();
+    }
+    changed.notify_all();
+  }
+
+  void finish(const std::shared_ptr<Pending>& p, GoalResult result) {
+    // Called with the lock held.
+    if (p->done) return;
+    p->done = true;
+    result.goalId = p->idText;
+    if (result.serverId.empty()) result.serverId = p->serverId;
+    result.feedbackReceived = p->feedbackReceived;
+    result.roundTripS = std::chrono::duration<double>(Clock::now() - p->sent).count();
+    pending.erase(p->id);
+    if (--outstanding[p->serverId] <= 0) outstanding.erase(p->serverId);
+    p->promise.set_value(std::move(result));
+    changed.notify_all();
+  }
+
+  void fail(const std::shared_ptr<Pending>& p, const std::string& message) {
+    spdlog::warn("goal={} server={} transport error: {}", p->idText, p->serverId, message);
+    GoalResult r;
+    r.outcome = Outcome::TransportError;
+    r.errorCode = "transport_error";
+    r.message = message;
+    finish(p, std::move(r));
+  }
+
+  void onResponse(dds::DataReader* reader) {
+    msg::GoalResponse response;
+    dds::SampleInfo info;
+    std::lock_guard<std::mutex> lock(mutex);
+    while (reader->take_next_sample(&response, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      if (response.client_id() != id) {
+        ++foreign;
+        continue;
+      }
+      auto it = pending.find(response.goal_id().uuid());
+      if (it == pending.end()) continue;
+      const std::shared_ptr<Pending> p = it->second;
+      if (response.accepted()) {
+        p->accepted = true;
+        p->deadline =
+            Clock::now() +
+            std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(p->timeLimitS)) +
+            p->resultMargin;
+        spdlog::debug("goal={} accepted by server={} queue_position={}", p->idText, response.server_id(),
+                      response.queue_position());
+      } else {
+        GoalResult r;
+        r.outcome = Outcome::Rejected;
+        r.serverId = response.server_id();
+        setError(r, response.error_code(), response.error_field(), response.error_robot(),
+                 response.message());
+        r.plan.status = PlanStatus::InvalidRequest;
+        r.plan.reason = response.message();
+        finish(p, std::move(r));
+      }
+    }
+  }
+
+  void onFeedback(dds::DataReader* reader) {
+    msg::Feedback feedback;
+    dds::SampleInfo info;
+    while (reader->take_next_sample(&feedback, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      if (feedback.client_id() != id) {
+        ++foreign;
+        continue;
+      }
+      ProgressCallback callback;
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        auto it = pending.find(feedback.goal_id().uuid());
+        if (it == pending.end()) continue;
+        Pending& p = *it->second;
+        if (feedback.sequence_number() != p.nextSequence) {
+          spdlog::warn("goal={} progress sequence {} where {} was expected", p.idText,
+                       feedback.sequence_number(), p.nextSequence);
+        }
+        p.nextSequence = feedback.sequence_number() + 1;
+        ++p.feedbackReceived;
+        callback = p.progress;
+      }
+      if (callback)
+        callback(protocol::fromWire(feedback.event()), feedback.sequence_number(), feedback.elapsed_s());
+      std::lock_guard<std::mutex> lock(mutex);
+      auto it = pending.find(feedback.goal_id().uuid());
+      if (it != pending.end() && it->second->parked &&
+          it->second->feedbackReceived >= it->second->parked->feedback_count()) {
+        const std::shared_ptr<Pending> p = it->second;
+        finish(p, fromResult(*p->parked));
+      }
+    }
+  }
+
+  void onResult(dds::DataReader* reader) {
+    msg::Result result;
+    dds::SampleInfo info;
+    std::lock_guard<std::mutex> lock(mutex);
+    while (reader->take_next_sample(&result, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      if (result.client_id() != id) {
+        ++foreign;
+        continue;
+      }
+      const GoalIdBytes goalId = result.goal_id().uuid();
+      auto fetch = fetches.find(goalId);
+      if (fetch != fetches.end()) fetch->second = result;
+      auto it = pending.find(goalId);
+      if (it == pending.end()) continue;
+      const std::shared_ptr<Pending> p = it->second;
+      if (p->feedbackReceived < result.feedback_count()) {
+        // Feedback and result travel on different topics; give the last events a moment.
+        p->parked = result;
+        p->parkedAt = Clock::now();
+      } else {
+        finish(p, fromResult(result));
+      }
+    }
+    changed.notify_all();
+  }
+
+  void onCancelResponse(dds::DataReader* reader) {
+    msg::CancelResponse response;
+    dds::SampleInfo info;
+    std::lock_guard<std::mutex> lock(mutex);
+    while (reader->take_next_sample(&response, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      if (response.client_id() != id) {
+        ++foreign;
+        continue;
+      }
+      auto it = cancelReplies.find(response.goal_id().uuid());
+      if (it != cancelReplies.end()) it->second.push_back(response);
+    }
+    changed.notify_all();
+  }
+
+  // ---- timeouts and lost servers ----
+
+  void housekeepingLoop() {
+    std::unique_lock<std::mutex> lock(mutex);
+    while (!stopping) {
+      changed.wait_for(lock, Millis(20));
+      const auto now = Clock::now();
+      std::vector<std::shared_ptr<Pending>> snapshot;
+      for (auto& [goalId, p] : pending) snapshot.push_back(p);
+      for (const auto& p : snapshot) {
+        if (p->parked && now - p->parkedAt > Millis(500)) {
+          spdlog::warn("goal={} result arrived with {} of {} progress events", p->idText, p->feedbackReceived,
+                       p->parked->feedback_count());
+          finish(p, fromResult(*p->parked));
+        } else if (!has(resultReader, p->serverPrefix) || !has(responseReader, p->serverPrefix)) {
+          fail(p, fmt::format("lost the connection to server {}", p->serverId));
+        } else if (now > p->deadline) {
+          fail(p, p->accepted ? fmt::format("no result from server {} within the time limit + {} ms",
+                                            p->serverId, p->resultMargin.count())
+                              : fmt::format("no response from server {}", p->serverId));
+        }
+      }
+    }
+  }
+};
+
+Client::Client(ClientOptions options) : impl_(std::make_unique<Impl>(std::move(options))) {}
+Client::~Client() = default;
+
+unsigned long long Client::foreignSamples() const {
+  return impl_->foreign.load();
+}
+
+const std::string& Client::id() const {
+  return impl_->id;
+}
+
+std::vector<ServerInfo> Client::servers() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->readyServers();
+}
+
+bool Client::waitForServers(Millis timeout, std::size_t count) {
+  std::unique_lock<std::mutex> lock(impl_->mutex);
+  return impl_->changed.wait_for(lock, timeout, [&] {
+    std::size_t n = 0;
+    for (const auto& s : impl_->readyServers()) n += s.accepting ? 1 : 0;
+    return n >= count;
+  });
+}
+
+GoalHandle Client::sendGoal(const Problem& problem, const PlanRequest& request, ProgressCallback progress,
+                            const GoalOptions& options) {
+  auto p = std::make_shared<Impl::Pending>();
+  p->id = protocol::newGoalId();
+  p->idText = protocol::toString(p->id);
+  p->progress = std::move(progress);
+  p->timeLimitS = request.timeLimitS;
+  p->resultMargin = options.resultMargin;
+  GoalHandle handle;
+  handle.goalId_ = p->idText;
+  handle.client_ = this;
+  handle.result_ = p->promise.get_future().share();
+
+  msg::Goal goal;
+  goal.client_id(impl_->id);
+  goal.goal_id().uuid(p->id);
+  goal.protocol_version(msg::PROTOCOL_VERSION);
+  protocol::fillGoal(goal, request);
+  goal.problem(protocol::toWire(problem));
+
+  std::unique_lock<std::mutex> lock(impl_->mutex);
+  const Impl::Server* server = nullptr;
+  impl_->changed.wait_for(lock, options.serverTimeout, [&] {
+    server = impl_->pick(options.serverId);
+    return server != nullptr || impl_->stopping;
+  });
+  p->sent = Clock::now();
+  if (server == nullptr) {
+    GoalResult r;
+    r.goalId = p->idText;
+    r.serverId = options.serverId;
+    r.errorCode = "transport_error";
+    r.message = options.serverId.empty()
+                    ? fmt::format("no Cipher server on DDS domain {} within {} ms",
+                                  impl_->options.transport.domain, options.serverTimeout.count())
+                    : fmt::format("server {} not found on DDS domain {} within {} ms", options.serverId,
+                                  impl_->options.transport.domain, options.serverTimeout.count());
+    p->promise.set_value(std::move(r));
+    return handle;
+  }
+  p->serverId = server->info.id;
+  p->serverPrefix = server->prefix;
+  handle.serverId_ = p->serverId;
+  goal.server_id(p->serverId);
+  p->deadline = p->sent + options.responseTimeout;
+  impl_->pending[p->id] = p;
+  ++impl_->outstanding[p->serverId];
+  spdlog::debug("goal={} sending to server={} robots={}", p->idText, p->serverId, problem.robots.size());
+  if (!impl_->goalWriter->write(&goal)) impl_->fail(p, "the goal could not be written");
+  return handle;
+}
+
+bool GoalHandle::cancel(Millis timeout) const {
+  if (client_ == nullptr || serverId_.empty()) return false;
+  return client_->cancel(goalId_, serverId_, timeout) == CancelOutcome::Accepted;
+}
+
+CancelOutcome Client::cancel(const std::string& goalIdText, const std::string& serverId, Millis timeout) {
+  const auto id = protocol::parseGoalId(goalIdText);
+  if (!id) return CancelOutcome::UnknownGoal;
+  const auto end = Clock::now() + timeout;
+  std::unique_lock<std::mutex> lock(impl_->mutex);
+  // Targets: the named server, or every server known so far (waiting briefly for discovery).
+  std::vector<std::string> targets;
+  impl_->changed.wait_until(lock, end, [&] {
+    targets.clear();
+    for (const auto& [sid, server] : impl_->servers) {
+      if ((serverId.empty() || sid == serverId) && impl_->ready(server)) targets.push_back(sid);
+    }
+    return !targets.empty();
+  });
+  if (targets.empty()) return CancelOutcome::NoServer;
+  impl_->cancelReplies[*id].clear();
+  msg::CancelRequest request;
+  request.server_id(serverId.empty() ? protocol::kBroadcast : serverId);
+  request.client_id(impl_->id);
+  request.goal_id().uuid(*id);
+  if (!impl_->cancelWriter->write(&request)) {
+    impl_->cancelReplies.erase(*id);
+    return CancelOutcome::NoAnswer;
+  }
+  CancelOutcome outcome = CancelOutcome::NoAnswer;
+  impl_->changed.wait_until(lock, end, [&] {
+    const auto& replies = impl_->cancelReplies[*id];
+    std::size_t unknown = 0;
+    for (const auto& r : replies) {
+      if (r.code() == msg::CANCEL_ACCEPTED) {
+        outcome = CancelOutcome::Accepted;
+        return true;
+      }
+      if (r.code() == msg::CANCEL_ALREADY_DONE) {
+        outcome = CancelOutcome::AlreadyDone;
+        return true;
+      }
+      ++unknown;
+    }
+    if (unknown >= targets.size()) {
+      outcome = CancelOutcome::UnknownGoal;
+      return true;
+    }
+    return false;
+  });
+  impl_->cancelReplies.erase(*id);
+  return outcome;
+}
+
+std::optional<GoalResult> Client::fetchResult(const std::string& goalIdText, const std::string& serverId,
+                                              Millis timeout) {
+  const auto id = protocol::parseGoalId(goalIdText);
+  if (!id) return std::nullopt;
+  const auto end = Clock::now() + timeout;
+  std::unique_lock<std::mutex> lock(impl_->mutex);
+  const Impl::Server* server = nullptr;
+  impl_->changed.wait_until(lock, end, [&] {
+    auto it = impl_->servers.find(serverId);
+    server = it != impl_->servers.end() && impl_->ready(it->second) ? &it->second : nullptr;
+    return server != nullptr;
+  });
+  if (server == nullptr) return std::nullopt;
+  impl_->fetches[*id].reset();
+  msg::ResultRequest request;
+  request.server_id(serverId);
+  request.client_id(impl_->id);
+  request.goal_id().uuid(*id);
+  if (!impl_->resultRequestWriter->write(&request)) return std::nullopt;
+  std::optional<GoalResult> out;
+  impl_->changed.wait_until(lock, end, [&] { return impl_->fetches[*id].has_value(); });
+  if (impl_->fetches[*id]) out = fromResult(*impl_->fetches[*id]);
+  impl_->fetches.erase(*id);
+  return out;
+}
+
+}  // namespace cipher::client

@@ -1,0 +1,33 @@
+#pragma once
+
+#include <cstddef>
+#include <map>
+#include <string>
+
+namespace cipher::server {
+
+/// Server settings: config/server.yaml (every key documented there), overridable by flags.
+struct ServerConfig {
+  int domain = 0;               ///< DDS domain id
+  std::string serverId;         ///< unique id in the domain; empty: "<hostname>-<pid>-<n>"
+  unsigned workers = 0;         ///< planning threads; 0: one per core
+  std::size_t queueSize = 64;   ///< goals waiting for a worker; beyond it: REJECTED QUEUE_FULL
+  std::size_t maxRobots = 256;  ///< larger problems: REJECTED TOO_MANY_ROBOTS
+  std::string defaultPlanner = "decoupled-rrt";
+  double defaultTimeLimitS = 30.0;                    ///< when a goal says 0
+  double maxTimeLimitS = 600.0;                       ///< longer goals are clamped to it
+  std::map<std::string, std::string> defaultOptions;  ///< for the default planner when a goal has none
+  std::string logLevel = "info";
+  std::string profilesFile;  ///< Fast DDS XML profiles; empty: built-in QoS (same values)
+  std::string participantProfile = "cipher_participant";
+  double shutdownGraceS = 2.0;        ///< on SIGINT/SIGTERM running goals get this long, then are cancelled
+  double statusPeriodS = 1.0;         ///< ServerStatus heartbeat
+  std::size_t resultCacheSize = 256;  ///< finished results kept for ResultRequest / cancel replies
+  double clientMatchTimeoutS = 2.0;   ///< how long a reply waits for the client's readers to match
+};
+
+/// Reads a server.yaml. Relative `profiles` paths are resolved against the file's folder.
+/// Throws cipher::InputError naming the file and key.
+ServerConfig loadServerConfig(const std::string& path);
+
+}  // namespace cipher::server

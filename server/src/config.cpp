@@ -1,0 +1,93 @@
+#include "cipher/server/config.hpp"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+
+#include "cipher/model/errors.hpp"
+
+namespace cipher::server {
+
+namespace {
+
+template <typename T>
+void read(const YAML::Node& root, const char* key, T& out, const std::string& path) {
+  const YAML::Node node = root[key];
+  if (!node) return;
+  try {
+    out = node.as<T>();
+  } catch (const YAML::Exception& e) {
+    throw InputError(InputErrorCode::InvalidValue, key, -1,
+                     fmt::format("cannot read '{}': {}", key, e.what()), path);
+  }
+}
+
+}  // namespace
+
+ServerConfig loadServerConfig(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw InputError(InputErrorCode::FileNotFound, "", -1, "no such file", path);
+  } catch (const YAML::Exception& e) {
+    throw InputError(InputErrorCode::MalformedYaml, "", -1, fmt::format("YAML syntax error: {}", e.what()),
+                     path);
+  }
+  ServerConfig config;
+  if (!root || root.IsNull()) return config;
+  if (!root.IsMap()) throw InputError(InputErrorCode::MalformedYaml, "", -1, "expected a mapping", path);
+  static const char* const known[] = {"domain",
+                                      "server_id",
+                                      "workers",
+                                      "queue_size",
+                                      "max_robots",
+                                      "default_planner",
+                                      "default_time_limit_s",
+                                      "max_time_limit_s",
+                                      "default_options",
+                                      "log_level",
+                                      "profiles",
+                                      "participant_profile",
+                                      "shutdown_grace_s",
+                                      "status_period_s",
+                                      "result_cache_size",
+                                      "client_match_timeout_s"};
+  for (const auto& entry : root) {
+    const std::string key = entry.first.as<std::string>();
+    bool ok = false;
+    for (const char* k : known) ok = ok || key == k;
+    if (!ok)
+      throw InputError(InputErrorCode::InvalidValue, key, -1, fmt::format("unknown key '{}'", key), path);
+  }
+  read(root, "domain", config.domain, path);
+  read(root, "server_id", config.serverId, path);
+  read(root, "workers", config.workers, path);
+  read(root, "queue_size", config.queueSize, path);
+  read(root, "max_robots", config.maxRobots, path);
+  read(root, "default_planner", config.defaultPlanner, path);
+  read(root, "default_time_limit_s", config.defaultTimeLimitS, path);
+  read(root, "max_time_limit_s", config.maxTimeLimitS, path);
+  read(root, "default_options", config.defaultOptions, path);
+  read(root, "log_level", config.logLevel, path);
+  read(root, "profiles", config.profilesFile, path);
+  read(root, "participant_profile", config.participantProfile, path);
+  read(root, "shutdown_grace_s", config.shutdownGraceS, path);
+  read(root, "status_period_s", config.statusPeriodS, path);
+  read(root, "result_cache_size", config.resultCacheSize, path);
+  read(root, "client_match_timeout_s", config.clientMatchTimeoutS, path);
+  if (config.domain < 0 || config.domain > 232) {
+    throw InputError(InputErrorCode::InvalidValue, "domain", -1, "domain id must be in [0, 232]", path);
+  }
+  if (config.queueSize == 0) {
+    throw InputError(InputErrorCode::InvalidValue, "queue_size", -1, "queue_size must be at least 1", path);
+  }
+  if (!config.profilesFile.empty() && std::filesystem::path(config.profilesFile).is_relative()) {
+    config.profilesFile =
+        (std::filesystem::path(path).parent_path() / config.profilesFile).lexically_normal().string();
+  }
+  return config;
+}
+
+}  // namespace cipher::server

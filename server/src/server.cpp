@@ -1,0 +1,693 @@
+#include "cipher/server/server.hpp"
+
+#include <cipher/msg/cipher_planningPubSubTypes.h>
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <deque>
+#include <map>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "cipher/planning/registry.hpp"
+#include "cipher/planning/run.hpp"
+#include "cipher/protocol/convert.hpp"
+#include "cipher/protocol/dds.hpp"
+
+namespace cipher::server {
+
+namespace dds = eprosima::fastdds::dds;
+using protocol::GoalIdBytes;
+using protocol::GuidPrefix_t;
+using Clock = std::chrono::steady_clock;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+namespace {
+
+std::string defaultServerId() {
+  static std::atomic<int> counter{0};
+  char host[256] = {};
+  if (gethostname(host, sizeof(host) - 1) != 0) host[0] = '\0';
+  return fmt::format("{}-{}-{}", host[0] != '\0' ? host : "cipher", getpid(), counter++);
+}
+
+std::string hostName() {
+  char host[256] = {};
+  if (gethostname(host, sizeof(host) - 1) != 0) return "unknown";
+  return host;
+}
+
+struct Rejection {
+  msg::ErrorCode code = msg::ERROR_NONE;
+  std::string field;
+  int robot = -1;
+  std::string message;
+};
+
+Rejection rejectionOf(const InputError& e) {
+  return {protocol::toWire(e.code()), e.field(), e.robot(), e.what()};
+}
+
+}  // namespace
+
+struct Server::Impl {
+  struct Goal {
+    GoalIdBytes id{};
+    std::string idText;
+    std::string clientId;
+    GuidPrefix_t clientPrefix;
+    Problem problem;
+    PlanRequest request;
+    CancelToken cancel;
+    bool running = false;
+    std::atomic<unsigned long long> feedbackSequence{0};
+  };
+
+  // Progress events of one goal, streamed as Feedback samples from the planning thread.
+  class FeedbackStream : public ProgressObserver {
+   public:
+    FeedbackStream(Impl& impl, Goal& goal) : impl_(impl), goal_(goal), started_(Clock::now()) {}
+    void onEvent(const ProgressEvent& event) override {
+      msg::Feedback feedback;
+      feedback.client_id(goal_.clientId);
+      feedback.goal_id().uuid(goal_.id);
+      feedback.server_id(impl_.id);
+      feedback.sequence_number(++goal_.feedbackSequence);
+      feedback.stamp_ns(protocol::nowNs());
+      feedback.elapsed_s(secondsSince(started_));
+      feedback.event(protocol::toWire(event));
+      if (!impl_.feedbackWriter->write(&feedback)) {
+        spdlog::warn("goal={} feedback {} not written", goal_.idText, feedback.sequence_number());
+      }
+      spdlog::debug("goal={} progress seq={} {}", goal_.idText, feedback.sequence_number(), describe(event));
+    }
+
+   private:
+    Impl& impl_;
+    Goal& goal_;
+    Clock::time_point started_;
+  };
+
+  ServerConfig config;
+  std::string id;
+  const PlannerRegistry& registry = PlannerRegistry::builtin();
+  Clock::time_point startedAt = Clock::now();
+
+  // Listeners before the participant: the participant (and its readers) is destroyed first.
+  protocol::ReaderListener requestListener;
+  protocol::ReaderListener goalListener;
+  protocol::WriterListener replyListener;
+  protocol::ParticipantPtr participant;
+
+  dds::TypeSupport goalType = protocol::makeType<msg::GoalPubSubType>();
+  dds::TypeSupport goalResponseType = protocol::makeType<msg::GoalResponsePubSubType>();
+  dds::TypeSupport feedbackType = protocol::makeType<msg::FeedbackPubSubType>();
+  dds::TypeSupport resultType = protocol::makeType<msg::ResultPubSubType>();
+  dds::TypeSupport resultRequestType = protocol::makeType<msg::ResultRequestPubSubType>();
+  dds::TypeSupport cancelRequestType = protocol::makeType<msg::CancelRequestPubSubType>();
+  dds::TypeSupport cancelResponseType = protocol::makeType<msg::CancelResponsePubSubType>();
+  dds::TypeSupport statusType = protocol::makeType<msg::ServerStatusPubSubType>();
+
+  // Owned by the participant (deleted with it).
+  dds::Publisher* publisher = nullptr;
+  dds::Subscriber* subscriber = nullptr;
+  dds::DataReader* goalReader = nullptr;
+  dds::DataReader* cancelReader = nullptr;
+  dds::DataReader* resultRequestReader = nullptr;
+  dds::DataWriter* goalResponseWriter = nullptr;
+  dds::DataWriter* feedbackWriter = nullptr;
+  dds::DataWriter* resultWriter = nullptr;
+  dds::DataWriter* cancelResponseWriter = nullptr;
+  dds::DataWriter* statusWriter = nullptr;
+
+  // Which client participants each reply writer has matched (closes the discovery race).
+  std::mutex matchMutex;
+  std::condition_variable matchChanged;
+  std::map<dds::DataWriter*, std::map<GuidPrefix_t, int>> matchedReaders;
+
+  // Goals: queued (bounded) and running; finished results cached for a while.
+  mutable std::mutex mutex;
+  std::condition_variable workAvailable;
+  std::condition_variable requestsAvailable;
+  std::condition_variable statusDirty;
+  std::deque<std::shared_ptr<Goal>> queue;
+  std::map<GoalIdBytes, std::shared_ptr<Goal>> goals;
+  std::map<GoalIdBytes, msg::Result> finished;
+  std::deque<GoalIdBytes> finishedOrder;
+  std::vector<GuidPrefix_t> lostClients;
+  bool requestsPending = false;
+  bool statusChanged = true;
+  bool accepting = true;
+  bool stopping = false;  // workers drain and exit
+  bool stopDispatch = false;
+  std::size_t active = 0;
+  unsigned long long completed = 0;
+  unsigned long long rejected = 0;
+
+  std::vector<std::thread> workers;
+  std::thread dispatcher;
+  std::thread statusThread;
+  std::once_flag stopOnce;
+
+  explicit Impl(ServerConfig c) : config(std::move(c)) {
+    id = config.serverId.empty() ? defaultServerId() : config.serverId;
+    if (config.workers == 0) config.workers = std::max(1u, std::thread::hardware_concurrency());
+    createEntities();
+    for (unsigned i = 0; i < config.workers; ++i) workers.emplace_back([this] { workerLoop(); });
+    dispatcher = std::thread([this] { dispatchLoop(); });
+    statusThread = std::thread([this] { statusLoop(); });
+    spdlog::info(
+        "server={} started domain={} workers={} queue={} max_robots={} default_planner={} profiles={}", id,
+        config.domain, config.workers, config.queueSize, config.maxRobots, config.defaultPlanner,
+        config.profilesFile.empty() ? "built-in" : config.profilesFile);
+  }
+
+  ~Impl() { shutdown(); }
+
+  void createEntities() {
+    protocol::TransportOptions transport;
+    transport.domain = config.domain;
+    transport.profilesFile = config.profilesFile;
+    transport.participantProfile = config.participantProfile;
+    transport.udpOnly = config.participantProfile == "cipher_participant_udp";
+    participant = protocol::createParticipant(transport, "cipher-server/" + id);
+    for (const dds::TypeSupport* type :
+         {&goalType, &goalResponseType, &feedbackType, &resultType, &resultRequestType, &cancelRequestType,
+          &cancelResponseType, &statusType}) {
+      if (type->register_type(participant.get()) != ReturnCode_t::RETCODE_OK) {
+        throw std::runtime_error("cannot register DDS type " + type->get_type_name());
+      }
+    }
+    publisher = participant->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+    subscriber = participant->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+    if (publisher == nullptr || subscriber == nullptr)
+      throw std::runtime_error("cannot create publisher/subscriber");
+
+    requestListener.onData = [this](dds::DataReader*) { notifyRequests(); };
+    goalListener.onData = requestListener.onData;
+    goalListener.onMatched = [this](dds::DataReader*, const dds::SubscriptionMatchedStatus& status) {
+      if (status.current_count_change < 0) {
+        std::lock_guard<std::mutex> lock(mutex);
+        lostClients.push_back(protocol::prefixOf(status.last_publication_handle));
+        requestsPending = true;
+        requestsAvailable.notify_all();
+      }
+    };
+    replyListener.onMatched = [this](dds::DataWriter* writer, const dds::PublicationMatchedStatus& status) {
+      std::lock_guard<std::mutex> lock(matchMutex);
+      auto& counts = matchedReaders[writer];
+      const GuidPrefix_t prefix = protocol::prefixOf(status.last_subscription_handle);
+      counts[prefix] += status.current_count_change;
+      if (counts[prefix] <= 0) counts.erase(prefix);
+      matchChanged.notify_all();
+    };
+
+    auto routed = [&](const char* name, const dds::TypeSupport& type) {
+      dds::Topic* topic = protocol::makeTopic(participant.get(), name, type.get_type_name());
+      return protocol::makeRoutedTopic(participant.get(), topic, id);
+    };
+    auto reader = [&](dds::TopicDescription* topic, protocol::ReaderListener* listener) {
+      dds::DataReader* r = subscriber->create_datareader(
+          topic, protocol::readerQos(subscriber, protocol::Role::Request), listener, dds::StatusMask::all());
+      if (r == nullptr) throw std::runtime_error("cannot create reader on " + topic->get_name());
+      return r;
+    };
+    auto writer = [&](const char* name, const dds::TypeSupport& type, protocol::Role role,
+                      dds::DataWriterListener* listener) {
+      dds::Topic* topic = protocol::makeTopic(participant.get(), name, type.get_type_name());
+      dds::DataWriter* w = publisher->create_datawriter(topic, protocol::writerQos(publisher, role), listener,
+                                                        dds::StatusMask::all());
+      if (w == nullptr) throw std::runtime_error(std::string("cannot create writer on ") + name);
+      return w;
+    };
+    // Writers first, so that by the time a client sees our readers our writers exist too.
+    goalResponseWriter =
+        writer(protocol::topics::kGoalResponse, goalResponseType, protocol::Role::Reply, &replyListener);
+    feedbackWriter =
+        writer(protocol::topics::kFeedback, feedbackType, protocol::Role::Feedback, &replyListener);
+    resultWriter = writer(protocol::topics::kResult, resultType, protocol::Role::Result, &replyListener);
+    cancelResponseWriter =
+        writer(protocol::topics::kCancelResponse, cancelResponseType, protocol::Role::Reply, &replyListener);
+    statusWriter = writer(protocol::topics::kServerStatus, statusType, protocol::Role::Status, nullptr);
+    goalReader = reader(routed(protocol::topics::kGoal, goalType), &goalListener);
+    cancelReader = reader(routed(protocol::topics::kCancelRequest, cancelRequestType), &requestListener);
+    resultRequestReader =
+        reader(routed(protocol::topics::kResultRequest, resultRequestType), &requestListener);
+  }
+
+  void notifyRequests() {
+    std::lock_guard<std::mutex> lock(mutex);
+    requestsPending = true;
+    requestsAvailable.notify_all();
+  }
+
+  void markStatusDirty() {
+    // Called with `mutex` held.
+    statusChanged = true;
+    statusDirty.notify_all();
+  }
+
+  // Waits until the reply writers have matched the readers of the client participant `prefix`,
+  // so a reply written now reaches it (RELIABLE only covers matched readers).
+  bool waitForClient(const GuidPrefix_t& prefix, std::initializer_list<dds::DataWriter*> writers) {
+    std::unique_lock<std::mutex> lock(matchMutex);
+    const auto timeout = std::chrono::duration<double>(config.clientMatchTimeoutS);
+    return matchChanged.wait_for(lock, timeout, [&] {
+      for (dds::DataWriter* w : writers) {
+        auto it = matchedReaders.find(w);
+        if (it == matchedReaders.end() || it->second.count(prefix) == 0) return false;
+      }
+      return true;
+    });
+  }
+
+  // ---- requests (dispatcher thread) ----
+
+  void dispatchLoop() {
+    for (;;) {
+      std::vector<GuidPrefix_t> lost;
+      {
+        std::unique_lock<std::mutex> lock(mutex);
+        requestsAvailable.wait_for(lock, std::chrono::milliseconds(200),
+                                   [&] { return requestsPending || stopDispatch; });
+        if (stopDispatch) return;
+        requestsPending = false;
+        lost.swap(lostClients);
+      }
+      drainGoals();
+      drainCancels();
+      drainResultRequests();
+      for (const GuidPrefix_t& prefix : lost) cancelGoalsOf(prefix);
+    }
+  }
+
+  void drainGoals() {
+    msg::Goal goal;
+    dds::SampleInfo info;
+    while (goalReader->take_next_sample(&goal, &info) == ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) handleGoal(goal, protocol::prefixOf(info.publication_handle));
+    }
+  }
+
+  void drainCancels() {
+    msg::CancelRequest request;
+    dds::SampleInfo info;
+    while (cancelReader->take_next_sample(&request, &info) == ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) handleCancel(request, protocol::prefixOf(info.publication_handle));
+    }
+  }
+
+  void drainResultRequests() {
+    msg::ResultRequest request;
+    dds::SampleInfo info;
+    while (resultRequestReader->take_next_sample(&request, &info) == ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) handleResultRequest(request, protocol::prefixOf(info.publication_handle));
+    }
+  }
+
+  // Checks everything that can be checked before planning: the problem (with this server's
+  // limits), planner id, options and robot types. Throws InputError.
+  std::shared_ptr<Goal> admit(const msg::Goal& wire, const GuidPrefix_t& prefix) {
+    auto goal = std::make_shared<Goal>();
+    goal->id = wire.goal_id().uuid();
+    goal->idText = protocol::toString(goal->id);
+    goal->clientId = wire.client_id();
+    goal->clientPrefix = prefix;
+    goal->problem = protocol::fromWire(wire.problem());
+    ProblemLimits limits;
+    limits.maxRobots = config.maxRobots;
+    checkProblem(goal->problem, limits);
+    goal->request = protocol::requestOf(wire);
+    if (goal->request.planner.empty()) goal->request.planner = config.defaultPlanner;
+    if (goal->request.timeLimitS == 0.0) goal->request.timeLimitS = config.defaultTimeLimitS;
+    if (!(goal->request.timeLimitS > 0.0) || !std::isfinite(goal->request.timeLimitS)) {
+      throw InputError(
+          InputErrorCode::InvalidValue, "time_limit_s", -1,
+          fmt::format("time limit must be a positive number of seconds, got {}", wire.time_limit_s()));
+    }
+    goal->request.timeLimitS = std::min(goal->request.timeLimitS, config.maxTimeLimitS);
+    if (wire.options().empty() && goal->request.planner == config.defaultPlanner) {
+      goal->request.options = config.defaultOptions;
+    }
+    std::unique_ptr<Planner> planner = registry.create(goal->request.planner);
+    planner->params().setAll(goal->request.options);
+    for (std::size_t i = 0; i < goal->problem.robots.size(); ++i) {
+      if (!planner->supports(*goal->problem.robots[i].type)) {
+        throw InputError(InputErrorCode::UnsupportedRobotType, "type", static_cast<int>(i),
+                         fmt::format("unsupported robot type '{}' for planner {}",
+                                     goal->problem.robots[i].type->name, goal->request.planner));
+      }
+    }
+    return goal;
+  }
+
+  void handleGoal(const msg::Goal& wire, const GuidPrefix_t& prefix) {
+    const GoalIdBytes goalId = wire.goal_id().uuid();
+    const std::string idText = protocol::toString(goalId);
+    Rejection rejection;
+    std::shared_ptr<Goal> goal;
+    std::size_t position = 0;
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!accepting) {
+        rejection = {msg::ERROR_SERVER_SHUTTING_DOWN, "", -1, "the server is shutting down"};
+      } else if (wire.protocol_version() != msg::PROTOCOL_VERSION) {
+        rejection = {
+            msg::ERROR_PROTOCOL_MISMATCH, "protocol_version", -1,
+            fmt::format("protocol version {} is not {}", wire.protocol_version(), msg::PROTOCOL_VERSION)};
+      } else if (goals.count(goalId) != 0 || finished.count(goalId) != 0) {
+        rejection = {msg::ERROR_DUPLICATE_GOAL_ID, "goal_id", -1, "a goal with this id was already received"};
+      } else if (queue.size() >= config.queueSize) {
+        rejection = {msg::ERROR_QUEUE_FULL, "", -1,
+                     fmt::format("the queue is full ({} goals waiting, {} running)", queue.size(), active)};
+      }
+      position = queue.size();
+    }
+    if (rejection.code == msg::ERROR_NONE) {
+      try {
+        goal = admit(wire, prefix);
+      } catch (const InputError& e) {
+        rejection = rejectionOf(e);
+      }
+    }
+    if (!waitForClient(prefix, {goalResponseWriter, feedbackWriter, resultWriter})) {
+      spdlog::warn("goal={} client={} readers not matched after {} s; replying anyway", idText,
+                   wire.client_id(), config.clientMatchTimeoutS);
+    }
+    msg::GoalResponse response;
+    response.client_id(wire.client_id());
+    response.goal_id(wire.goal_id());
+    response.server_id(id);
+    response.accepted(rejection.code == msg::ERROR_NONE);
+    response.error_code(rejection.code);
+    response.error_field(rejection.field);
+    response.error_robot(rejection.robot);
+    response.message(rejection.message);
+    response.queue_position(static_cast<std::uint32_t>(position));
+    response.stamp_ns(protocol::nowNs());
+    if (!response.accepted()) {
+      spdlog::warn("goal={} client={} rejected code={} {}", idText, wire.client_id(),
+                   protocol::toString(rejection.code), rejection.message);
+      goalResponseWriter->write(&response);
+      std::lock_guard<std::mutex> lock(mutex);
+      ++rejected;
+      return;
+    }
+    // The response goes out before the goal can reach a worker, so it precedes any feedback.
+    goalResponseWriter->write(&response);
+    spdlog::info("goal={} client={} accepted robots={} planner={} time_limit={}s seed={} queue_position={}",
+                 idText, goal->clientId, goal->problem.robots.size(), goal->request.planner,
+                 goal->request.timeLimitS, goal->request.seed, position);
+    std::lock_guard<std::mutex> lock(mutex);
+    goals[goal->id] = goal;
+    queue.push_back(goal);
+    workAvailable.notify_one();
+    markStatusDirty();
+  }
+
+  msg::Result resultHeader(const Goal& goal) const {
+    msg::Result result;
+    result.client_id(goal.clientId);
+    result.goal_id().uuid(goal.id);
+    result.server_id(id);
+    result.planner(goal.request.planner);
+    result.error_robot(-1);
+    return result;
+  }
+
+  void publishResult(const std::shared_ptr<Goal>& goal, msg::Result& result) {
+    result.feedback_count(goal->feedbackSequence.load());
+    result.stamp_ns(protocol::nowNs());
+    if (!resultWriter->write(&result)) spdlog::error("goal={} result not written", goal->idText);
+    std::lock_guard<std::mutex> lock(mutex);
+    goals.erase(goal->id);
+    finished[goal->id] = result;
+    finishedOrder.push_back(goal->id);
+    while (finishedOrder.size() > config.resultCacheSize) {
+      finished.erase(finishedOrder.front());
+      finishedOrder.pop_front();
+    }
+    ++completed;
+    markStatusDirty();
+  }
+
+  void cancelQueued(const std::shared_ptr<Goal>& goal, const std::string& why) {
+    msg::Result result = resultHeader(*goal);
+    result.status(msg::STATUS_CANCELED);
+    result.message(why);
+    spdlog::info("goal={} canceled before planning: {}", goal->idText, why);
+    publishResult(goal, result);
+  }
+
+  void handleCancel(const msg::CancelRequest& request, const GuidPrefix_t& prefix) {
+    const GoalIdBytes goalId = request.goal_id().uuid();
+    const std::string idText = protocol::toString(goalId);
+    msg::CancelCode code = msg::CANCEL_UNKNOWN_GOAL;
+    std::shared_ptr<Goal> dequeued;
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      auto it = goals.find(goalId);
+      if (it != goals.end()) {
+        code = msg::CANCEL_ACCEPTED;
+        it->second->cancel.cancel();
+        if (!it->second->running) {
+          dequeued = it->second;
+          queue.erase(std::remove(queue.begin(), queue.end(), dequeued), queue.end());
+        }
+      } else if (finished.count(goalId) != 0) {
+        code = msg::CANCEL_ALREADY_DONE;
+      }
+    }
+    spdlog::info("goal={} cancel requested by client={}: {}", idText, request.client_id(),
+                 code == msg::CANCEL_ACCEPTED       ? "canceling"
+                 : code == msg::CANCEL_ALREADY_DONE ? "already done"
+                                                    : "unknown");
+    waitForClient(prefix, {cancelResponseWriter});
+    msg::CancelResponse response;
+    response.client_id(request.client_id());
+    response.goal_id(request.goal_id());
+    response.server_id(id);
+    response.code(code);
+    response.message(code == msg::CANCEL_ACCEPTED       ? "canceling"
+                     : code == msg::CANCEL_ALREADY_DONE ? "the goal already finished"
+                                                        : "this server does not know the goal");
+    cancelResponseWriter->write(&response);
+    if (dequeued) cancelQueued(dequeued, "canceled by request");
+  }
+
+  void handleResultRequest(const msg::ResultRequest& request, const GuidPrefix_t& prefix) {
+    const GoalIdBytes goalId = request.goal_id().uuid();
+    msg::Result result;
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (goals.count(goalId) != 0) return;  // still planning: the result follows when done
+      auto it = finished.find(goalId);
+      if (it != finished.end()) {
+        result = it->second;
+      } else {
+        result.goal_id(request.goal_id());
+        result.server_id(id);
+        result.status(msg::STATUS_UNKNOWN);
+        result.error_code(msg::ERROR_UNKNOWN_GOAL);
+        result.error_robot(-1);
+        result.message("this server has no result for the goal");
+      }
+    }
+    // Answer whoever asked (a reconnecting client may have a new id).
+    result.client_id(request.client_id());
+    waitForClient(prefix, {resultWriter});
+    spdlog::info("goal={} result re-sent to client={} status={}", protocol::toString(goalId),
+                 request.client_id(), protocol::toString(result.status()));
+    resultWriter->write(&result);
+  }
+
+  void cancelGoalsOf(const GuidPrefix_t& prefix) {
+    std::vector<std::shared_ptr<Goal>> dequeued;
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      for (auto& [goalId, goal] : goals) {
+        if (goal->clientPrefix != prefix) continue;
+        spdlog::warn("goal={} client={} disappeared; canceling", goal->idText, goal->clientId);
+        goal->cancel.cancel();
+        if (!goal->running) dequeued.push_back(goal);
+      }
+      for (const auto& goal : dequeued)
+        queue.erase(std::remove(queue.begin(), queue.end(), goal), queue.end());
+    }
+    for (const auto& goal : dequeued) cancelQueued(goal, "the client disappeared");
+  }
+
+  // ---- planning (worker threads) ----
+
+  void workerLoop() {
+    for (;;) {
+      std::shared_ptr<Goal> goal;
+      {
+        std::unique_lock<std::mutex> lock(mutex);
+        workAvailable.wait(lock, [&] { return stopping || !queue.empty(); });
+        if (queue.empty()) return;  // stopping and drained
+        goal = queue.front();
+        queue.pop_front();
+        goal->running = true;
+        ++active;
+        markStatusDirty();
+      }
+      plan(goal);
+      std::lock_guard<std::mutex> lock(mutex);
+      --active;
+      markStatusDirty();
+    }
+  }
+
+  void plan(const std::shared_ptr<Goal>& goal) {
+    spdlog::info("goal={} planning started planner={}", goal->idText, goal->request.planner);
+    msg::Result result = resultHeader(*goal);
+    FeedbackStream feedback(*this, *goal);
+    try {
+      const Plan plan = runPlanner(goal->problem, goal->request, registry, &feedback, goal->cancel);
+      protocol::fillResult(result, goal->problem, plan);
+      if (plan.status == PlanStatus::Failed) result.error_code(msg::ERROR_NO_PLAN_FOUND);
+      if (plan.status != PlanStatus::Solved) result.trajectories().clear();
+    } catch (const InputError& e) {
+      const Rejection r = rejectionOf(e);
+      result.status(msg::STATUS_REJECTED);
+      result.error_code(r.code);
+      result.error_field(r.field);
+      result.error_robot(r.robot);
+      result.message(r.message);
+    } catch (const std::exception& e) {
+      result.status(msg::STATUS_ABORTED);
+      result.error_code(msg::ERROR_INTERNAL);
+      result.message(fmt::format("internal error: {}", e.what()));
+    }
+    spdlog::info(
+        "goal={} finished status={} planning_time={:.3f}s makespan={:.1f}s sum_of_costs={:.2f} feedback={}{}",
+        goal->idText, protocol::toString(result.status()), result.planning_time_s(), result.makespan_s(),
+        result.sum_of_costs(), goal->feedbackSequence.load(),
+        result.message().empty() ? "" : " reason=" + result.message());
+    publishResult(goal, result);
+  }
+
+  // ---- status ----
+
+  msg::ServerStatus statusSample() const {
+    msg::ServerStatus status;
+    status.server_id(id);
+    status.version(CIPHER_VERSION);
+    status.protocol_version(msg::PROTOCOL_VERSION);
+    status.hostname(hostName());
+    status.pid(static_cast<int32_t>(getpid()));
+    status.workers(config.workers);
+    status.queue_capacity(static_cast<std::uint32_t>(config.queueSize));
+    status.max_robots(static_cast<std::uint32_t>(config.maxRobots));
+    status.default_planner(config.defaultPlanner);
+    for (const auto& entry : registry.entries()) status.planners().push_back(entry.name);
+    std::lock_guard<std::mutex> lock(mutex);
+    status.queue_length(static_cast<std::uint32_t>(queue.size()));
+    status.active_goals(static_cast<std::uint32_t>(active));
+    status.goals_completed(completed);
+    status.accepting(accepting);
+    status.stamp_ns(protocol::nowNs());
+    return status;
+  }
+
+  void statusLoop() {
+    const auto period = std::chrono::duration<double>(std::max(0.05, config.statusPeriodS));
+    auto last = Clock::now() - std::chrono::hours(1);
+    for (;;) {
+      {
+        std::unique_lock<std::mutex> lock(mutex);
+        statusDirty.wait_for(lock, period, [&] { return statusChanged || stopDispatch; });
+        if (stopDispatch) return;
+        statusChanged = false;
+      }
+      // At most one sample per 10 ms under load; the latest state always goes out.
+      const auto since = Clock::now() - last;
+      if (since < std::chrono::milliseconds(10))
+        std::this_thread::sleep_for(std::chrono::milliseconds(10) - since);
+      msg::ServerStatus status = statusSample();
+      statusWriter->write(&status);
+      last = Clock::now();
+    }
+  }
+
+  // ---- shutdown ----
+
+  void shutdown() {
+    std::call_once(stopOnce, [this] {
+      spdlog::info("server={} stopping", id);
+      std::vector<std::shared_ptr<Goal>> queued;
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        accepting = false;
+        queued.assign(queue.begin(), queue.end());
+        queue.clear();
+        markStatusDirty();
+      }
+      for (const auto& goal : queued) cancelQueued(goal, "the server is shutting down");
+      // Running goals get the grace period, then their cancel flag.
+      const auto graceEnd = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                               std::chrono::duration<double>(config.shutdownGraceS));
+      {
+        std::unique_lock<std::mutex> lock(mutex);
+        while (active > 0 && Clock::now() < graceEnd) {
+          statusDirty.wait_until(lock, std::min(graceEnd, Clock::now() + std::chrono::milliseconds(20)));
+        }
+        for (auto& [goalId, goal] : goals) {
+          if (goal->running) {
+            spdlog::warn("goal={} canceled: the server is shutting down", goal->idText);
+            goal->cancel.cancel();
+          }
+        }
+        stopping = true;
+        workAvailable.notify_all();
+      }
+      for (auto& worker : workers) worker.join();
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        stopDispatch = true;
+        requestsAvailable.notify_all();
+        statusDirty.notify_all();
+      }
+      dispatcher.join();
+      statusThread.join();
+      // Every reply delivered (or 2 s passed) before the entities go away.
+      const eprosima::fastrtps::Duration_t ackTimeout(2, 0);
+      resultWriter->wait_for_acknowledgments(ackTimeout);
+      goalResponseWriter->wait_for_acknowledgments(ackTimeout);
+      cancelResponseWriter->wait_for_acknowledgments(ackTimeout);
+      msg::ServerStatus status = statusSample();
+      statusWriter->dispose(&status, dds::HANDLE_NIL);
+      statusWriter->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 500000000));
+      participant.reset();
+      spdlog::info("server={} stopped completed={} rejected={}", id, completed, rejected);
+    });
+  }
+};
+
+Server::Server(ServerConfig config) : impl_(std::make_unique<Impl>(std::move(config))) {}
+Server::~Server() = default;
+void Server::stop() {
+  impl_->shutdown();
+}
+const std::string& Server::id() const {
+  return impl_->id;
+}
+const ServerConfig& Server::config() const {
+  return impl_->config;
+}
+Server::Counters Server::counters() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return {impl_->queue.size(), impl_->active, impl_->completed, impl_->rejected};
+}
+
+}  // namespace cipher::server
