@@ -8,14 +8,20 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
+#include <mutex>
+#include <thread>
 
+#include "cipher/client/client.hpp"
 #include "cipher/io/instance_io.hpp"
 #include "cipher/io/plan_io.hpp"
 #include "cipher/planning/registry.hpp"
 #include "cipher/planning/run.hpp"
+#include "cipher/protocol/convert.hpp"
 #include "cipher/render/svg.hpp"
 #include "cipher/validate/validate.hpp"
 
@@ -25,7 +31,7 @@ namespace {
 constexpr int kSolved = 0;     // plan solved / plan valid / picture written
 constexpr int kNotSolved = 1;  // planning failed, timed out or was cancelled / plan invalid
 constexpr int kBadInput = 2;   // unreadable or invalid instance, plan or option
-constexpr int kTransport = 3;  // no server reachable (server mode)
+constexpr int kTransport = 3;  // no server reachable, server lost, or no answer in time (server mode)
 
 cipher::CancelToken& interruptToken() {
   static cipher::CancelToken token;
@@ -46,6 +52,7 @@ class ProgressDisplay : public cipher::ProgressObserver {
   ProgressDisplay& operator=(const ProgressDisplay&) = delete;
 
   void onEvent(const cipher::ProgressEvent& event) override {
+    std::lock_guard<std::mutex> lock(mutex_);
     const std::string text = cipher::describe(event);
     if (!terminal_) {
       spdlog::info("{}", text);
@@ -72,6 +79,7 @@ class ProgressDisplay : public cipher::ProgressObserver {
  private:
   bool terminal_;
   std::size_t width_ = 0;
+  std::mutex mutex_;
 };
 
 double straightLineSum(const cipher::Problem& problem) {
@@ -98,38 +106,27 @@ struct PlanArgs {
   bool local = false;
   bool quiet = false;
   int domain = 0;
+  std::string server;          // server id; empty: the least loaded
+  double serverTimeout = 5.0;  // seconds to find a server
+  std::string profiles;        // Fast DDS XML profiles
+  bool udp = false;            // UDP only (no shared memory)
 };
 
-int runPlan(const PlanArgs& args) {
-  if (!args.local) {
-    spdlog::error(
-        "planning through the DDS server is not available in this build yet; pass --local to plan "
-        "in-process");
-    return kTransport;
+// DDS settings shared by plan, status and cancel. CIPHER_DDS_PROFILES names a profiles file
+// when --profiles is not given.
+cipher::client::ClientOptions clientOptions(int domain, const std::string& profiles, bool udp) {
+  cipher::client::ClientOptions options;
+  options.transport.domain = domain;
+  options.transport.profilesFile = profiles;
+  if (options.transport.profilesFile.empty()) {
+    if (const char* env = std::getenv("CIPHER_DDS_PROFILES")) options.transport.profilesFile = env;
   }
-  const cipher::Problem problem = cipher::loadInstance(args.instance);
-  cipher::PlanRequest request;
-  request.planner = args.planner;
-  request.timeLimitS = args.timeLimit;
-  request.seed = args.seed;
-  for (const std::string& option : args.options) {
-    const auto eq = option.find('=');
-    if (eq == std::string::npos || eq == 0) {
-      throw cipher::InputError(cipher::InputErrorCode::InvalidOption, "--option", -1,
-                               fmt::format("'{}' is not NAME=VALUE", option));
-    }
-    request.options[option.substr(0, eq)] = option.substr(eq + 1);
-  }
-  std::signal(SIGINT, onInterrupt);
-  std::signal(SIGTERM, onInterrupt);
-  ProgressDisplay observer(isatty(fileno(stderr)) != 0);
-  spdlog::info("planning {} robots with {} (time limit {} s, seed {})", problem.robots.size(),
-               request.planner, request.timeLimitS, request.seed);
-  const cipher::Plan plan =
-      cipher::runPlanner(problem, request, args.quiet ? nullptr : &observer, interruptToken());
-  cipher::writePlan(plan, args.output);
-  if (!args.svg.empty()) writeSvg(problem, &plan, args.svg);
+  options.transport.udpOnly = udp;
+  if (udp) options.transport.participantProfile = "cipher_participant_udp";
+  return options;
+}
 
+void printSummary(const cipher::Problem& problem, const cipher::Plan& plan, const PlanArgs& args) {
   fmt::print("status: {}\n", cipher::toString(plan.status));
   fmt::print("planner: {}\n", plan.planner);
   fmt::print("robots: {}\n", problem.robots.size());
@@ -145,6 +142,162 @@ int runPlan(const PlanArgs& args) {
   }
   fmt::print("plan: {}\n", args.output);
   if (!args.svg.empty()) fmt::print("svg: {}\n", args.svg);
+}
+
+// `cipher plan` through a DDS server: live progress, Ctrl-C cancels the goal on the server.
+int runRemotePlan(const cipher::Problem& problem, const cipher::PlanRequest& request, const PlanArgs& args) {
+  std::signal(SIGINT, onInterrupt);
+  std::signal(SIGTERM, onInterrupt);
+  std::unique_ptr<cipher::client::Client> client;
+  try {
+    client = std::make_unique<cipher::client::Client>(clientOptions(args.domain, args.profiles, args.udp));
+  } catch (const std::exception& e) {
+    spdlog::error("DDS transport error: {}", e.what());
+    return kTransport;
+  }
+  ProgressDisplay observer(isatty(fileno(stderr)) != 0);
+  cipher::client::GoalOptions options;
+  options.serverId = args.server;
+  options.serverTimeout = std::chrono::milliseconds(static_cast<long long>(args.serverTimeout * 1000.0));
+  cipher::client::ProgressCallback progress;
+  if (!args.quiet) {
+    progress = [&observer](const cipher::ProgressEvent& e, unsigned long long, double) {
+      observer.onEvent(e);
+    };
+  }
+  spdlog::info("planning {} robots with {} on a server of DDS domain {} (time limit {} s, seed {})",
+               problem.robots.size(), request.planner, args.domain, request.timeLimitS, request.seed);
+  const cipher::client::GoalHandle handle = client->sendGoal(problem, request, progress, options);
+  if (!handle.serverId().empty())
+    spdlog::info("goal {} sent to server {}", handle.goalId(), handle.serverId());
+  auto future = handle.result();
+  bool cancelRequested = false;
+  while (future.wait_for(std::chrono::milliseconds(50)) != std::future_status::ready) {
+    if (interruptToken().cancelled() && !cancelRequested) {
+      cancelRequested = true;
+      spdlog::warn("interrupted: cancelling goal {}", handle.goalId());
+      handle.cancel();
+    }
+  }
+  const cipher::client::GoalResult result = future.get();
+  observer.finish();
+  switch (result.outcome) {
+    case cipher::client::Outcome::TransportError:
+      spdlog::error("{} (exit 3: start `cipher-server --domain {}` or check `cipher status --domain {}`)",
+                    result.message, args.domain, args.domain);
+      return kTransport;
+    case cipher::client::Outcome::Rejected:
+      if (result.badInput) {
+        spdlog::error("{}: rejected by server {}: {}", args.instance, result.serverId, result.message);
+        return kBadInput;
+      }
+      spdlog::error("rejected by server {} ({}): {}", result.serverId, result.errorCode, result.message);
+      return kTransport;
+    default:
+      break;
+  }
+  cipher::Plan plan = result.plan;
+  if (plan.status == cipher::PlanStatus::Solved) {
+    // The server validated it; check again here so a corrupted transfer can never pass as solved.
+    const cipher::ValidationOptions vopts;
+    const cipher::ValidationReport report = cipher::validatePlan(problem, plan, vopts);
+    if (!report.valid()) {
+      plan.status = cipher::PlanStatus::Failed;
+      plan.reason = "plan received from the server fails validation: " + report.violations.front().message;
+      plan.result.clear();
+    }
+  }
+  cipher::writePlan(plan, args.output);
+  if (!args.svg.empty()) writeSvg(problem, &plan, args.svg);
+  fmt::print("goal: {}\n", result.goalId);
+  fmt::print("server: {}\n", result.serverId);
+  printSummary(problem, plan, args);
+  fmt::print("round_trip_s: {:.3f}\n", result.roundTripS);
+  return plan.status == cipher::PlanStatus::Solved ? kSolved : kNotSolved;
+}
+
+int runStatus(int domain, double wait, const std::string& profiles, bool udp) {
+  std::unique_ptr<cipher::client::Client> client;
+  try {
+    client = std::make_unique<cipher::client::Client>(clientOptions(domain, profiles, udp));
+  } catch (const std::exception& e) {
+    spdlog::error("DDS transport error: {}", e.what());
+    return kTransport;
+  }
+  client->waitForServers(std::chrono::milliseconds(static_cast<long long>(wait * 1000.0)));
+  // Give servers that appear together a moment to be seen together.
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  const auto servers = client->servers();
+  if (servers.empty()) {
+    spdlog::error("no Cipher server on DDS domain {} within {} s", domain, wait);
+    return kTransport;
+  }
+  fmt::print("{:<28} {:<8} {:>7} {:>7} {:>9} {:>9} {:>6} {:<9} {}\n", "server", "version", "workers",
+             "active", "queued", "completed", "load", "accepting", "host/pid");
+  for (const auto& s : servers) {
+    fmt::print("{:<28} {:<8} {:>7} {:>7} {:>4}/{:<4} {:>9} {:>6.2f} {:<9} {}/{}\n", s.id, s.version,
+               s.workers, s.activeGoals, s.queueLength, s.queueCapacity, s.goalsCompleted, s.load(),
+               s.accepting ? "yes" : "no", s.hostname, s.pid);
+  }
+  return kSolved;
+}
+
+int runCancel(const std::string& goalId, const std::string& server, int domain, double wait,
+              const std::string& profiles, bool udp) {
+  std::unique_ptr<cipher::client::Client> client;
+  try {
+    client = std::make_unique<cipher::client::Client>(clientOptions(domain, profiles, udp));
+  } catch (const std::exception& e) {
+    spdlog::error("DDS transport error: {}", e.what());
+    return kTransport;
+  }
+  const auto outcome =
+      client->cancel(goalId, server, std::chrono::milliseconds(static_cast<long long>(wait * 1000.0)));
+  switch (outcome) {
+    case cipher::client::CancelOutcome::Accepted:
+      fmt::print("cancelling: {}\n", goalId);
+      return kSolved;
+    case cipher::client::CancelOutcome::AlreadyDone:
+      fmt::print("already finished: {}\n", goalId);
+      return kNotSolved;
+    case cipher::client::CancelOutcome::UnknownGoal:
+      fmt::print("unknown goal: {}\n", goalId);
+      return kNotSolved;
+    case cipher::client::CancelOutcome::NoServer:
+      spdlog::error("no Cipher server on DDS domain {} within {} s", domain, wait);
+      return kTransport;
+    case cipher::client::CancelOutcome::NoAnswer:
+      spdlog::error("no server answered the cancel request within {} s", wait);
+      return kTransport;
+  }
+  return kTransport;
+}
+
+int runPlan(const PlanArgs& args) {
+  const cipher::Problem problem = cipher::loadInstance(args.instance);
+  cipher::PlanRequest request;
+  request.planner = args.planner;
+  request.timeLimitS = args.timeLimit;
+  request.seed = args.seed;
+  for (const std::string& option : args.options) {
+    const auto eq = option.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw cipher::InputError(cipher::InputErrorCode::InvalidOption, "--option", -1,
+                               fmt::format("'{}' is not NAME=VALUE", option));
+    }
+    request.options[option.substr(0, eq)] = option.substr(eq + 1);
+  }
+  if (!args.local) return runRemotePlan(problem, request, args);
+  std::signal(SIGINT, onInterrupt);
+  std::signal(SIGTERM, onInterrupt);
+  ProgressDisplay observer(isatty(fileno(stderr)) != 0);
+  spdlog::info("planning {} robots with {} (time limit {} s, seed {})", problem.robots.size(),
+               request.planner, request.timeLimitS, request.seed);
+  const cipher::Plan plan =
+      cipher::runPlanner(problem, request, args.quiet ? nullptr : &observer, interruptToken());
+  cipher::writePlan(plan, args.output);
+  if (!args.svg.empty()) writeSvg(problem, &plan, args.svg);
+  printSummary(problem, plan, args);
   return plan.status == cipher::PlanStatus::Solved ? kSolved : kNotSolved;
 }
 
@@ -215,6 +368,12 @@ int main(int argc, char** argv) {
   plan->add_flag("--local", planArgs.local, "plan in this process instead of through a DDS server");
   plan->add_option("--domain", planArgs.domain, "DDS domain id of the server (server mode)")
       ->capture_default_str();
+  plan->add_option("--server", planArgs.server, "server id (see `cipher status`); default: the least loaded");
+  plan->add_option("--server-timeout", planArgs.serverTimeout, "seconds to wait for a server (server mode)")
+      ->capture_default_str();
+  plan->add_option("--profiles", planArgs.profiles,
+                   "Fast DDS XML profiles file (default: $CIPHER_DDS_PROFILES)");
+  plan->add_flag("--udp", planArgs.udp, "UDP only, no shared memory (containers)");
   plan->add_flag("-q,--quiet", planArgs.quiet, "no progress lines");
   plan->footer(
       "Exit codes: 0 solved (valid plan written), 1 not solved (plan file with status and reason),\n"
@@ -242,6 +401,29 @@ int main(int argc, char** argv) {
 
   CLI::App* planners = app.add_subcommand("planners", "List planners and their parameters");
 
+  int ddsDomain = 0;
+  double ddsWait = 2.0;
+  std::string ddsProfiles;
+  bool ddsUdp = false;
+  CLI::App* status = app.add_subcommand("status", "List the DDS planning servers and their load");
+  status->add_option("--domain", ddsDomain, "DDS domain id")->capture_default_str();
+  status->add_option("--wait", ddsWait, "seconds to wait for servers")->capture_default_str();
+  status->add_option("--profiles", ddsProfiles, "Fast DDS XML profiles file");
+  status->add_flag("--udp", ddsUdp, "UDP only, no shared memory");
+  status->footer("Exit codes: 0 servers listed, 3 no server.");
+
+  std::string cancelGoal;
+  std::string cancelServer;
+  CLI::App* cancel = app.add_subcommand("cancel", "Cancel a goal running on a DDS planning server");
+  cancel->add_option("goal_id", cancelGoal, "goal id (printed by `cipher plan`)")->required();
+  cancel->add_option("--server", cancelServer, "server id; default: ask every server");
+  cancel->add_option("--domain", ddsDomain, "DDS domain id")->capture_default_str();
+  cancel->add_option("--wait", ddsWait, "seconds to wait for an answer")->capture_default_str();
+  cancel->add_option("--profiles", ddsProfiles, "Fast DDS XML profiles file");
+  cancel->add_flag("--udp", ddsUdp, "UDP only, no shared memory");
+  cancel->footer(
+      "Exit codes: 0 cancelling, 1 unknown or already finished goal, 2 malformed id, 3 no server.");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -255,6 +437,14 @@ int main(int argc, char** argv) {
     if (*plan) return runPlan(planArgs);
     if (*validate) return runValidate(valInstance, valPlan, valTolerance);
     if (*render) return runRender(renInstance, renPlan, renOutput);
+    if (*status) return runStatus(ddsDomain, ddsWait, ddsProfiles, ddsUdp);
+    if (*cancel) {
+      if (!cipher::protocol::parseGoalId(cancelGoal)) {
+        spdlog::error("'{}' is not a goal id (32 hex digits, dashes optional)", cancelGoal);
+        return kBadInput;
+      }
+      return runCancel(cancelGoal, cancelServer, ddsDomain, ddsWait, ddsProfiles, ddsUdp);
+    }
     if (*planners) {
       fmt::print("{}", plannerList());
       return kSolved;

@@ -34,7 +34,9 @@ check plan_deterministic 0 "" -- cmp <("$cipher" plan "$ex4" --local -q --seed 7
 check coupled_solves 0 "^status: solved" -- "$cipher" plan "$instances/examples/simple_2_robots.yaml" --local -q \
     --planner coupled-rrt -o "$work/c2.yaml"
 check coupled_valid 0 "^valid: 2 robots" -- "$cipher" validate "$instances/examples/simple_2_robots.yaml" "$work/c2.yaml"
-check server_mode_unavailable 3 "pass --local" -- "$cipher" plan "$ex4" -o "$work/x.yaml"
+# Server mode with no server on the domain: exit 3 within the wait timeout, never a hang.
+check no_server_exits_3 3 "no Cipher server on DDS domain 201" -- timeout 20 "$cipher" plan "$ex4" --domain 201 \
+    --server-timeout 1 --udp -o "$work/x.yaml"
 check missing_instance 2 "nope.yaml.*no such file" -- "$cipher" plan "$work/nope.yaml" --local
 printf 'environment: [unclosed\n' > "$work/bad.yaml"
 check malformed_yaml 2 "bad.yaml.*YAML syntax error.*malformed_yaml" -- "$cipher" plan "$work/bad.yaml" --local
@@ -76,6 +78,42 @@ interrupted() {
 }
 check sigint_cancels 1 "" -- interrupted
 check planners_listed 0 "decoupled-rrt" -- "$cipher" planners
+
+# Over DDS: start a server, plan through it, status, cancel, stop it (SIGTERM -> exit 0).
+server=$(dirname "$cipher")/cipher-server
+if [ -x "$server" ]; then
+  "$server" --domain 202 --workers 1 --id cli-test --participant-profile cipher_participant_udp --log-level warn &
+  spid=$!
+  check status_lists_server 0 "cli-test .* yes" -- timeout 20 "$cipher" status --domain 202 --udp --wait 10
+  check dds_plan_solves 0 "^status: solved" -- timeout 60 "$cipher" plan "$ex4" --domain 202 --udp -q \
+      -o "$work/d4.yaml" --svg "$work/d4.svg"
+  check dds_plan_valid 0 "^valid: 4 robots" -- "$cipher" validate "$ex4" "$work/d4.yaml"
+  check dds_bad_input_local 2 "robot 1: field 'start'.*start_in_obstacle" -- "$cipher" plan "$work/occupied.yaml" \
+      --domain 202 --udp
+  check dds_unknown_planner 2 "rejected by server cli-test.*unknown planner 'nope'" -- timeout 30 "$cipher" plan \
+      "$ex4" --domain 202 --udp --planner nope
+  check dds_timeout 1 "^status: timeout" -- timeout 30 "$cipher" plan "$work/sealed.yaml" --domain 202 --udp -q \
+      --time-limit 0.3 -o "$work/dt.yaml"
+  check cancel_unknown 1 "unknown goal" -- timeout 20 "$cipher" cancel 00000000-0000-4000-8000-000000000000 \
+      --domain 202 --udp
+  check cancel_malformed 2 "not a goal id" -- "$cipher" cancel nope --domain 202
+  dds_interrupted() {
+    "$cipher" plan "$work/sealed.yaml" --domain 202 --udp -q --time-limit 60 -o "$work/dint.yaml" &
+    local pid=$!
+    sleep 2
+    kill -INT "$pid"
+    wait "$pid"
+    local rc=$?
+    grep -q "^status: cancelled" "$work/dint.yaml" && return "$rc"
+    return 99
+  }
+  check dds_sigint_cancels 1 "" -- dds_interrupted
+  kill -TERM "$spid"
+  wait "$spid"
+  src=$?
+  if [ "$src" -eq 0 ]; then echo "ok   server_stops_cleanly"; passed=$((passed + 1));
+  else echo "FAIL server_stops_cleanly: exit $src"; failed=$((failed + 1)); fi
+fi
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
