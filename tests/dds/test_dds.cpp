@@ -380,6 +380,35 @@ TEST(DdsService, NoServerFailsWithinTheWaitTimeout) {
   EXPECT_LT(std::chrono::duration<double>(Clock::now() - start).count(), 2.0);
 }
 
+TEST(DdsConfig, ShippedServerYamlGivesTheDocumentedDefaults) {
+  const auto config = cipher::server::loadServerConfig(CIPHER_SERVER_YAML);
+  EXPECT_EQ(config.domain, 0);
+  EXPECT_EQ(config.workers, 0u);
+  EXPECT_EQ(config.queueSize, 64u);
+  EXPECT_EQ(config.maxRobots, 256u);
+  EXPECT_EQ(config.defaultPlanner, "decoupled-rrt");
+  EXPECT_EQ(config.participantProfile, "cipher_participant");
+  // Relative to the yaml file, and loadable by Fast DDS.
+  EXPECT_EQ(config.profilesFile, CIPHER_PROFILES_FILE);
+  EXPECT_TRUE(cipher::protocol::loadProfiles(config.profilesFile));
+  EXPECT_THROW(cipher::server::loadServerConfig("/nonexistent/server.yaml"), cipher::InputError);
+}
+
+TEST(DdsService, ServerFromShippedConfigServesOverSharedMemoryProfile) {
+  auto config = cipher::server::loadServerConfig(CIPHER_SERVER_YAML);
+  config.domain = 121;
+  config.workers = 1;
+  config.serverId = "shipped";
+  cipher::server::Server server(config);
+  ClientOptions options;
+  options.transport.domain = 121;
+  options.transport.profilesFile = config.profilesFile;  // default participant profile
+  Client client(options);
+  ASSERT_TRUE(client.waitForServers(Millis(10000)));
+  const cipher::Problem problem = cipher::loadInstance(instance("examples/simple_8_robots.yaml"));
+  expectValidPlan(problem, await(client.sendGoal(problem, request())));
+}
+
 TEST(DdsService, ShutdownAnswersRunningGoals) {
   auto server = std::make_unique<cipher::server::Server>(serverConfig(120, "leaving", 1));
   Client client(clientOptions(120));

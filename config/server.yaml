@@ -1,0 +1,34 @@
+# cipher-server configuration. Every key is optional; the values below are the defaults.
+# Flags override: --domain, --workers, --id, --profiles, --participant-profile, --log-level.
+
+# DDS domain id (0..232). Clients use the same one (`cipher plan --domain`).
+domain: 0
+# Unique id of this server in the domain; empty: "<hostname>-<pid>-<n>".
+server_id: ""
+# Planning threads; 0: one per core.
+workers: 0
+# Goals waiting for a worker; one more is rejected with QUEUE_FULL (the queue never grows).
+queue_size: 64
+# Larger problems are rejected with TOO_MANY_ROBOTS.
+max_robots: 256
+# Planner for goals that name none, its options when the goal gives none, and the time limit
+# for goals that say 0. Longer time limits are clamped to max_time_limit_s.
+default_planner: decoupled-rrt
+default_options: {}
+default_time_limit_s: 30
+max_time_limit_s: 600
+# trace, debug, info, warn, error, off. Every line about a goal carries goal=<uuid>.
+log_level: info
+# Fast DDS QoS and transports (relative to this file). participant_profile picks the transport:
+# cipher_participant (shared memory + UDP) or cipher_participant_udp (UDP only, containers).
+profiles: dds/profiles.xml
+participant_profile: cipher_participant
+# On SIGINT/SIGTERM: no new goals, queued goals answered CANCELED, running goals get this long
+# to finish and are then cancelled; every goal is answered before exit (code 0).
+shutdown_grace_s: 2
+# ServerStatus heartbeat (also re-published on every load change).
+status_period_s: 1
+# Finished results kept for ResultRequest (re-delivery) and for cancel replies.
+result_cache_size: 256
+# How long a reply waits for the client's readers to be matched (discovery race).
+client_match_timeout_s: 2
