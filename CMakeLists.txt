@@ -47,3 +47,4 @@ if(CIPHER_BUILD_TESTS)
 endif()
 
 add_subdirectory(bench)
+add_subdirectory(bench/dds)

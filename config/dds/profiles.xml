@@ -178,7 +178,7 @@
       <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_reader>
 
-    <!-- Plans: dynamic memory (unbounded sequences), asynchronous so large samples are fragmented off the planning thread. -->
+    <!-- Plans: dynamic memory (unbounded sequences). ASYNCHRONOUS because Fast DDS 2.9 cannot fragment large samples in SYNCHRONOUS mode (a 32-robot plan fails with 'Cannot add RTPS submessage ... Buffer too small'). Known issue: once in a benchmark burst the 2.9 asynchronous flow controller deadlocked against matched_reader_remove when clients left (see DDS_NOTES.md). -->
     <data_writer profile_name="cipher_result_writer">
       <topic>
         <historyQos>

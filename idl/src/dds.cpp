@@ -133,6 +133,7 @@ dds::DataWriterQos writerQos(dds::Publisher* publisher, Role role) {
   const std::string profile = fmt::format("cipher_{}_writer", roleName(role));
   if (publisher->get_datawriter_qos_from_profile(profile, qos) == ReturnCode_t::RETCODE_OK) return qos;
   applyCommon(qos, role);
+  // Large results need asynchronous publication to be fragmented (see profiles.xml).
   if (role == Role::Result) qos.publish_mode().kind = dds::ASYNCHRONOUS_PUBLISH_MODE;
   return qos;
 }

@@ -1,0 +1,7 @@
+# cipher-dds-bench: loopback benchmark of the DDS service (not a test; see server/README.md).
+add_executable(cipher-dds-bench loopback_bench.cpp)
+target_link_libraries(cipher-dds-bench PRIVATE cipher_client CLI11::CLI11)
+target_compile_definitions(cipher-dds-bench PRIVATE CIPHER_SERVER_EXE="$<TARGET_FILE:cipher-server>"
+                           CIPHER_PROFILES_FILE="${PROJECT_SOURCE_DIR}/config/dds/profiles.xml")
+add_dependencies(cipher-dds-bench cipher-server)
+cipher_warnings(cipher-dds-bench)

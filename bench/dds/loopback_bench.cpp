@@ -1,0 +1,233 @@
+// cipher-dds-bench: the DDS service on loopback, against cipher-server child processes.
+//  1. Overhead: round trip (goal written -> result received) minus the server's planning time,
+//     median and p99, for 2-, 16- and 32-robot plans.
+//  2. Burst: 200 goals from 4 clients at once against 1 and 2 servers: all answered, none lost,
+//     throughput.
+
+#include <fmt/format.h>
+#include <signal.h>
+#include <spawn.h>
+#include <spdlog/spdlog.h>
+#include <sys/wait.h>
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "cipher/client/client.hpp"
+#include "cipher/model/robot_types.hpp"
+#include "cipher/validate/validate.hpp"
+
+extern char** environ;
+
+namespace {
+
+using cipher::client::Client;
+using cipher::client::Millis;
+using Clock = std::chrono::steady_clock;
+
+// N robots on parallel lanes across an open workspace: every plan is easy, so the numbers
+// measure the service, not the planner.
+cipher::Problem lanes(int robots) {
+  cipher::Problem problem;
+  problem.workspace.min = Eigen::Vector2d(0, 0);
+  problem.workspace.max = Eigen::Vector2d(60, 3.0 + 1.6 * robots);
+  const cipher::RobotType* type = cipher::findRobotType("unicycle_first_order_0_sphere");
+  for (int i = 0; i < robots; ++i) {
+    cipher::Robot r;
+    r.type = type;
+    r.start = Eigen::Vector3d(5, 2 + 1.6 * i, 0);
+    r.goal = Eigen::Vector3d(55, 2 + 1.6 * i, 0);
+    problem.robots.push_back(r);
+  }
+  return problem;
+}
+
+class ServerProcess {
+ public:
+  ServerProcess(const std::string& exe, const std::string& config, int domain, const std::string& id,
+                const std::string& profiles, const std::string& participantProfile) {
+    std::vector<std::string> args = {exe,
+                                     "--config",
+                                     config,
+                                     "--domain",
+                                     std::to_string(domain),
+                                     "--id",
+                                     id,
+                                     "--profiles",
+                                     profiles,
+                                     "--participant-profile",
+                                     participantProfile,
+                                     "--log-level",
+                                     "warn"};
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    if (posix_spawn(&pid_, exe.c_str(), nullptr, nullptr, argv.data(), environ) != 0) {
+      throw std::runtime_error("cannot start " + exe);
+    }
+  }
+  ~ServerProcess() {
+    kill(pid_, SIGTERM);
+    int status = 0;
+    waitpid(pid_, &status, 0);
+  }
+  ServerProcess(const ServerProcess&) = delete;
+  ServerProcess& operator=(const ServerProcess&) = delete;
+
+ private:
+  pid_t pid_ = 0;
+};
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t i =
+      std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size() - 1) + 0.5));
+  return v[i];
+}
+
+cipher::client::ClientOptions clientOptions(int domain, const std::string& profiles,
+                                            const std::string& profile) {
+  cipher::client::ClientOptions options;
+  options.transport.domain = domain;
+  options.transport.profilesFile = profiles;
+  options.transport.participantProfile = profile;
+  return options;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"cipher-dds-bench: DDS service overhead and burst throughput on loopback"};
+  std::string serverExe = CIPHER_SERVER_EXE;
+  std::string profiles = CIPHER_PROFILES_FILE;
+  std::string participantProfile = "cipher_participant";
+  int domain = 90;
+  int rounds = 50;
+  int burst = 200;
+  int clients = 4;
+  app.add_option("--server-exe", serverExe, "cipher-server executable")->capture_default_str();
+  app.add_option("--profiles", profiles, "Fast DDS XML profiles")->capture_default_str();
+  app.add_option("--participant-profile", participantProfile,
+                 "cipher_participant (SHM+UDP) or cipher_participant_udp")
+      ->capture_default_str();
+  app.add_option("--domain", domain, "first DDS domain id used")->capture_default_str();
+  app.add_option("--rounds", rounds, "goals per robot count for the overhead numbers")->capture_default_str();
+  app.add_option("--burst", burst, "goals in the burst")->capture_default_str();
+  app.add_option("--clients", clients, "clients sending the burst")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  spdlog::set_level(spdlog::level::warn);
+
+  const std::string config = "/tmp/cipher-dds-bench-server.yaml";
+  {
+    std::ofstream out(config);
+    out << "workers: 1\nqueue_size: 1000\nstatus_period_s: 0.5\nlog_level: warn\n";
+  }
+
+  fmt::print("# Cipher DDS loopback benchmark ({} transport)\n\n", participantProfile);
+  // 1. Overhead.
+  {
+    ServerProcess server(serverExe, config, domain, "bench-0", profiles, participantProfile);
+    Client client(clientOptions(domain, profiles, participantProfile));
+    if (!client.waitForServers(Millis(15000))) {
+      fmt::print(stderr, "no server\n");
+      return 3;
+    }
+    fmt::print(
+        "| robots | goals | round trip median (ms) | overhead median (ms) | overhead p99 (ms) | "
+        "planning median (ms) |\n|---|---|---|---|---|---|\n");
+    for (int robots : {2, 16, 32}) {
+      const cipher::Problem problem = lanes(robots);
+      cipher::PlanRequest request;
+      request.planner = "decoupled-rrt";
+      request.timeLimitS = 10;
+      std::vector<double> overhead;
+      std::vector<double> roundTrip;
+      std::vector<double> planning;
+      for (int i = 0; i < rounds + 3; ++i) {
+        request.seed = static_cast<std::uint64_t>(i + 1);
+        const auto result = client.sendGoal(problem, request).result().get();
+        if (result.outcome != cipher::client::Outcome::Succeeded ||
+            !cipher::validatePlan(problem, result.plan).valid()) {
+          fmt::print(stderr, "{} robots: goal not solved: {}\n", robots, result.message);
+          return 1;
+        }
+        if (i < 3) continue;  // warm-up
+        roundTrip.push_back(result.roundTripS * 1e3);
+        planning.push_back(result.plan.planningTimeS * 1e3);
+        overhead.push_back((result.roundTripS - result.plan.planningTimeS) * 1e3);
+      }
+      fmt::print("| {} | {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} |\n", robots, rounds,
+                 percentile(roundTrip, 0.5), percentile(overhead, 0.5), percentile(overhead, 0.99),
+                 percentile(planning, 0.5));
+    }
+  }
+
+  // 2. Burst against 1 and 2 servers.
+  fmt::print(
+      "\n| servers | clients | goals | answered | succeeded | lost | duplicate | wall (s) | goals/s | "
+      "per server |\n|---|---|---|---|---|---|---|---|---|---|\n");
+  for (int servers : {1, 2}) {
+    const int d = domain + servers;
+    std::vector<std::unique_ptr<ServerProcess>> procs;
+    for (int s = 0; s < servers; ++s) {
+      procs.push_back(std::make_unique<ServerProcess>(serverExe, config, d, fmt::format("burst-{}", s),
+                                                      profiles, participantProfile));
+    }
+    std::vector<std::unique_ptr<Client>> cs;
+    for (int c = 0; c < clients; ++c) {
+      cs.push_back(std::make_unique<Client>(clientOptions(d, profiles, participantProfile)));
+      if (!cs.back()->waitForServers(Millis(15000), static_cast<std::size_t>(servers))) {
+        fmt::print(stderr, "servers not found\n");
+        return 3;
+      }
+    }
+    const cipher::Problem problem = lanes(2);
+    cipher::PlanRequest request;
+    request.planner = "decoupled-rrt";
+    request.timeLimitS = 30;
+    std::vector<cipher::client::GoalHandle> handles;
+    const auto start = Clock::now();
+    std::vector<std::thread> senders;
+    std::mutex mutex;
+    for (int c = 0; c < clients; ++c) {
+      senders.emplace_back([&, c] {
+        for (int i = c; i < burst; i += clients) {
+          auto h = cs[static_cast<std::size_t>(c)]->sendGoal(problem, request);
+          std::lock_guard<std::mutex> lock(mutex);
+          handles.push_back(h);
+        }
+      });
+    }
+    for (auto& t : senders) t.join();
+    int answered = 0;
+    int succeeded = 0;
+    std::set<std::string> ids;
+    std::map<std::string, int> perServer;
+    for (const auto& h : handles) {
+      if (h.result().wait_for(Millis(120000)) != std::future_status::ready) continue;
+      const auto r = h.result().get();
+      if (r.outcome == cipher::client::Outcome::TransportError) continue;
+      ++answered;
+      ids.insert(r.goalId);
+      ++perServer[r.serverId];
+      if (r.outcome == cipher::client::Outcome::Succeeded && cipher::validatePlan(problem, r.plan).valid())
+        ++succeeded;
+    }
+    const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+    std::string split;
+    for (const auto& [sid, n] : perServer) split += fmt::format("{}={} ", sid, n);
+    fmt::print("| {} | {} | {} | {} | {} | {} | {} | {:.2f} | {:.1f} | {}|\n", servers, clients, burst,
+               answered, succeeded, burst - answered, answered - static_cast<int>(ids.size()), wall,
+               answered / wall, split);
+  }
+  std::remove(config.c_str());
+  return 0;
+}

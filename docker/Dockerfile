@@ -1,0 +1,36 @@
+# Cipher planning service: build stage with the project's own bootstrap script (the same steps CI
+# runs), then a small Debian 12 runtime image with the two executables and the configuration.
+#   docker build -f docker/Dockerfile -t cipher .        (from the repository root)
+#   docker compose -f docker/compose.yaml up --build     (server + one-shot client demo)
+
+FROM debian:12 AS build
+ENV DEBIAN_FRONTEND=noninteractive
+WORKDIR /src
+# Packages first, so the (slow) apt layer is cached across source changes.
+COPY scripts/bootstrap.sh scripts/bootstrap.sh
+RUN bash scripts/bootstrap.sh && rm -rf /var/lib/apt/lists/*
+COPY . .
+RUN cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DCIPHER_BUILD_TESTS=OFF \
+ && cmake --build build -j"$(nproc)" --target cipher cipher-server \
+ && strip build/bin/cipher build/bin/cipher-server
+
+FROM debian:12-slim AS runtime
+ENV DEBIAN_FRONTEND=noninteractive
+# Exactly the shared libraries the two executables link (ldd on the build stage's output).
+RUN apt-get update -qq \
+ && apt-get install -y -qq --no-install-recommends \
+      libfastrtps2.9 libfastcdr1 libfoonathan-memory0.7.2 libtinyxml2-9 libssl3 \
+      libompl16 libode8 libccd2 libboost-serialization1.74.0 libboost-filesystem1.74.0 \
+      libyaml-cpp0.7 libspdlog1.10 libfmt9 \
+ && rm -rf /var/lib/apt/lists/* \
+ && useradd --system --uid 10001 cipher
+COPY --from=build /src/build/bin/cipher /src/build/bin/cipher-server /usr/local/bin/
+COPY config/ /etc/cipher/
+COPY docker/demo_instance.yaml /usr/share/cipher/demo_instance.yaml
+USER cipher
+WORKDIR /work
+# The client finds the same profiles; the UDP-only profile is selected per container (below).
+ENV CIPHER_DDS_PROFILES=/etc/cipher/dds/profiles.xml
+# SIGTERM (docker stop) = graceful shutdown, exit 0.
+STOPSIGNAL SIGTERM
+ENTRYPOINT ["cipher-server", "--config", "/etc/cipher/server.yaml"]
