@@ -7,4 +7,11 @@ target_compile_definitions(cipher_dds_tests PRIVATE CIPHER_INSTANCES_DIR="${CIPH
                            CIPHER_SERVER_EXE="$<TARGET_FILE:cipher-server>")
 add_dependencies(cipher_dds_tests cipher-server)
 cipher_warnings(cipher_dds_tests)
-gtest_discover_tests(cipher_dds_tests TEST_PREFIX "dds." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS dds)
+# Debian's libfastrtps 2.9 itself trips ASan's new-delete-type-mismatch check when a reader is
+# deleted (StatisticsReaderImpl, inside the library); that one check is off for these tests.
+set(CIPHER_DDS_TEST_ENV "")
+if(CIPHER_SANITIZE)
+  set(CIPHER_DDS_TEST_ENV "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:halt_on_error=1:new_delete_type_mismatch=0")
+endif()
+gtest_discover_tests(cipher_dds_tests TEST_PREFIX "dds." DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 120 LABELS dds ENVIRONMENT "${CIPHER_DDS_TEST_ENV}")
