@@ -1,0 +1,17 @@
+# DDS service tests: each test on its own domain id (110+), so ctest -j runs them in parallel.
+add_executable(cipher_dds_tests test_dds.cpp)
+target_link_libraries(cipher_dds_tests PRIVATE cipher_server cipher_client GTest::gtest GTest::gtest_main)
+target_compile_definitions(cipher_dds_tests PRIVATE CIPHER_INSTANCES_DIR="${CIPHER_INSTANCES_DIR}"
+                           CIPHER_PROFILES_FILE="${PROJECT_SOURCE_DIR}/config/dds/profiles.xml"
+                           CIPHER_SERVER_YAML="${PROJECT_SOURCE_DIR}/config/server.yaml"
+                           CIPHER_SERVER_EXE="$<TARGET_FILE:cipher-server>")
+add_dependencies(cipher_dds_tests cipher-server)
+cipher_warnings(cipher_dds_tests)
+# Debian's libfastrtps 2.9 itself trips ASan's new-delete-type-mismatch check when a reader is
+# deleted (StatisticsReaderImpl, inside the library); that one check is off for these tests.
+set(CIPHER_DDS_TEST_ENV "")
+if(CIPHER_SANITIZE)
+  set(CIPHER_DDS_TEST_ENV "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:halt_on_error=1:new_delete_type_mismatch=0")
+endif()
+gtest_discover_tests(cipher_dds_tests TEST_PREFIX "dds." DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 120 LABELS dds ENVIRONMENT "${CIPHER_DDS_TEST_ENV}")
