@@ -225,6 +225,27 @@ TEST(TuneVelocity, PassesARobotThatComesToRestOnThePathOnlyIfItGetsThereFirst) {
   }
 }
 
+TEST(TuneVelocity, DoesNotAdvanceOntoASampleBeforeItsEarliestStep) {
+  // The second half of the path opens at step 200 (a region the schedule enters late): the robot
+  // waits at the last sample of the first half and arrives exactly 200 + (the rest) steps in.
+  const auto samples = discretizePolyline({{2.0, 0.0}, {8.0, 0.0}}, kStep);
+  const std::size_t half = samples.size() / 2;
+  VelocityTuningOptions options;
+  options.notBefore.assign(samples.size(), 0);
+  for (std::size_t i = half; i < samples.size(); ++i) options.notBefore[i] = 200;
+  const auto t = tuneVelocity(samples, kRadius, Eigen::Vector3d(2.0, 0.0, 0.0), 2, {}, options,
+                              StopCondition::after(5.0));
+  ASSERT_TRUE(t.has_value());
+  EXPECT_EQ(t->states.size(), 200 + (samples.size() - half));
+  for (std::size_t k = 0; k < 200; ++k) EXPECT_LE(t->states[k].x(), samples[half - 1].x()) << "step " << k;
+  EXPECT_EQ(Eigen::Vector2d(t->states[200].head<2>()), samples[half]);
+
+  options.notBefore.pop_back();
+  EXPECT_THROW(tuneVelocity(samples, kRadius, Eigen::Vector3d(2.0, 0.0, 0.0), 2, {}, options,
+                            StopCondition::after(5.0)),
+               std::invalid_argument);
+}
+
 TEST(TuneVelocity, MatchesTheReferenceSearchExactly) {
   // Crowded random scenes, several weights and clearances: the same schedule as the plain search
   // (so also the same arrival times), and never closer than the radii to anybody.

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <stdexcept>
 
 #include "cipher/geometry/geometry.hpp"
 
@@ -286,7 +287,9 @@ class SpaceTimeSearch {
   std::optional<std::vector<std::size_t>> search(Queue& open, const StopCondition& stop) const {
     const std::size_t m = p_.size();
     const std::size_t freeFrom = goalFreeFrom();
-    const std::size_t kMax = freeFrom + static_cast<std::size_t>(options_.horizonFactor) * m + 100;
+    const std::vector<std::size_t>& notBefore = options_.notBefore;
+    const std::size_t earliest = std::max(freeFrom, notBefore.empty() ? 0 : notBefore.back());
+    const std::size_t kMax = earliest + static_cast<std::size_t>(options_.horizonFactor) * m + 100;
     // The first copy of a state to be queued is always expanded before any later one (same
     // priority, and ties went by queue order), so a state is marked when first queued and never
     // queued again: the search expands exactly the states, with the same parents, that a search
@@ -322,6 +325,7 @@ class SpaceTimeSearch {
         if (delta < 0 && s.sample == 0) continue;
         const std::size_t to = delta > 0 ? s.sample + 1 : (delta == 0 ? s.sample : s.sample - 1);
         if (to >= m || next >= limit[to] || arrivals.at(next, to) != Arrivals::kUnseen) continue;
+        if (delta > 0 && !notBefore.empty() && next < notBefore[to]) continue;
         if (!safe(s.sample, to, s.step)) continue;
         arrivals.set(
             next, to,
@@ -509,6 +513,9 @@ std::optional<Trajectory> tuneVelocity(const std::vector<Eigen::Vector2d>& sampl
                                        const std::vector<MovingDisk>& others,
                                        const VelocityTuningOptions& options, const StopCondition& stop) {
   if (samples.empty()) return std::nullopt;
+  if (!options.notBefore.empty() && options.notBefore.size() != samples.size()) {
+    throw std::invalid_argument("tuneVelocity: notBefore needs one step per sample");
+  }
   SpaceTimeSearch search(samples, radius, others, options);
   auto schedule = search.run(stop);
   if (!schedule) return std::nullopt;

@@ -23,6 +23,9 @@ CipherPlanner::CipherPlanner() {
   params_.declare("max_rings", maxRings_, 0, 100000, "rings of area expansion at most");
   params_.declare("resolution_share", resolutionShare_, 0.0, 1.0,
                   "share of the time left at phase 5 for refinement and expansion");
+  params_.declare("region_step", regionStep_, 0.0, 100.0,
+                  "phase 3 follows the region schedule: one MAPF step lasts this many times the time to "
+                  "cross a cell at top speed (0 = plan at full speed, ignoring the schedule)");
   params_.declare(
       "local_mapf_expansions", localMapfExpansions_, 1000, 1000000000,
       "single-agent search expansions at most for each local MAPF solve of refinement or expansion");
@@ -46,6 +49,7 @@ struct EscalationSettings {
   int maxRings = 1000;
   int retimeExpansions = 300000;     ///< search states per re-timing (a count: same answer on every machine)
   int localMapfExpansions = 100000;  ///< low-level expansions per local MAPF solve (a count as well)
+  double regionStep = 1.0;           ///< phase 3 region schedule: MAPF step in cell-crossing times (0 = off)
 };
 
 struct Pipeline {
@@ -85,11 +89,47 @@ struct Pipeline {
                              context.stop.withBudget(settings.robotTimeLimit));
     if (!path) return false;
     paths[static_cast<std::size_t>(robot)] = *path;
-    auto t = tuneVelocity(discretizePolyline(*path, maxStep(robot)), r.radius(), r.start, r.type->yawIndex,
-                          {}, {}, context.stop);
+    const auto samples = discretizePolyline(*path, maxStep(robot));
+    VelocityTuningOptions timing;
+    timing.dt = settings.dt;
+    timing.notBefore = regionSchedule(robot, samples);
+    auto t = tuneVelocity(samples, r.radius(), r.start, r.type->yawIndex, {}, timing, context.stop);
     if (!t) return false;
     setTrajectory(robot, std::move(*t));
     return true;
+  }
+
+  // The region schedule along a path: the robot does not advance into the k-th cell of its
+  // region path before the MAPF step at which the schedule enters that cell, one MAPF step being
+  // `escalation.regionStep` times the time to cross a cell at top speed. Samples are matched to
+  // the region path in order (a sample outside it keeps the cell before); empty when off or
+  // when the robot has no region path.
+  std::vector<std::size_t> regionSchedule(int robot, const std::vector<Eigen::Vector2d>& samples) const {
+    if (!(escalation.regionStep > 0.0) || !regions.mapf.solved) return {};
+    const auto& route = regions.mapf.paths[static_cast<std::size_t>(robot)];
+    if (route.empty()) return {};
+    const Robot& r = problem.robots[static_cast<std::size_t>(robot)];
+    const double stepSeconds = escalation.regionStep * dec.cellSize() / r.type->maxSpeed;
+    std::vector<std::pair<int, std::size_t>> entries;  // (cell, first dt step allowed in it)
+    for (std::size_t k = 0; k < route.size(); ++k) {
+      if (entries.empty() || entries.back().first != route[k]) {
+        entries.emplace_back(route[k],
+                             static_cast<std::size_t>(std::ceil(k * stepSeconds / settings.dt - 1e-9)));
+      }
+    }
+    std::vector<std::size_t> notBefore(samples.size(), 0);
+    std::size_t at = 0;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      const int cell = dec.cellAt(samples[i]);
+      for (std::size_t look = at + 1; look < entries.size() && look <= at + 2; ++look) {
+        if (entries[look].first == cell) {
+          at = look;
+          break;
+        }
+      }
+      notBefore[i] = entries[at].second;
+    }
+    return notBefore;
   }
 
   // Every change of a trajectory goes through here, so that its position track stays current.
@@ -501,6 +541,7 @@ PlannerOutput CipherPlanner::solve(const Problem& problem, const PlanningContext
   pipe.escalation.maxRings = maxRings_;
   pipe.escalation.retimeExpansions = retimeExpansions_;
   pipe.escalation.localMapfExpansions = localMapfExpansions_;
+  pipe.escalation.regionStep = regionStep_;
   out.stats["refinements"] = 0;
   out.stats["expansions"] = 0;
   pipe.paths.resize(n);

@@ -50,6 +50,9 @@ struct VelocityTuningOptions {
   /// Give up after this many expanded states (0 = no limit). A count, not a time, so that a
   /// bounded search still gives the same answer on every machine.
   std::size_t maxExpansions = 0;
+  /// Empty, or one step per sample: the robot may not advance onto sample i before step
+  /// notBefore[i] (non-decreasing). Phase 3 of CIPHER uses it to follow the region schedule.
+  std::vector<std::size_t> notBefore;
 };
 
 /// Space-time search along a fixed path (samples at most v_max * dt apart): at each time step the

@@ -654,7 +654,8 @@ struct Context {
 
   /// Why a search reported `stopped`: the stop condition, or else the expansion budget.
   FailureReason stoppedReason(const StopCondition& stop) const {
-    if (!stop.shouldStop() && options.maxExpansions > 0 && stats.lowLevelExpansions >= options.maxExpansions) {
+    if (!stop.shouldStop() && options.maxExpansions > 0 &&
+        stats.lowLevelExpansions >= options.maxExpansions) {
       return FailureReason::BudgetExhausted;
     }
     return stopReason(stop);

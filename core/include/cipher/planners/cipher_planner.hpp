@@ -39,14 +39,15 @@ class CipherPlanner : public Planner {
  private:
   RegionSettings regions_;
   PrioritizedSettings prioritized_;
-  int maxRepairs_ = 200;           ///< repair attempts before falling back
-  double fallbackShare_ = 0.7;     ///< share of the remaining time for prioritized fallback
-  int refineLevels_ = 3;           ///< refinement levels at most below a coarse cell
-  int refineFactor_ = 2;           ///< children per side when a cell is refined
-  int maxRings_ = 1000;            ///< rings of expansion at most (the workspace bounds it anyway)
-  double resolutionShare_ = 0.5;   ///< share of the time left at phase 5 for refinement/expansion
-  int retimeExpansions_ = 300000;  ///< search states per re-timing of a robot re-planned by escalation
+  int maxRepairs_ = 200;              ///< repair attempts before falling back
+  double fallbackShare_ = 0.7;        ///< share of the remaining time for prioritized fallback
+  int refineLevels_ = 3;              ///< refinement levels at most below a coarse cell
+  int refineFactor_ = 2;              ///< children per side when a cell is refined
+  int maxRings_ = 1000;               ///< rings of expansion at most (the workspace bounds it anyway)
+  double resolutionShare_ = 0.5;      ///< share of the time left at phase 5 for refinement/expansion
+  int retimeExpansions_ = 300000;     ///< search states per re-timing of a robot re-planned by escalation
   int localMapfExpansions_ = 100000;  ///< single-agent search expansions per local MAPF solve
+  double regionStep_ = 1.0;           ///< MAPF step of the phase 3 region schedule, in cell crossings
 };
 
 }  // namespace cipher
