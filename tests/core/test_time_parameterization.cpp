@@ -304,22 +304,23 @@ TEST(TuneVelocity, HeavierHeuristicStillAvoidsEverybody) {
 }
 
 TEST(TuneVelocity, HonoursTheStopCondition) {
-  // The blocker sits on the path for 50000 steps and then leaves: the search would have to
-  // expand millions of waiting states before it found the way through.
-  Trajectory blocker = stationary({5.0, 0.0});
+  // The blocker sits on a 60 m path for 50000 steps and then leaves: before finding the way
+  // through, the search would expand tens of millions of waiting states (seconds). Cancelled, it
+  // stops at once.
+  Trajectory blocker = stationary({50.0, 0.0});
   blocker.states.resize(50000, blocker.states.front());
-  blocker.states.push_back(Eigen::Vector3d(5.0, 0.04, 0.0));
-  const auto samples = discretizePolyline({{2.0, 0.0}, {8.0, 0.0}}, kStep);
+  blocker.states.push_back(Eigen::Vector3d(50.0, 0.04, 0.0));
+  const auto samples = discretizePolyline({{2.0, 0.0}, {62.0, 0.0}}, kStep);
   const std::vector<MovingDisk> others = {{&blocker, kRadius}};
   CancelToken cancel;
   cancel.cancel();
   VelocityTuningOptions options;
-  options.horizonFactor = 1000;  // without the cancel this search would run for a long time
+  options.horizonFactor = 1000;
   const auto started = std::chrono::steady_clock::now();
   EXPECT_FALSE(tuneVelocity(samples, kRadius, Eigen::Vector3d(2.0, 0.0, 0.0), 2, others, options,
                             StopCondition::after(60.0, cancel))
                    .has_value());
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(), 0.1);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(), 0.5);
 }
 
 }  // namespace

@@ -3,33 +3,21 @@
 #include "cipher/baselines/coupled_rrt.hpp"
 #include "cipher/baselines/prioritized.hpp"
 #include "cipher/planners/region_guidance.hpp"
+#include "cipher/resolution/conflict_resolver.hpp"
 
 namespace cipher {
 
 /// `cipher`: the CIPHER pipeline of ALGORITHM.md.
 /// 1-2. decomposition and region MAPF (planRegions);
-/// 3. every robot planned alone with region-guided RRT-Connect, at full speed;
-/// 4. conflict detection between every pair of trajectories, continuous in time, with a broad
-///    phase;
-/// 5. repair touching only the robots in conflict: the later robot of the earliest conflict is
-///    re-timed along its path by a space-time search against every other trajectory (then the
-///    other one), and if that fails it is re-routed around the robots resting on its path and
-///    re-timed; a repair is accepted only if the repaired robot then conflicts with nobody;
-///    If that fails, the repair escalates (ALGORITHM.md phase 5): for rings = 0, 1, ... the area of
-///    coarse cells around the conflict cell is refined (leaves below `refine_levels`, split by
-///    `refine_factor`), a local MAPF is solved inside it for the conflicting robots (entry and exit
-///    leaves and steps taken from their current trajectories, the other robots' occupancy of the
-///    area as fixed background), their paths are re-planned through the local MAPF cells and
-///    re-timed against everybody; accepted only if no repaired robot conflicts with anybody.
-///    The area grows until it covers the workspace (or `max_rings`), within `resolution_share` of
-///    the time left when phase 5 starts. Time mapping of the local MAPF: one step lasts
-///    tau = (side of the smallest unblocked leaf in the area) / (largest top speed of the robots
-///    repaired), so one MAPF move crosses one leaf; trajectory step k is the position at k * tau.
-///    Re-planned paths follow the robot's old trajectory up to the area entry, then pass through
-///    the centres of its local MAPF cells (region-guided RRT-Connect between them, so that path
-///    simplification cannot straighten the detour away), then the old trajectory after the exit.
-/// 6. fallback: prioritized planning with the region guides, then coupled RRT, each with its share
-///    of the remaining time.
+/// 3. every robot planned alone with region-guided RRT-Connect, then timed along its path at top
+///    speed without advancing into the next cell of its region path before the MAPF step that
+///    enters it (`region_step` MAPF step length in cell-crossing times; 0 = full speed throughout);
+/// 4-5. conflict detection and hierarchical repair touching only the robots in conflict
+///    (ConflictResolver, core/resolution/), escalation within `resolution_share` of the time left
+///    when phase 5 starts;
+/// 6. fallback: prioritized planning with the region guides, first keeping every robot in no
+///    remaining conflict and planning only the others around them, then (restarts) all robots;
+///    then coupled RRT; each with its share of the remaining time.
 class CipherPlanner : public Planner {
  public:
   CipherPlanner();

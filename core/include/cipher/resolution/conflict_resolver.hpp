@@ -1,0 +1,87 @@
+#pragma once
+
+// CIPHER phases 4-5: conflict detection over every robot's trajectory and the hierarchical repair
+// that touches only the robots in conflict (re-timing, re-routing, refinement of the conflict
+// area with a local MAPF, expansion by rings of cells until the area covers the workspace).
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "cipher/baselines/prioritized.hpp"
+#include "cipher/conflicts/conflicts.hpp"
+#include "cipher/model/plan.hpp"
+#include "cipher/planners/region_guidance.hpp"
+#include "cipher/planning/planner.hpp"
+
+namespace cipher {
+
+/// Seed of robot `robot`'s sampling in repair round `round` (round 0: phase 3, planned alone).
+std::uint64_t resolutionSeed(std::uint64_t seed, int round, int robot);
+
+struct ResolutionSettings {
+  int refineLevels = 3;              ///< refinement levels at most below a coarse cell
+  int refineFactor = 2;              ///< children per side when a cell is refined
+  int maxRings = 1000;               ///< rings of expansion at most (the workspace bounds it anyway)
+  int retimeExpansions = 300000;     ///< search states per re-timing (a count: same answer on every machine)
+  int localMapfExpansions = 100000;  ///< low-level expansions per local MAPF solve (a count as well)
+  int maxRepairs = 200;              ///< conflicts taken up at most
+};
+
+struct ResolutionStats {
+  int repairs = 0;      ///< conflicts taken up
+  int refinements = 0;  ///< cells refined
+  int expansions = 0;   ///< rings added to a repair area
+  int escalations = 0;  ///< conflicts that needed refinement or expansion
+};
+
+/// Holds every robot's geometric path and trajectory and repairs their conflicts.
+///
+/// A conflict (earliest first) is repaired, touching only its two robots:
+/// 1. the later robot is re-timed along its path by a space-time search against every other
+///    trajectory (then the other robot); if that fails it is re-routed around the robots resting
+///    on its way and re-timed;
+/// 2. escalation: for rings = 0, 1, ... the area of coarse cells around the conflict cell is
+///    refined (leaves below `refineLevels`, split by `refineFactor`), a local MAPF is solved in it
+///    for the two robots (entry and exit leaves and steps from their current trajectories, the
+///    others' occupancy of the area as fixed background), their paths are re-planned through the
+///    local MAPF cells and re-timed against everybody; the area grows until it covers the
+///    workspace. Time mapping of the local MAPF: one step lasts tau = (side of the smallest
+///    unblocked leaf in the area) / (largest top speed of the two robots), so one MAPF move
+///    crosses one leaf; trajectory step k is the position at k * tau. Re-planned paths follow the
+///    old trajectory up to the area entry, pass through the centres of the local MAPF cells
+///    (region-guided RRT-Connect between them), then follow the old trajectory after the exit.
+/// A repair is accepted only if the repaired robots then conflict with nobody. A pair that cannot
+/// be repaired is left (for the fallback) and the next conflict is taken up.
+class ConflictResolver {
+ public:
+  /// `decomposition` is refined in place by escalations; `regions` gives the robots' guides.
+  ConflictResolver(const Problem& problem, const PlanningContext& context,
+                   const PrioritizedSettings& settings, const RegionPlan& regions,
+                   Decomposition& decomposition, ResolutionSettings resolution);
+  ~ConflictResolver();
+  ConflictResolver(const ConflictResolver&) = delete;
+  ConflictResolver& operator=(const ConflictResolver&) = delete;
+
+  /// Robot `robot`'s geometric path and its trajectory along it (phase 3's result).
+  void setPlan(int robot, std::vector<Eigen::Vector2d> path, Trajectory trajectory);
+  const std::vector<Trajectory>& trajectories() const;
+  std::vector<Trajectory> takeTrajectories();
+
+  /// Every conflict among the current trajectories (phase 4), earliest first.
+  std::vector<Conflict> findAll() const;
+
+  /// Phase 5 over `conflicts` (as findAll gives them). Escalation stops at `escalationStop`,
+  /// everything at the context's stop condition. Returns the conflicts that remain.
+  std::vector<Conflict> resolve(std::vector<Conflict> conflicts, const StopCondition& escalationStop);
+
+  const ResolutionStats& stats() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+  ResolutionStats stats_;
+};
+
+}  // namespace cipher
