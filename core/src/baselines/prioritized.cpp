@@ -58,7 +58,8 @@ std::vector<StaticDisk> pathConstraints(const Problem& problem, const std::vecto
 
 PlannerOutput planPrioritized(const Problem& problem, const PlanningContext& context,
                               const PrioritizedSettings& settings, const GuideProvider& guides,
-                              std::vector<int> order, const std::vector<const Trajectory*>& keep) {
+                              std::vector<int> order, const std::vector<const Trajectory*>& keep,
+                              std::size_t keptAttemptExpansions) {
   const std::size_t n = problem.robots.size();
   PlannerOutput out;
   out.dt = settings.dt;
@@ -120,7 +121,9 @@ PlannerOutput planPrioritized(const Problem& problem, const PlanningContext& con
       std::optional<Trajectory> trajectory;
       if (path) {
         const auto samples = discretizePolyline(*path, r.type->maxSpeed * settings.dt * (1.0 - 1e-9));
-        trajectory = tuneVelocity(samples, r.radius(), r.start, r.type->yawIndex, placed, tuning, stop);
+        VelocityTuningOptions robotTuning = tuning;
+        if (attempt == 0 && keptCount > 0) robotTuning.maxExpansions = keptAttemptExpansions;
+        trajectory = tuneVelocity(samples, r.radius(), r.start, r.type->yawIndex, placed, robotTuning, stop);
       }
       const double seconds = secondsSince(robotStarted);
       if (!trajectory) {

@@ -23,7 +23,9 @@ CipherPlanner::CipherPlanner() {
   params_.declare("refine_factor", refineFactor_, 2, 8, "children per side when a cell is refined");
   params_.declare("max_rings", maxRings_, 0, 100000, "rings of area expansion at most");
   params_.declare("resolution_share", resolutionShare_, 0.0, 1.0,
-                  "share of the time left at phase 5 for refinement and expansion");
+                  "share of the time left at phase 5 for conflict resolution (the rest is the fallback's)");
+  params_.declare("escalation_share", escalationShare_, 0.0, 1.0,
+                  "share of the time left in phase 5 that one conflict's refinement and expansion may use");
   params_.declare("region_step", regionStep_, 0.0, 100.0,
                   "phase 3 follows the region schedule: one MAPF step lasts this many times the time to "
                   "cross a cell at top speed (0 = plan at full speed, ignoring the schedule)");
@@ -130,6 +132,7 @@ PlannerOutput CipherPlanner::solve(const Problem& problem, const PlanningContext
   resolution.retimeExpansions = retimeExpansions_;
   resolution.localMapfExpansions = localMapfExpansions_;
   resolution.maxRepairs = maxRepairs_;
+  resolution.escalationShare = escalationShare_;
   ConflictResolver resolver(problem, context, prioritized_, regions, *regions.decomposition, resolution);
   GuidedPlanning guided{problem, context, prioritized_, regions, *regions.decomposition, regionStep_};
   out.stats["refinements"] = 0;

@@ -24,7 +24,7 @@ struct ConflictResolver::State {
   const RegionPlan& regions;
   Decomposition& dec;
   ResolutionSettings escalation;
-  StopCondition escalationStop;
+  StopCondition phaseStop;  ///< the whole of phase 5 (its share of the time limit)
   std::vector<std::vector<Eigen::Vector2d>> paths;
   std::vector<Trajectory> trajectories;
   std::vector<PositionTrack> tracks;  ///< parallel to trajectories, kept current by setTrajectory
@@ -120,20 +120,20 @@ struct ConflictResolver::State {
     const auto others = othersThan(robot);
     Trajectory previous = trajectories[static_cast<std::size_t>(robot)];
     auto retimed = tuneVelocity(discretizePolyline(paths[static_cast<std::size_t>(robot)], maxStep(robot)),
-                                r.radius(), r.start, r.type->yawIndex, others, tuning, context.stop);
+                                r.radius(), r.start, r.type->yawIndex, others, tuning, phaseStop);
     if (retimed) {
       setTrajectory(robot, std::move(*retimed));
       if (conflictFree(robot)) return true;
       setTrajectory(robot, previous);
     }
-    if (context.stop.shouldStop()) return false;
+    if (phaseStop.shouldStop()) return false;
     const auto resting = restingDisks(robot);
     auto path = planDiskPath(problem.workspace, r.radius(), r.startPosition(), r.goalPosition(), resting,
                              pathOptions(robot), resolutionSeed(context.seed, round, robot),
-                             context.stop.withBudget(settings.robotTimeLimit));
+                             phaseStop.withBudget(settings.robotTimeLimit));
     if (!path) return false;
     auto rerouted = tuneVelocity(discretizePolyline(*path, maxStep(robot)), r.radius(), r.start,
-                                 r.type->yawIndex, others, tuning, context.stop);
+                                 r.type->yawIndex, others, tuning, phaseStop);
     if (!rerouted) return false;
     setTrajectory(robot, std::move(*rerouted));
     if (conflictFree(robot)) {
@@ -163,7 +163,7 @@ struct ConflictResolver::State {
   // Refines the area's leaves below the level limit, emitting one CellRefined per refined cell.
   void refineArea(int conflictCell, int rings) {
     for (const int leaf : dec.area(conflictCell, rings)) {
-      if (context.stop.shouldStop()) return;
+      if (phaseStop.shouldStop()) return;
       const Cell& cell = dec.cell(leaf);
       if (!cell.isLeaf() || cell.level >= escalation.refineLevels) continue;
       const Eigen::AlignedBox2d bounds = cell.bounds;
@@ -215,10 +215,10 @@ struct ConflictResolver::State {
     while (at + 1 < waypoints.size()) {
       bool advanced = false;
       for (std::size_t next = at + 1; next < waypoints.size() && !advanced; ++next) {
-        if (escalationStop.shouldStop()) return std::nullopt;
+        if (phaseStop.shouldStop()) return std::nullopt;
         auto segment = planDiskPath(problem.workspace, r.radius(), out.back(), waypoints[next], resting,
                                     options, resolutionSeed(context.seed, round * 1024 + piece, robot),
-                                    escalationStop.withBudget(std::min(0.25, settings.robotTimeLimit)));
+                                    phaseStop.withBudget(std::min(0.25, settings.robotTimeLimit)));
         ++piece;
         if (!segment) {
           if (next + 1 == waypoints.size()) return std::nullopt;
@@ -294,7 +294,7 @@ struct ConflictResolver::State {
                       [robot](const Window& w) { return w.robot == robot; })) {
         continue;
       }
-      if (escalationStop.shouldStop()) return false;
+      if (phaseStop.shouldStop()) return false;
       const std::vector<int> leaves = stepLeaves(robot, tau);
       // A stretch is cut where the robot leaves the area, crosses a blocked leaf or jumps to a
       // leaf that is not adjacent (a diagonal corner): background paths must move along edges.
@@ -323,7 +323,7 @@ struct ConflictResolver::State {
     options.seed = resolutionSeed(context.seed, round, rings);
     options.maxExpansions = escalation.localMapfExpansions;
     const auto solution =
-        mapf::solve(graph, local, options, escalationStop.withBudget(0.25 * escalationStop.secondsLeft()));
+        mapf::solve(graph, local, options, phaseStop.withBudget(0.25 * phaseStop.secondsLeft()));
     if (!solution.solved) return false;
 
     // Re-plan each agent: its trajectory up to the entry, a path through its local MAPF cells,
@@ -396,7 +396,7 @@ struct ConflictResolver::State {
           if (!pending) others.push_back(movingDisk(j));
         }
         auto timed = tuneVelocity(discretizePolyline(newPaths[a], maxStep(robot)), r.radius(), r.start,
-                                  r.type->yawIndex, others, tuning, escalationStop);
+                                  r.type->yawIndex, others, tuning, phaseStop);
         if (timed) {
           setTrajectory(robot, std::move(*timed));
         } else {
@@ -413,7 +413,7 @@ struct ConflictResolver::State {
         return true;
       }
       restore();
-      if (escalationStop.shouldStop()) return false;
+      if (phaseStop.shouldStop()) return false;
     }
     return false;
   }
@@ -423,8 +423,18 @@ struct ConflictResolver::State {
     const int conflictCell = dec.cellAt(c.position);
     if (conflictCell < 0) return false;
     ++escalated;
+    // One conflict's escalation gets its share of what is left of phase 5, so that a pair that
+    // cannot be repaired leaves time for the others and for the fallback.
+    const StopCondition phase = phaseStop;
+    phaseStop = phase.withBudget(escalation.escalationShare * phase.secondsLeft());
+    const bool repaired = escalateWithin(c, conflictCell, round);
+    phaseStop = phase;
+    return repaired;
+  }
+
+  bool escalateWithin(const Conflict& c, int conflictCell, int round) {
     for (int rings = 0; rings <= escalation.maxRings; ++rings) {
-      if (escalationStop.shouldStop()) return false;
+      if (phaseStop.shouldStop()) return false;
       if (rings > 0) ++expansions;
       refineArea(conflictCell, rings);
       context.emit(events::AreaExpanded{
@@ -480,9 +490,9 @@ std::vector<Conflict> ConflictResolver::findAll() const {
 }
 
 std::vector<Conflict> ConflictResolver::resolve(std::vector<Conflict> conflicts,
-                                                const StopCondition& escalationStop) {
+                                                const StopCondition& phaseStop) {
   const PlanningContext& context = state_->context;
-  state_->escalationStop = escalationStop;
+  state_->phaseStop = phaseStop;
   int repairs = 0;
   int round = 1;
   // Conflicts in time order; a pair that neither re-timing nor escalation can repair is left
@@ -493,13 +503,13 @@ std::vector<Conflict> ConflictResolver::resolve(std::vector<Conflict> conflicts,
     return std::find(givenUp.begin(), givenUp.end(), std::make_pair(c.robotA, c.robotB)) == givenUp.end();
   };
   for (auto next = std::find_if(conflicts.begin(), conflicts.end(), open);
-       next != conflicts.end() && repairs < state_->escalation.maxRepairs && !context.stop.shouldStop();
+       next != conflicts.end() && repairs < state_->escalation.maxRepairs && !phaseStop.shouldStop();
        next = std::find_if(conflicts.begin(), conflicts.end(), open)) {
     const Conflict c = *next;
     ++repairs;
     const bool fixed = state_->repair(c.robotB, round) ||
-                       (!context.stop.shouldStop() && state_->repair(c.robotA, round)) ||
-                       (!context.stop.shouldStop() && state_->escalate(c, round));
+                       (!phaseStop.shouldStop() && state_->repair(c.robotA, round)) ||
+                       (!phaseStop.shouldStop() && state_->escalate(c, round));
     ++round;
     if (!fixed) {
       context.emit(events::Message{

@@ -34,9 +34,13 @@ using GuideProvider = std::function<const RegionGuide*(int robot)>;
 /// `keep` (empty, or one pointer per robot) gives robots whose trajectories are already known and
 /// collision-free among each other: the first attempt places them first, unchanged, and plans
 /// only the others (in `order`) around them. If that attempt fails, the robot that could not be
-/// placed goes to the front and every robot is planned afresh, as above.
+/// placed goes to the front and every robot is planned afresh, as above. In that first attempt
+/// each robot's space-time search expands at most `keptAttemptExpansions` states (kept robots
+/// did not make room for the others, so a robot may be trapped; better to fail fast and start
+/// afresh than to search the whole horizon).
 PlannerOutput planPrioritized(const Problem& problem, const PlanningContext& context,
                               const PrioritizedSettings& settings, const GuideProvider& guides = {},
-                              std::vector<int> order = {}, const std::vector<const Trajectory*>& keep = {});
+                              std::vector<int> order = {}, const std::vector<const Trajectory*>& keep = {},
+                              std::size_t keptAttemptExpansions = 300000);
 
 }  // namespace cipher

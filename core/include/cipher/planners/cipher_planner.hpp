@@ -13,7 +13,7 @@ namespace cipher {
 ///    speed without advancing into the next cell of its region path before the MAPF step that
 ///    enters it (`region_step` MAPF step length in cell-crossing times; 0 = full speed throughout);
 /// 4-5. conflict detection and hierarchical repair touching only the robots in conflict
-///    (ConflictResolver, core/resolution/), escalation within `resolution_share` of the time left
+///    (ConflictResolver, core/resolution/), all within `resolution_share` of the time left
 ///    when phase 5 starts;
 /// 6. fallback: prioritized planning with the region guides, first keeping every robot in no
 ///    remaining conflict and planning only the others around them, then (restarts) all robots;
@@ -32,9 +32,10 @@ class CipherPlanner : public Planner {
   int refineLevels_ = 3;              ///< refinement levels at most below a coarse cell
   int refineFactor_ = 2;              ///< children per side when a cell is refined
   int maxRings_ = 1000;               ///< rings of expansion at most (the workspace bounds it anyway)
-  double resolutionShare_ = 0.5;      ///< share of the time left at phase 5 for refinement/expansion
+  double resolutionShare_ = 0.35;     ///< share of the time left at phase 5 for it (the rest: fallback)
   int retimeExpansions_ = 300000;     ///< search states per re-timing of a robot re-planned by escalation
   int localMapfExpansions_ = 100000;  ///< single-agent search expansions per local MAPF solve
+  double escalationShare_ = 0.25;     ///< share of phase 5's time left for one conflict's escalation
   double regionStep_ = 1.0;           ///< MAPF step of the phase 3 region schedule, in cell crossings
 };
 

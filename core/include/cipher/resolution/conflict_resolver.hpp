@@ -27,6 +27,7 @@ struct ResolutionSettings {
   int retimeExpansions = 300000;     ///< search states per re-timing (a count: same answer on every machine)
   int localMapfExpansions = 100000;  ///< low-level expansions per local MAPF solve (a count as well)
   int maxRepairs = 200;              ///< conflicts taken up at most
+  double escalationShare = 0.25;     ///< share of the time left in phase 5 for one conflict's escalation
 };
 
 struct ResolutionStats {
@@ -72,9 +73,9 @@ class ConflictResolver {
   /// Every conflict among the current trajectories (phase 4), earliest first.
   std::vector<Conflict> findAll() const;
 
-  /// Phase 5 over `conflicts` (as findAll gives them). Escalation stops at `escalationStop`,
-  /// everything at the context's stop condition. Returns the conflicts that remain.
-  std::vector<Conflict> resolve(std::vector<Conflict> conflicts, const StopCondition& escalationStop);
+  /// Phase 5 over `conflicts` (as findAll gives them), within `phaseStop` (its share of the time
+  /// limit: what is left after it belongs to the fallback). Returns the conflicts that remain.
+  std::vector<Conflict> resolve(std::vector<Conflict> conflicts, const StopCondition& phaseStop);
 
   const ResolutionStats& stats() const;
 
