@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <random>
+#include <stdexcept>
 #include <type_traits>
 
 #include "cipher/model/robot_types.hpp"
@@ -473,26 +474,32 @@ void fillResult(msg::Result& result, const Problem& problem, const Plan& plan) {
   for (std::size_t i = 0; i < plan.result.size(); ++i) {
     const Trajectory& trajectory = plan.result[i];
     const RobotType* type = i < problem.robots.size() ? problem.robots[i].type : nullptr;
-    const int yawIndex = type != nullptr ? type->yawIndex : 2;
     msg::RobotTrajectory out;
     out.robot_type(type != nullptr ? type->name : std::string());
-    out.states().reserve(trajectory.states.size());
+    const Eigen::Index stateDim =
+        trajectory.states.empty() ? (type != nullptr ? type->stateDim : 0) : trajectory.states.front().size();
+    out.state_dim(static_cast<std::uint32_t>(stateDim));
+    out.t().reserve(trajectory.states.size());
+    out.states().reserve(trajectory.states.size() * static_cast<std::size_t>(stateDim));
     for (std::size_t k = 0; k < trajectory.states.size(); ++k) {
       const Eigen::VectorXd& s = trajectory.states[k];
-      msg::StateSample sample;
-      sample.t(static_cast<double>(k) * plan.dt);
-      sample.x(s.size() > 0 ? s[0] : 0.0);
-      sample.y(s.size() > 1 ? s[1] : 0.0);
-      sample.yaw(yawIndex >= 0 && yawIndex < s.size() ? s[yawIndex] : 0.0);
-      for (Eigen::Index d = 2; d < s.size(); ++d) {
-        if (d != yawIndex) sample.extra().push_back(s[d]);
+      if (s.size() != stateDim) {
+        throw std::invalid_argument(
+            fmt::format("robot {}: state {} has {} components, not {}", i, k, s.size(), stateDim));
       }
-      out.states().push_back(std::move(sample));
+      out.t().push_back(static_cast<double>(k) * plan.dt);
+      out.states().insert(out.states().end(), s.data(), s.data() + s.size());
     }
-    for (const Eigen::VectorXd& a : trajectory.actions) {
-      msg::Control control;
-      control.values(values(a));
-      out.controls().push_back(std::move(control));
+    const Eigen::Index controlDim = trajectory.actions.empty() ? 0 : trajectory.actions.front().size();
+    out.control_dim(static_cast<std::uint32_t>(controlDim));
+    out.controls().reserve(trajectory.actions.size() * static_cast<std::size_t>(controlDim));
+    for (std::size_t k = 0; k < trajectory.actions.size(); ++k) {
+      const Eigen::VectorXd& a = trajectory.actions[k];
+      if (a.size() != controlDim) {
+        throw std::invalid_argument(
+            fmt::format("robot {}: control {} has {} components, not {}", i, k, a.size(), controlDim));
+      }
+      out.controls().insert(out.controls().end(), a.data(), a.data() + a.size());
     }
     result.trajectories().push_back(std::move(out));
   }
@@ -516,31 +523,39 @@ Plan planOf(const msg::Result& result) {
   plan.reason = result.message();
   for (std::size_t i = 0; i < result.trajectories().size(); ++i) {
     const msg::RobotTrajectory& in = result.trajectories()[i];
+    const int robot = static_cast<int>(i);
     const RobotType* type = findRobotType(in.robot_type());
     if (type == nullptr) {
-      throw InputError(InputErrorCode::UnknownRobotType, "type", static_cast<int>(i),
+      throw InputError(InputErrorCode::UnknownRobotType, "type", robot,
                        fmt::format("result names unknown robot type '{}'", in.robot_type()));
     }
-    Trajectory trajectory;
-    trajectory.states.reserve(in.states().size());
-    for (const msg::StateSample& sample : in.states()) {
-      Eigen::VectorXd s(type->stateDim);
-      std::size_t extra = 0;
-      for (int d = 0; d < type->stateDim; ++d) {
-        if (d == 0) {
-          s[d] = sample.x();
-        } else if (d == 1) {
-          s[d] = sample.y();
-        } else if (d == type->yawIndex) {
-          s[d] = sample.yaw();
-        } else {
-          s[d] = extra < sample.extra().size() ? sample.extra()[extra] : 0.0;
-          ++extra;
-        }
-      }
-      trajectory.states.push_back(std::move(s));
+    const std::size_t stateDim = in.state_dim();
+    const std::size_t count = in.t().size();
+    if (stateDim != static_cast<std::size_t>(type->stateDim) || in.states().size() != count * stateDim) {
+      throw InputError(
+          InputErrorCode::InvalidValue, "states", robot,
+          fmt::format("result trajectory has {} numbers for {} states of dimension {} ({} expects {})",
+                      in.states().size(), count, stateDim, type->name, type->stateDim));
     }
-    for (const msg::Control& control : in.controls()) trajectory.actions.push_back(values(control.values()));
+    const std::size_t controlDim = in.control_dim();
+    if ((controlDim == 0 && !in.controls().empty()) ||
+        (controlDim != 0 && (in.controls().size() % controlDim != 0))) {
+      throw InputError(InputErrorCode::InvalidValue, "actions", robot,
+                       fmt::format("result trajectory has {} control numbers of dimension {}",
+                                   in.controls().size(), controlDim));
+    }
+    Trajectory trajectory;
+    trajectory.states.reserve(count);
+    for (std::size_t k = 0; k < count; ++k) {
+      trajectory.states.push_back(Eigen::Map<const Eigen::VectorXd>(in.states().data() + k * stateDim,
+                                                                    static_cast<Eigen::Index>(stateDim)));
+    }
+    const std::size_t controls = controlDim == 0 ? 0 : in.controls().size() / controlDim;
+    trajectory.actions.reserve(controls);
+    for (std::size_t k = 0; k < controls; ++k) {
+      trajectory.actions.push_back(Eigen::Map<const Eigen::VectorXd>(in.controls().data() + k * controlDim,
+                                                                     static_cast<Eigen::Index>(controlDim)));
+    }
     plan.result.push_back(std::move(trajectory));
   }
   for (const msg::Statistic& stat : result.stats()) plan.stats[stat.name()] = stat.value();

@@ -4,11 +4,13 @@
 #include <fastcdr/FastBuffer.h>
 #include <fastdds/rtps/common/InstanceHandle.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/topic/ContentFilteredTopic.hpp>
 
+#include <cstdint>
 #include <mutex>
 #include <set>
 #include <stdexcept>
@@ -40,6 +42,14 @@ bool loadProfiles(const std::string& path) {
   return true;
 }
 
+namespace {
+// Shared-memory segment of each participant: room for several multi-MB results in flight
+// (the 512 KB default holds eight 60 KB result parts; more are recycled before the reader took
+// them and must be repaired). UDP socket buffers: the kernel caps them at net.core.[rw]mem_max.
+constexpr std::uint32_t kShmSegmentBytes = 16U * 1024U * 1024U;
+constexpr std::uint32_t kUdpBufferBytes = 4U * 1024U * 1024U;
+}  // namespace
+
 ParticipantPtr createParticipant(const TransportOptions& options, const std::string& name,
                                  dds::DomainParticipantListener* listener) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
@@ -61,11 +71,16 @@ ParticipantPtr createParticipant(const TransportOptions& options, const std::str
     auto& discovery = qos.wire_protocol().builtin.discovery_config;
     discovery.leaseDuration = eprosima::fastrtps::Duration_t(3, 0);
     discovery.leaseDuration_announcementperiod = eprosima::fastrtps::Duration_t(1, 0);
-    if (options.udpOnly) {
-      qos.transport().use_builtin_transports = false;
-      qos.transport().user_transports.push_back(
-          std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
+    qos.transport().use_builtin_transports = false;
+    if (!options.udpOnly) {
+      auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
+      shm->segment_size(kShmSegmentBytes);
+      qos.transport().user_transports.push_back(shm);
     }
+    auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+    udp->sendBufferSize = kUdpBufferBytes;
+    udp->receiveBufferSize = kUdpBufferBytes;
+    qos.transport().user_transports.push_back(udp);
   }
   qos.name(name);
   ParticipantPtr participant(
@@ -82,6 +97,9 @@ ParticipantPtr createParticipant(const TransportOptions& options, const std::str
 }
 
 namespace {
+
+// Result parts a writer (reader) keeps unacknowledged (untaken): about 300 MB of plans.
+constexpr std::int32_t kResultPartsInFlight = 5000;
 
 const char* roleName(Role role) {
   switch (role) {
@@ -116,14 +134,27 @@ void applyCommon(Qos& qos, Role role) {
       qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
       qos.history().depth = 2000;
       break;
+    case Role::Result:
+      // Result parts: none may be overwritten before it is acknowledged (a lost part loses the
+      // whole result), so KEEP_ALL; a full writer history blocks the write (the server retries).
+      qos.durability().kind = dds::VOLATILE_DURABILITY_QOS;
+      qos.history().kind = dds::KEEP_ALL_HISTORY_QOS;
+      qos.resource_limits().max_samples = kResultPartsInFlight;
+      qos.resource_limits().max_instances = 1;
+      qos.resource_limits().max_samples_per_instance = kResultPartsInFlight;
+      break;
     case Role::Request:
     case Role::Reply:
-    case Role::Result:
       qos.durability().kind = dds::VOLATILE_DURABILITY_QOS;
       qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
       qos.history().depth = 1000;
       break;
   }
+}
+
+// Writers repair losses (UDP drops under a burst) after a heartbeat: 100 ms instead of 3 s.
+void applyWriterTimes(dds::DataWriterQos& qos) {
+  qos.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100000000);
 }
 
 }  // namespace
@@ -133,8 +164,9 @@ dds::DataWriterQos writerQos(dds::Publisher* publisher, Role role) {
   const std::string profile = fmt::format("cipher_{}_writer", roleName(role));
   if (publisher->get_datawriter_qos_from_profile(profile, qos) == ReturnCode_t::RETCODE_OK) return qos;
   applyCommon(qos, role);
-  // Large results need asynchronous publication to be fragmented (see profiles.xml).
-  if (role == Role::Result) qos.publish_mode().kind = dds::ASYNCHRONOUS_PUBLISH_MODE;
+  applyWriterTimes(qos);
+  // Every writer is SYNCHRONOUS (the default): results go out in parts that never need
+  // fragmenting, so no asynchronous writer (and none of its 2.9 deadlocks) is needed.
   return qos;
 }
 

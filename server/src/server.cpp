@@ -22,6 +22,7 @@
 #include "cipher/planning/run.hpp"
 #include "cipher/protocol/convert.hpp"
 #include "cipher/protocol/dds.hpp"
+#include "cipher/protocol/result_parts.hpp"
 
 namespace cipher::server {
 
@@ -111,7 +112,7 @@ struct Server::Impl {
   dds::TypeSupport goalType = protocol::makeType<msg::GoalPubSubType>();
   dds::TypeSupport goalResponseType = protocol::makeType<msg::GoalResponsePubSubType>();
   dds::TypeSupport feedbackType = protocol::makeType<msg::FeedbackPubSubType>();
-  dds::TypeSupport resultType = protocol::makeType<msg::ResultPubSubType>();
+  dds::TypeSupport resultType = protocol::makeType<msg::ResultPartPubSubType>();
   dds::TypeSupport resultRequestType = protocol::makeType<msg::ResultRequestPubSubType>();
   dds::TypeSupport cancelRequestType = protocol::makeType<msg::CancelRequestPubSubType>();
   dds::TypeSupport cancelResponseType = protocol::makeType<msg::CancelResponsePubSubType>();
@@ -427,17 +428,20 @@ struct Server::Impl {
   void publishResult(const std::shared_ptr<Goal>& goal, msg::Result& result) {
     result.feedback_count(goal->feedbackSequence.load());
     result.stamp_ns(protocol::nowNs());
-    if (!resultWriter->write(&result)) spdlog::error("goal={} result not written", goal->idText);
-    std::lock_guard<std::mutex> lock(mutex);
-    goals.erase(goal->id);
-    finished[goal->id] = result;
-    finishedOrder.push_back(goal->id);
-    while (finishedOrder.size() > config.resultCacheSize) {
-      finished.erase(finishedOrder.front());
-      finishedOrder.pop_front();
+    {
+      // Book-keeping first: once the result is out, the goal counts as completed everywhere.
+      std::lock_guard<std::mutex> lock(mutex);
+      goals.erase(goal->id);
+      finished[goal->id] = result;
+      finishedOrder.push_back(goal->id);
+      while (finishedOrder.size() > config.resultCacheSize) {
+        finished.erase(finishedOrder.front());
+        finishedOrder.pop_front();
+      }
+      ++completed;
+      markStatusDirty();
     }
-    ++completed;
-    markStatusDirty();
+    writeResult(result, goal->idText);
   }
 
   void cancelQueued(const std::shared_ptr<Goal>& goal, const std::string& why) {
@@ -507,7 +511,34 @@ struct Server::Impl {
     waitForClient(prefix, {resultWriter});
     spdlog::info("goal={} result re-sent to client={} status={}", protocol::toString(goalId),
                  request.client_id(), protocol::toString(result.status()));
-    resultWriter->write(&result);
+    writeResult(result, protocol::toString(goalId));
+  }
+
+  // Sends a result as its parts (no sample is fragmented by Fast DDS). The result writer keeps
+  // every unacknowledged part (KEEP_ALL), so a write blocks while its history is full; it is
+  // retried until the client has had kResultWriteTimeout to take the parts.
+  void writeResult(const msg::Result& result, const std::string& goalText) {
+    static constexpr auto kResultWriteTimeout = std::chrono::seconds(10);
+    std::vector<msg::ResultPart> parts;
+    try {
+      parts = protocol::splitResult(result);
+    } catch (const std::exception& e) {
+      spdlog::error("goal={} result not encoded: {}", goalText, e.what());
+      return;
+    }
+    const auto giveUp = Clock::now() + kResultWriteTimeout;
+    std::size_t bytes = 0;
+    for (msg::ResultPart& part : parts) {
+      bytes += part.data().size();
+      while (!resultWriter->write(&part)) {
+        if (Clock::now() > giveUp) {
+          spdlog::error("goal={} result part {}/{} not written within {} s", goalText, part.part() + 1,
+                        part.parts(), kResultWriteTimeout.count());
+          return;
+        }
+      }
+    }
+    spdlog::debug("goal={} result sent parts={} bytes={}", goalText, parts.size(), bytes);
   }
 
   void cancelGoalsOf(const GuidPrefix_t& prefix) {

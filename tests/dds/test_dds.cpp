@@ -10,12 +10,15 @@
 #include <chrono>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <thread>
 
 #include "cipher/client/client.hpp"
 #include "cipher/io/instance_io.hpp"
 #include "cipher/model/robot_types.hpp"
+#include "cipher/protocol/convert.hpp"
+#include "cipher/protocol/result_parts.hpp"
 #include "cipher/server/server.hpp"
 #include "cipher/validate/validate.hpp"
 
@@ -367,6 +370,174 @@ TEST(DdsService, KilledServerMakesTheClientFailWithinItsTimeout) {
   EXPECT_EQ(result.outcome, Outcome::TransportError) << result.message;
   EXPECT_NE(result.message.find("doomed"), std::string::npos) << result.message;
   EXPECT_LT(seconds, 10.0);
+}
+
+// A cipher-server child process, stopped with SIGTERM (SIGKILL if it ignores that for 10 s).
+class ChildServer {
+ public:
+  ChildServer(const std::string& domain, const std::string& id, const std::string& participantProfile) {
+    std::vector<std::string> args = {CIPHER_SERVER_EXE,
+                                     "--domain",
+                                     domain,
+                                     "--workers",
+                                     "2",
+                                     "--id",
+                                     id,
+                                     "--profiles",
+                                     CIPHER_PROFILES_FILE,
+                                     "--participant-profile",
+                                     participantProfile,
+                                     "--log-level",
+                                     "warn"};
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    if (posix_spawn(&pid_, CIPHER_SERVER_EXE, nullptr, nullptr, argv.data(), environ) != 0) pid_ = 0;
+  }
+  ~ChildServer() { stop(); }
+  ChildServer(const ChildServer&) = delete;
+  ChildServer& operator=(const ChildServer&) = delete;
+  bool started() const { return pid_ != 0; }
+  /// Exit status of the server after SIGTERM (-1 when it had to be killed).
+  int stop() {
+    if (pid_ == 0) return status_;
+    kill(pid_, SIGTERM);
+    const auto giveUp = Clock::now() + std::chrono::seconds(10);
+    int status = 0;
+    while (waitpid(pid_, &status, WNOHANG) == 0) {
+      if (Clock::now() > giveUp) {
+        kill(pid_, SIGKILL);
+        waitpid(pid_, &status, 0);
+        pid_ = 0;
+        return status_ = -1;
+      }
+      std::this_thread::sleep_for(Millis(20));
+    }
+    pid_ = 0;
+    return status_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+
+ private:
+  pid_t pid_ = 0;
+  int status_ = -1;
+};
+
+// `robots` robots on parallel 100 m lanes: each trajectory has about 2000 states, so the plan
+// is several MB on the wire.
+cipher::Problem longLanes(int robots) {
+  cipher::Problem problem;
+  problem.workspace.min = Eigen::Vector2d(0, 0);
+  problem.workspace.max = Eigen::Vector2d(110, 3.0 + 1.6 * robots);
+  const cipher::RobotType* type = cipher::findRobotType("unicycle_first_order_0_sphere");
+  for (int i = 0; i < robots; ++i) {
+    cipher::Robot r;
+    r.type = type;
+    r.start = Eigen::Vector3d(5, 2 + 1.6 * i, 0);
+    r.goal = Eigen::Vector3d(105, 2 + 1.6 * i, 0);
+    problem.robots.push_back(r);
+  }
+  return problem;
+}
+
+// Multi-MB results across processes, several at once, with both transport profiles: the results
+// of Fast DDS 2.9 once stalled here ("Buffer too small" with fragmented samples on the
+// writer-side filtered result topic).
+void largeResultsAcrossProcesses(int domain, const std::string& participantProfile) {
+  ChildServer server(std::to_string(domain), "large", participantProfile);
+  ASSERT_TRUE(server.started());
+  ClientOptions options = clientOptions(domain);
+  options.transport.participantProfile = participantProfile;
+  Client a(options);
+  Client b(options);
+  ASSERT_TRUE(a.waitForServers(Millis(15000)));
+  ASSERT_TRUE(b.waitForServers(Millis(15000)));
+  const cipher::Problem big = longLanes(64);
+  std::vector<cipher::client::GoalHandle> handles;
+  for (int i = 0; i < 2; ++i) {
+    cipher::PlanRequest r = request(60.0);
+    r.seed = static_cast<std::uint64_t>(10 + i);
+    handles.push_back(a.sendGoal(big, r));
+    handles.push_back(b.sendGoal(big, r));
+  }
+  for (const auto& handle : handles) {
+    const GoalResult result = await(handle, Millis(90000));
+    expectValidPlan(big, result);
+    std::size_t numbers = 0;
+    for (const auto& trajectory : result.plan.result) {
+      ASSERT_GT(trajectory.states.size(), 1900u);
+      numbers += trajectory.states.size() * static_cast<std::size_t>(trajectory.states.front().size());
+    }
+    // More than 2 MB of state numbers alone (the wire form also carries a time stamp per state).
+    EXPECT_GT(numbers * sizeof(double), 2'000'000u);
+    EXPECT_EQ(result.serverId, "large");
+  }
+  EXPECT_EQ(a.foreignSamples(), 0u);
+  EXPECT_EQ(b.foreignSamples(), 0u);
+  EXPECT_EQ(server.stop(), 0);
+}
+
+TEST(DdsService, LargeResultsArriveAcrossProcessesOverSharedMemory) {
+  largeResultsAcrossProcesses(122, "cipher_participant");
+}
+
+TEST(DdsService, LargeResultsArriveAcrossProcessesOverUdp) {
+  largeResultsAcrossProcesses(123, "cipher_participant_udp");
+}
+
+// The flat wire form and the cutting into parts lose nothing: every state component (including
+// the extra ones of a 4-D type), the time stamps and the controls of a kinodynamic plan.
+TEST(ResultParts, SplitAndReassembleIsLossless) {
+  cipher::Problem problem;
+  problem.workspace.max = Eigen::Vector2d(10, 10);
+  cipher::Robot r;
+  r.type = cipher::findRobotType("double_integrator_0");
+  ASSERT_NE(r.type, nullptr);
+  r.start = Eigen::Vector4d(1, 1, 0, 0);
+  r.goal = Eigen::Vector4d(9, 9, 0, 0);
+  problem.robots = {r, r};
+  cipher::Plan plan;
+  plan.status = cipher::PlanStatus::Solved;
+  plan.planner = "test";
+  plan.dt = 0.1;
+  for (int robot = 0; robot < 2; ++robot) {
+    cipher::Trajectory t;
+    for (int k = 0; k < 5000; ++k) {
+      t.states.push_back(Eigen::Vector4d(1 + k * 1e-3, 1 + robot, 0.5 + k * 1e-7, -0.25 - k * 1e-9));
+      if (k > 0) t.actions.push_back(Eigen::Vector2d(k * 1e-5, -k * 1e-6));
+    }
+    plan.result.push_back(t);
+  }
+  cipher::msg::Result result;
+  result.client_id("me");
+  result.server_id("srv");
+  cipher::protocol::fillResult(result, problem, plan);
+  const auto parts = cipher::protocol::splitResult(result);
+  ASSERT_GT(parts.size(), 3u);  // about 400 KB
+  cipher::protocol::ResultAssembler assembler;
+  std::optional<cipher::msg::Result> whole;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    EXPECT_LE(parts[i].data().size(), cipher::msg::RESULT_PART_BYTES);
+    whole = assembler.add(parts[i]);
+    EXPECT_EQ(whole.has_value(), i + 1 == parts.size());
+  }
+  ASSERT_TRUE(whole.has_value());
+  EXPECT_EQ(assembler.partial(), 0u);
+  ASSERT_EQ(whole->trajectories().size(), 2u);
+  EXPECT_EQ(whole->trajectories()[0].t()[4999], 4999 * 0.1);
+  const cipher::Plan back = cipher::protocol::planOf(*whole);
+  ASSERT_EQ(back.result.size(), 2u);
+  for (std::size_t robot = 0; robot < 2; ++robot) {
+    ASSERT_EQ(back.result[robot].states.size(), plan.result[robot].states.size());
+    ASSERT_EQ(back.result[robot].actions.size(), plan.result[robot].actions.size());
+    for (std::size_t k = 0; k < plan.result[robot].states.size(); ++k) {
+      ASSERT_EQ(back.result[robot].states[k], plan.result[robot].states[k]);  // bit for bit
+    }
+    for (std::size_t k = 0; k < plan.result[robot].actions.size(); ++k) {
+      ASSERT_EQ(back.result[robot].actions[k], plan.result[robot].actions[k]);
+    }
+  }
+  // A part out of order is refused, not silently glued.
+  EXPECT_THROW(assembler.add(parts[1]), std::runtime_error);
 }
 
 TEST(DdsService, NoServerFailsWithinTheWaitTimeout) {

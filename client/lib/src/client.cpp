@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "cipher/protocol/convert.hpp"
+#include "cipher/protocol/result_parts.hpp"
 
 namespace cipher::client {
 
@@ -159,7 +160,7 @@ struct Client::Impl {
   dds::TypeSupport goalType = protocol::makeType<msg::GoalPubSubType>();
   dds::TypeSupport goalResponseType = protocol::makeType<msg::GoalResponsePubSubType>();
   dds::TypeSupport feedbackType = protocol::makeType<msg::FeedbackPubSubType>();
-  dds::TypeSupport resultType = protocol::makeType<msg::ResultPubSubType>();
+  dds::TypeSupport resultType = protocol::makeType<msg::ResultPartPubSubType>();
   dds::TypeSupport resultRequestType = protocol::makeType<msg::ResultRequestPubSubType>();
   dds::TypeSupport cancelRequestType = protocol::makeType<msg::CancelRequestPubSubType>();
   dds::TypeSupport cancelResponseType = protocol::makeType<msg::CancelResponsePubSubType>();
@@ -184,6 +185,7 @@ struct Client::Impl {
   std::map<std::string, int> outstanding;  // my goals in flight per server
   std::map<GoalIdBytes, std::vector<msg::CancelResponse>> cancelReplies;
   std::map<GoalIdBytes, std::optional<msg::Result>> fetches;
+  protocol::ResultAssembler assembler;  // results arrive in parts (see ResultPart)
   bool stopping = false;
   std::atomic<unsigned long long> foreign{0};
   std::thread housekeeper;
@@ -388,6 +390,7 @@ struct Client::Impl {
 
   void fail(const std::shared_ptr<Pending>& p, const std::string& message) {
     spdlog::warn("goal={} server={} transport error: {}", p->idText, p->serverId, message);
+    assembler.drop(p->id);
     GoalResult r;
     r.outcome = Outcome::TransportError;
     r.errorCode = "transport_error";
@@ -465,15 +468,24 @@ struct Client::Impl {
   }
 
   void onResult(dds::DataReader* reader) {
-    msg::Result result;
+    msg::ResultPart part;
     dds::SampleInfo info;
     std::lock_guard<std::mutex> lock(mutex);
-    while (reader->take_next_sample(&result, &info) == ReturnCode_t::RETCODE_OK) {
+    while (reader->take_next_sample(&part, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
-      if (result.client_id() != id) {
+      if (part.client_id() != id) {
         ++foreign;
         continue;
       }
+      std::optional<msg::Result> whole;
+      try {
+        whole = assembler.add(part);
+      } catch (const std::exception& e) {
+        spdlog::warn("{}", e.what());
+        continue;
+      }
+      if (!whole) continue;
+      const msg::Result& result = *whole;
       const GoalIdBytes goalId = result.goal_id().uuid();
       auto fetch = fetches.find(goalId);
       if (fetch != fetches.end()) fetch->second = result;
