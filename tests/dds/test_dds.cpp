@@ -398,11 +398,14 @@ class ChildServer {
   ChildServer(const ChildServer&) = delete;
   ChildServer& operator=(const ChildServer&) = delete;
   bool started() const { return pid_ != 0; }
+  void signal(int sig) const {
+    if (pid_ != 0) kill(pid_, sig);
+  }
   /// Exit status of the server after SIGTERM (-1 when it had to be killed).
-  int stop() {
+  int stop(Millis timeout = Millis(10000)) {
     if (pid_ == 0) return status_;
     kill(pid_, SIGTERM);
-    const auto giveUp = Clock::now() + std::chrono::seconds(10);
+    const auto giveUp = Clock::now() + timeout;
     int status = 0;
     while (waitpid(pid_, &status, WNOHANG) == 0) {
       if (Clock::now() > giveUp) {
@@ -538,6 +541,25 @@ TEST(ResultParts, SplitAndReassembleIsLossless) {
   }
   // A part out of order is refused, not silently glued.
   EXPECT_THROW(assembler.add(parts[1]), std::runtime_error);
+}
+
+// The shutdown watchdog: a second SIGTERM while the graceful stop still waits for a running
+// goal (grace period 2 s) ends the server at once with exit status 4.
+TEST(DdsService, SecondSignalEndsTheShutdownAtOnce) {
+  ChildServer server("124", "impatient", "cipher_participant_udp");
+  ASSERT_TRUE(server.started());
+  Client client(clientOptions(124));
+  ASSERT_TRUE(client.waitForServers(Millis(15000)));
+  const auto handle = client.sendGoal(sealedProblem(), request(60.0));
+  std::this_thread::sleep_for(Millis(500));
+  server.signal(SIGTERM);
+  std::this_thread::sleep_for(Millis(200));
+  const auto start = Clock::now();
+  EXPECT_EQ(server.stop(Millis(5000)), 4);
+  EXPECT_LT(std::chrono::duration<double>(Clock::now() - start).count(), 1.5);
+  // The client is not left hanging: its goal fails when the server's endpoints go away.
+  const GoalResult result = await(handle, Millis(15000));
+  EXPECT_EQ(result.outcome, Outcome::TransportError) << result.message;
 }
 
 TEST(DdsService, NoServerFailsWithinTheWaitTimeout) {
