@@ -9,11 +9,13 @@
 #include <spawn.h>
 #include <spdlog/spdlog.h>
 #include <sys/wait.h>
+#include <unistd.h>
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -125,7 +127,9 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   spdlog::set_level(spdlog::level::warn);
 
-  const std::string config = "/tmp/cipher-dds-bench-server.yaml";
+  // Per-process name: several benchmarks (or users) may run at once.
+  const std::string config =
+      (std::filesystem::temp_directory_path() / fmt::format("cipher-dds-bench-{}.yaml", getpid())).string();
   {
     std::ofstream out(config);
     out << "workers: 1\nqueue_size: 1000\nstatus_period_s: 0.5\nlog_level: warn\n";
