@@ -20,6 +20,7 @@ set(CIPHER_INSTANCES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/instances"
     CACHE PATH "Benchmark instances used by tests")
 
 include(cmake/CipherWarnings.cmake)
+include(GNUInstallDirs)
 
 if(CIPHER_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
@@ -48,3 +49,22 @@ endif()
 
 add_subdirectory(bench)
 add_subdirectory(bench/dds)
+
+# ---- install / export: find_package(cipher) gives cipher::cipher_core, cipher::cipher_client
+# (and cipher::cipher_protocol, cipher::cipher_idl, cipher::cipher_server). Static libraries, so
+# cipherConfig.cmake finds their dependencies again (cmake/cipherConfig.cmake.in).
+include(CMakePackageConfigHelpers)
+set(CIPHER_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/cipher)
+install(EXPORT cipherTargets NAMESPACE cipher:: DESTINATION ${CIPHER_CMAKE_DIR})
+configure_package_config_file(cmake/cipherConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/cipherConfig.cmake
+                              INSTALL_DESTINATION ${CIPHER_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/cipherConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/cipherConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/cipherConfigVersion.cmake
+        DESTINATION ${CIPHER_CMAKE_DIR})
+install(FILES config/server.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/cipher/config)
+install(FILES config/dds/profiles.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/cipher/config/dds)
+if(CIPHER_BUILD_TESTS)
+  # Installs into a prefix in the build tree and builds a consumer project against it.
+  add_subdirectory(tests/install)
+endif()

@@ -2,7 +2,7 @@
 # the result, cancel).
 add_library(cipher_client STATIC lib/src/client.cpp)
 target_include_directories(cipher_client PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/lib/include>
-                                                $<INSTALL_INTERFACE:include>)
+                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(cipher_client PUBLIC cipher_protocol)
 set_target_properties(cipher_client PROPERTIES POSITION_INDEPENDENT_CODE ON)
 cipher_warnings(cipher_client)
@@ -11,3 +11,7 @@ cipher_warnings(cipher_client)
 add_executable(cipher cli/main.cpp)
 target_link_libraries(cipher PRIVATE cipher_core cipher_client CLI11::CLI11)
 cipher_warnings(cipher)
+
+install(TARGETS cipher_client EXPORT cipherTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS cipher RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY lib/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

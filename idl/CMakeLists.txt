@@ -25,15 +25,21 @@ endforeach()
 add_library(cipher_idl STATIC ${CIPHER_IDL_SOURCES})
 # Generated code is third-party style: SYSTEM include, no project warnings.
 target_include_directories(cipher_idl SYSTEM PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
-                                                    $<INSTALL_INTERFACE:include>)
+                                                    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(cipher_idl PUBLIC fastrtps fastcdr)
 set_target_properties(cipher_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 file(GLOB CIPHER_PROTOCOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(cipher_protocol STATIC ${CIPHER_PROTOCOL_SOURCES})
 target_include_directories(cipher_protocol PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-                                                  $<INSTALL_INTERFACE:include>)
+                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(cipher_protocol PUBLIC cipher_idl cipher_core)
 target_compile_definitions(cipher_protocol PUBLIC CIPHER_VERSION="${PROJECT_VERSION}")
 set_target_properties(cipher_protocol PROPERTIES POSITION_INDEPENDENT_CODE ON)
 cipher_warnings(cipher_protocol)
+
+install(TARGETS cipher_idl cipher_protocol EXPORT cipherTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/generated/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        FILES_MATCHING PATTERN "*.h")
+install(FILES cipher_planning.idl DESTINATION ${CMAKE_INSTALL_DATADIR}/cipher/idl)
