@@ -9,10 +9,12 @@ WORKDIR /src
 # Packages first, so the (slow) apt layer is cached across source changes.
 COPY scripts/bootstrap.sh scripts/bootstrap.sh
 RUN bash scripts/bootstrap.sh && rm -rf /var/lib/apt/lists/*
+# docker/Dockerfile.dockerignore keeps host build trees (their CMakeCache.txt names host paths),
+# scratch files and .git out of the context; the image builds in /build, outside the sources.
 COPY . .
-RUN cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DCIPHER_BUILD_TESTS=OFF \
- && cmake --build build -j"$(nproc)" --target cipher cipher-server \
- && strip build/bin/cipher build/bin/cipher-server
+RUN cmake -S . -B /build -DCMAKE_BUILD_TYPE=Release -DCIPHER_BUILD_TESTS=OFF \
+ && cmake --build /build -j"$(nproc)" --target cipher cipher-server \
+ && strip /build/bin/cipher /build/bin/cipher-server
 
 FROM debian:12-slim AS runtime
 ENV DEBIAN_FRONTEND=noninteractive
@@ -21,16 +23,17 @@ RUN apt-get update -qq \
  && apt-get install -y -qq --no-install-recommends \
       libfastrtps2.9 libfastcdr1 libfoonathan-memory0.7.2 libtinyxml2-9 libssl3 \
       libompl16 libode8 libccd2 libboost-serialization1.74.0 libboost-filesystem1.74.0 \
-      libyaml-cpp0.7 libspdlog1.10 libfmt9 \
+      libyaml-cpp0.7 libspdlog1.10 libfmt9 libsqlite3-0 \
  && rm -rf /var/lib/apt/lists/* \
  && useradd --system --uid 10001 cipher
-COPY --from=build /src/build/bin/cipher /src/build/bin/cipher-server /usr/local/bin/
+COPY --from=build /build/bin/cipher /build/bin/cipher-server /usr/local/bin/
 COPY config/ /etc/cipher/
 COPY docker/demo_instance.yaml /usr/share/cipher/demo_instance.yaml
 USER cipher
 WORKDIR /work
 # The client finds the same profiles; the UDP-only profile is selected per container (below).
 ENV CIPHER_DDS_PROFILES=/etc/cipher/dds/profiles.xml
-# SIGTERM (docker stop) = graceful shutdown, exit 0.
+# SIGTERM (docker stop) = graceful shutdown, exit 0 (exit 4 if the stop hangs: the server's
+# watchdog). docker stop's default 10 s grace is shorter than that watchdog: use `-t 20`.
 STOPSIGNAL SIGTERM
 ENTRYPOINT ["cipher-server", "--config", "/etc/cipher/server.yaml"]

@@ -12,6 +12,9 @@ services:
     command: ["--domain", "0", "--participant-profile", "cipher_participant_udp"]
     init: true
     restart: unless-stopped
+    # Longer than the server's own stop (shutdown_grace_s + acknowledgements; its watchdog ends a
+    # hung stop after shutdown_grace_s + 12.5 s), so `docker compose stop` never SIGKILLs it.
+    stop_grace_period: 20s
 
   demo:
     image: cipher:latest
