@@ -17,7 +17,12 @@ cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs"
 
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
-export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:halt_on_error=1
+# new_delete_type_mismatch=0: ASan reports a new-delete type mismatch inside Debian's
+# libfastrtps 2.9 itself (in RTPSReader::~RTPSReader) whenever a DDS reader is deleted, a defect of
+# the library, not of Cipher code. The DDS tests set the same option themselves
+# (tests/dds/CMakeLists.txt); the CLI test (tests/cli/test_cli.sh) runs the ASan-built cipher and
+# cipher-server, which need it too. Every other check stays on.
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:halt_on_error=1:new_delete_type_mismatch=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCIPHER_SANITIZE=ON >/dev/null
 cmake --build build-asan -j"$jobs"
