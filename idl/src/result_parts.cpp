@@ -11,18 +11,29 @@ namespace cipher::protocol {
 
 namespace cdr = eprosima::fastcdr;
 
-std::vector<std::uint8_t> encodeResult(const msg::Result& result) {
+namespace {
+
+// Encodes into `bytes` (resized, capacity kept); returns the encoded length.
+std::size_t encodeInto(const msg::Result& result, std::vector<std::uint8_t>& bytes) {
   // Encapsulation (4 bytes) + the body; the generated size is an upper bound.
-  std::vector<std::uint8_t> bytes(4 + msg::Result::getCdrSerializedSize(result));
+  const std::size_t bound = 4 + msg::Result::getCdrSerializedSize(result);
+  if (bytes.size() < bound) bytes.resize(bound);
   cdr::FastBuffer buffer(reinterpret_cast<char*>(bytes.data()), bytes.size());
   cdr::Cdr out(buffer, cdr::Cdr::DEFAULT_ENDIAN, cdr::Cdr::DDS_CDR);
   out.serialize_encapsulation();
   result.serialize(out);
-  bytes.resize(out.getSerializedDataLength());
+  return out.getSerializedDataLength();
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> encodeResult(const msg::Result& result) {
+  std::vector<std::uint8_t> bytes;
+  bytes.resize(encodeInto(result, bytes));
   return bytes;
 }
 
-msg::Result decodeResult(std::vector<std::uint8_t> bytes) {
+msg::Result decodeResult(std::vector<std::uint8_t>& bytes) {
   cdr::FastBuffer buffer(reinterpret_cast<char*>(bytes.data()), bytes.size());
   cdr::Cdr in(buffer, cdr::Cdr::DEFAULT_ENDIAN, cdr::Cdr::DDS_CDR);
   msg::Result result;
@@ -35,25 +46,37 @@ msg::Result decodeResult(std::vector<std::uint8_t> bytes) {
   return result;
 }
 
-std::vector<msg::ResultPart> splitResult(const msg::Result& result, std::size_t partBytes) {
+std::size_t ResultSplitter::encode(const msg::Result& result, std::size_t partBytes) {
   if (partBytes == 0) throw std::invalid_argument("result part size 0");
-  const std::vector<std::uint8_t> bytes = encodeResult(result);
-  const std::size_t parts = std::max<std::size_t>(1, (bytes.size() + partBytes - 1) / partBytes);
-  std::vector<msg::ResultPart> out(parts);
-  for (std::size_t i = 0; i < parts; ++i) {
-    msg::ResultPart& part = out[i];
-    part.client_id(result.client_id());
-    part.goal_id(result.goal_id());
-    part.server_id(result.server_id());
-    part.status(result.status());
-    part.part(static_cast<std::uint32_t>(i));
-    part.parts(static_cast<std::uint32_t>(parts));
-    part.total_bytes(static_cast<std::uint32_t>(bytes.size()));
-    const std::size_t begin = i * partBytes;
-    const std::size_t end = std::min(bytes.size(), begin + partBytes);
-    part.data().assign(bytes.begin() + static_cast<std::ptrdiff_t>(begin),
-                       bytes.begin() + static_cast<std::ptrdiff_t>(end));
-  }
+  length_ = encodeInto(result, buffer_);
+  partBytes_ = partBytes;
+  parts_ = std::max<std::size_t>(1, (length_ + partBytes - 1) / partBytes);
+  clientId_ = result.client_id();
+  serverId_ = result.server_id();
+  goalId_ = result.goal_id();
+  status_ = result.status();
+  return parts_;
+}
+
+void ResultSplitter::fill(std::size_t index, msg::ResultPart& part) const {
+  if (index >= parts_) throw std::out_of_range(fmt::format("result part {} of {}", index, parts_));
+  part.client_id(clientId_);
+  part.goal_id(goalId_);
+  part.server_id(serverId_);
+  part.status(status_);
+  part.part(static_cast<std::uint32_t>(index));
+  part.parts(static_cast<std::uint32_t>(parts_));
+  part.total_bytes(static_cast<std::uint32_t>(length_));
+  const std::size_t begin = std::min(length_, index * partBytes_);
+  const std::size_t end = std::min(length_, begin + partBytes_);
+  part.data().assign(buffer_.begin() + static_cast<std::ptrdiff_t>(begin),
+                     buffer_.begin() + static_cast<std::ptrdiff_t>(end));
+}
+
+std::vector<msg::ResultPart> splitResult(const msg::Result& result, std::size_t partBytes) {
+  ResultSplitter splitter;
+  std::vector<msg::ResultPart> out(splitter.encode(result, partBytes));
+  for (std::size_t i = 0; i < out.size(); ++i) splitter.fill(i, out[i]);
   return out;
 }
 
@@ -64,6 +87,8 @@ std::optional<msg::Result> ResultAssembler::add(const msg::ResultPart& part) {
     fresh.serverId = part.server_id();
     fresh.parts = part.parts();
     fresh.totalBytes = part.total_bytes();
+    fresh.bytes = std::move(spare_);  // warm memory from the last result, when there is one
+    fresh.bytes.clear();
     fresh.bytes.reserve(part.total_bytes());
     partial_[goal] = std::move(fresh);
   }
@@ -87,7 +112,9 @@ std::optional<msg::Result> ResultAssembler::add(const msg::ResultPart& part) {
     fail(fmt::format("{} bytes, {} announced", p.bytes.size(), p.totalBytes));
   std::vector<std::uint8_t> bytes = std::move(p.bytes);
   partial_.erase(it);
-  return decodeResult(std::move(bytes));
+  msg::Result result = decodeResult(bytes);
+  spare_ = std::move(bytes);
+  return result;
 }
 
 void ResultAssembler::drop(const GoalIdBytes& goal) {

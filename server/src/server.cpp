@@ -142,7 +142,8 @@ struct Server::Impl {
   std::condition_variable statusDirty;
   std::deque<std::shared_ptr<Goal>> queue;
   std::map<GoalIdBytes, std::shared_ptr<Goal>> goals;
-  std::map<GoalIdBytes, msg::Result> finished;
+  // Shared, not copied: a result can be several MB (a copy costs milliseconds in page faults).
+  std::map<GoalIdBytes, std::shared_ptr<const msg::Result>> finished;
   std::deque<GoalIdBytes> finishedOrder;
   std::vector<GuidPrefix_t> lostClients;
   bool requestsPending = false;
@@ -425,9 +426,10 @@ struct Server::Impl {
     return result;
   }
 
-  void publishResult(const std::shared_ptr<Goal>& goal, msg::Result& result) {
-    result.feedback_count(goal->feedbackSequence.load());
-    result.stamp_ns(protocol::nowNs());
+  void publishResult(const std::shared_ptr<Goal>& goal, msg::Result&& sent) {
+    sent.feedback_count(goal->feedbackSequence.load());
+    sent.stamp_ns(protocol::nowNs());
+    const auto result = std::make_shared<const msg::Result>(std::move(sent));
     {
       // Book-keeping first: once the result is out, the goal counts as completed everywhere.
       std::lock_guard<std::mutex> lock(mutex);
@@ -441,7 +443,7 @@ struct Server::Impl {
       ++completed;
       markStatusDirty();
     }
-    writeResult(result, goal->idText);
+    writeResult(*result, goal->idText);
   }
 
   void cancelQueued(const std::shared_ptr<Goal>& goal, const std::string& why) {
@@ -449,7 +451,7 @@ struct Server::Impl {
     result.status(msg::STATUS_CANCELED);
     result.message(why);
     spdlog::info("goal={} canceled before planning: {}", goal->idText, why);
-    publishResult(goal, result);
+    publishResult(goal, std::move(result));
   }
 
   void handleCancel(const msg::CancelRequest& request, const GuidPrefix_t& prefix) {
@@ -496,7 +498,7 @@ struct Server::Impl {
       if (goals.count(goalId) != 0) return;  // still planning: the result follows when done
       auto it = finished.find(goalId);
       if (it != finished.end()) {
-        result = it->second;
+        result = *it->second;
       } else {
         result.goal_id(request.goal_id());
         result.server_id(id);
@@ -519,26 +521,28 @@ struct Server::Impl {
   // retried until the client has had kResultWriteTimeout to take the parts.
   void writeResult(const msg::Result& result, const std::string& goalText) {
     static constexpr auto kResultWriteTimeout = std::chrono::seconds(10);
-    std::vector<msg::ResultPart> parts;
+    // Per thread (workers and the dispatcher write results), buffers kept warm between results.
+    thread_local protocol::ResultSplitter splitter;
+    thread_local msg::ResultPart part;
+    std::size_t parts = 0;
     try {
-      parts = protocol::splitResult(result);
+      parts = splitter.encode(result);
     } catch (const std::exception& e) {
       spdlog::error("goal={} result not encoded: {}", goalText, e.what());
       return;
     }
     const auto giveUp = Clock::now() + kResultWriteTimeout;
-    std::size_t bytes = 0;
-    for (msg::ResultPart& part : parts) {
-      bytes += part.data().size();
+    for (std::size_t i = 0; i < parts; ++i) {
+      splitter.fill(i, part);
       while (!resultWriter->write(&part)) {
         if (Clock::now() > giveUp) {
-          spdlog::error("goal={} result part {}/{} not written within {} s", goalText, part.part() + 1,
-                        part.parts(), kResultWriteTimeout.count());
+          spdlog::error("goal={} result part {}/{} not written within {} s", goalText, i + 1, parts,
+                        kResultWriteTimeout.count());
           return;
         }
       }
     }
-    spdlog::debug("goal={} result sent parts={} bytes={}", goalText, parts.size(), bytes);
+    spdlog::debug("goal={} result sent parts={} bytes={}", goalText, parts, splitter.bytes());
   }
 
   void cancelGoalsOf(const GuidPrefix_t& prefix) {
@@ -605,7 +609,7 @@ struct Server::Impl {
         goal->idText, protocol::toString(result.status()), result.planning_time_s(), result.makespan_s(),
         result.sum_of_costs(), goal->feedbackSequence.load(),
         result.message().empty() ? "" : " reason=" + result.message());
-    publishResult(goal, result);
+    publishResult(goal, std::move(result));
   }
 
   // ---- status ----

@@ -20,8 +20,31 @@ namespace cipher::protocol {
 
 /// CDR encoding (with encapsulation header) of a result.
 std::vector<std::uint8_t> encodeResult(const msg::Result& result);
-/// Decodes encodeResult's bytes; throws std::runtime_error when they are not a Result.
-msg::Result decodeResult(std::vector<std::uint8_t> bytes);
+/// Decodes encodeResult's bytes (not changed, but Fast CDR reads through a mutable buffer);
+/// throws std::runtime_error when they are not a Result.
+msg::Result decodeResult(std::vector<std::uint8_t>& bytes);
+
+/// Cuts results into parts, reusing its buffers from one result to the next: a fresh multi-MB
+/// buffer per result costs more in page faults (about 3 ms per MB measured here) than encoding
+/// it. One per writing thread.
+class ResultSplitter {
+ public:
+  /// Encodes `result`; returns how many parts it has (at least one).
+  std::size_t encode(const msg::Result& result, std::size_t partBytes = msg::RESULT_PART_BYTES);
+  /// Part `index` of the last encoded result, into `part` (whose buffers are reused too).
+  void fill(std::size_t index, msg::ResultPart& part) const;
+  std::size_t bytes() const { return length_; }
+
+ private:
+  std::vector<std::uint8_t> buffer_;
+  std::size_t length_ = 0;
+  std::size_t partBytes_ = msg::RESULT_PART_BYTES;
+  std::size_t parts_ = 0;
+  std::string clientId_;
+  std::string serverId_;
+  msg::GoalId goalId_;
+  msg::GoalStatus status_ = msg::STATUS_UNKNOWN;
+};
 
 /// The parts of `result`, in sending order (at least one, even for an empty plan).
 std::vector<msg::ResultPart> splitResult(const msg::Result& result,
@@ -48,6 +71,7 @@ class ResultAssembler {
     std::vector<std::uint8_t> bytes;
   };
   std::map<GoalIdBytes, Partial> partial_;
+  std::vector<std::uint8_t> spare_;  // the last decoded result's buffer, for the next one
 };
 
 }  // namespace cipher::protocol
