@@ -22,6 +22,7 @@
 #include "cipher/planning/run.hpp"
 #include "cipher/protocol/convert.hpp"
 #include "cipher/protocol/dds.hpp"
+#include "cipher/protocol/result_parts.hpp"
 
 namespace cipher::server {
 
@@ -111,7 +112,7 @@ struct Server::Impl {
   dds::TypeSupport goalType = protocol::makeType<msg::GoalPubSubType>();
   dds::TypeSupport goalResponseType = protocol::makeType<msg::GoalResponsePubSubType>();
   dds::TypeSupport feedbackType = protocol::makeType<msg::FeedbackPubSubType>();
-  dds::TypeSupport resultType = protocol::makeType<msg::ResultPubSubType>();
+  dds::TypeSupport resultType = protocol::makeType<msg::ResultPartPubSubType>();
   dds::TypeSupport resultRequestType = protocol::makeType<msg::ResultRequestPubSubType>();
   dds::TypeSupport cancelRequestType = protocol::makeType<msg::CancelRequestPubSubType>();
   dds::TypeSupport cancelResponseType = protocol::makeType<msg::CancelResponsePubSubType>();
@@ -141,7 +142,8 @@ struct Server::Impl {
   std::condition_variable statusDirty;
   std::deque<std::shared_ptr<Goal>> queue;
   std::map<GoalIdBytes, std::shared_ptr<Goal>> goals;
-  std::map<GoalIdBytes, msg::Result> finished;
+  // Shared, not copied: a result can be several MB (a copy costs milliseconds in page faults).
+  std::map<GoalIdBytes, std::shared_ptr<const msg::Result>> finished;
   std::deque<GoalIdBytes> finishedOrder;
   std::vector<GuidPrefix_t> lostClients;
   bool requestsPending = false;
@@ -424,20 +426,24 @@ struct Server::Impl {
     return result;
   }
 
-  void publishResult(const std::shared_ptr<Goal>& goal, msg::Result& result) {
-    result.feedback_count(goal->feedbackSequence.load());
-    result.stamp_ns(protocol::nowNs());
-    if (!resultWriter->write(&result)) spdlog::error("goal={} result not written", goal->idText);
-    std::lock_guard<std::mutex> lock(mutex);
-    goals.erase(goal->id);
-    finished[goal->id] = result;
-    finishedOrder.push_back(goal->id);
-    while (finishedOrder.size() > config.resultCacheSize) {
-      finished.erase(finishedOrder.front());
-      finishedOrder.pop_front();
+  void publishResult(const std::shared_ptr<Goal>& goal, msg::Result&& sent) {
+    sent.feedback_count(goal->feedbackSequence.load());
+    sent.stamp_ns(protocol::nowNs());
+    const auto result = std::make_shared<const msg::Result>(std::move(sent));
+    {
+      // Book-keeping first: once the result is out, the goal counts as completed everywhere.
+      std::lock_guard<std::mutex> lock(mutex);
+      goals.erase(goal->id);
+      finished[goal->id] = result;
+      finishedOrder.push_back(goal->id);
+      while (finishedOrder.size() > config.resultCacheSize) {
+        finished.erase(finishedOrder.front());
+        finishedOrder.pop_front();
+      }
+      ++completed;
+      markStatusDirty();
     }
-    ++completed;
-    markStatusDirty();
+    writeResult(*result, goal->idText);
   }
 
   void cancelQueued(const std::shared_ptr<Goal>& goal, const std::string& why) {
@@ -445,7 +451,7 @@ struct Server::Impl {
     result.status(msg::STATUS_CANCELED);
     result.message(why);
     spdlog::info("goal={} canceled before planning: {}", goal->idText, why);
-    publishResult(goal, result);
+    publishResult(goal, std::move(result));
   }
 
   void handleCancel(const msg::CancelRequest& request, const GuidPrefix_t& prefix) {
@@ -492,7 +498,7 @@ struct Server::Impl {
       if (goals.count(goalId) != 0) return;  // still planning: the result follows when done
       auto it = finished.find(goalId);
       if (it != finished.end()) {
-        result = it->second;
+        result = *it->second;
       } else {
         result.goal_id(request.goal_id());
         result.server_id(id);
@@ -507,7 +513,36 @@ struct Server::Impl {
     waitForClient(prefix, {resultWriter});
     spdlog::info("goal={} result re-sent to client={} status={}", protocol::toString(goalId),
                  request.client_id(), protocol::toString(result.status()));
-    resultWriter->write(&result);
+    writeResult(result, protocol::toString(goalId));
+  }
+
+  // Sends a result as its parts (no sample is fragmented by Fast DDS). The result writer keeps
+  // every unacknowledged part (KEEP_ALL), so a write blocks while its history is full; it is
+  // retried until the client has had kResultWriteTimeout to take the parts.
+  void writeResult(const msg::Result& result, const std::string& goalText) {
+    static constexpr auto kResultWriteTimeout = std::chrono::seconds(10);
+    // Per thread (workers and the dispatcher write results), buffers kept warm between results.
+    thread_local protocol::ResultSplitter splitter;
+    thread_local msg::ResultPart part;
+    std::size_t parts = 0;
+    try {
+      parts = splitter.encode(result);
+    } catch (const std::exception& e) {
+      spdlog::error("goal={} result not encoded: {}", goalText, e.what());
+      return;
+    }
+    const auto giveUp = Clock::now() + kResultWriteTimeout;
+    for (std::size_t i = 0; i < parts; ++i) {
+      splitter.fill(i, part);
+      while (!resultWriter->write(&part)) {
+        if (Clock::now() > giveUp) {
+          spdlog::error("goal={} result part {}/{} not written within {} s", goalText, i + 1, parts,
+                        kResultWriteTimeout.count());
+          return;
+        }
+      }
+    }
+    spdlog::debug("goal={} result sent parts={} bytes={}", goalText, parts, splitter.bytes());
   }
 
   void cancelGoalsOf(const GuidPrefix_t& prefix) {
@@ -574,7 +609,7 @@ struct Server::Impl {
         goal->idText, protocol::toString(result.status()), result.planning_time_s(), result.makespan_s(),
         result.sum_of_costs(), goal->feedbackSequence.load(),
         result.message().empty() ? "" : " reason=" + result.message());
-    publishResult(goal, result);
+    publishResult(goal, std::move(result));
   }
 
   // ---- status ----
