@@ -4,8 +4,8 @@
      Every value here is also the built-in default used when no file is given
      (idl/src/dds.cpp), so behaviour does not depend on the file being found.
      Roles: request = goal / cancel / result request (client -> server); reply = goal and cancel
-     responses; feedback = progress; result = plans (large: fragmented, sent asynchronously);
-     status = ServerStatus (TRANSIENT_LOCAL so late joiners see every server). -->
+     responses; feedback = progress; result = plans (sent as parts of at most 60 KB, never
+     fragmented); status = ServerStatus (TRANSIENT_LOCAL so late joiners see every server). -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>
