@@ -13,7 +13,7 @@ queue_size: 64
 max_robots: 256
 # Planner for goals that name none, its options when the goal gives none, and the time limit
 # for goals that say 0. Longer time limits are clamped to max_time_limit_s.
-default_planner: decoupled-rrt
+default_planner: cipher
 default_options: {}
 default_time_limit_s: 30
 max_time_limit_s: 600

@@ -99,7 +99,7 @@ struct PlanArgs {
   std::string instance;
   std::string output = "plan.yaml";
   std::string svg;
-  std::string planner = "decoupled-rrt";
+  std::string planner = "cipher";
   double timeLimit = 60.0;
   std::uint64_t seed = 1;
   std::vector<std::string> options;

@@ -579,7 +579,7 @@ TEST(DdsConfig, ShippedServerYamlGivesTheDocumentedDefaults) {
   EXPECT_EQ(config.workers, 0u);
   EXPECT_EQ(config.queueSize, 64u);
   EXPECT_EQ(config.maxRobots, 256u);
-  EXPECT_EQ(config.defaultPlanner, "decoupled-rrt");
+  EXPECT_EQ(config.defaultPlanner, "cipher");
   EXPECT_EQ(config.participantProfile, "cipher_participant");
   // Relative to the yaml file, and loadable by Fast DDS.
   EXPECT_EQ(config.profilesFile, CIPHER_PROFILES_FILE);

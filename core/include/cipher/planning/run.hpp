@@ -12,7 +12,7 @@
 namespace cipher {
 
 struct PlanRequest {
-  std::string planner = "decoupled-rrt";
+  std::string planner = "cipher";
   double timeLimitS = 60.0;
   std::uint64_t seed = 1;
   std::map<std::string, std::string> options;  ///< planner parameters by name

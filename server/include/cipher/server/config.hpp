@@ -13,7 +13,7 @@ struct ServerConfig {
   unsigned workers = 0;         ///< planning threads; 0: one per core
   std::size_t queueSize = 64;   ///< goals waiting for a worker; beyond it: REJECTED QUEUE_FULL
   std::size_t maxRobots = 256;  ///< larger problems: REJECTED TOO_MANY_ROBOTS
-  std::string defaultPlanner = "decoupled-rrt";
+  std::string defaultPlanner = "cipher";
   double defaultTimeLimitS = 30.0;                    ///< when a goal says 0
   double maxTimeLimitS = 600.0;                       ///< longer goals are clamped to it
   std::map<std::string, std::string> defaultOptions;  ///< for the default planner when a goal has none
