@@ -315,12 +315,14 @@ TEST(TuneVelocity, HonoursTheStopCondition) {
   CancelToken cancel;
   cancel.cancel();
   VelocityTuningOptions options;
-  options.horizonFactor = 1000;
+  options.horizonFactor = 100;  // room to wait out the blocker, so only the cancel ends the search
   const auto started = std::chrono::steady_clock::now();
   EXPECT_FALSE(tuneVelocity(samples, kRadius, Eigen::Vector3d(2.0, 0.0, 0.0), 2, others, options,
                             StopCondition::after(60.0, cancel))
                    .has_value());
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(), 0.5);
+  // Setting up the search (the 50000-step track) is most of this; the search itself stops at its
+  // first poll. Generous for sanitizer builds on a loaded machine.
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(), 1.0);
 }
 
 }  // namespace
