@@ -63,7 +63,7 @@ struct GuidedPlanning {
     return o;
   }
 
-  // Phase 3: the robot alone, along its guided path at full speed.
+  // Phase 3: the robot alone, along its guided path at top speed where the region schedule allows.
   bool planAlone(int robot, ConflictResolver& resolver) {
     const Robot& r = problem.robots[static_cast<std::size_t>(robot)];
     auto path = planDiskPath(problem.workspace, r.radius(), r.startPosition(), r.goalPosition(), {},
