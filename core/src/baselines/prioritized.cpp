@@ -24,6 +24,15 @@ void PrioritizedSettings::declare(ParameterSet& params) {
                  "space-time search horizon, in path lengths beyond the last arrival");
 }
 
+PathPlanningOptions PrioritizedSettings::pathOptions(const RegionGuide* guide) const {
+  PathPlanningOptions o;
+  o.clearance = clearance;
+  o.range = rrtRange;
+  o.simplifyTime = simplifyTime;
+  o.guide = guide;
+  return o;
+}
+
 namespace {
 
 using StaticDisk = omplx::DiskSet::StaticDisk;
@@ -80,10 +89,6 @@ PlannerOutput planPrioritized(const Problem& problem, const PlanningContext& con
         std::stable_partition(order.begin(), order.end(), [&](int robot) { return kept(robot) != nullptr; }) -
         order.begin());
   }
-  PathPlanningOptions pathOptions;
-  pathOptions.clearance = settings.clearance;
-  pathOptions.range = settings.rrtRange;
-  pathOptions.simplifyTime = settings.simplifyTime;
   VelocityTuningOptions tuning;
   tuning.dt = settings.dt;
   tuning.clearance = settings.clearance;
@@ -108,8 +113,7 @@ PlannerOutput planPrioritized(const Problem& problem, const PlanningContext& con
       const std::uint64_t seed = robotSeed(context.seed, attempt, robot);
       const StopCondition robotStop = stop.withBudget(settings.robotTimeLimit);
 
-      PathPlanningOptions robotPathOptions = pathOptions;
-      robotPathOptions.guide = guides ? guides(robot) : nullptr;
+      const PathPlanningOptions robotPathOptions = settings.pathOptions(guides ? guides(robot) : nullptr);
       auto path = planDiskPath(problem.workspace, r.radius(), r.startPosition(), r.goalPosition(),
                                pathConstraints(problem, order, pos, settings.clearance), robotPathOptions,
                                seed, robotStop);
@@ -120,7 +124,7 @@ PlannerOutput planPrioritized(const Problem& problem, const PlanningContext& con
       }
       std::optional<Trajectory> trajectory;
       if (path) {
-        const auto samples = discretizePolyline(*path, r.type->maxSpeed * settings.dt * (1.0 - 1e-9));
+        const auto samples = discretizePolyline(*path, settings.maxStep(r));
         VelocityTuningOptions robotTuning = tuning;
         if (attempt == 0 && keptCount > 0) robotTuning.maxExpansions = keptAttemptExpansions;
         trajectory = tuneVelocity(samples, r.radius(), r.start, r.type->yawIndex, placed, robotTuning, stop);

@@ -51,16 +51,11 @@ struct GuidedPlanning {
   double regionStep;
 
   double maxStep(int robot) const {
-    return problem.robots[static_cast<std::size_t>(robot)].type->maxSpeed * settings.dt * (1.0 - 1e-9);
+    return settings.maxStep(problem.robots[static_cast<std::size_t>(robot)]);
   }
 
   PathPlanningOptions pathOptions(int robot) const {
-    PathPlanningOptions o;
-    o.clearance = settings.clearance;
-    o.range = settings.rrtRange;
-    o.simplifyTime = settings.simplifyTime;
-    o.guide = &regions.guides[static_cast<std::size_t>(robot)];
-    return o;
+    return settings.pathOptions(&regions.guides[static_cast<std::size_t>(robot)]);
   }
 
   // Phase 3: the robot alone, along its guided path at top speed where the region schedule allows.

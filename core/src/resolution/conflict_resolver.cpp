@@ -34,16 +34,11 @@ struct ConflictResolver::State {
   int escalated = 0;
 
   double maxStep(int robot) const {
-    return problem.robots[static_cast<std::size_t>(robot)].type->maxSpeed * settings.dt * (1.0 - 1e-9);
+    return settings.maxStep(problem.robots[static_cast<std::size_t>(robot)]);
   }
 
   PathPlanningOptions pathOptions(int robot) const {
-    PathPlanningOptions o;
-    o.clearance = settings.clearance;
-    o.range = settings.rrtRange;
-    o.simplifyTime = settings.simplifyTime;
-    o.guide = &regions.guides[static_cast<std::size_t>(robot)];
-    return o;
+    return settings.pathOptions(&regions.guides[static_cast<std::size_t>(robot)]);
   }
 
   // Every change of a trajectory goes through here, so that its position track stays current.

@@ -18,6 +18,11 @@ struct PrioritizedSettings {
 
   /// Declares these settings as parameters of `params` (names: dt, clearance, rrt_range, ...).
   void declare(ParameterSet& params);
+
+  /// RRT-Connect options from these settings, guided by `guide` (null: unguided).
+  PathPlanningOptions pathOptions(const RegionGuide* guide) const;
+  /// Longest path-sample spacing robot `r` covers in one time step (just under v_max * dt).
+  double maxStep(const Robot& r) const { return r.type->maxSpeed * dt * (1.0 - 1e-9); }
 };
 
 /// The region guide for a robot's path, or null for unguided sampling.
