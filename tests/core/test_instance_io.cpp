@@ -241,13 +241,18 @@ TEST(InstanceLoad, EverySharedInstanceLoadsUnlessTheFormatRefusesIt) {
     const std::string typeName = family == "examples" ? "unicycle_first_order_0_sphere" : familyType(family);
     const RobotType* type = findRobotType(typeName);
     ASSERT_NE(type, nullptr) << typeName;
-    const int dim = (typeName == "unicycle_second_order_0" || typeName == "double_integrator_0") ? 4 : 3;
+    // The second-order files give [x, y, yaw, v]; the turn rate w is then zero.
+    const int dim = typeName == "unicycle_second_order_0" ? 5 : typeName == "double_integrator_0" ? 4 : 3;
     EXPECT_EQ(type->stateDim, dim) << typeName;
     for (std::size_t i = 0; i < problem.robots.size(); ++i) {
       const Robot& r = problem.robots[i];
       EXPECT_EQ(r.type, type) << "robot " << i << " is " << (r.type ? r.type->name : "null");
       EXPECT_EQ(r.start.size(), dim) << "robot " << i;
       EXPECT_EQ(r.goal.size(), dim) << "robot " << i;
+      if (dim == 5) {
+        EXPECT_EQ(r.start[4], 0.0) << "robot " << i;
+        EXPECT_EQ(r.goal[4], 0.0) << "robot " << i;
+      }
     }
   }
 
@@ -600,8 +605,9 @@ TEST(InstanceGeometricSupport, SecondOrderRobotLoadsButIsRefusedByGeometricPlann
   ASSERT_NO_THROW(p = parseInstance(yaml, kSource));
   ASSERT_EQ(p.robots.size(), 2u);
   EXPECT_EQ(p.robots[1].type, findRobotType("unicycle_second_order_0"));
-  EXPECT_EQ(p.robots[1].start.size(), 4);
-  EXPECT_EQ(p.robots[1].goal.size(), 4);
+  EXPECT_EQ(p.robots[1].start.size(), 5);  // [x, y, yaw, v] and the omitted turn rate 0
+  EXPECT_EQ(p.robots[1].goal.size(), 5);
+  EXPECT_EQ(p.robots[1].start[4], 0.0);
 
   const auto e = thrown([&] { requireGeometricSupport(p); });
   expectError(e, InputErrorCode::UnsupportedRobotType, 1, "type", "");
@@ -609,6 +615,16 @@ TEST(InstanceGeometricSupport, SecondOrderRobotLoadsButIsRefusedByGeometricPlann
   EXPECT_TRUE(contains(e->what(), "unicycle_second_order_0")) << e->what();
 
   EXPECT_NO_THROW(requireGeometricSupport(parseInstance(kBase, kSource)));
+}
+
+TEST(InstanceErrors, SecondOrderStateOfWrongLengthNamesTheAcceptedLengths) {
+  const std::string yaml =
+      base(kRobot1Type + std::string("    goal: [1, 9, 0]\n"),
+           "  - type: unicycle_second_order_0\n    start: [9, 1, 0]\n    goal: [1, 9, 0, 0]\n");
+  const auto e = thrown([&] { parseInstance(yaml, kSource); });
+  expectError(e, InputErrorCode::InvalidValue, 1, "start", kSource);
+  ASSERT_TRUE(e.has_value());
+  EXPECT_TRUE(contains(e->what(), "expected 4 to 5 numbers")) << e->what();
 }
 
 TEST(InstanceGeometricSupport, SharedSecondOrderSeedIsRefusedNamingRobotZero) {
@@ -648,8 +664,8 @@ TEST(InstanceFormat, AwkwardNumbersRoundTripBitExactly) {
   r0.goal = Eigen::Vector3d(1.0 / 3.0, 99999.99999999999, 1e-300);
   Robot r1;
   r1.type = findRobotType("unicycle_second_order_0");
-  r1.start = Eigen::Vector4d(5.0 / 3.0, 7.1, 3.141592653589793, 5e-324);
-  r1.goal = Eigen::Vector4d(12345.678901234567, 3.3, -2.5e-8, -0.0);
+  r1.start = (Eigen::VectorXd(5) << 5.0 / 3.0, 7.1, 3.141592653589793, 5e-324, 0.1).finished();
+  r1.goal = (Eigen::VectorXd(5) << 12345.678901234567, 3.3, -2.5e-8, -0.0, -0.2).finished();
   p.robots = {r0, r1};
   ASSERT_NO_THROW(checkProblem(p));
 

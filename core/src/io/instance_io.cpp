@@ -8,6 +8,28 @@ namespace cipher {
 
 namespace {
 
+/// A state in the type's order; the type's omittable trailing components default to zero.
+Eigen::VectorXd readState(const YAML::Node& node, const char* field, int robot, const RobotType& type) {
+  const YAML::Node list = yamlutil::require(node, field, field, robot);
+  const int full = type.stateDim;
+  const int shortest = full - type.omittableTrailing;
+  if (list.IsSequence() && static_cast<int>(list.size()) >= shortest &&
+      static_cast<int>(list.size()) < full) {
+    Eigen::VectorXd state = Eigen::VectorXd::Zero(full);
+    state.head(static_cast<Eigen::Index>(list.size())) =
+        yamlutil::toVector(list, field, robot, static_cast<int>(list.size()));
+    return state;
+  }
+  if (list.IsSequence() && static_cast<int>(list.size()) != full) {
+    throw InputError(InputErrorCode::InvalidValue, field, robot,
+                     shortest == full ? fmt::format("expected {} numbers for type {}, got {}", full,
+                                                    type.name, list.size())
+                                      : fmt::format("expected {} to {} numbers for type {}, got {}", shortest,
+                                                    full, type.name, list.size()));
+  }
+  return yamlutil::toVector(list, field, robot, full);
+}
+
 Problem parseRoot(const YAML::Node& root, const ProblemLimits& limits) {
   using namespace yamlutil;
   Problem problem;
@@ -46,9 +68,8 @@ Problem parseRoot(const YAML::Node& root, const ProblemLimits& limits) {
       throw InputError(InputErrorCode::UnknownRobotType, "type", idx,
                        fmt::format("unknown robot type '{}'", typeName));
     }
-    const int dim = robot.type->stateDim;
-    robot.start = toVector(require(node, "start", "start", idx), "start", idx, dim);
-    robot.goal = toVector(require(node, "goal", "goal", idx), "goal", idx, dim);
+    robot.start = readState(node, "start", idx, *robot.type);
+    robot.goal = readState(node, "goal", idx, *robot.type);
     problem.robots.push_back(std::move(robot));
   }
   checkProblem(problem, limits);

@@ -37,8 +37,22 @@ struct RobotType {
   double maxSpeed = 0.0;                ///< v_max: the geometric speed limit of the position
   std::vector<double> actionLower;      ///< per-component action bounds, empty if no actions
   std::vector<double> actionUpper;
+  /// Per-component state bounds (-inf/+inf where unbounded, e.g. position and yaw); the velocity
+  /// states of second-order types are bounded here.
+  std::vector<double> stateLower;
+  std::vector<double> stateUpper;
+  /// Indices of the state's velocity components: the robot is at rest (and may wait) only where
+  /// all of them are zero. Empty for first-order types, which can stop at any state.
+  std::vector<int> velocityIndices;
+  /// Instance files may give a state this much shorter than stateDim; the missing trailing
+  /// components are zero (the shared second-order instances give [x, y, yaw, v] without w).
+  int omittableTrailing = 0;
   Propagator propagate;             ///< empty when the dynamics are not implemented
-  bool geometricSupported = false;  ///< geometric planners and the validator handle it
+  bool geometricSupported = false;  ///< geometric planners accept it (a footprint moving at v_max)
+
+  bool hasDynamics() const { return static_cast<bool>(propagate); }
+  /// Only kinodynamic planners can plan it (its dynamics rule out moving at will).
+  bool kinodynamicOnly() const { return hasDynamics() && !geometricSupported; }
 };
 
 /// The table of known types. Unknown names return nullptr.
