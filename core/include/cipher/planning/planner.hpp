@@ -63,6 +63,10 @@ class Planner {
   /// UnsupportedRobotType before solve() is called.
   virtual bool supports(const RobotType& type) const { return type.geometricSupported; }
 
+  /// Kinodynamic planners return trajectories with actions that obey each type's dynamics; the
+  /// validator then requires the actions.
+  virtual bool kinodynamic() const { return false; }
+
   virtual PlannerOutput solve(const Problem& problem, const PlanningContext& context) = 0;
 
  protected:
