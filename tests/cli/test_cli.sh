@@ -45,7 +45,7 @@ check start_in_obstacle 2 "robot 1: field 'start'.*start_in_obstacle" -- "$ciphe
 check unknown_planner 2 "unknown planner 'nope'" -- "$cipher" plan "$ex4" --local --planner nope
 check bad_option 2 "field 'clearance'.*invalid_option" -- "$cipher" plan "$ex4" --local --option clearance=-3
 check unsupported_type 2 "robot 0: field 'type'.*unsupported robot type" -- \
-    "$cipher" plan "$instances/open_70x70_second/seeds/2/1.yaml" --local
+    "$cipher" plan "$instances/open_70x70_car/seeds/2/1.yaml" --local
 check timeout_reported 1 "^status: timeout" -- "$cipher" plan "$instances/examples/simple_16_robots.yaml" --local -q \
     --planner coupled-rrt --time-limit 0.2 -o "$work/t.yaml"
 check timeout_plan_file 0 "^status: timeout" -- cat "$work/t.yaml"

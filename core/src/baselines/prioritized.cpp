@@ -33,6 +33,52 @@ PathPlanningOptions PrioritizedSettings::pathOptions(const RegionGuide* guide) c
   return o;
 }
 
+PathFollowing PrioritizedSettings::follow(const Robot& r, const std::vector<Eigen::Vector2d>& path) const {
+  PathFollowing f;
+  if (!kinodynamic) {
+    f.samples = discretizePolyline(path, maxStep(r));
+    return f;
+  }
+  kino::SteeringOptions steering;
+  steering.dt = dt;
+  if (goalYaw && r.type->yawIndex >= 0) steering.goalYaw = r.goal[r.type->yawIndex];
+  f.primitives = kino::followPolyline(*r.type, r.start, path, steering);
+  f.samples = f.primitives->positions();
+  return f;
+}
+
+std::optional<Trajectory> PrioritizedSettings::timeAlong(const PathFollowing& following, const Robot& r,
+                                                         const std::vector<MovingDisk>& others,
+                                                         VelocityTuningOptions tuning,
+                                                         const StopCondition& stop) const {
+  tuning.dt = dt;
+  if (!following.primitives) {
+    return tuneVelocity(following.samples, r.radius(), r.start, r.type->yawIndex, others, tuning, stop);
+  }
+  tuning.canWait = following.primitives->restable;
+  tuning.allowBackUp = following.primitives->reversible;
+  const auto schedule = tuneSchedule(following.samples, r.radius(), others, tuning, stop);
+  if (!schedule) return std::nullopt;
+  return kino::realize(*following.primitives, *schedule);
+}
+
+std::string PrioritizedSettings::unsupportedReason(const Problem& problem) const {
+  if (!kinodynamic) return {};
+  for (std::size_t i = 0; i < problem.robots.size(); ++i) {
+    const Robot& r = problem.robots[i];
+    if (!kino::hasPrimitives(*r.type)) {
+      return fmt::format("robot {}: type '{}' has no motion primitives", i, r.type->name);
+    }
+    for (int c : r.type->velocityIndices) {
+      if (r.start[c] != 0.0) {
+        return fmt::format("robot {}: start {} = {} is not at rest; kinodynamic paths start from rest", i,
+                           r.type->stateNames[static_cast<std::size_t>(c)], r.start[c]);
+      }
+    }
+  }
+  return {};
+}
+
 namespace {
 
 using StaticDisk = omplx::DiskSet::StaticDisk;
@@ -73,6 +119,11 @@ PlannerOutput planPrioritized(const Problem& problem, const PlanningContext& con
   PlannerOutput out;
   out.dt = settings.dt;
   const StopCondition& stop = context.stop;
+  if (std::string why = settings.unsupportedReason(problem); !why.empty()) {
+    out.status = PlanStatus::Failed;
+    out.reason = std::move(why);
+    return out;
+  }
 
   if (order.size() != n) {
     order.resize(n);
@@ -124,10 +175,9 @@ PlannerOutput planPrioritized(const Problem& problem, const PlanningContext& con
       }
       std::optional<Trajectory> trajectory;
       if (path) {
-        const auto samples = discretizePolyline(*path, settings.maxStep(r));
         VelocityTuningOptions robotTuning = tuning;
         if (attempt == 0 && keptCount > 0) robotTuning.maxExpansions = keptAttemptExpansions;
-        trajectory = tuneVelocity(samples, r.radius(), r.start, r.type->yawIndex, placed, robotTuning, stop);
+        trajectory = settings.timeAlong(settings.follow(r, *path), r, placed, robotTuning, stop);
       }
       const double seconds = secondsSince(robotStarted);
       if (!trajectory) {

@@ -322,7 +322,8 @@ class SpaceTimeSearch {
       if (s.step >= kMax) continue;
       const std::size_t next = s.step + 1;
       for (int delta : {1, 0, -1}) {
-        if (delta < 0 && s.sample == 0) continue;
+        if (delta < 0 && (s.sample == 0 || !options_.allowBackUp)) continue;
+        if (delta == 0 && !options_.canWait.empty() && options_.canWait[s.sample] == 0) continue;
         const std::size_t to = delta > 0 ? s.sample + 1 : (delta == 0 ? s.sample : s.sample - 1);
         if (to >= m || next >= limit[to] || arrivals.at(next, to) != Arrivals::kUnseen) continue;
         if (delta > 0 && !notBefore.empty() && next < notBefore[to]) continue;
@@ -508,16 +509,26 @@ class SpaceTimeSearch {
 
 }  // namespace
 
-std::optional<Trajectory> tuneVelocity(const std::vector<Eigen::Vector2d>& samples, double radius,
-                                       const Eigen::VectorXd& startState, int yawIndex,
-                                       const std::vector<MovingDisk>& others,
-                                       const VelocityTuningOptions& options, const StopCondition& stop) {
+std::optional<std::vector<std::size_t>> tuneSchedule(const std::vector<Eigen::Vector2d>& samples,
+                                                     double radius, const std::vector<MovingDisk>& others,
+                                                     const VelocityTuningOptions& options,
+                                                     const StopCondition& stop) {
   if (samples.empty()) return std::nullopt;
   if (!options.notBefore.empty() && options.notBefore.size() != samples.size()) {
     throw std::invalid_argument("tuneVelocity: notBefore needs one step per sample");
   }
+  if (!options.canWait.empty() && options.canWait.size() != samples.size()) {
+    throw std::invalid_argument("tuneVelocity: canWait needs one flag per sample");
+  }
   SpaceTimeSearch search(samples, radius, others, options);
-  auto schedule = search.run(stop);
+  return search.run(stop);
+}
+
+std::optional<Trajectory> tuneVelocity(const std::vector<Eigen::Vector2d>& samples, double radius,
+                                       const Eigen::VectorXd& startState, int yawIndex,
+                                       const std::vector<MovingDisk>& others,
+                                       const VelocityTuningOptions& options, const StopCondition& stop) {
+  auto schedule = tuneSchedule(samples, radius, others, options, stop);
   if (!schedule) return std::nullopt;
   Trajectory t;
   t.states.reserve(schedule->size());

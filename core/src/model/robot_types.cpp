@@ -47,37 +47,17 @@ Eigen::VectorXd propagateDoubleIntegrator(const Eigen::VectorXd& s, const Eigen:
   return next;
 }
 
-struct Row {
-  std::string name;
-  Footprint footprint;
-  std::vector<std::string> stateNames;
-  int yawIndex = -1;
-  double maxSpeed = 0.0;
-  std::vector<double> actionLower, actionUpper, stateLower, stateUpper;
-  std::vector<int> velocityIndices;
-  int omittableTrailing = 0;
-  Propagator propagate;
-  bool geometricSupported = false;
-};
-
-RobotType makeType(Row r) {
+RobotType makeType(std::string name, Footprint footprint, std::vector<std::string> stateNames, int yawIndex,
+                   double maxSpeed) {
   RobotType t;
-  t.name = std::move(r.name);
-  t.footprint = r.footprint;
-  t.stateDim = static_cast<int>(r.stateNames.size());
-  t.stateNames = std::move(r.stateNames);
-  t.yawIndex = r.yawIndex;
-  t.maxSpeed = r.maxSpeed;
-  t.actionLower = std::move(r.actionLower);
-  t.actionUpper = std::move(r.actionUpper);
-  t.stateLower =
-      r.stateLower.empty() ? std::vector<double>(t.stateNames.size(), -kInf) : std::move(r.stateLower);
-  t.stateUpper =
-      r.stateUpper.empty() ? std::vector<double>(t.stateNames.size(), kInf) : std::move(r.stateUpper);
-  t.velocityIndices = std::move(r.velocityIndices);
-  t.omittableTrailing = r.omittableTrailing;
-  t.propagate = std::move(r.propagate);
-  t.geometricSupported = r.geometricSupported;
+  t.name = std::move(name);
+  t.footprint = footprint;
+  t.stateDim = static_cast<int>(stateNames.size());
+  t.stateNames = std::move(stateNames);
+  t.yawIndex = yawIndex;
+  t.maxSpeed = maxSpeed;
+  t.stateLower.assign(t.stateNames.size(), -kInf);
+  t.stateUpper.assign(t.stateNames.size(), kInf);
   return t;
 }
 
@@ -88,59 +68,41 @@ std::vector<RobotType> makeTable() {
   const Footprint disk01{FootprintShape::Disk, 0.1, 0.0, 0.0};
   const Footprint box{FootprintShape::Box, 0.0, 0.5, 0.25};
   std::vector<RobotType> table;
-  table.push_back(makeType({"unicycle_first_order_0_sphere",
-                            disk04,
-                            {"x", "y", "yaw"},
-                            2,
-                            0.5,
-                            {-0.5, -0.5},
-                            {0.5, 0.5},
-                            {},
-                            {},
-                            {},
-                            0,
-                            propagateUnicycleFirstOrder,
-                            true}));
-  table.push_back(makeType({"unicycle_second_order_0",
-                            box,
-                            {"x", "y", "yaw", "v", "w"},
-                            2,
-                            0.5,
-                            {-0.25, -0.25},
-                            {0.25, 0.25},
-                            {-kInf, -kInf, -kInf, -0.5, -0.5},
-                            {kInf, kInf, kInf, 0.5, 0.5},
-                            {3, 4},
-                            1,
-                            propagateUnicycleSecondOrder,
-                            false}));
+
+  RobotType first = makeType("unicycle_first_order_0_sphere", disk04, {"x", "y", "yaw"}, 2, 0.5);
+  first.actionLower = {-0.5, -0.5};  // v, w
+  first.actionUpper = {0.5, 0.5};
+  first.propagate = propagateUnicycleFirstOrder;
+  first.dynamics = Dynamics::UnicycleFirstOrder;
+  first.geometricSupported = true;
+  table.push_back(std::move(first));
+
+  RobotType second = makeType("unicycle_second_order_0", box, {"x", "y", "yaw", "v", "w"}, 2, 0.5);
+  second.actionLower = {-0.25, -0.25};  // a, w_dot
+  second.actionUpper = {0.25, 0.25};
+  second.stateLower = {-kInf, -kInf, -kInf, -0.5, -0.5};
+  second.stateUpper = {kInf, kInf, kInf, 0.5, 0.5};
+  second.velocityIndices = {3, 4};
+  second.omittableTrailing = 1;  // the shared instances give [x, y, yaw, v]
+  second.propagate = propagateUnicycleSecondOrder;
+  second.dynamics = Dynamics::UnicycleSecondOrder;
+  table.push_back(std::move(second));
+
   // |vx|, |vy| <= 1 bounds the speed by sqrt(2).
-  table.push_back(makeType({"double_integrator_0",
-                            disk01,
-                            {"x", "y", "vx", "vy"},
-                            -1,
-                            std::sqrt(2.0),
-                            {-1.0, -1.0},
-                            {1.0, 1.0},
-                            {-kInf, -kInf, -1.0, -1.0},
-                            {kInf, kInf, 1.0, 1.0},
-                            {2, 3},
-                            0,
-                            propagateDoubleIntegrator,
-                            false}));
-  table.push_back(makeType({"car_first_order_0",
-                            box,
-                            {"x", "y", "yaw"},
-                            2,
-                            0.5,
-                            {-0.1, -M_PI / 3.0},
-                            {0.5, M_PI / 3.0},
-                            {},
-                            {},
-                            {},
-                            0,
-                            {},
-                            false}));
+  RobotType dint = makeType("double_integrator_0", disk01, {"x", "y", "vx", "vy"}, -1, std::sqrt(2.0));
+  dint.actionLower = {-1.0, -1.0};  // ax, ay
+  dint.actionUpper = {1.0, 1.0};
+  dint.stateLower = {-kInf, -kInf, -1.0, -1.0};
+  dint.stateUpper = {kInf, kInf, 1.0, 1.0};
+  dint.velocityIndices = {2, 3};
+  dint.propagate = propagateDoubleIntegrator;
+  dint.dynamics = Dynamics::DoubleIntegrator;
+  table.push_back(std::move(dint));
+
+  RobotType car = makeType("car_first_order_0", box, {"x", "y", "yaw"}, 2, 0.5);
+  car.actionLower = {-0.1, -M_PI / 3.0};
+  car.actionUpper = {0.5, M_PI / 3.0};
+  table.push_back(std::move(car));
   return table;
 }
 

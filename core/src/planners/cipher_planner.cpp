@@ -9,11 +9,18 @@
 
 #include "cipher/baselines/time_parameterization.hpp"
 #include "cipher/conflicts/conflicts.hpp"
+#include "cipher/planning/registry.hpp"
 #include "cipher/resolution/conflict_resolver.hpp"
 
 namespace cipher {
 
-CipherPlanner::CipherPlanner() {
+CipherPlanner::CipherPlanner(Motion motion) : motion_(motion) {
+  if (motion == Motion::Kinodynamic) {
+    prioritized_.kinodynamic = true;
+    regions_ = RegionSettings::kinodynamicDefaults();
+    params_.declare("goal_yaw", prioritized_.goalYaw,
+                    "turn to the goal's heading at the end (default: the final heading is free)");
+  }
   regions_.declare(params_);
   prioritized_.declare(params_);
   params_.declare("max_repairs", maxRepairs_, 0, 1000000, "conflict repairs before the fallback");
@@ -37,6 +44,10 @@ CipherPlanner::CipherPlanner() {
       "search states at most for each re-timing of a robot re-planned by refinement or expansion");
 }
 
+bool CipherPlanner::supports(const RobotType& type) const {
+  return motion_ == Motion::Kinodynamic ? kino::hasPrimitives(type) : type.geometricSupported;
+}
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -50,10 +61,6 @@ struct GuidedPlanning {
   const Decomposition& dec;
   double regionStep;
 
-  double maxStep(int robot) const {
-    return settings.maxStep(problem.robots[static_cast<std::size_t>(robot)]);
-  }
-
   PathPlanningOptions pathOptions(int robot) const {
     return settings.pathOptions(&regions.guides[static_cast<std::size_t>(robot)]);
   }
@@ -65,11 +72,10 @@ struct GuidedPlanning {
                              pathOptions(robot), resolutionSeed(context.seed, 0, robot),
                              context.stop.withBudget(settings.robotTimeLimit));
     if (!path) return false;
-    const auto samples = discretizePolyline(*path, maxStep(robot));
+    const PathFollowing following = settings.follow(r, *path);
     VelocityTuningOptions timing;
-    timing.dt = settings.dt;
-    timing.notBefore = regionSchedule(robot, samples);
-    auto t = tuneVelocity(samples, r.radius(), r.start, r.type->yawIndex, {}, timing, context.stop);
+    timing.notBefore = regionSchedule(robot, following.samples);
+    auto t = settings.timeAlong(following, r, {}, timing, context.stop);
     if (!t) return false;
     resolver.setPlan(robot, std::move(*path), std::move(*t));
     return true;
@@ -115,6 +121,11 @@ PlannerOutput CipherPlanner::solve(const Problem& problem, const PlanningContext
   const std::size_t n = problem.robots.size();
   PlannerOutput out;
   out.dt = prioritized_.dt;
+  if (std::string why = prioritized_.unsupportedReason(problem); !why.empty()) {
+    out.status = PlanStatus::Failed;
+    out.reason = std::move(why);
+    return out;
+  }
   RegionPlan regions = planRegions(problem, regions_, context);
   out.stats["mapf_solved"] = regions.mapf.solved ? 1.0 : 0.0;
   out.stats["cells"] = regions.decomposition->leafCount();
@@ -221,10 +232,17 @@ PlannerOutput CipherPlanner::solve(const Problem& problem, const PlanningContext
     prioritized.stats.insert(out.stats.begin(), out.stats.end());
     return prioritized;
   }
-  context.emit(events::FallbackEntered{"coupled-rrt", prioritized.reason});
+  const char* const compositeName = motion_ == Motion::Kinodynamic ? "kino-coupled-rrt" : "coupled-rrt";
+  context.emit(events::FallbackEntered{compositeName, prioritized.reason});
   out.stats["fallback"] = 2;
-  CoupledRrtPlanner coupled;
-  PlannerOutput composite = coupled.solve(problem, context);
+  if (!PlannerRegistry::builtin().contains(compositeName)) {
+    out.status = PlanStatus::Failed;
+    out.reason =
+        fmt::format("prioritized fallback failed ({}) and there is no {}", prioritized.reason, compositeName);
+    return out;
+  }
+  std::unique_ptr<Planner> coupled = PlannerRegistry::builtin().create(compositeName);
+  PlannerOutput composite = coupled->solve(problem, context);
   composite.stats.insert(out.stats.begin(), out.stats.end());
   return composite;
 }

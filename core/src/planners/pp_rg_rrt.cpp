@@ -4,10 +4,18 @@
 
 namespace cipher {
 
-PpRgRrtPlanner::PpRgRrtPlanner() {
+PpRgRrtPlanner::PpRgRrtPlanner(bool kinodynamic) {
   prioritized_.maxRestarts = 0;
+  if (kinodynamic) {
+    prioritized_.kinodynamic = true;
+    regions_ = RegionSettings::kinodynamicDefaults();
+  }
   regions_.declare(params_);
   prioritized_.declare(params_);
+}
+
+bool PpRgRrtPlanner::supports(const RobotType& type) const {
+  return prioritized_.kinodynamic ? kino::hasPrimitives(type) : type.geometricSupported;
 }
 
 PlannerOutput PpRgRrtPlanner::solve(const Problem& problem, const PlanningContext& context) {

@@ -7,6 +7,13 @@
 
 namespace cipher {
 
+RegionSettings RegionSettings::kinodynamicDefaults() {
+  RegionSettings s;
+  s.regionSize = 10.0;
+  s.minCellFactor = 1.8;
+  return s;
+}
+
 void RegionSettings::declare(ParameterSet& params) {
   params.declare("region_size", regionSize, 1.3, 1000.0, "decomposition cell side, in robot diameters");
   params.declare("blocked_threshold", blockedThreshold, 0.0, 1.0, "obstacle fraction that blocks a cell");

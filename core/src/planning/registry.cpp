@@ -23,6 +23,11 @@ PlannerRegistry makeBuiltin() {
                [] { return std::make_unique<CipherPlanner>(); });
   registry.add("pp-rg-rrt", "CIPHER phases 1-3 with prioritized planning (region-guided RRT-Connect)",
                [] { return std::make_unique<PpRgRrtPlanner>(); });
+  registry.add("kino-cipher",
+               "kinodynamic CIPHER: the cipher pipeline with the robot types' motion primitives (actions)",
+               [] { return std::make_unique<CipherPlanner>(CipherPlanner::Motion::Kinodynamic); });
+  registry.add("kino-pp-rg-rrt", "pp-rg-rrt with the robot types' motion primitives (actions)",
+               [] { return std::make_unique<PpRgRrtPlanner>(true); });
   return registry;
 }
 }  // namespace

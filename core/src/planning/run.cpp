@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -10,6 +11,16 @@
 #include "cipher/validate/validate.hpp"
 
 namespace cipher {
+
+std::string plannerFor(const Problem& problem, const std::string& requested,
+                       const PlannerRegistry& registry) {
+  const bool kinodynamicOnly = std::any_of(problem.robots.begin(), problem.robots.end(), [](const Robot& r) {
+    return r.type != nullptr && r.type->kinodynamicOnly();
+  });
+  if (!kinodynamicOnly || requested.rfind("kino-", 0) == 0) return requested;
+  const std::string counterpart = "kino-" + requested;
+  return registry.contains(counterpart) ? counterpart : requested;
+}
 
 Plan runPlanner(const Problem& problem, const PlanRequest& request, ProgressObserver* observer,
                 CancelToken cancel) {
@@ -25,13 +36,18 @@ Plan runPlanner(const Problem& problem, const PlanRequest& request, const Planne
         InputErrorCode::InvalidValue, "time_limit", -1,
         fmt::format("time limit must be a positive number of seconds, got {}", request.timeLimitS));
   }
-  std::unique_ptr<Planner> planner = registry.create(request.planner);
+  const std::string plannerName = plannerFor(problem, request.planner, registry);
+  if (plannerName != request.planner) {
+    spdlog::info("kinodynamic request (robot types with dynamics only): planning with {} instead of {}",
+                 plannerName, request.planner);
+  }
+  std::unique_ptr<Planner> planner = registry.create(plannerName);
   planner->params().setAll(request.options);
   for (std::size_t i = 0; i < problem.robots.size(); ++i) {
     if (!planner->supports(*problem.robots[i].type)) {
       throw InputError(InputErrorCode::UnsupportedRobotType, "type", static_cast<int>(i),
                        fmt::format("unsupported robot type '{}' for planner {}", problem.robots[i].type->name,
-                                   request.planner));
+                                   plannerName));
     }
   }
 
@@ -47,14 +63,14 @@ Plan runPlanner(const Problem& problem, const PlanRequest& request, const Planne
   } catch (const std::exception& e) {
     // Planners report failure through their status; an exception is a bug, but it must not take
     // the process (or a server worker) down.
-    spdlog::error("planner {} threw: {}", request.planner, e.what());
+    spdlog::error("planner {} threw: {}", plannerName, e.what());
     output = PlannerOutput{};
     output.status = PlanStatus::Failed;
     output.reason = fmt::format("internal error: {}", e.what());
   }
 
   Plan plan;
-  plan.planner = request.planner;
+  plan.planner = plannerName;
   plan.dt = output.dt;
   plan.status = output.status;
   plan.reason = output.reason;
@@ -70,7 +86,7 @@ Plan runPlanner(const Problem& problem, const PlanRequest& request, const Planne
     if (!report.valid()) ev.firstViolation = report.violations.front().message;
     if (observer != nullptr) observer->onEvent(ev);
     if (!report.valid()) {
-      spdlog::error("planner {} produced an invalid plan: {}", request.planner, ev.firstViolation);
+      spdlog::error("planner {} produced an invalid plan: {}", plannerName, ev.firstViolation);
       plan.status = PlanStatus::Failed;
       plan.reason =
           fmt::format("plan rejected by the validator ({} violations): {}", ev.violations, ev.firstViolation);

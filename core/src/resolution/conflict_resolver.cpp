@@ -33,10 +33,6 @@ struct ConflictResolver::State {
   int expansions = 0;
   int escalated = 0;
 
-  double maxStep(int robot) const {
-    return settings.maxStep(problem.robots[static_cast<std::size_t>(robot)]);
-  }
-
   PathPlanningOptions pathOptions(int robot) const {
     return settings.pathOptions(&regions.guides[static_cast<std::size_t>(robot)]);
   }
@@ -114,8 +110,8 @@ struct ConflictResolver::State {
     tuning.heuristicWeight = 2.0;
     const auto others = othersThan(robot);
     Trajectory previous = trajectories[static_cast<std::size_t>(robot)];
-    auto retimed = tuneVelocity(discretizePolyline(paths[static_cast<std::size_t>(robot)], maxStep(robot)),
-                                r.radius(), r.start, r.type->yawIndex, others, tuning, phaseStop);
+    auto retimed = settings.timeAlong(settings.follow(r, paths[static_cast<std::size_t>(robot)]), r, others,
+                                      tuning, phaseStop);
     if (retimed) {
       setTrajectory(robot, std::move(*retimed));
       if (conflictFree(robot)) return true;
@@ -127,8 +123,7 @@ struct ConflictResolver::State {
                              pathOptions(robot), resolutionSeed(context.seed, round, robot),
                              phaseStop.withBudget(settings.robotTimeLimit));
     if (!path) return false;
-    auto rerouted = tuneVelocity(discretizePolyline(*path, maxStep(robot)), r.radius(), r.start,
-                                 r.type->yawIndex, others, tuning, phaseStop);
+    auto rerouted = settings.timeAlong(settings.follow(r, *path), r, others, tuning, phaseStop);
     if (!rerouted) return false;
     setTrajectory(robot, std::move(*rerouted));
     if (conflictFree(robot)) {
@@ -390,8 +385,7 @@ struct ConflictResolver::State {
           }
           if (!pending) others.push_back(movingDisk(j));
         }
-        auto timed = tuneVelocity(discretizePolyline(newPaths[a], maxStep(robot)), r.radius(), r.start,
-                                  r.type->yawIndex, others, tuning, phaseStop);
+        auto timed = settings.timeAlong(settings.follow(r, newPaths[a]), r, others, tuning, phaseStop);
         if (timed) {
           setTrajectory(robot, std::move(*timed));
         } else {

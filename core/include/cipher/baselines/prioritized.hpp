@@ -2,10 +2,22 @@
 
 #include <functional>
 
+#include <optional>
+
+#include "cipher/baselines/time_parameterization.hpp"
 #include "cipher/guided/guided_path.hpp"
+#include "cipher/kinodynamic/steering.hpp"
 #include "cipher/planning/planner.hpp"
 
 namespace cipher {
+
+/// How a robot follows a geometric path step by step: the positions it passes, at most one time
+/// step apart at top speed, and for kinodynamic robots the states and actions of the type's
+/// motion primitives behind them.
+struct PathFollowing {
+  std::vector<Eigen::Vector2d> samples;
+  std::optional<kino::PrimitiveTrack> primitives;
+};
 
 struct PrioritizedSettings {
   double dt = 0.1;              ///< plan time step
@@ -15,6 +27,10 @@ struct PrioritizedSettings {
   double simplifyTime = 0.1;    ///< seconds of path simplification per robot
   int maxRestarts = 1000;       ///< priority reorderings before giving up
   int horizonFactor = 4;        ///< the space-time search looks this many path-lengths ahead
+  /// Paths are followed with the robot types' motion primitives (trajectories carry actions that
+  /// obey the dynamics) instead of at will at top speed.
+  bool kinodynamic = false;
+  bool goalYaw = false;  ///< kinodynamic: turn to the goal's heading at the end
 
   /// Declares these settings as parameters of `params` (names: dt, clearance, rrt_range, ...).
   void declare(ParameterSet& params);
@@ -23,6 +39,17 @@ struct PrioritizedSettings {
   PathPlanningOptions pathOptions(const RegionGuide* guide) const;
   /// Longest path-sample spacing robot `r` covers in one time step (just under v_max * dt).
   double maxStep(const Robot& r) const { return r.type->maxSpeed * dt * (1.0 - 1e-9); }
+
+  /// How robot `r` follows `path` (its first vertex is the robot's start position).
+  PathFollowing follow(const Robot& r, const std::vector<Eigen::Vector2d>& path) const;
+  /// A trajectory along `following` that avoids `others` at every instant (the space-time
+  /// search of tuneVelocity; kinodynamic robots wait only where they are at rest), or nothing.
+  std::optional<Trajectory> timeAlong(const PathFollowing& following, const Robot& r,
+                                      const std::vector<MovingDisk>& others, VelocityTuningOptions tuning,
+                                      const StopCondition& stop) const;
+  /// Empty when every robot can follow paths as these settings say; else why not (a
+  /// kinodynamic robot that does not start at rest, a type without motion primitives).
+  std::string unsupportedReason(const Problem& problem) const;
 };
 
 /// The region guide for a robot's path, or null for unguided sampling.

@@ -53,6 +53,11 @@ struct VelocityTuningOptions {
   /// Empty, or one step per sample: the robot may not advance onto sample i before step
   /// notBefore[i] (non-decreasing). Phase 3 of CIPHER uses it to follow the region schedule.
   std::vector<std::size_t> notBefore;
+  /// Empty, or one flag per sample: the robot may wait only on samples whose flag is set (a
+  /// robot with velocity states can wait only where it is at rest).
+  std::vector<char> canWait;
+  /// Whether the robot may back up one sample.
+  bool allowBackUp = true;
 };
 
 /// Space-time search along a fixed path (samples at most v_max * dt apart): at each time step the
@@ -61,6 +66,13 @@ struct VelocityTuningOptions {
 /// goals, and can rest at the end of the path for ever. Returns the trajectory (it begins with
 /// `startState` exactly; the yaw component, if any, follows the direction of travel), or nothing
 /// if no schedule exists within the horizon or the stop condition fires.
+/// The schedule behind tuneVelocity: the sample the robot is on at each time step (starting at
+/// 0 and ending on the last sample, from where it can rest for ever).
+std::optional<std::vector<std::size_t>> tuneSchedule(const std::vector<Eigen::Vector2d>& samples,
+                                                     double radius, const std::vector<MovingDisk>& others,
+                                                     const VelocityTuningOptions& options,
+                                                     const StopCondition& stop);
+
 std::optional<Trajectory> tuneVelocity(const std::vector<Eigen::Vector2d>& samples, double radius,
                                        const Eigen::VectorXd& startState, int yawIndex,
                                        const std::vector<MovingDisk>& others,

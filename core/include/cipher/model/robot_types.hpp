@@ -10,6 +10,15 @@ namespace cipher {
 
 enum class FootprintShape { Disk, Box };
 
+/// The family of a type's equations of motion; kinodynamic planners build their motion
+/// primitives per family, with the bounds of the type's row.
+enum class Dynamics {
+  None,                 ///< not modelled (no propagator)
+  UnicycleFirstOrder,   ///< (x, y, yaw), actions (v, w)
+  UnicycleSecondOrder,  ///< (x, y, yaw, v, w), actions (a, w_dot)
+  DoubleIntegrator,     ///< (x, y, vx, vy), actions (ax, ay)
+};
+
 /// The robot's body in its own frame: a disk of `radius`, or a box `length` x `width` centred
 /// on the state's position and aligned with its yaw.
 struct Footprint {
@@ -49,6 +58,7 @@ struct RobotType {
   int omittableTrailing = 0;
   Propagator propagate;             ///< empty when the dynamics are not implemented
   bool geometricSupported = false;  ///< geometric planners accept it (a footprint moving at v_max)
+  Dynamics dynamics = Dynamics::None;
 
   bool hasDynamics() const { return static_cast<bool>(propagate); }
   /// Only kinodynamic planners can plan it (its dynamics rule out moving at will).

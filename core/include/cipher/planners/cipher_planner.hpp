@@ -18,13 +18,23 @@ namespace cipher {
 /// 6. fallback: prioritized planning with the region guides, first keeping every robot in no
 ///    remaining conflict and planning only the others around them, then (restarts) all robots;
 ///    then coupled RRT; each with its share of the remaining time.
+///
+/// `kino-cipher` (Motion::Kinodynamic) is the same pipeline for robots with dynamics: cells of
+/// about 10 robot diameters (at least 1.8), every path followed with the type's motion primitives
+/// (kino::followPolyline: turn in place, drive with a bounded speed profile), waiting only where
+/// the robot is at rest, so every trajectory carries actions that obey the dynamics; the
+/// composite fallback is `kino-coupled-rrt`.
 class CipherPlanner : public Planner {
  public:
-  CipherPlanner();
-  std::string name() const override { return "cipher"; }
+  enum class Motion { Geometric, Kinodynamic };
+  explicit CipherPlanner(Motion motion = Motion::Geometric);
+  std::string name() const override { return motion_ == Motion::Kinodynamic ? "kino-cipher" : "cipher"; }
+  bool supports(const RobotType& type) const override;
+  bool kinodynamic() const override { return motion_ == Motion::Kinodynamic; }
   PlannerOutput solve(const Problem& problem, const PlanningContext& context) override;
 
  private:
+  Motion motion_;
   RegionSettings regions_;
   PrioritizedSettings prioritized_;
   int maxRepairs_ = 200;              ///< repair attempts before falling back

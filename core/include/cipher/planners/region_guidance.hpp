@@ -25,6 +25,8 @@ struct RegionSettings {
   double guideBias = 0.7;          ///< probability that a sample is drawn inside the region path
 
   void declare(ParameterSet& params);
+  /// The published kinodynamic setting: cells of 10 robot diameters, at least 1.8.
+  static RegionSettings kinodynamicDefaults();
 };
 
 /// The region graph of a decomposition with a capacity per vertex, as the MAPF templates expect.

@@ -28,6 +28,11 @@ Plan runPlanner(const Problem& problem, const PlanRequest& request, ProgressObse
                 CancelToken cancel = {});
 
 class PlannerRegistry;
+/// The planner that runs a request for `requested`: its kinodynamic counterpart ("kino-" + name,
+/// if `registry` has it) when some robot's type can only be planned kinodynamically (it has
+/// velocity states), else `requested` itself. The plan's `planner` field names the one that ran.
+std::string plannerFor(const Problem& problem, const std::string& requested, const PlannerRegistry& registry);
+
 /// The same with planners looked up in `registry` instead of the built-in one.
 Plan runPlanner(const Problem& problem, const PlanRequest& request, const PlannerRegistry& registry,
                 ProgressObserver* observer = nullptr, CancelToken cancel = {});

@@ -1,0 +1,237 @@
+#include "cipher/kinodynamic/steering.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace cipher::kino {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double wrapAngle(double a) {
+  a = std::fmod(a + kPi, 2.0 * kPi);
+  if (a < 0.0) a += 2.0 * kPi;
+  return a - kPi;
+}
+
+// The smaller magnitude of a bound pair, i.e. what may be used both ways. Step counts round up
+// with a 1e-9 slack, so a speed may exceed its bound by rounding only (far below the
+// validator's epsilon).
+double symmetricBound(const std::vector<double>& lower, const std::vector<double>& upper, std::size_t i) {
+  return std::min(-lower.at(i), upper.at(i));
+}
+
+class Builder {
+ public:
+  Builder(const RobotType& type, const Eigen::VectorXd& start, double dt) : type_(type), dt_(dt) {
+    track_.states.push_back(start);
+    track_.restable.push_back(1);
+    track_.reversible = type.dynamics == Dynamics::UnicycleFirstOrder;
+    track_.actionDim = static_cast<int>(type.actionLower.size());
+  }
+
+  const Eigen::VectorXd& state() const { return track_.states.back(); }
+
+  void step(const Eigen::VectorXd& action, bool atRest) {
+    Eigen::VectorXd next = type_.propagate(track_.states.back(), action, dt_);
+    if (atRest) {
+      // Analytically zero at the end of a primitive; rounding must not leave a residue that
+      // would make the robot drift while it waits.
+      for (int c : type_.velocityIndices) next[c] = 0.0;
+    }
+    track_.actions.push_back(action);
+    track_.states.push_back(std::move(next));
+    track_.restable.push_back(atRest || type_.velocityIndices.empty() ? 1 : 0);
+  }
+
+  // A rest-to-rest motion of one coordinate (distance or angle, signed) along `unit`, the action
+  // direction for that coordinate's acceleration or velocity.
+  void firstOrderMove(double amount, double bound, const Eigen::VectorXd& unit) {
+    const int n = static_cast<int>(std::ceil(std::abs(amount) / (bound * dt_) - 1e-9));
+    if (n <= 0) return;
+    const Eigen::VectorXd action = unit * (amount / (n * dt_));
+    for (int j = 0; j < n; ++j) step(action, j + 1 == n);
+  }
+
+  void secondOrderMove(double amount, double vmax, double amax, const Eigen::VectorXd& unit) {
+    const RestToRestProfile p = restToRest(std::abs(amount), vmax, amax, dt_);
+    if (p.steps() == 0) return;
+    const double sign = amount < 0.0 ? -1.0 : 1.0;
+    const Eigen::VectorXd accelerate = unit * (sign * p.acceleration);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(unit.size());
+    for (int j = 0; j < p.accelSteps; ++j) step(accelerate, false);
+    for (int j = 0; j < p.cruiseSteps; ++j) step(zero, false);
+    for (int j = 0; j < p.accelSteps; ++j) step(-accelerate, j + 1 == p.accelSteps);
+  }
+
+  void turn(double angle) {
+    if (std::abs(angle) < 1e-12) return;
+    Eigen::VectorXd unit = Eigen::VectorXd::Zero(track_.actionDim);
+    unit[1] = 1.0;
+    if (type_.dynamics == Dynamics::UnicycleFirstOrder) {
+      firstOrderMove(angle, symmetricBound(type_.actionLower, type_.actionUpper, 1), unit);
+    } else {
+      secondOrderMove(angle, symmetricBound(type_.stateLower, type_.stateUpper, 4),
+                      symmetricBound(type_.actionLower, type_.actionUpper, 1), unit);
+    }
+  }
+
+  // Drive `distance` (negative: backwards) along the current heading.
+  void drive(double distance) {
+    if (std::abs(distance) < 1e-12) return;
+    Eigen::VectorXd unit = Eigen::VectorXd::Zero(track_.actionDim);
+    unit[0] = 1.0;
+    if (type_.dynamics == Dynamics::UnicycleFirstOrder) {
+      firstOrderMove(distance, symmetricBound(type_.actionLower, type_.actionUpper, 0), unit);
+    } else {
+      secondOrderMove(distance, symmetricBound(type_.stateLower, type_.stateUpper, 3),
+                      symmetricBound(type_.actionLower, type_.actionUpper, 0), unit);
+    }
+  }
+
+  void unicycleSegment(const Eigen::Vector2d& to) {
+    const Eigen::Vector2d d = to - Eigen::Vector2d(state().head<2>());
+    const double length = d.norm();
+    if (length < 1e-12) return;
+    const double yaw = state()[type_.yawIndex];
+    const double heading = std::atan2(d.y(), d.x());
+    const double forward = wrapAngle(heading - yaw);
+    const double backward = wrapAngle(heading + kPi - yaw);
+    if (std::abs(backward) < std::abs(forward)) {
+      turn(backward);
+      drive(-length);
+    } else {
+      turn(forward);
+      drive(length);
+    }
+  }
+
+  void integratorSegment(const Eigen::Vector2d& to) {
+    const Eigen::Vector2d d = to - Eigen::Vector2d(state().head<2>());
+    const double length = d.norm();
+    if (length < 1e-12) return;
+    const Eigen::Vector2d u = d / length;
+    // Per-axis bounds on velocity and acceleration limit the speed along u.
+    double vmax = std::numeric_limits<double>::infinity();
+    double amax = std::numeric_limits<double>::infinity();
+    for (int c = 0; c < 2; ++c) {
+      if (std::abs(u[c]) < 1e-12) continue;
+      vmax = std::min(vmax, symmetricBound(type_.stateLower, type_.stateUpper, 2 + c) / std::abs(u[c]));
+      amax = std::min(amax, symmetricBound(type_.actionLower, type_.actionUpper, c) / std::abs(u[c]));
+    }
+    secondOrderMove(length, vmax, amax, Eigen::VectorXd(u));
+  }
+
+  PrimitiveTrack take() { return std::move(track_); }
+
+ private:
+  const RobotType& type_;
+  double dt_;
+  PrimitiveTrack track_;
+};
+
+}  // namespace
+
+std::vector<Eigen::Vector2d> PrimitiveTrack::positions() const {
+  std::vector<Eigen::Vector2d> out;
+  out.reserve(states.size());
+  for (const Eigen::VectorXd& s : states) out.emplace_back(s.head<2>());
+  return out;
+}
+
+bool hasPrimitives(const RobotType& type) {
+  return type.hasDynamics() &&
+         (type.dynamics == Dynamics::UnicycleFirstOrder || type.dynamics == Dynamics::UnicycleSecondOrder ||
+          type.dynamics == Dynamics::DoubleIntegrator);
+}
+
+RestToRestProfile restToRest(double distance, double vmax, double amax, double dt) {
+  RestToRestProfile best;
+  if (!(distance > 1e-12)) return best;
+  if (!(vmax > 0.0) || !(amax > 0.0) || !(dt > 0.0)) {
+    throw std::invalid_argument("restToRest: bounds and dt must be positive");
+  }
+  // Distance of the profile: a dt^2 k (k + m); top speed k a dt. For each k the fewest cruise
+  // steps that keep both bounds; the fastest over k (k beyond vmax / (amax dt) + 1 only adds
+  // steps, since the top speed can no longer grow).
+  const double unit = distance / (dt * dt);
+  const int kMax = static_cast<int>(std::ceil(vmax / (amax * dt))) + 2;
+  const int kLimit = std::max(1, std::min(kMax, static_cast<int>(std::ceil(std::sqrt(unit / amax))) + 1));
+  int bestSteps = std::numeric_limits<int>::max();
+  for (int k = 1; k <= kLimit; ++k) {
+    const double byAccel = std::ceil(unit / (amax * k) - 1e-9) - k;
+    const double bySpeed = std::ceil(distance / (vmax * dt) - 1e-9) - k;
+    const int m = static_cast<int>(std::max({0.0, byAccel, bySpeed}));
+    const int steps = 2 * k + m;
+    if (steps < bestSteps) {
+      bestSteps = steps;
+      best.accelSteps = k;
+      best.cruiseSteps = m;
+      best.acceleration = unit / (static_cast<double>(k) * (k + m));
+    }
+  }
+  return best;
+}
+
+PrimitiveTrack followPolyline(const RobotType& type, const Eigen::VectorXd& start,
+                              const std::vector<Eigen::Vector2d>& polyline, const SteeringOptions& options) {
+  if (!hasPrimitives(type)) {
+    throw std::invalid_argument(fmt::format("robot type '{}' has no motion primitives", type.name));
+  }
+  if (start.size() != type.stateDim) {
+    throw std::invalid_argument(
+        fmt::format("start has {} numbers; type '{}' needs {}", start.size(), type.name, type.stateDim));
+  }
+  for (int c : type.velocityIndices) {
+    if (std::abs(start[c]) > 1e-9) {
+      throw std::invalid_argument(fmt::format("the start is not at rest ({} = {})",
+                                              type.stateNames[static_cast<std::size_t>(c)], start[c]));
+    }
+  }
+  Builder b(type, start, options.dt);
+  for (std::size_t i = 1; i < polyline.size(); ++i) {
+    if (type.dynamics == Dynamics::DoubleIntegrator) {
+      b.integratorSegment(polyline[i]);
+    } else {
+      b.unicycleSegment(polyline[i]);
+    }
+  }
+  if (options.goalYaw && type.yawIndex >= 0) b.turn(wrapAngle(*options.goalYaw - b.state()[type.yawIndex]));
+  return b.take();
+}
+
+Trajectory realize(const PrimitiveTrack& track, const std::vector<std::size_t>& schedule) {
+  if (schedule.empty() || schedule.front() != 0) {
+    throw std::invalid_argument("realize: the schedule must start at the track's first state");
+  }
+  Trajectory t;
+  t.states.reserve(schedule.size());
+  t.actions.reserve(schedule.size() - 1);
+  t.states.push_back(track.states.at(schedule.front()));
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(track.actionDim);
+  for (std::size_t k = 1; k < schedule.size(); ++k) {
+    const std::size_t from = schedule[k - 1];
+    const std::size_t to = schedule[k];
+    if (to == from + 1) {
+      t.actions.push_back(track.actions.at(from));
+    } else if (to == from) {
+      if (track.restable.at(from) == 0) {
+        throw std::invalid_argument(fmt::format("realize: state {} is not a rest state", from));
+      }
+      t.actions.push_back(zero);
+    } else if (track.reversible && from > 0 && to + 1 == from) {
+      t.actions.push_back(-track.actions.at(to));
+    } else {
+      throw std::invalid_argument(fmt::format("realize: step {} goes from state {} to {}", k, from, to));
+    }
+    t.states.push_back(track.states.at(to));
+  }
+  return t;
+}
+
+}  // namespace cipher::kino

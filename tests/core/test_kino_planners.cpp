@@ -1,0 +1,82 @@
+// The kinodynamic CIPHER pipeline end to end: kino-cipher and kino-pp-rg-rrt return validated
+// plans whose every action reproduces the next state, and kinodynamic requests pick them.
+
+#include <gtest/gtest.h>
+
+#include "cipher/planning/registry.hpp"
+#include "cipher/planning/run.hpp"
+#include "test_helpers.hpp"
+
+namespace cipher {
+namespace {
+
+void expectActionsReproduceStates(const Problem& problem, const Plan& plan) {
+  ASSERT_EQ(plan.result.size(), problem.robots.size());
+  for (std::size_t i = 0; i < plan.result.size(); ++i) {
+    const Trajectory& t = plan.result[i];
+    const RobotType& type = *problem.robots[i].type;
+    ASSERT_EQ(t.actions.size() + 1, t.states.size()) << "robot " << i;
+    for (std::size_t k = 0; k < t.actions.size(); ++k) {
+      const Eigen::VectorXd next = type.propagate(t.states[k], t.actions[k], plan.dt);
+      ASSERT_LT((next - t.states[k + 1]).cwiseAbs().maxCoeff(), 1e-3) << "robot " << i << " step " << k;
+    }
+  }
+}
+
+class KinoPlanners : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(KinoPlanners, FirstOrderUnicyclesOnASeventyMetreMapGetValidatedPlansWithActions) {
+  const Problem problem = test::loadShared("medium_clutter_70x70/seeds/8/1.yaml");
+  PlanRequest request;
+  request.planner = GetParam();
+  request.timeLimitS = 60.0;
+  const Plan plan = runPlanner(problem, request);
+  ASSERT_EQ(plan.status, PlanStatus::Solved) << plan.reason;
+  EXPECT_EQ(plan.planner, GetParam());
+  expectActionsReproduceStates(problem, plan);
+}
+
+TEST_P(KinoPlanners, SameSeedGivesTheSamePlan) {
+  const Problem problem = test::loadShared("rooms_70x70/seeds/8/2.yaml");
+  PlanRequest request;
+  request.planner = GetParam();
+  request.timeLimitS = 60.0;
+  const Plan a = runPlanner(problem, request);
+  const Plan b = runPlanner(problem, request);
+  ASSERT_EQ(a.status, PlanStatus::Solved) << a.reason;
+  ASSERT_EQ(b.status, PlanStatus::Solved) << b.reason;
+  ASSERT_EQ(a.result.size(), b.result.size());
+  for (std::size_t i = 0; i < a.result.size(); ++i) {
+    EXPECT_EQ(a.result[i].states, b.result[i].states) << "robot " << i;
+    EXPECT_EQ(a.result[i].actions, b.result[i].actions) << "robot " << i;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Pipeline, KinoPlanners, ::testing::Values("kino-cipher", "kino-pp-rg-rrt"));
+
+TEST(KinoSelection, RequestsWithVelocityStateTypesGoToTheKinodynamicCounterpart) {
+  const auto& registry = PlannerRegistry::builtin();
+  const Problem second = test::loadShared("open_70x70_second/seeds/2/1.yaml");
+  const Problem dint = test::loadShared("open_70x70_double/seeds/2/1.yaml");
+  const Problem first = test::loadShared("open_70x70/seeds/2/1.yaml");
+  EXPECT_EQ(plannerFor(second, "cipher", registry), "kino-cipher");
+  EXPECT_EQ(plannerFor(dint, "pp-rg-rrt", registry), "kino-pp-rg-rrt");
+  EXPECT_EQ(plannerFor(second, "kino-cipher", registry), "kino-cipher");
+  // First-order unicycles are planned geometrically unless a kinodynamic planner is asked for.
+  EXPECT_EQ(plannerFor(first, "cipher", registry), "cipher");
+  EXPECT_EQ(plannerFor(first, "kino-cipher", registry), "kino-cipher");
+}
+
+TEST(KinoSelection, GeometricPlannersRefuseVelocityStateTypesWhenAskedDirectly) {
+  std::unique_ptr<Planner> cipher = PlannerRegistry::builtin().create("cipher");
+  std::unique_ptr<Planner> kino = PlannerRegistry::builtin().create("kino-cipher");
+  const RobotType& second = *findRobotType("unicycle_second_order_0");
+  const RobotType& car = *findRobotType("car_first_order_0");
+  EXPECT_FALSE(cipher->supports(second));
+  EXPECT_TRUE(kino->supports(second));
+  EXPECT_TRUE(kino->kinodynamic());
+  EXPECT_FALSE(kino->supports(car));  // no propagator yet
+}
+
+}  // namespace
+}  // namespace cipher
