@@ -11,6 +11,10 @@ RegionSettings RegionSettings::kinodynamicDefaults() {
   RegionSettings s;
   s.regionSize = 10.0;
   s.minCellFactor = 1.8;
+  // A cell of 10 diameters has four times the area of a geometric one (5 diameters): one robot
+  // per cell makes dense maps unsolvable at the region level (high_clutter_70x70 with 32 robots:
+  // ECBS and its prioritized fallback fail after 20 s); two per cell solve them in milliseconds.
+  s.cellCapacity = 2;
   return s;
 }
 

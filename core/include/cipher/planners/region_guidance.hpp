@@ -25,7 +25,7 @@ struct RegionSettings {
   double guideBias = 0.7;          ///< probability that a sample is drawn inside the region path
 
   void declare(ParameterSet& params);
-  /// The published kinodynamic setting: cells of 10 robot diameters, at least 1.8.
+  /// The published kinodynamic setting, cells of 10 robot diameters, at least 1.8; capacity 2.
   static RegionSettings kinodynamicDefaults();
 };
 
