@@ -667,6 +667,97 @@ TEST_F(ValidatorKinodynamicTest, AcceptsDynamicsErrorWithinTolerance) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// Oriented boxes (the geometry behind the box-footprint checks)
+
+geometry::OrientedBox orientedBox(double x, double y, double yaw, double length, double width) {
+  return geometry::OrientedBox::fromPose(Vector2d(x, y), yaw, length, width);
+}
+
+/// Brute-force reference: the smallest distance between points sampled densely on the two
+/// boundaries, negative if a sampled point of either lies strictly inside the other.
+double sampledBoxDistance(const geometry::OrientedBox& a, const geometry::OrientedBox& b, int perSide) {
+  auto boundary = [perSide](const geometry::OrientedBox& box) {
+    std::vector<Vector2d> points;
+    const auto c = box.corners();
+    for (std::size_t i = 0; i < 4; ++i) {
+      for (int k = 0; k < perSide; ++k) {
+        const double f = static_cast<double>(k) / perSide;
+        points.push_back((1.0 - f) * c[i] + f * c[(i + 1) % 4]);
+      }
+    }
+    return points;
+  };
+  const auto pa = boundary(a);
+  const auto pb = boundary(b);
+  double best = std::numeric_limits<double>::infinity();
+  bool inside = false;
+  for (const Vector2d& p : pa) {
+    inside = inside || geometry::pointBoxSignedDistance(p, b) < -1e-12;
+    for (const Vector2d& q : pb) best = std::min(best, (p - q).norm());
+  }
+  for (const Vector2d& q : pb) inside = inside || geometry::pointBoxSignedDistance(q, a) < -1e-12;
+  return inside ? -best : best;
+}
+
+TEST(OrientedBoxes, SignedDistanceOfSimpleConfigurations) {
+  // Side by side along x: 0.3 apart.
+  EXPECT_NEAR(geometry::boxSignedDistance(orientedBox(0, 0, 0, 0.5, 0.25), orientedBox(0.8, 0, 0, 0.5, 0.25)),
+              0.3, 1e-12);
+  // Corner to corner: (0.25, 0.125) to (0.55, 0.525).
+  const double diagonal = std::hypot(0.3, 0.4);
+  EXPECT_NEAR(
+      geometry::boxSignedDistance(orientedBox(0, 0, 0, 0.5, 0.25), orientedBox(0.8, 0.65, 0, 0.5, 0.25)),
+      diagonal, 1e-12);
+  EXPECT_LT(
+      geometry::boxSeparationBound(orientedBox(0, 0, 0, 0.5, 0.25), orientedBox(0.8, 0.65, 0, 0.5, 0.25)),
+      diagonal);
+  // A unit square turned 45 degrees, its lowest corner 0.1 above the top side (y = 0.125).
+  const double h = 0.5 * std::sqrt(2.0);
+  EXPECT_NEAR(geometry::boxSignedDistance(orientedBox(0, 0, 0, 0.5, 0.25),
+                                          orientedBox(0, 0.225 + h, kPi / 4, 1.0, 1.0)),
+              0.1, 1e-12);
+  // Overlapping by 0.05 along y: the penetration depth.
+  EXPECT_NEAR(
+      geometry::boxSignedDistance(orientedBox(0, 0, 0, 0.5, 0.25), orientedBox(0.1, 0.2, 0, 0.5, 0.25)),
+      -0.05, 1e-12);
+  // Touching exactly.
+  EXPECT_NEAR(geometry::boxSignedDistance(orientedBox(0, 0, 0, 0.5, 0.25), orientedBox(0.5, 0, 0, 0.5, 0.25)),
+              0.0, 1e-12);
+  // Point: outside a corner, inside near a side.
+  const auto box = orientedBox(1, 1, kPi / 2, 0.5, 0.25);  // spans x 0.875..1.125, y 0.75..1.25
+  EXPECT_NEAR(geometry::pointBoxSignedDistance(Vector2d(1.125 + 0.3, 1.25 + 0.4), box), 0.5, 1e-12);
+  EXPECT_NEAR(geometry::pointBoxSignedDistance(Vector2d(1.1, 1.0), box), -0.025, 1e-12);
+}
+
+TEST(OrientedBoxes, SignedDistanceAgreesWithDenseSampling) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int disjoint = 0;
+  int overlapping = 0;
+  for (int trial = 0; trial < 150; ++trial) {
+    const auto a = orientedBox(0, 0, 2 * kPi * unit(rng), 0.2 + 0.6 * unit(rng), 0.1 + 0.4 * unit(rng));
+    const auto b = orientedBox(-0.8 + 1.6 * unit(rng), -0.8 + 1.6 * unit(rng), 2 * kPi * unit(rng),
+                               0.2 + 0.6 * unit(rng), 0.1 + 0.4 * unit(rng));
+    const double exact = geometry::boxSignedDistance(a, b);
+    const double bound = geometry::boxSeparationBound(a, b);
+    const double sampled = sampledBoxDistance(a, b, 200);
+    EXPECT_LE(bound, exact + 1e-12) << "trial " << trial;
+    if (sampled > 0.0) {
+      ++disjoint;
+      // Boundary samples are at most 4 mm apart: the sampled distance overestimates by less than
+      // that (and misses overlaps thinner than that).
+      EXPECT_GE(exact, -4e-3) << "trial " << trial;
+      EXPECT_NEAR(exact, sampled, 4e-3) << "trial " << trial;
+    } else {
+      ++overlapping;
+      EXPECT_LT(exact, 0.0) << "trial " << trial;
+    }
+  }
+  EXPECT_GT(disjoint, 25);
+  EXPECT_GT(overlapping, 25);
+}
+
+// ---------------------------------------------------------------------------------------------
 // Scale
 
 TEST_F(ValidatorTest, ValidatesThirtyTwoRobotsWithTwoThousandSteps) {

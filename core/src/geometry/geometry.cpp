@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
+#include <limits>
 #include <utility>
 
 namespace cipher::geometry {
@@ -135,6 +137,78 @@ std::optional<double> firstContactMovingPoints(const Eigen::Vector2d& a0, const 
   const Eigen::Vector2d d0 = a0 - b0;
   const Eigen::Vector2d dv = (a1 - a0) - (b1 - b0);
   return segmentDiskEntry(d0, dv, Eigen::Vector2d::Zero(), distance);
+}
+
+OrientedBox OrientedBox::fromPose(const Eigen::Vector2d& centre, double yaw, double length, double width) {
+  OrientedBox box;
+  box.centre = centre;
+  box.halfExtents = Eigen::Vector2d(0.5 * length, 0.5 * width);
+  const double c = std::cos(yaw);
+  const double s = std::sin(yaw);
+  box.axes << c, -s, s, c;
+  return box;
+}
+
+OrientedBox OrientedBox::fromAxisAligned(const Box& box) {
+  OrientedBox result;
+  result.centre = box.center;
+  result.halfExtents = 0.5 * box.size;
+  return result;
+}
+
+std::array<Eigen::Vector2d, 4> OrientedBox::corners() const {
+  const Eigen::Vector2d u = halfExtents.x() * axes.col(0);
+  const Eigen::Vector2d v = halfExtents.y() * axes.col(1);
+  return {centre - u - v, centre + u - v, centre + u + v, centre - u + v};
+}
+
+namespace {
+
+/// Half the width of `box`'s projection on the unit vector `axis`.
+double projectedRadius(const OrientedBox& box, const Eigen::Vector2d& axis) {
+  return box.halfExtents.x() * std::abs(box.axes.col(0).dot(axis)) +
+         box.halfExtents.y() * std::abs(box.axes.col(1).dot(axis));
+}
+
+}  // namespace
+
+double boxSeparationBound(const OrientedBox& a, const OrientedBox& b) {
+  const Eigen::Vector2d offset = b.centre - a.centre;
+  double best = -std::numeric_limits<double>::infinity();
+  for (const OrientedBox* owner : {&a, &b}) {
+    for (int i = 0; i < 2; ++i) {
+      const Eigen::Vector2d axis = owner->axes.col(i);
+      const double gap = std::abs(offset.dot(axis)) - projectedRadius(a, axis) - projectedRadius(b, axis);
+      best = std::max(best, gap);
+    }
+  }
+  return best;
+}
+
+double boxSignedDistance(const OrientedBox& a, const OrientedBox& b) {
+  const double bound = boxSeparationBound(a, b);
+  // Overlapping (or touching) convex polygons: the shortest separating translation is along one
+  // of the edge normals, so the separating-axis overlap is the penetration depth.
+  if (bound <= 0.0) return bound;
+  // Disjoint convex polygons: the closest pair is a vertex of one and an edge of the other.
+  const auto ca = a.corners();
+  const auto cb = b.corners();
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < 4; ++i) {
+    const std::size_t j = (i + 1) % 4;
+    for (std::size_t k = 0; k < 4; ++k) {
+      best = std::min(best, pointSegmentDistance(cb[k], ca[i], ca[j]));
+      best = std::min(best, pointSegmentDistance(ca[k], cb[i], cb[j]));
+    }
+  }
+  return best;
+}
+
+double pointBoxSignedDistance(const Eigen::Vector2d& p, const OrientedBox& box) {
+  const Eigen::Vector2d local = box.axes.transpose() * (p - box.centre);
+  const Eigen::Vector2d excess = local.cwiseAbs() - box.halfExtents;
+  if (excess.x() <= 0.0 && excess.y() <= 0.0) return excess.maxCoeff();
+  return excess.cwiseMax(0.0).norm();
 }
 
 }  // namespace cipher::geometry

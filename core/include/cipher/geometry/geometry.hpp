@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <optional>
 
 #include "cipher/model/problem.hpp"
@@ -44,5 +45,37 @@ std::optional<double> firstContactSegmentBox(const Eigen::Vector2d& a, const Eig
 std::optional<double> firstContactMovingPoints(const Eigen::Vector2d& a0, const Eigen::Vector2d& a1,
                                                const Eigen::Vector2d& b0, const Eigen::Vector2d& b1,
                                                double distance);
+
+/// A rectangle in any orientation: centre, half extents along its own axes, and the rotation whose
+/// columns are those axes (the body x axis is the heading `yaw`).
+struct OrientedBox {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  Eigen::Vector2d halfExtents = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d axes = Eigen::Matrix2d::Identity();
+
+  /// A `length` x `width` box centred on `centre`, its length along the heading `yaw`.
+  static OrientedBox fromPose(const Eigen::Vector2d& centre, double yaw, double length, double width);
+  /// The same region as an axis-aligned obstacle.
+  static OrientedBox fromAxisAligned(const Box& box);
+  /// The four corners, counter-clockwise.
+  std::array<Eigen::Vector2d, 4> corners() const;
+};
+
+/// Separating-axis lower bound on the signed distance between two oriented boxes: the largest
+/// gap between their projections on the four edge normals. Positive only if the boxes are
+/// disjoint; never larger than the true distance (it equals it when the closest features are
+/// parallel faces and can be smaller, down to 1/sqrt(2) of it, in corner-to-corner cases); when
+/// the boxes overlap it is exactly minus the penetration depth.
+double boxSeparationBound(const OrientedBox& a, const OrientedBox& b);
+
+/// Exact signed distance between two oriented boxes: the Euclidean distance between them when
+/// disjoint, 0 when they touch, minus the penetration depth (the shortest translation that
+/// separates them) when they overlap. Separating-axis test, then vertex-edge distances.
+double boxSignedDistance(const OrientedBox& a, const OrientedBox& b);
+
+/// Exact signed distance from a point to an oriented box: Euclidean distance outside, minus the
+/// distance to the nearest side inside. A disk of radius r at p has signed distance
+/// pointBoxSignedDistance(p, box) - r to the box.
+double pointBoxSignedDistance(const Eigen::Vector2d& p, const OrientedBox& box);
 
 }  // namespace cipher::geometry
