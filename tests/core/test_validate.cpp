@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <iterator>
 #include <limits>
 #include <optional>
@@ -286,12 +287,16 @@ TEST_F(ValidatorTest, RejectsNaNAndInfInStates) {
 }
 
 TEST_F(ValidatorTest, RejectsRobotTypesItCannotCheck) {
+  // Neither geometric nor with a propagator.
   RobotType unsupported = *type_;
   unsupported.name = "not_geometric";
   unsupported.geometricSupported = false;
+  unsupported.propagate = {};
+  // A box footprint without a yaw in its state.
   RobotType boxShaped = *type_;
   boxShaped.name = "box_shaped";
   boxShaped.footprint = {FootprintShape::Box, 0.0, 0.5, 0.25};
+  boxShaped.yawIndex = -1;
 
   Problem problem;
   Plan plan;
@@ -307,6 +312,11 @@ TEST_F(ValidatorTest, RejectsRobotTypesItCannotCheck) {
   report = validatePlan(problem, plan);
   ASSERT_TRUE(onlyKind(report, ViolationKind::UnsupportedType));
   EXPECT_EQ(report.violations[0].robot, 0);
+
+  // With its yaw, a box footprint is checked like any other.
+  boxShaped.yawIndex = 2;
+  report = validatePlan(problem, plan);
+  EXPECT_TRUE(report.valid()) << describe(report);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -542,12 +552,26 @@ TEST(ValidatorNames, ToStringGivesDistinctSnakeCaseNames) {
   EXPECT_STREQ(toString(ViolationKind::DynamicsMismatch), "dynamics_mismatch");
   std::set<std::string> names;
   const ViolationKind all[] = {
-      ViolationKind::NotSolved,        ViolationKind::BadTimeStep,      ViolationKind::WrongRobotCount,
-      ViolationKind::EmptyTrajectory,  ViolationKind::WrongStateSize,   ViolationKind::NonFiniteState,
-      ViolationKind::UnsupportedType,  ViolationKind::StartMismatch,    ViolationKind::GoalMissed,
-      ViolationKind::StepTooLong,      ViolationKind::OutOfWorkspace,   ViolationKind::ObstacleCollision,
-      ViolationKind::RobotCollision,   ViolationKind::WrongActionCount, ViolationKind::ActionOutOfBounds,
+      ViolationKind::NotSolved,
+      ViolationKind::BadTimeStep,
+      ViolationKind::WrongRobotCount,
+      ViolationKind::EmptyTrajectory,
+      ViolationKind::WrongStateSize,
+      ViolationKind::NonFiniteState,
+      ViolationKind::UnsupportedType,
+      ViolationKind::StartMismatch,
+      ViolationKind::GoalMissed,
+      ViolationKind::StepTooLong,
+      ViolationKind::OutOfWorkspace,
+      ViolationKind::ObstacleCollision,
+      ViolationKind::RobotCollision,
+      ViolationKind::WrongActionCount,
+      ViolationKind::ActionOutOfBounds,
       ViolationKind::DynamicsMismatch,
+      ViolationKind::MissingActions,
+      ViolationKind::StateOutOfBounds,
+      ViolationKind::FinalVelocityNonZero,
+      ViolationKind::GoalYawMissed,
   };
   for (ViolationKind kind : all) {
     const std::string name = toString(kind);
@@ -758,6 +782,706 @@ TEST(OrientedBoxes, SignedDistanceAgreesWithDenseSampling) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// Dynamic types: unicycle_first_order_0_sphere, unicycle_second_order_0, double_integrator_0
+
+VectorXd vec(std::initializer_list<double> values) {
+  VectorXd v(static_cast<Eigen::Index>(values.size()));
+  Eigen::Index i = 0;
+  for (double x : values) v[i++] = x;
+  return v;
+}
+
+/// The test's own explicit Euler step (docs/FORMATS.md), written independently of the table's
+/// propagators: the position moves with the velocity and heading at the start of the step.
+VectorXd handStep(const std::string& type, const VectorXd& s, const VectorXd& u, double dt) {
+  VectorXd n = s;
+  if (type == "unicycle_first_order_0_sphere") {
+    n[0] += u[0] * std::cos(s[2]) * dt;
+    n[1] += u[0] * std::sin(s[2]) * dt;
+    n[2] += u[1] * dt;
+  } else if (type == "unicycle_second_order_0") {
+    n[0] += s[3] * std::cos(s[2]) * dt;
+    n[1] += s[3] * std::sin(s[2]) * dt;
+    n[2] += s[4] * dt;
+    n[3] += u[0] * dt;
+    n[4] += u[1] * dt;
+  } else if (type == "double_integrator_0") {
+    n[0] += s[2] * dt;
+    n[1] += s[3] * dt;
+    n[2] += u[0] * dt;
+    n[3] += u[1] * dt;
+  } else {
+    ADD_FAILURE() << "no hand integration for " << type;
+  }
+  return n;
+}
+
+Trajectory handIntegrate(const std::string& type, const VectorXd& start, const std::vector<VectorXd>& actions,
+                         double dt = kDt) {
+  Trajectory t;
+  t.states.push_back(start);
+  for (const VectorXd& u : actions) {
+    t.states.push_back(handStep(type, t.states.back(), u, dt));
+    t.actions.push_back(u);
+  }
+  return t;
+}
+
+/// `count` copies of the action (u0, u1).
+std::vector<VectorXd> repeat(double u0, double u1, int count) {
+  return std::vector<VectorXd>(static_cast<std::size_t>(count), vec({u0, u1}));
+}
+
+std::vector<VectorXd> concat(std::initializer_list<std::vector<VectorXd>> parts) {
+  std::vector<VectorXd> all;
+  for (const auto& part : parts) all.insert(all.end(), part.begin(), part.end());
+  return all;
+}
+
+const RobotType* typeNamed(const std::string& name) {
+  const RobotType* t = findRobotType(name);
+  EXPECT_NE(t, nullptr) << name;
+  return t;
+}
+
+Robot robotOf(const RobotType* type, const Trajectory& t) {
+  Robot r;
+  r.type = type;
+  r.start = t.states.front();
+  r.goal = t.states.back();
+  return r;
+}
+
+/// A robot of `type` resting at (x, y) for the whole plan (a single state, zero velocities).
+Trajectory parkedAt(const RobotType* type, double x, double y, double yaw = 0.0) {
+  VectorXd s = VectorXd::Zero(type->stateDim);
+  s[0] = x;
+  s[1] = y;
+  if (type->yawIndex >= 0) s[type->yawIndex] = yaw;
+  Trajectory t;
+  t.states.push_back(s);
+  return t;
+}
+
+/// One dynamic type's test scenario: robot 0 parked at (8, 8), robot 1 driving a hand-integrated
+/// plan from (2, 2) that starts and ends at rest.
+struct Scenario {
+  std::string type;
+  VectorXd start;
+  std::vector<VectorXd> actions;
+};
+
+/// Second-order unicycle: accelerate 2 s while turning left and back (w 0 -> 0.25 -> 0), cruise
+/// 1 s at 0.5 m/s, brake 2 s to rest.
+Scenario secondOrderDrive() {
+  return {"unicycle_second_order_0", vec({2.0, 2.0, 0.3, 0.0, 0.0}),
+          concat({repeat(0.25, 0.25, 10), repeat(0.25, -0.25, 10), repeat(0.0, 0.0, 10),
+                  repeat(-0.25, 0.0, 20)})};
+}
+
+/// Double integrator: accelerate 1 s at (1, 0.5), cruise 1 s at (1, 0.5) m/s, brake 1 s to rest.
+Scenario doubleIntegratorDrive() {
+  return {"double_integrator_0", vec({2.0, 2.0, 0.0, 0.0}),
+          concat({repeat(1.0, 0.5, 10), repeat(0.0, 0.0, 10), repeat(-1.0, -0.5, 10)})};
+}
+
+/// First-order unicycle: a left arc at v = 0.5, w = 0.2 for 4 s.
+Scenario firstOrderDrive() {
+  return {"unicycle_first_order_0_sphere", vec({2.0, 2.0, 0.3}), repeat(0.5, 0.2, 40)};
+}
+
+class DynamicTypesTest : public ValidatorTest {
+ protected:
+  /// The problem and plan of `scenario` (robot 1 driving, robot 0 parked), its states
+  /// integrated by hand from its actions.
+  static void build(const Scenario& scenario, Problem& problem, Plan& plan) {
+    const RobotType* type = typeNamed(scenario.type);
+    ASSERT_NE(type, nullptr);
+    const Trajectory parked = parkedAt(type, 8.0, 8.0);
+    const Trajectory moving = handIntegrate(scenario.type, scenario.start, scenario.actions);
+    problem = problemWith({robotOf(type, parked), robotOf(type, moving)});
+    plan = solvedPlan({parked, moving});
+  }
+
+  /// Exactly one violation, of `kind`, about robot 1 at `time`.
+  static ::testing::AssertionResult oneViolation(const ValidationReport& report, ViolationKind kind,
+                                                 double time) {
+    if (report.violations.size() != 1 || report.violations[0].kind != kind) {
+      return ::testing::AssertionFailure() << "expected one " << toString(kind) << ", got:\n"
+                                           << describe(report);
+    }
+    const Violation& v = report.violations[0];
+    if (v.robot != 1 || std::abs(v.time - time) > 1e-9) {
+      return ::testing::AssertionFailure() << "expected robot 1 at t=" << time << ", got robot " << v.robot
+                                           << " at t=" << v.time << ": " << v.message;
+    }
+    return ::testing::AssertionSuccess();
+  }
+};
+
+TEST_F(DynamicTypesTest, HandIntegratedPlansOfEveryDynamicTypePass) {
+  for (const Scenario& scenario : {secondOrderDrive(), doubleIntegratorDrive(), firstOrderDrive()}) {
+    Problem problem;
+    Plan plan;
+    build(scenario, problem, plan);
+    const auto report = validatePlan(problem, plan);
+    EXPECT_TRUE(report.valid()) << scenario.type << "\n" << describe(report);
+    ValidationOptions strict;
+    strict.requireActions = true;
+    EXPECT_TRUE(validatePlan(problem, plan, strict).valid()) << scenario.type;
+  }
+}
+
+TEST_F(DynamicTypesTest, SecondOrderStatesFollowTheContractExactly) {
+  Problem problem;
+  Plan plan;
+  build(secondOrderDrive(), problem, plan);
+  const auto& states = plan.result[1].states;
+  ASSERT_EQ(states.size(), 51u);
+  // The first step starts at rest: the position does not move, v and w grow by 0.025.
+  EXPECT_DOUBLE_EQ(states[1][0], 2.0);
+  EXPECT_NEAR(states[1][3], 0.025, 1e-15);
+  EXPECT_NEAR(states[1][4], 0.025, 1e-15);
+  // Top speed and straight heading after 2 s, at rest after 5 s.
+  EXPECT_NEAR(states[20][3], 0.5, 1e-12);
+  EXPECT_NEAR(states[20][4], 0.0, 1e-12);
+  EXPECT_NEAR(states[50][3], 0.0, 1e-12);
+}
+
+TEST_F(DynamicTypesTest, RejectsActionsOutsideTheBoundsOfEveryType) {
+  // One action over its bound, the next under by as much, so the states stay in bounds and end at
+  // rest; the states are integrated from the actions, so only the bound rule can fail.
+  struct Case {
+    Scenario scenario;
+    std::size_t step;
+    Eigen::Index component;
+    double overBy;
+  };
+  const Case cases[] = {
+      {secondOrderDrive(), 5, 0, 0.05},       // a = 0.3 > 0.25
+      {secondOrderDrive(), 25, 1, -0.3},      // w_dot = -0.3 < -0.25
+      {doubleIntegratorDrive(), 3, 0, 0.2},   // ax = 1.2 > 1
+      {doubleIntegratorDrive(), 15, 1, 1.1},  // ay = 1.1 > 1
+      {firstOrderDrive(), 5, 1, 0.5},         // w = 0.7 > 0.5
+  };
+  for (const Case& c : cases) {
+    Scenario scenario = c.scenario;
+    scenario.actions[c.step][c.component] += c.overBy;
+    scenario.actions[c.step + 1][c.component] -= c.overBy;
+    Problem problem;
+    Plan plan;
+    build(scenario, problem, plan);
+    const auto report = validatePlan(problem, plan);
+    // The compensating action may itself be out of bounds: then two violations, both bounds.
+    ASSERT_TRUE(onlyKind(report, ViolationKind::ActionOutOfBounds)) << scenario.type;
+    EXPECT_EQ(report.violations[0].robot, 1);
+    EXPECT_NEAR(report.violations[0].time, static_cast<double>(c.step) * kDt, 1e-12) << scenario.type;
+    EXPECT_NE(report.violations[0].message.find("outside"), std::string::npos);
+  }
+}
+
+TEST_F(DynamicTypesTest, RejectsStatesThatDoNotFollowFromTheActionsForEveryType) {
+  struct Case {
+    Scenario scenario;
+    std::size_t step;
+    Eigen::Index component;
+    const char* mismatched;  ///< the state component that no longer matches
+  };
+  const Case cases[] = {
+      {secondOrderDrive(), 25, 1, "w"},  // w_dot 0 -> 0.05: w off by 0.005
+      {secondOrderDrive(), 25, 0, "v"},
+      {doubleIntegratorDrive(), 15, 1, "vy"},
+      {firstOrderDrive(), 7, 1, "yaw"},
+  };
+  for (const Case& c : cases) {
+    Problem problem;
+    Plan plan;
+    build(c.scenario, problem, plan);
+    plan.result[1].actions[c.step][c.component] += 0.05;  // within bounds; states unchanged
+    const auto report = validatePlan(problem, plan);
+    ASSERT_TRUE(oneViolation(report, ViolationKind::DynamicsMismatch, static_cast<double>(c.step) * kDt))
+        << c.scenario.type;
+    EXPECT_NE(report.violations[0].message.find(std::string(c.mismatched) + " ="), std::string::npos)
+        << report.violations[0].message;
+  }
+}
+
+TEST_F(DynamicTypesTest, RejectsAPositionThatDoesNotFollowFromTheVelocity) {
+  // Second order: moving a state sideways by 2 mm breaks x += v cos(yaw) dt, y += v sin(yaw) dt.
+  Problem problem;
+  Plan plan;
+  build(secondOrderDrive(), problem, plan);
+  for (std::size_t k = 26; k < plan.result[1].states.size(); ++k) plan.result[1].states[k][1] += 0.002;
+  problem.robots[1].goal = plan.result[1].states.back();
+  const auto report = validatePlan(problem, plan);
+  ASSERT_TRUE(oneViolation(report, ViolationKind::DynamicsMismatch, 2.5));
+  EXPECT_NE(report.violations[0].message.find("y ="), std::string::npos) << report.violations[0].message;
+}
+
+TEST_F(DynamicTypesTest, KinodynamicTypesMustCarryActions) {
+  for (const Scenario& scenario : {secondOrderDrive(), doubleIntegratorDrive()}) {
+    Problem problem;
+    Plan plan;
+    build(scenario, problem, plan);
+    plan.result[1].actions.clear();
+    const auto report = validatePlan(problem, plan);
+    ASSERT_TRUE(oneViolation(report, ViolationKind::MissingActions, 0.0)) << scenario.type;
+    EXPECT_NE(report.violations[0].message.find(std::to_string(scenario.actions.size()) + " actions"),
+              std::string::npos)
+        << report.violations[0].message;
+  }
+  // The parked robot (one state, no step) needs none; a wrong non-zero count is another rule.
+  Problem problem;
+  Plan plan;
+  build(secondOrderDrive(), problem, plan);
+  plan.result[1].actions.pop_back();
+  EXPECT_TRUE(oneViolation(validatePlan(problem, plan), ViolationKind::WrongActionCount, 0.0));
+}
+
+TEST_F(DynamicTypesTest, FirstOrderActionsAreRequiredOnlyWhenTheRequestSaysSo) {
+  Problem problem;
+  Plan plan;
+  build(firstOrderDrive(), problem, plan);
+  plan.result[1].actions.clear();
+  EXPECT_TRUE(validatePlan(problem, plan).valid()) << "a geometric plan";
+  ValidationOptions options;
+  options.requireActions = true;
+  const auto report = validatePlan(problem, plan, options);
+  ASSERT_TRUE(oneViolation(report, ViolationKind::MissingActions, 0.0));
+  EXPECT_NE(report.violations[0].message.find("requires actions"), std::string::npos);
+}
+
+TEST_F(DynamicTypesTest, RejectsVelocityStatesOutsideTheirBounds) {
+  // Second order: accelerating 2.2 s reaches v = 0.55 > 0.5; first out at state 21 (v = 0.525).
+  Scenario second{"unicycle_second_order_0", vec({2.0, 2.0, 0.3, 0.0, 0.0}),
+                  concat({repeat(0.25, 0.0, 22), repeat(-0.25, 0.0, 22)})};
+  // Double integrator: 1.1 s at ax = 1 reaches vx = 1.1 > 1; first out at state 11.
+  Scenario di{"double_integrator_0", vec({2.0, 2.0, 0.0, 0.0}),
+              concat({repeat(1.0, 0.0, 11), repeat(-1.0, 0.0, 11)})};
+  // Second order turning: w_dot = 0.25 for 2.4 s gives w = 0.6 > 0.5; first out at state 21.
+  Scenario turning{"unicycle_second_order_0", vec({2.0, 2.0, 0.3, 0.0, 0.0}),
+                   concat({repeat(0.0, 0.25, 24), repeat(0.0, -0.25, 24)})};
+  struct Case {
+    Scenario scenario;
+    std::size_t state;
+    const char* component;
+  };
+  for (const Case& c : {Case{second, 21, "v"}, Case{di, 11, "vx"}, Case{turning, 21, "w"}}) {
+    Problem problem;
+    Plan plan;
+    build(c.scenario, problem, plan);
+    const auto report = validatePlan(problem, plan);
+    // One violation for the whole run of states out of bounds.
+    ASSERT_TRUE(oneViolation(report, ViolationKind::StateOutOfBounds, static_cast<double>(c.state) * kDt))
+        << c.scenario.type;
+    EXPECT_NE(report.violations[0].message.find(std::string(c.component) + " = "), std::string::npos)
+        << report.violations[0].message;
+  }
+}
+
+TEST_F(DynamicTypesTest, RejectsAPlanThatEndsWhileStillMoving) {
+  // Drop the last braking steps: the robot would have to stop at once to stay at its last state.
+  struct Case {
+    Scenario scenario;
+    std::size_t drop;
+    const char* moving;
+  };
+  for (const Case& c :
+       {Case{secondOrderDrive(), 4, "v = 0.1"}, Case{doubleIntegratorDrive(), 3, "vx = 0.3"}}) {
+    Scenario scenario = c.scenario;
+    scenario.actions.resize(scenario.actions.size() - c.drop);
+    Problem problem;
+    Plan plan;
+    build(scenario, problem, plan);
+    const auto report = validatePlan(problem, plan);
+    ASSERT_TRUE(oneViolation(report, ViolationKind::FinalVelocityNonZero,
+                             static_cast<double>(scenario.actions.size()) * kDt))
+        << scenario.type;
+    EXPECT_NE(report.violations[0].message.find(c.moving), std::string::npos) << report.violations[0].message;
+  }
+  // Within the rest tolerance (1e-3) is at rest.
+  Scenario almost = secondOrderDrive();
+  almost.actions.back()[0] += 0.009;  // final v = 0.0009
+  Problem problem;
+  Plan plan;
+  build(almost, problem, plan);
+  EXPECT_TRUE(validatePlan(problem, plan).valid()) << describe(validatePlan(problem, plan));
+  // A first-order robot has no velocity state: it stops whenever its actions stop.
+  Scenario first = firstOrderDrive();
+  build(first, problem, plan);
+  EXPECT_TRUE(validatePlan(problem, plan).valid());
+}
+
+TEST_F(DynamicTypesTest, FinalYawIsFreeUnlessTheRequestGivesAYawTolerance) {
+  Problem problem;
+  Plan plan;
+  build(secondOrderDrive(), problem, plan);
+  const double finalYaw = plan.result[1].states.back()[2];
+  problem.robots[1].goal[2] = finalYaw + 0.3;
+  EXPECT_TRUE(validatePlan(problem, plan).valid());
+  ValidationOptions options;
+  options.yawTolerance = 0.2;
+  const auto report = validatePlan(problem, plan, options);
+  ASSERT_TRUE(oneViolation(report, ViolationKind::GoalYawMissed, 5.0));
+  EXPECT_NE(report.violations[0].message.find("0.3000 rad from its goal yaw"), std::string::npos)
+      << report.violations[0].message;
+  options.yawTolerance = 0.31;
+  EXPECT_TRUE(validatePlan(problem, plan, options).valid());
+  // Modulo 2 pi.
+  problem.robots[1].goal[2] = finalYaw + 2.0 * kPi - 0.1;
+  options.yawTolerance = 0.2;
+  EXPECT_TRUE(validatePlan(problem, plan, options).valid());
+}
+
+TEST_F(DynamicTypesTest, KinodynamicStepsAreBoundByTheDynamicsNotByTheGeometricStepRule) {
+  // Cruising at v = 0.5 m/s (a step of exactly v_max * dt = 0.05 m), the states from 2.6 s on are
+  // moved 0.9 mm further along the heading: within the dynamics tolerance (1e-3), but the step
+  // from 2.5 s is then longer than v_max * dt. For a kinodynamic-only type the dynamics decide.
+  Problem problem;
+  Plan plan;
+  build(secondOrderDrive(), problem, plan);
+  auto& states = plan.result[1].states;
+  const double yaw = states[25][2];
+  ASSERT_NEAR(states[25][3], 0.5, 1e-12);
+  for (std::size_t k = 26; k < states.size(); ++k) {
+    states[k][0] += 0.0009 * std::cos(yaw);
+    states[k][1] += 0.0009 * std::sin(yaw);
+  }
+  problem.robots[1].goal = states.back();
+  ASSERT_GT((states[26].head<2>() - states[25].head<2>()).norm(), 0.05 + 1e-4);
+  const auto report = validatePlan(problem, plan);
+  EXPECT_TRUE(report.valid()) << describe(report);
+}
+
+TEST_F(DynamicTypesTest, TypesWithoutAPropagatorAreUnsupported) {
+  const RobotType* car = typeNamed("car_first_order_0");
+  const Trajectory t = parkedAt(car, 5.0, 5.0);
+  const auto report = validatePlan(problemWith({robotOf(car, t)}), solvedPlan({t}));
+  ASSERT_TRUE(onlyKind(report, ViolationKind::UnsupportedType));
+  EXPECT_NE(report.violations[0].message.find("car_first_order_0"), std::string::npos);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Box footprints (unicycle_second_order_0): oriented boxes, continuous in time
+
+const double kHalfDiagonal = 0.5 * std::hypot(0.5, 0.25);  // the box's bounding radius
+const double kCornerAngle = std::atan2(0.125, 0.25);       // body angle of the corner (0.25, 0.125)
+
+/// A second-order unicycle at (x, y) turning in place with dt = 1 s: yaw goes yaw0 -> yaw0 + 0.5
+/// -> yaw0 + 0.75 while w goes 0.5 -> 0.25 -> 0 (w_dot = -0.25). Halfway through the first step
+/// (t = 0.5 s, yaw0 + 0.25) its corner (0.25, 0.125) points along yaw0 + 0.25 + kCornerAngle.
+Trajectory turnInPlace(double x, double y, double yaw0) {
+  return handIntegrate("unicycle_second_order_0", vec({x, y, yaw0, 0.0, 0.5}), repeat(0.0, -0.25, 2), 1.0);
+}
+
+/// A second-order unicycle driving +x at 0.5 m/s along y = `y` from x = 1: 2 s accelerating, `cruise`
+/// steps, 2 s braking (dt = 0.1).
+Trajectory driveAlongX(double y, int cruise) {
+  return handIntegrate("unicycle_second_order_0", vec({1.0, y, 0.0, 0.0, 0.0}),
+                       concat({repeat(0.25, 0.0, 20), repeat(0.0, 0.0, cruise), repeat(-0.25, 0.0, 20)}));
+}
+
+/// The signed distance between two box footprints at plan time t (states linear in between, yaw
+/// by the shortest difference), for dense-sampling references.
+geometry::OrientedBox boxAt(const Trajectory& t, double time, double dt) {
+  const double k = time / dt;
+  const double last = static_cast<double>(t.states.size() - 1);
+  if (k >= last) {
+    const VectorXd& s = t.states.back();
+    return orientedBox(s[0], s[1], s[2], 0.5, 0.25);
+  }
+  const auto i = static_cast<std::size_t>(std::floor(k));
+  const double f = k - static_cast<double>(i);
+  const VectorXd& a = t.states[i];
+  const VectorXd& b = t.states[i + 1];
+  const double yaw = a[2] + f * std::remainder(b[2] - a[2], 2.0 * kPi);
+  return orientedBox((1 - f) * a[0] + f * b[0], (1 - f) * a[1] + f * b[1], yaw, 0.5, 0.25);
+}
+
+class BoxFootprintTest : public ValidatorTest {
+ protected:
+  void SetUp() override {
+    ValidatorTest::SetUp();
+    box_ = typeNamed("unicycle_second_order_0");
+    ASSERT_NE(box_, nullptr);
+    ASSERT_NEAR(box_->footprint.boundingRadius(), kHalfDiagonal, 1e-15);
+  }
+
+  /// Plan with dt; robots are box robots, with starts and goals from their trajectories.
+  Plan planOf(std::vector<Trajectory> trajectories, double dt) const {
+    Plan plan = solvedPlan(std::move(trajectories));
+    plan.dt = dt;
+    return plan;
+  }
+
+  std::vector<Robot> robotsOf(const std::vector<Trajectory>& trajectories) const {
+    std::vector<Robot> robots;
+    for (const Trajectory& t : trajectories) robots.push_back(robotOf(box_, t));
+    return robots;
+  }
+
+  /// A parked box robot whose long side faces the direction `angle` from (cx, cy), that side at
+  /// distance `d` from (cx, cy).
+  Trajectory parkedFacing(double cx, double cy, double angle, double d) const {
+    const Vector2d u(std::cos(angle), std::sin(angle));
+    const Vector2d centre = Vector2d(cx, cy) + (d + 0.125) * u;
+    return parkedAt(box_, centre.x(), centre.y(), angle + kPi / 2);
+  }
+
+  const RobotType* box_ = nullptr;
+};
+
+TEST_F(BoxFootprintTest, AcceptsBoxesWhoseBoundingDisksOverlapButBoxesDoNot) {
+  // Side by side 0.3 m apart (centres): bounding disks (r = 0.28) overlap, the boxes are 0.05 m
+  // apart; robot 0 drives past robot 1 parked beside its lane.
+  const Trajectory mover = driveAlongX(5.0, 20);
+  const Trajectory parked = parkedAt(box_, 2.5, 5.3);
+  ASSERT_LT(0.3, 2.0 * kHalfDiagonal);
+  const auto report = validatePlan(problemWith(robotsOf({mover, parked})), planOf({mover, parked}, kDt));
+  EXPECT_TRUE(report.valid()) << describe(report);
+  // Nose to tail, 0.55 m apart: the boxes' ends are 0.05 m apart, their disks overlap.
+  const Trajectory a = parkedAt(box_, 5.0, 2.0);
+  const Trajectory b = parkedAt(box_, 5.55, 2.0);
+  EXPECT_TRUE(validatePlan(problemWith(robotsOf({a, b})), planOf({a, b}, kDt)).valid());
+  // ... and overlapping at 0.45 m.
+  const Trajectory c = parkedAt(box_, 5.45, 2.0);
+  const auto bad = validatePlan(problemWith(robotsOf({a, c})), planOf({a, c}, kDt));
+  ASSERT_TRUE(onlyKind(bad, ViolationKind::RobotCollision));
+  EXPECT_NE(bad.violations[0].message.find("overlap by 0.0500 m"), std::string::npos) << describe(bad);
+}
+
+TEST_F(BoxFootprintTest, OneCentimetreClearancePassesAndAnyOverlapFails) {
+  // Robot 0 drives along y = 5; robot 1 is parked with its long side 0.25 / 2 + clearance from
+  // the lane's edge (y = 5.125).
+  const Trajectory mover = driveAlongX(5.0, 20);
+  for (double clearance : {0.01, 0.002}) {
+    const Trajectory parked = parkedAt(box_, 2.5, 5.25 + clearance);
+    const auto report = validatePlan(problemWith(robotsOf({mover, parked})), planOf({mover, parked}, kDt));
+    EXPECT_TRUE(report.valid()) << "clearance " << clearance << "\n" << describe(report);
+  }
+  for (double overlap : {0.01, 1e-4}) {
+    const Trajectory parked = parkedAt(box_, 2.5, 5.25 - overlap);
+    const auto report = validatePlan(problemWith(robotsOf({mover, parked})), planOf({mover, parked}, kDt));
+    ASSERT_TRUE(onlyKind(report, ViolationKind::RobotCollision)) << "overlap " << overlap;
+    EXPECT_EQ(report.violations.size(), 1u) << describe(report);
+    EXPECT_EQ(report.violations[0].robot, 0);
+    EXPECT_EQ(report.violations[0].otherRobot, 1);
+  }
+}
+
+TEST_F(BoxFootprintTest, RejectsBoxesThatTouchOnlyWhileRotatingMidStep) {
+  // Robot 0 turns in place at (5, 5); robot 1 is parked with its long side across the direction
+  // robot 0's corner points at t = 0.5 s, 1 mm inside the corner's circle. At the samples
+  // (t = 0, 1, 2 s) the corner is 0.25 rad away from that direction and the boxes are clear by
+  // more than 7 mm; in between the corner sweeps 1 mm into robot 1.
+  const double yaw0 = 0.1;
+  const double angle = yaw0 + 0.25 + kCornerAngle;
+  const Trajectory turner = turnInPlace(5.0, 5.0, yaw0);
+  const Trajectory parked = parkedFacing(5.0, 5.0, angle, kHalfDiagonal - 0.001);
+  const auto other = boxAt(parked, 0.0, 1.0);
+  for (double t : {0.0, 1.0, 2.0}) {
+    ASSERT_GT(geometry::boxSignedDistance(boxAt(turner, t, 1.0), other), 0.007) << "t = " << t;
+  }
+  ASSERT_LT(geometry::boxSignedDistance(boxAt(turner, 0.5, 1.0), other), -0.0009);
+  // The first instant of contact, from the corner's angle: cos(0.25 - 0.5 t) = 1 - 0.001 / r.
+  const double firstContact = (0.25 - std::acos(1.0 - 0.001 / kHalfDiagonal)) / 0.5;
+
+  const auto report = validatePlan(problemWith(robotsOf({turner, parked})), planOf({turner, parked}, 1.0));
+  ASSERT_TRUE(onlyKind(report, ViolationKind::RobotCollision)) << describe(report);
+  ASSERT_EQ(report.violations.size(), 1u) << describe(report);
+  const Violation& v = report.violations[0];
+  EXPECT_EQ(v.robot, 0);
+  EXPECT_EQ(v.otherRobot, 1);
+  // Reported at the first sub-sample that really overlaps: within one sub-step (the turn moves
+  // the corner 0.14 m in the step, sub-steps move it at most 2 mm, i.e. 1/70 s) after the
+  // first contact.
+  EXPECT_GE(v.time, firstContact);
+  EXPECT_LE(v.time, firstContact + 1.0 / 70.0 + 1e-9);
+  EXPECT_NEAR(v.position.x(), 5.0, 1e-12);
+  EXPECT_NE(v.message.find("overlap by"), std::string::npos) << v.message;
+
+  // The same with the side 1 cm outside the corner's circle passes.
+  const Trajectory clear = parkedFacing(5.0, 5.0, angle, kHalfDiagonal + 0.01);
+  const auto ok = validatePlan(problemWith(robotsOf({turner, clear})), planOf({turner, clear}, 1.0));
+  EXPECT_TRUE(ok.valid()) << describe(ok);
+}
+
+TEST_F(BoxFootprintTest, RejectsABoxGrazingAnObstacleCornerWhileRotating) {
+  // Robot 0 turns in place at (5, 5); the obstacle's lower-left corner lies 2 mm inside the circle
+  // of robot 0's corner, in the direction that corner points at t = 0.5 s (45 degrees). The box
+  // clears the obstacle at every sample and cuts across its corner in between.
+  const double angle = kPi / 4;
+  const double yaw0 = angle - 0.25 - kCornerAngle;
+  const Trajectory turner = turnInPlace(5.0, 5.0, yaw0);
+  const Vector2d corner =
+      Vector2d(5.0, 5.0) + (kHalfDiagonal - 0.002) * Vector2d(std::cos(angle), std::sin(angle));
+  const Box obstacle = makeBox(corner.x() + 1.0, corner.y() + 1.0, 2.0, 2.0);
+  const auto obstacleBox = geometry::OrientedBox::fromAxisAligned(obstacle);
+  for (double t : {0.0, 1.0, 2.0}) {
+    ASSERT_GT(geometry::boxSignedDistance(boxAt(turner, t, 1.0), obstacleBox), 0.01) << "t = " << t;
+  }
+  // Dense reference for the contact interval.
+  std::optional<double> firstContact;
+  for (int i = 0; i <= 100000 && !firstContact; ++i) {
+    const double t = i * 1e-5;
+    if (geometry::boxSignedDistance(boxAt(turner, t, 1.0), obstacleBox) < 0.0) firstContact = t;
+  }
+  ASSERT_TRUE(firstContact.has_value());
+  ASSERT_GT(*firstContact, 0.4);
+
+  const auto report = validatePlan(problemWith(robotsOf({turner}), {obstacle}), planOf({turner}, 1.0));
+  ASSERT_TRUE(onlyKind(report, ViolationKind::ObstacleCollision)) << describe(report);
+  ASSERT_EQ(report.violations.size(), 1u);
+  EXPECT_EQ(report.violations[0].robot, 0);
+  // The overlap lasts less than a sub-step here, so it may be reported at the episode's first
+  // sub-sample (within the margin), never after the contact ends.
+  EXPECT_GE(report.violations[0].time, *firstContact - 0.1);
+  EXPECT_LE(report.violations[0].time, *firstContact + 1.0 / 70.0);
+
+  // 1 cm outside the corner's circle: clear.
+  const Vector2d far =
+      Vector2d(5.0, 5.0) + (kHalfDiagonal + 0.01) * Vector2d(std::cos(angle), std::sin(angle));
+  const Box clear = makeBox(far.x() + 1.0, far.y() + 1.0, 2.0, 2.0);
+  const auto ok = validatePlan(problemWith(robotsOf({turner}), {clear}), planOf({turner}, 1.0));
+  EXPECT_TRUE(ok.valid()) << describe(ok);
+}
+
+TEST_F(BoxFootprintTest, BoxAlongAWallOneCentimetreAwayPassesAndTouchingItFails) {
+  // Driving +x along y = 5 below the obstacle [2, 4] x [5.135, 6]: 1 cm between the box's top
+  // side (y = 5.125) and the wall.
+  const Trajectory mover = driveAlongX(5.0, 20);
+  const auto ok =
+      validatePlan(problemWith(robotsOf({mover}), {makeBox(3.0, 5.5675, 2.0, 0.865)}), planOf({mover}, kDt));
+  EXPECT_TRUE(ok.valid()) << describe(ok);
+  // Wall at y = 5.12: 5 mm overlap, first when the box's front (x + 0.25) reaches x = 2.
+  const auto bad =
+      validatePlan(problemWith(robotsOf({mover}), {makeBox(3.0, 5.56, 2.0, 0.88)}), planOf({mover}, kDt));
+  ASSERT_TRUE(onlyKind(bad, ViolationKind::ObstacleCollision)) << describe(bad);
+  ASSERT_EQ(bad.violations.size(), 1u);
+  EXPECT_NEAR(bad.violations[0].position.x() + 0.25, 2.0, 0.002);
+  EXPECT_NE(bad.violations[0].message.find("touches obstacle 0"), std::string::npos) << describe(bad);
+}
+
+TEST_F(BoxFootprintTest, MixedBoxAndDiskPairs) {
+  // A double integrator (disk r = 0.1) parked beside the box's lane: 1 cm clear, then 1 cm inside.
+  const RobotType* disk = typeNamed("double_integrator_0");
+  const Trajectory mover = driveAlongX(5.0, 20);
+  for (double offset : {0.01, -0.01}) {
+    const Trajectory parked = parkedAt(disk, 2.5, 5.125 + 0.1 + offset);
+    const std::vector<Robot> robots = {robotOf(box_, mover), robotOf(disk, parked)};
+    const auto report = validatePlan(problemWith(robots), planOf({mover, parked}, kDt));
+    if (offset > 0) {
+      EXPECT_TRUE(report.valid()) << describe(report);
+    } else {
+      ASSERT_TRUE(onlyKind(report, ViolationKind::RobotCollision)) << describe(report);
+      EXPECT_EQ(report.violations[0].robot, 0);
+      EXPECT_EQ(report.violations[0].otherRobot, 1);
+    }
+  }
+}
+
+/// Random second-order plans that stay in bounds and end at rest, dt = 0.5 s so that a step
+/// turns up to 0.25 rad.
+Trajectory randomSecondOrder(std::mt19937& rng, const Vector2d& start, int steps, double dt) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const RobotType* type = typeNamed("unicycle_second_order_0");
+  Trajectory t;
+  t.states.push_back(vec({start.x(), start.y(), 2.0 * kPi * unit(rng), 0.0, 0.0}));
+  auto push = [&](double a, double wdot) {
+    const VectorXd& s = t.states.back();
+    // Keep v and w in their bounds.
+    a = std::clamp(a, (type->stateLower[3] - s[3]) / dt, (type->stateUpper[3] - s[3]) / dt);
+    wdot = std::clamp(wdot, (type->stateLower[4] - s[4]) / dt, (type->stateUpper[4] - s[4]) / dt);
+    const VectorXd u = vec({a, wdot});
+    t.states.push_back(handStep("unicycle_second_order_0", s, u, dt));
+    t.actions.push_back(u);
+  };
+  for (int k = 0; k < steps; ++k) push(-0.25 + 0.5 * unit(rng), -0.25 + 0.5 * unit(rng));
+  // Brake to rest: the last braking step lands exactly on zero.
+  while (std::abs(t.states.back()[3]) > 1e-12 || std::abs(t.states.back()[4]) > 1e-12) {
+    const VectorXd& s = t.states.back();
+    push(std::clamp(-s[3] / dt, -0.25, 0.25), std::clamp(-s[4] / dt, -0.25, 0.25));
+  }
+  return t;
+}
+
+TEST_F(BoxFootprintTest, BoxPairVerdictAgreesWithDenseSampling) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double dt = 0.5;
+  const int perStep = 1000;
+  int collisions = 0;
+  int clear = 0;
+  for (int trial = 0; trial < 120; ++trial) {
+    const Trajectory a = randomSecondOrder(rng, Vector2d(5.0, 5.0), 6, dt);
+    const Trajectory b =
+        randomSecondOrder(rng, Vector2d(5.4 + 0.5 * unit(rng), 4.8 + 0.4 * unit(rng)), 2 + trial % 6, dt);
+    const Plan plan = planOf({a, b}, dt);
+    const auto report = validatePlan(problemWith(robotsOf({a, b})), plan);
+    ASSERT_TRUE(report.valid() || onlyKind(report, ViolationKind::RobotCollision)) << describe(report);
+
+    const double horizon = static_cast<double>(std::max(a.states.size(), b.states.size()) - 1) * dt;
+    const int samples = static_cast<int>(std::lround(horizon / dt)) * perStep;
+    double sampledMin = std::numeric_limits<double>::infinity();
+    for (int i = 0; i <= samples; ++i) {
+      const double t = horizon * i / samples;
+      sampledMin = std::min(sampledMin, geometry::boxSignedDistance(boxAt(a, t, dt), boxAt(b, t, dt)));
+    }
+    // Each box point moves at most 0.25 + 0.28 * 0.25 m per step; the sampled minimum is at most
+    // that times 2 / (2 perStep) above the true one. The validator's margin is at most 1 mm.
+    const double samplingError = 2.0 * (0.25 + kHalfDiagonal * 0.25) / (2.0 * perStep);
+    if (sampledMin < -1e-9) {
+      ++collisions;
+      EXPECT_FALSE(report.valid()) << "trial " << trial << ": sampled overlap " << -sampledMin;
+    } else if (sampledMin > 1e-3 + samplingError) {
+      ++clear;
+      EXPECT_TRUE(report.valid()) << "trial " << trial << ": sampled clearance " << sampledMin << "\n"
+                                  << describe(report);
+    }
+  }
+  EXPECT_GT(collisions, 15);
+  EXPECT_GT(clear, 15);
+}
+
+TEST_F(BoxFootprintTest, BoxObstacleVerdictAgreesWithDenseSampling) {
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double dt = 0.5;
+  const int perStep = 1000;
+  const Box obstacle = makeBox(5.9, 5.9, 1.0, 1.0);  // corner (5.4, 5.4) near the starts
+  const auto obstacleBox = geometry::OrientedBox::fromAxisAligned(obstacle);
+  int collisions = 0;
+  int clear = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    // Starts 0.22-0.42 m from the corner, on the free side.
+    const double bearing = kPi + 0.5 * kPi * unit(rng);
+    const Vector2d start =
+        Vector2d(5.4, 5.4) + (0.22 + 0.2 * unit(rng)) * Vector2d(std::cos(bearing), std::sin(bearing));
+    const Trajectory a = randomSecondOrder(rng, start, 2 + trial % 5, dt);
+    const auto report = validatePlan(problemWith(robotsOf({a}), {obstacle}), planOf({a}, dt));
+    ASSERT_TRUE(report.valid() || onlyKind(report, ViolationKind::ObstacleCollision)) << describe(report);
+    const double horizon = static_cast<double>(a.states.size() - 1) * dt;
+    const int samples = static_cast<int>(std::lround(horizon / dt)) * perStep;
+    double sampledMin = std::numeric_limits<double>::infinity();
+    for (int i = 0; i <= samples; ++i) {
+      sampledMin =
+          std::min(sampledMin, geometry::boxSignedDistance(boxAt(a, horizon * i / samples, dt), obstacleBox));
+    }
+    const double samplingError = (0.25 + kHalfDiagonal * 0.25) / (2.0 * perStep);
+    if (sampledMin < -1e-9) {
+      ++collisions;
+      EXPECT_FALSE(report.valid()) << "trial " << trial << ": sampled overlap " << -sampledMin;
+    } else if (sampledMin > 1e-3 + samplingError) {
+      ++clear;
+      EXPECT_TRUE(report.valid()) << "trial " << trial << ": sampled clearance " << sampledMin << "\n"
+                                  << describe(report);
+    }
+  }
+  EXPECT_GT(collisions, 15);
+  EXPECT_GT(clear, 15);
+}
+
+// ---------------------------------------------------------------------------------------------
 // Scale
 
 TEST_F(ValidatorTest, ValidatesThirtyTwoRobotsWithTwoThousandSteps) {
@@ -787,6 +1511,43 @@ TEST_F(ValidatorTest, ValidatesThirtyTwoRobotsWithTwoThousandSteps) {
   ASSERT_TRUE(onlyKind(bad, ViolationKind::RobotCollision)) << describe(bad);
   EXPECT_EQ(bad.violations[0].robot, 7);
   EXPECT_EQ(bad.violations[0].otherRobot, 8);
+}
+
+TEST_F(ValidatorTest, ValidatesThirtyTwoBoxRobotsWithTwoThousandSteps) {
+  // 32 second-order unicycles in a column 0.4 m apart, all driving +x the same way: the bounding
+  // disks of neighbours overlap (0.4 < 0.56) for the whole plan, the boxes stay 0.15 m apart.
+  const RobotType* box = typeNamed("unicycle_second_order_0");
+  auto drive = [&](double y, bool laneChange) {
+    std::vector<VectorXd> actions =
+        concat({repeat(0.25, 0.0, 20), repeat(0.0, 0.0, 1960), repeat(-0.25, 0.0, 20)});
+    if (laneChange) {
+      // At 100 s turn to yaw 0.04 rad and drift up 0.02 m/s for 20 s, into the next lane.
+      for (std::size_t k = 0; k < 8; ++k) {
+        actions[1000 + k][1] = k < 4 ? 0.25 : -0.25;
+        actions[1200 + k][1] = k < 4 ? -0.25 : 0.25;
+      }
+    }
+    return handIntegrate("unicycle_second_order_0", vec({1.0, y, 0.0, 0.0, 0.0}), actions);
+  };
+  std::vector<Trajectory> trajectories;
+  for (int i = 0; i < 32; ++i) trajectories.push_back(drive(1.0 + 0.4 * i, false));
+  auto problemFor = [&](const std::vector<Trajectory>& ts) {
+    std::vector<Robot> robots;
+    for (const Trajectory& t : ts) robots.push_back(robotOf(box, t));
+    Problem problem = problemWith(robots);
+    problem.workspace.max = Vector2d(110.0, 20.0);
+    return problem;
+  };
+  const auto report = validatePlan(problemFor(trajectories), solvedPlan(trajectories));
+  EXPECT_TRUE(report.valid()) << describe(report);
+
+  trajectories[7] = drive(1.0 + 0.4 * 7, true);
+  const auto bad = validatePlan(problemFor(trajectories), solvedPlan(trajectories));
+  ASSERT_TRUE(onlyKind(bad, ViolationKind::RobotCollision)) << describe(bad);
+  ASSERT_EQ(bad.violations.size(), 1u) << describe(bad);
+  EXPECT_EQ(bad.violations[0].robot, 7);
+  EXPECT_EQ(bad.violations[0].otherRobot, 8);
+  EXPECT_GT(bad.violations[0].time, 100.0);
 }
 
 }  // namespace

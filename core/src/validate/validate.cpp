@@ -47,6 +47,14 @@ const char* toString(ViolationKind kind) {
       return "action_out_of_bounds";
     case ViolationKind::DynamicsMismatch:
       return "dynamics_mismatch";
+    case ViolationKind::MissingActions:
+      return "missing_actions";
+    case ViolationKind::StateOutOfBounds:
+      return "state_out_of_bounds";
+    case ViolationKind::FinalVelocityNonZero:
+      return "final_velocity_nonzero";
+    case ViolationKind::GoalYawMissed:
+      return "goal_yaw_missed";
   }
   return "unknown";
 }
@@ -55,9 +63,19 @@ namespace {
 
 constexpr double kTwoPi = 6.283185307179586476925286766559;
 
+/// Sub-steps per step of a box footprint's sweep are capped; a step that moves farther than
+/// kMaxSubSteps * sweepResolution (metres, relative) gets a proportionally larger margin.
+constexpr int kMaxSubSteps = 1 << 14;
+
 /// |a - b| for angles, modulo 2 pi (in [0, pi]).
 double angleDistance(double a, double b) {
   return std::abs(std::remainder(a - b, kTwoPi));
+}
+
+/// The shortest signed rotation from `from` to `to`, in [-pi, pi]: how the yaw of a box footprint
+/// turns over a step (FORMATS.md).
+double angleDelta(double from, double to) {
+  return std::remainder(to - from, kTwoPi);
 }
 
 std::string point(const Eigen::Vector2d& p) {
@@ -103,19 +121,150 @@ struct Bounds {
   }
 };
 
-/// A checked robot's positions, in time order, plus bounds for cheap rejection.
+/// A checked robot's footprint and poses, in time order, plus bounds for cheap rejection.
 struct Track {
   int robot = -1;
-  double radius = 0.0;
+  double radius = 0.0;  ///< bounding radius of the footprint (the disk's radius for disks)
+  bool box = false;     ///< box footprint: its yaw matters
+  double length = 0.0;  ///< box footprint only
+  double width = 0.0;
+  double maxTravel = 0.0;  ///< largest distance any body point moves in one step
   std::vector<Eigen::Vector2d> positions;
+  std::vector<double> yaws;    ///< box footprints only
   std::vector<Bounds> chunks;  ///< bounds of the positions of each chunk of intervals
   Bounds all;
 
   /// Position at sample k, resting at the last state afterwards.
   const Eigen::Vector2d& at(std::size_t k) const { return positions[std::min(k, positions.size() - 1)]; }
+  /// Yaw at sample k (box footprints), resting at the last state afterwards.
+  double yawAt(std::size_t k) const { return yaws[std::min(k, yaws.size() - 1)]; }
+  double yawOr0(std::size_t k) const { return box ? yawAt(k) : 0.0; }
   /// Number of straight intervals before the robot rests.
   std::size_t intervals() const { return positions.size() - 1; }
 };
+
+/// A track over one step, s in [0, 1] from sample k to k + 1: the centre moves on the straight
+/// segment, the yaw turns linearly by the shortest angular difference (FORMATS.md).
+struct StepMotion {
+  Eigen::Vector2d c0 = Eigen::Vector2d::Zero();
+  Eigen::Vector2d dc = Eigen::Vector2d::Zero();
+  double yaw0 = 0.0;
+  double dyaw = 0.0;
+
+  Eigen::Vector2d centre(double s) const { return c0 + s * dc; }
+  double yaw(double s) const { return yaw0 + s * dyaw; }
+};
+
+StepMotion stepOf(const Track& track, std::size_t k) {
+  StepMotion m;
+  m.c0 = track.at(k);
+  m.dc = track.at(k + 1) - m.c0;
+  if (track.box) {
+    m.yaw0 = track.yawAt(k);
+    m.dyaw = angleDelta(m.yaw0, track.yawAt(k + 1));
+  }
+  return m;
+}
+
+/// How far rotation moves a body point relative to the centre over the step: at most the
+/// bounding radius times the angle turned (an arc of that radius is at most that long).
+double rotationTravel(const Track& track, const StepMotion& m) {
+  return track.box ? track.radius * std::abs(m.dyaw) : 0.0;
+}
+
+/// The sub-samples of one step for a swept footprint test: `count` equal sub-steps over which
+/// the bodies move at most `travel / count` relative to each other. Every instant is within half a
+/// sub-step of a sub-sample, where the bodies are at most `margin` = travel / (2 count) from their
+/// pose at that instant; the signed distance between two convex bodies changes by no more than
+/// the distance their points move, so a contact at any instant shows at the nearest sub-sample
+/// as a signed distance below `margin`.
+struct SubSteps {
+  int count = 1;
+  double margin = 0.0;
+};
+
+SubSteps subStepsFor(double travel, double resolution) {
+  SubSteps g;
+  if (travel > 0.0) {
+    const double wanted = std::ceil(travel / std::max(resolution, 1e-12));
+    g.count = static_cast<int>(std::clamp(wanted, 1.0, static_cast<double>(kMaxSubSteps)));
+  }
+  g.margin = travel / (2.0 * g.count);
+  return g;
+}
+
+/// One flagged sub-sample of a swept footprint test.
+struct Contact {
+  double time = 0.0;
+  Eigen::Vector2d where = Eigen::Vector2d::Zero();  ///< centre of the (first) robot
+  Eigen::Vector2d other = Eigen::Vector2d::Zero();  ///< centre of the other robot, if any
+  double yaw = 0.0;                                 ///< yaw of the (first) robot's footprint
+  double distance = 0.0;                            ///< exact signed distance there
+  double margin = 0.0;                              ///< the sub-step margin it was tested with
+};
+
+/// A run of consecutive flagged sub-samples: one violation, at its first sub-sample where the
+/// footprints really overlap if there is one, else (a contact within the margin cannot be ruled
+/// out) at its first sub-sample.
+struct Episode {
+  bool open = false;
+  bool reported = false;
+  Contact first;
+};
+
+/// The s in [0, 1] where two points moving linearly (relative position d0 + s dv) are closer than
+/// `reach` (one interval, the distance being convex in s); nullopt if never.
+std::optional<std::pair<double, double>> closerThan(const Eigen::Vector2d& d0, const Eigen::Vector2d& dv,
+                                                    double reach) {
+  const double a = dv.squaredNorm();
+  const double b = d0.dot(dv);
+  const double c = d0.squaredNorm() - reach * reach;
+  if (a == 0.0) {
+    if (c < 0.0) return std::make_pair(0.0, 1.0);
+    return std::nullopt;
+  }
+  const double disc = b * b - a * c;
+  if (disc < 0.0) return std::nullopt;
+  const double root = std::sqrt(disc);
+  const double lo = (-b - root) / a;
+  const double hi = (-b + root) / a;
+  if (hi < 0.0 || lo > 1.0) return std::nullopt;
+  return std::make_pair(std::max(0.0, lo), std::min(1.0, hi));
+}
+
+geometry::OrientedBox footprintBox(const Track& track, const Eigen::Vector2d& centre, double yaw) {
+  return geometry::OrientedBox::fromPose(centre, yaw, track.length, track.width);
+}
+
+/// Signed distance between the footprints of `a` (at centre pa, yaw ya) and `b`: exact whenever
+/// it is below `needed`, otherwise some value at least `needed` (a cheaper lower bound).
+double footprintDistance(const Track& a, const Eigen::Vector2d& pa, double ya, const Track& b,
+                         const Eigen::Vector2d& pb, double yb, double needed) {
+  const double centres = (pa - pb).norm();
+  const double bound = centres - a.radius - b.radius;  // bounding disks
+  if (bound >= needed || (!a.box && !b.box)) return bound;
+  if (a.box && b.box) {
+    const geometry::OrientedBox boxA = footprintBox(a, pa, ya);
+    const geometry::OrientedBox boxB = footprintBox(b, pb, yb);
+    const double separation = geometry::boxSeparationBound(boxA, boxB);
+    if (separation >= needed) return separation;
+    return geometry::boxSignedDistance(boxA, boxB);
+  }
+  if (a.box) return geometry::pointBoxSignedDistance(pb, footprintBox(a, pa, ya)) - b.radius;
+  return geometry::pointBoxSignedDistance(pa, footprintBox(b, pb, yb)) - a.radius;
+}
+
+/// Signed distance between a box footprint at (centre, yaw) and an obstacle, exact whenever it is
+/// below `needed`, otherwise some value at least `needed`.
+double boxObstacleDistance(const Track& track, const Eigen::Vector2d& centre, double yaw, const Box& obstacle,
+                           const geometry::OrientedBox& obstacleBox, double needed) {
+  const double bound = geometry::pointBoxDistance(centre, obstacle) - track.radius;
+  if (bound >= needed) return bound;
+  const geometry::OrientedBox body = footprintBox(track, centre, yaw);
+  const double separation = geometry::boxSeparationBound(body, obstacleBox);
+  if (separation >= needed) return separation;
+  return geometry::boxSignedDistance(body, obstacleBox);
+}
 
 /// Intervals per chunk in the robot-robot sweep: pairs whose chunk bounds are farther apart than
 /// the sum of radii skip the whole chunk.
@@ -132,6 +281,10 @@ class Validator {
   ValidationReport run() {
     checkPlanHeader();
     if (full() || plan_.result.size() != problem_.robots.size()) return std::move(report_);
+    obstacleBoxes_.reserve(problem_.workspace.obstacles.size());
+    for (const Box& box : problem_.workspace.obstacles) {
+      obstacleBoxes_.push_back(geometry::OrientedBox::fromAxisAligned(box));
+    }
 
     std::vector<Track> tracks;
     for (std::size_t i = 0; i < problem_.robots.size() && !full(); ++i) {
@@ -139,14 +292,24 @@ class Validator {
       const Robot& spec = problem_.robots[i];
       const Trajectory& trajectory = plan_.result[i];
       if (!checkStructure(robot, spec, trajectory)) continue;
+      const RobotType& type = *spec.type;
       checkStart(robot, spec, trajectory);
       checkGoal(robot, spec, trajectory);
+      checkGoalYaw(robot, spec, trajectory);
+      checkStateBounds(robot, type, trajectory);
+      checkRest(robot, type, trajectory);
       if (!dtOk_) continue;
-      checkSteps(robot, *spec.type, trajectory);
+      // Kinodynamic-only types: the dynamics rules below bound every step instead.
+      if (!type.kinodynamicOnly()) checkSteps(robot, type, trajectory);
       checkWorkspace(robot, trajectory);
-      checkObstacles(robot, spec.radius(), trajectory);
-      if (!trajectory.actions.empty()) checkDynamics(robot, *spec.type, trajectory);
-      tracks.push_back(makeTrack(robot, spec.radius(), trajectory));
+      Track track = makeTrack(robot, type, trajectory);
+      if (track.box) {
+        checkBoxObstacles(track);
+      } else {
+        checkObstacles(robot, track.radius, trajectory);
+      }
+      checkActions(robot, type, trajectory);
+      tracks.push_back(std::move(track));
     }
     if (dtOk_) checkRobotPairs(tracks);
     return std::move(report_);
@@ -196,9 +359,14 @@ class Validator {
           fmt::format("robot {} has no robot type; the validator cannot check it", robot));
       return false;
     }
-    if (!type->geometricSupported || type->footprint.shape != FootprintShape::Disk || type->stateDim < 2) {
+    // Geometric types are disks moving at v_max; every type with a propagator can be checked
+    // against its dynamics. A box footprint needs a yaw.
+    const bool footprintOk = type->footprint.shape == FootprintShape::Disk ||
+                             (type->yawIndex >= 2 && type->yawIndex < type->stateDim);
+    if (!(type->geometricSupported || type->hasDynamics()) || !footprintOk || type->stateDim < 2) {
       add(ViolationKind::UnsupportedType, robot, -1, 0.0, Eigen::Vector2d::Zero(),
-          fmt::format("robot {} has type '{}', which the validator cannot check yet", robot, type->name));
+          fmt::format("robot {} has type '{}', which the validator cannot check yet (no dynamics)", robot,
+                      type->name));
       return false;
     }
     if (trajectory.states.empty()) {
@@ -266,6 +434,83 @@ class Validator {
           fmt::format("robot {} ends at {}, position {}, {:.3f} m from its goal {} (tolerance {} m)", robot,
                       seconds(t), point(last), miss, point(spec.goalPosition()), options_.goalTolerance));
     }
+  }
+
+  /// Only with a yaw tolerance (ValidationOptions::yawTolerance >= 0) and a type with a yaw.
+  void checkGoalYaw(int robot, const Robot& spec, const Trajectory& trajectory) {
+    const RobotType& type = *spec.type;
+    const Eigen::Index yaw = type.yawIndex;
+    if (options_.yawTolerance < 0.0 || yaw < 0 || spec.goal.size() <= yaw) return;
+    const Eigen::VectorXd& last = trajectory.states.back();
+    const double miss = angleDistance(last[yaw], spec.goal[yaw]);
+    if (!(miss <= options_.yawTolerance + options_.epsilon)) {
+      const double t = timeOf(trajectory.states.size() - 1);
+      const Eigen::Vector2d where = last.head<2>();
+      add(ViolationKind::GoalYawMissed, robot, -1, t, where,
+          fmt::format("robot {} ends at {}, position {}, with yaw {:.4f} rad, {:.4f} rad from its goal yaw "
+                      "{:.4f} rad (yaw tolerance {} rad)",
+                      robot, seconds(t), point(where), last[yaw], miss, spec.goal[yaw],
+                      options_.yawTolerance));
+    }
+  }
+
+  /// Every state component within [stateLower, stateUpper]; one violation per run of
+  /// consecutive states out of bounds, at its first state.
+  void checkStateBounds(int robot, const RobotType& type, const Trajectory& trajectory) {
+    const std::size_t dim = std::min(type.stateLower.size(), type.stateUpper.size());
+    bool bounded = false;
+    for (std::size_t c = 0; c < dim; ++c) {
+      bounded = bounded || std::isfinite(type.stateLower[c]) || std::isfinite(type.stateUpper[c]);
+    }
+    if (!bounded) return;
+    const auto& states = trajectory.states;
+    bool previousOut = false;
+    for (std::size_t k = 0; k < states.size() && !full(); ++k) {
+      const Eigen::VectorXd& state = states[k];
+      bool out = false;
+      for (std::size_t c = 0; c < dim && c < static_cast<std::size_t>(state.size()); ++c) {
+        const double lo = type.stateLower[c];
+        const double hi = type.stateUpper[c];
+        const double value = state[static_cast<Eigen::Index>(c)];
+        const double slack = options_.epsilon;
+        if (value >= lo - slack * std::max(1.0, std::abs(lo)) &&
+            value <= hi + slack * std::max(1.0, std::abs(hi)))
+          continue;
+        out = true;
+        if (!previousOut) {
+          const double t = timeOf(k);
+          const Eigen::Vector2d where = state.head<2>();
+          add(ViolationKind::StateOutOfBounds, robot, -1, t, where,
+              fmt::format("robot {} state {} at {}, position {}: {} = {:.6g} is outside [{}, {}]", robot, k,
+                          seconds(t), point(where), componentName(type, static_cast<Eigen::Index>(c)), value,
+                          lo, hi));
+        }
+        break;
+      }
+      previousOut = out;
+    }
+  }
+
+  /// After its last state a robot stays there for ever: a type with velocity states must have
+  /// come to rest (every velocity component within restTolerance of zero).
+  void checkRest(int robot, const RobotType& type, const Trajectory& trajectory) {
+    if (type.velocityIndices.empty()) return;
+    const Eigen::VectorXd& last = trajectory.states.back();
+    std::string moving;
+    for (int index : type.velocityIndices) {
+      if (index < 0 || index >= last.size()) continue;
+      if (std::abs(last[index]) <= options_.restTolerance) continue;
+      if (!moving.empty()) moving += ", ";
+      moving += fmt::format("{} = {:.6g}", componentName(type, index), last[index]);
+    }
+    if (moving.empty()) return;
+    const double t = timeOf(trajectory.states.size() - 1);
+    const Eigen::Vector2d where = last.head<2>();
+    add(ViolationKind::FinalVelocityNonZero, robot, -1, t, where,
+        fmt::format(
+            "robot {} ends at {}, position {}, still moving: {} (every velocity component of its last "
+            "state must be within {} of 0, it rests there for ever)",
+            robot, seconds(t), point(where), moving, options_.restTolerance));
   }
 
   void checkSteps(int robot, const RobotType& type, const Trajectory& trajectory) {
@@ -390,6 +635,116 @@ class Validator {
     }
   }
 
+  void reportBoxObstacle(const Track& track, std::size_t obstacle, const Contact& c) {
+    if (c.distance < -options_.epsilon) {
+      add(ViolationKind::ObstacleCollision, track.robot, -1, c.time, c.where,
+          fmt::format("robot {} touches obstacle {} at {}, position {} (box footprint at yaw {:.4f} rad "
+                      "overlaps it by {:.4f} m)",
+                      track.robot, obstacle, seconds(c.time), point(c.where), c.yaw, -c.distance));
+    } else {
+      add(ViolationKind::ObstacleCollision, track.robot, -1, c.time, c.where,
+          fmt::format("robot {} comes within the sweep margin of obstacle {} at {}, position {} (box "
+                      "footprint at yaw {:.4f} rad: clearance {:.4f} m < margin {:.4f} m, so a contact "
+                      "between sub-samples cannot be ruled out)",
+                      track.robot, obstacle, seconds(c.time), point(c.where), c.yaw, c.distance, c.margin));
+    }
+  }
+
+  /// Feeds one sub-sample to an episode; `report` is called once per episode.
+  template <typename Report>
+  void sample(Episode& episode, bool flagged, const Contact& c, Report&& report) {
+    if (!flagged) {
+      close(episode, report);
+      return;
+    }
+    if (!episode.open) {
+      episode.open = true;
+      episode.reported = false;
+      episode.first = c;
+    }
+    if (!episode.reported && c.distance < -options_.epsilon) {
+      report(c);
+      episode.reported = true;
+    }
+  }
+
+  template <typename Report>
+  void close(Episode& episode, Report&& report) {
+    if (episode.open && !episode.reported) report(episode.first);
+    episode.open = false;
+  }
+
+  /// Box footprints against the obstacles, continuously: every step is cut into sub-steps (see
+  /// SubSteps) and the exact signed distance is tested at every sub-sample with the sub-step's
+  /// margin. One violation per contact episode with each obstacle.
+  void checkBoxObstacles(const Track& track) {
+    const auto& obstacles = problem_.workspace.obstacles;
+    if (obstacles.empty()) return;
+    const double eps = options_.epsilon;
+    if (track.intervals() == 0) {
+      Contact c;
+      c.where = track.at(0);
+      c.yaw = track.yawAt(0);
+      for (std::size_t o = 0; o < obstacles.size() && !full(); ++o) {
+        c.distance = boxObstacleDistance(track, c.where, c.yaw, obstacles[o], obstacleBoxes_[o], -eps);
+        if (c.distance < -eps) reportBoxObstacle(track, o, c);
+      }
+      return;
+    }
+    std::vector<Episode> episodes(obstacles.size());
+    for (std::size_t k = 0; k < track.intervals() && !full(); ++k) {
+      const StepMotion m = stepOf(track, k);
+      const SubSteps grid = subStepsFor(m.dc.norm() + rotationTravel(track, m), options_.sweepResolution);
+      const double needed = grid.margin - eps;
+      // Centres at least this far from an obstacle cannot be flagged.
+      const double reach = track.radius + grid.margin;
+      const Eigen::Vector2d c1 = m.centre(1.0);
+      const Eigen::Vector2d sweptLo = m.c0.cwiseMin(c1).array() - reach;
+      const Eigen::Vector2d sweptHi = m.c0.cwiseMax(c1).array() + reach;
+      for (std::size_t o = 0; o < obstacles.size(); ++o) {
+        const Box& box = obstacles[o];
+        auto report = [&](const Contact& c) { reportBoxObstacle(track, o, c); };
+        const Eigen::Vector2d lo = box.lower();
+        const Eigen::Vector2d hi = box.upper();
+        if (lo.x() > sweptHi.x() || hi.x() < sweptLo.x() || lo.y() > sweptHi.y() || hi.y() < sweptLo.y() ||
+            geometry::segmentBoxDistance(m.c0, c1, box) >= reach) {
+          close(episodes[o], report);
+          continue;
+        }
+        for (int j = 0; j <= grid.count; ++j) {
+          const double s = static_cast<double>(j) / grid.count;
+          Contact c;
+          c.time = (static_cast<double>(k) + s) * plan_.dt;
+          c.where = m.centre(s);
+          c.yaw = m.yaw(s);
+          c.margin = grid.margin;
+          c.distance = boxObstacleDistance(track, c.where, c.yaw, box, obstacleBoxes_[o], needed);
+          sample(episodes[o], c.distance < needed, c, report);
+        }
+      }
+    }
+    for (std::size_t o = 0; o < obstacles.size(); ++o) {
+      close(episodes[o], [&](const Contact& c) { reportBoxObstacle(track, o, c); });
+    }
+  }
+
+  /// Actions are required with requireActions and for kinodynamic-only types; given actions are
+  /// always checked against the bounds and the dynamics.
+  void checkActions(int robot, const RobotType& type, const Trajectory& trajectory) {
+    if (!trajectory.actions.empty()) {
+      checkDynamics(robot, type, trajectory);
+      return;
+    }
+    const std::size_t steps = trajectory.states.size() - 1;
+    if (steps == 0 || !(options_.requireActions || type.kinodynamicOnly())) return;
+    add(ViolationKind::MissingActions, robot, -1, 0.0, trajectory.states.front().head<2>(),
+        fmt::format("robot {} has no actions for its {} states; {} needs {} actions, one per step", robot,
+                    trajectory.states.size(),
+                    type.kinodynamicOnly() ? fmt::format("type '{}' is kinodynamic: its plan", type.name)
+                                           : std::string("this request requires actions: the plan"),
+                    steps));
+  }
+
   void checkDynamics(int robot, const RobotType& type, const Trajectory& trajectory) {
     const auto& states = trajectory.states;
     const auto& actions = trajectory.actions;
@@ -453,12 +808,23 @@ class Validator {
     }
   }
 
-  static Track makeTrack(int robot, double radius, const Trajectory& trajectory) {
+  static Track makeTrack(int robot, const RobotType& type, const Trajectory& trajectory) {
     Track track;
     track.robot = robot;
-    track.radius = radius;
+    track.radius = type.footprint.boundingRadius();
+    track.box = type.footprint.shape == FootprintShape::Box;
+    track.length = type.footprint.length;
+    track.width = type.footprint.width;
     track.positions.reserve(trajectory.states.size());
     for (const Eigen::VectorXd& state : trajectory.states) track.positions.emplace_back(state.head<2>());
+    if (track.box) {
+      track.yaws.reserve(trajectory.states.size());
+      for (const Eigen::VectorXd& state : trajectory.states) track.yaws.push_back(state[type.yawIndex]);
+    }
+    for (std::size_t k = 0; k < track.intervals(); ++k) {
+      const StepMotion m = stepOf(track, k);
+      track.maxTravel = std::max(track.maxTravel, m.dc.norm() + rotationTravel(track, m));
+    }
     return track;
   }
 
@@ -504,6 +870,97 @@ class Validator {
   }
 
   void checkPair(const Track& a, const Track& b) {
+    if (a.box || b.box) {
+      checkFootprintPair(a, b);
+    } else {
+      checkDiskPair(a, b);
+    }
+  }
+
+  void reportFootprints(const Track& a, const Track& b, const Contact& c) {
+    if (c.distance < -options_.epsilon) {
+      add(ViolationKind::RobotCollision, a.robot, b.robot, c.time, c.where,
+          fmt::format("robot {} touches robot {} at {}, position {}; robot {} at {} (footprints overlap by "
+                      "{:.4f} m)",
+                      a.robot, b.robot, seconds(c.time), point(c.where), b.robot, point(c.other),
+                      -c.distance));
+    } else {
+      add(ViolationKind::RobotCollision, a.robot, b.robot, c.time, c.where,
+          fmt::format("robot {} comes within the sweep margin of robot {} at {}, position {}; robot {} at {} "
+                      "(clearance {:.4f} m < margin {:.4f} m, so a contact between sub-samples cannot be "
+                      "ruled out)",
+                      a.robot, b.robot, seconds(c.time), point(c.where), b.robot, point(c.other), c.distance,
+                      c.margin));
+    }
+  }
+
+  /// Largest sub-step margin any step of the pair can get (see subStepsFor).
+  double marginBound(const Track& a, const Track& b) const {
+    const double travel = a.maxTravel + b.maxTravel;
+    return std::min(0.5 * travel, std::max(0.5 * options_.sweepResolution, travel / (2.0 * kMaxSubSteps)));
+  }
+
+  /// Pairs with a box footprint: a bounding-disk filter (chunks, then the exact closest approach
+  /// of the centres per step), then the exact signed distance at the sub-samples of the steps
+  /// where the bounding disks come close, with the sub-step margin. One violation per episode.
+  void checkFootprintPair(const Track& a, const Track& b) {
+    const double eps = options_.epsilon;
+    const double coarse = a.radius + b.radius + marginBound(a, b);
+    if (a.all.gap(b.all) >= coarse) return;
+    auto report = [&](const Contact& c) { reportFootprints(a, b, c); };
+    const std::size_t intervals = std::max(a.intervals(), b.intervals());
+    if (intervals == 0) {
+      Contact c;
+      c.where = a.at(0);
+      c.other = b.at(0);
+      c.distance = footprintDistance(a, a.at(0), a.yawOr0(0), b, b.at(0), b.yawOr0(0), -eps);
+      if (c.distance < -eps) report(c);
+      return;
+    }
+    Episode episode;
+    for (std::size_t chunk = 0; chunk * kChunk < intervals && !full(); ++chunk) {
+      if (a.chunks[chunk].gap(b.chunks[chunk]) >= coarse) {
+        close(episode, report);
+        continue;
+      }
+      const std::size_t end = std::min((chunk + 1) * kChunk, intervals);
+      for (std::size_t k = chunk * kChunk; k < end; ++k) {
+        const StepMotion ma = stepOf(a, k);
+        const StepMotion mb = stepOf(b, k);
+        // The signed distance is unchanged by moving both bodies together, so only the relative
+        // motion of the centres and each body's own rotation count.
+        const SubSteps grid = subStepsFor(
+            (ma.dc - mb.dc).norm() + rotationTravel(a, ma) + rotationTravel(b, mb), options_.sweepResolution);
+        const double needed = grid.margin - eps;
+        // Sub-samples whose centres are at least this far apart cannot be flagged.
+        const double reach = a.radius + b.radius + grid.margin;
+        const auto near = closerThan(ma.c0 - mb.c0, ma.dc - mb.dc, reach);
+        if (!near) {
+          close(episode, report);
+          continue;
+        }
+        const double n = static_cast<double>(grid.count);
+        const int first = std::max(0, static_cast<int>(std::floor(near->first * n)) - 1);
+        const int last = std::min(grid.count, static_cast<int>(std::ceil(near->second * n)) + 1);
+        if (first > 0) close(episode, report);
+        for (int j = first; j <= last; ++j) {
+          const double s = static_cast<double>(j) / n;
+          Contact c;
+          c.time = (static_cast<double>(k) + s) * plan_.dt;
+          c.where = ma.centre(s);
+          c.other = mb.centre(s);
+          c.yaw = ma.yaw(s);
+          c.margin = grid.margin;
+          c.distance = footprintDistance(a, c.where, c.yaw, b, c.other, mb.yaw(s), needed);
+          sample(episode, c.distance < needed, c, report);
+        }
+        if (last < grid.count) close(episode, report);
+      }
+    }
+    close(episode, report);
+  }
+
+  void checkDiskPair(const Track& a, const Track& b) {
     const double threshold = a.radius + b.radius - options_.epsilon;
     if (threshold <= 0.0 || a.all.gap(b.all) >= threshold) return;
     const std::size_t intervals = std::max(a.intervals(), b.intervals());
@@ -543,6 +1000,7 @@ class Validator {
   const ValidationOptions& options_;
   std::size_t limit_;
   bool dtOk_ = false;
+  std::vector<geometry::OrientedBox> obstacleBoxes_;
   ValidationReport report_;
 };
 
