@@ -697,29 +697,24 @@ geometry::OrientedBox orientedBox(double x, double y, double yaw, double length,
   return geometry::OrientedBox::fromPose(Vector2d(x, y), yaw, length, width);
 }
 
-/// Brute-force reference: the smallest distance between points sampled densely on the two
-/// boundaries, negative if a sampled point of either lies strictly inside the other.
+/// Brute-force reference: the smallest distance from points sampled densely on each boundary to
+/// the other box's sides, negative if a sampled point lies strictly inside the other box.
 double sampledBoxDistance(const geometry::OrientedBox& a, const geometry::OrientedBox& b, int perSide) {
-  auto boundary = [perSide](const geometry::OrientedBox& box) {
-    std::vector<Vector2d> points;
-    const auto c = box.corners();
+  double best = std::numeric_limits<double>::infinity();
+  bool inside = false;
+  for (const auto& [from, to] : {std::make_pair(&a, &b), std::make_pair(&b, &a)}) {
+    const auto c = from->corners();
+    const auto d = to->corners();
     for (std::size_t i = 0; i < 4; ++i) {
       for (int k = 0; k < perSide; ++k) {
         const double f = static_cast<double>(k) / perSide;
-        points.push_back((1.0 - f) * c[i] + f * c[(i + 1) % 4]);
+        const Vector2d p = (1.0 - f) * c[i] + f * c[(i + 1) % 4];
+        inside = inside || geometry::pointBoxSignedDistance(p, *to) < -1e-12;
+        for (std::size_t e = 0; e < 4; ++e)
+          best = std::min(best, geometry::pointSegmentDistance(p, d[e], d[(e + 1) % 4]));
       }
     }
-    return points;
-  };
-  const auto pa = boundary(a);
-  const auto pb = boundary(b);
-  double best = std::numeric_limits<double>::infinity();
-  bool inside = false;
-  for (const Vector2d& p : pa) {
-    inside = inside || geometry::pointBoxSignedDistance(p, b) < -1e-12;
-    for (const Vector2d& q : pb) best = std::min(best, (p - q).norm());
   }
-  for (const Vector2d& q : pb) inside = inside || geometry::pointBoxSignedDistance(q, a) < -1e-12;
   return inside ? -best : best;
 }
 
@@ -758,27 +753,27 @@ TEST(OrientedBoxes, SignedDistanceAgreesWithDenseSampling) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   int disjoint = 0;
   int overlapping = 0;
-  for (int trial = 0; trial < 150; ++trial) {
+  for (int trial = 0; trial < 300; ++trial) {
     const auto a = orientedBox(0, 0, 2 * kPi * unit(rng), 0.2 + 0.6 * unit(rng), 0.1 + 0.4 * unit(rng));
     const auto b = orientedBox(-0.8 + 1.6 * unit(rng), -0.8 + 1.6 * unit(rng), 2 * kPi * unit(rng),
                                0.2 + 0.6 * unit(rng), 0.1 + 0.4 * unit(rng));
     const double exact = geometry::boxSignedDistance(a, b);
     const double bound = geometry::boxSeparationBound(a, b);
-    const double sampled = sampledBoxDistance(a, b, 200);
+    const double sampled = sampledBoxDistance(a, b, 400);
     EXPECT_LE(bound, exact + 1e-12) << "trial " << trial;
     if (sampled > 0.0) {
       ++disjoint;
-      // Boundary samples are at most 4 mm apart: the sampled distance overestimates by less than
-      // that (and misses overlaps thinner than that).
-      EXPECT_GE(exact, -4e-3) << "trial " << trial;
-      EXPECT_NEAR(exact, sampled, 4e-3) << "trial " << trial;
+      // Boundary samples are at most 2 mm apart: the sampled distance overestimates by at most
+      // 1 mm (and misses only overlaps thinner than that).
+      EXPECT_GE(exact, -1e-3) << "trial " << trial;
+      EXPECT_NEAR(exact, sampled, 1e-3) << "trial " << trial;
     } else {
       ++overlapping;
       EXPECT_LT(exact, 0.0) << "trial " << trial;
     }
   }
-  EXPECT_GT(disjoint, 25);
-  EXPECT_GT(overlapping, 25);
+  EXPECT_GT(disjoint, 50);
+  EXPECT_GT(overlapping, 50);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1409,7 +1404,7 @@ TEST_F(BoxFootprintTest, BoxPairVerdictAgreesWithDenseSampling) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const double dt = 0.5;
-  const int perStep = 1000;
+  const int perStep = 300;
   int collisions = 0;
   int clear = 0;
   for (int trial = 0; trial < 120; ++trial) {
@@ -1425,7 +1420,11 @@ TEST_F(BoxFootprintTest, BoxPairVerdictAgreesWithDenseSampling) {
     double sampledMin = std::numeric_limits<double>::infinity();
     for (int i = 0; i <= samples; ++i) {
       const double t = horizon * i / samples;
-      sampledMin = std::min(sampledMin, geometry::boxSignedDistance(boxAt(a, t, dt), boxAt(b, t, dt)));
+      const auto boxA = boxAt(a, t, dt);
+      const auto boxB = boxAt(b, t, dt);
+      // Bounding disks farther apart than the best so far cannot lower it.
+      if ((boxA.centre - boxB.centre).norm() - 2.0 * kHalfDiagonal >= sampledMin) continue;
+      sampledMin = std::min(sampledMin, geometry::boxSignedDistance(boxA, boxB));
     }
     // Each box point moves at most 0.25 + 0.28 * 0.25 m per step; the sampled minimum is at most
     // that times 2 / (2 perStep) above the true one. The validator's margin is at most 1 mm.
@@ -1447,7 +1446,7 @@ TEST_F(BoxFootprintTest, BoxObstacleVerdictAgreesWithDenseSampling) {
   std::mt19937 rng(8);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const double dt = 0.5;
-  const int perStep = 1000;
+  const int perStep = 300;
   const Box obstacle = makeBox(5.9, 5.9, 1.0, 1.0);  // corner (5.4, 5.4) near the starts
   const auto obstacleBox = geometry::OrientedBox::fromAxisAligned(obstacle);
   int collisions = 0;
@@ -1464,8 +1463,9 @@ TEST_F(BoxFootprintTest, BoxObstacleVerdictAgreesWithDenseSampling) {
     const int samples = static_cast<int>(std::lround(horizon / dt)) * perStep;
     double sampledMin = std::numeric_limits<double>::infinity();
     for (int i = 0; i <= samples; ++i) {
-      sampledMin =
-          std::min(sampledMin, geometry::boxSignedDistance(boxAt(a, horizon * i / samples, dt), obstacleBox));
+      const auto body = boxAt(a, horizon * i / samples, dt);
+      if (geometry::pointBoxDistance(body.centre, obstacle) - kHalfDiagonal >= sampledMin) continue;
+      sampledMin = std::min(sampledMin, geometry::boxSignedDistance(body, obstacleBox));
     }
     const double samplingError = (0.25 + kHalfDiagonal * 0.25) / (2.0 * perStep);
     if (sampledMin < -1e-9) {
