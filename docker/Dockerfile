@@ -17,7 +17,8 @@ RUN cmake -S . -B /build -DCMAKE_BUILD_TYPE=Release -DCIPHER_BUILD_TESTS=OFF \
  && strip /build/bin/cipher /build/bin/cipher-server
 
 FROM debian:12-slim AS runtime
-ENV DEBIAN_FRONTEND=noninteractive
+# ARG, not ENV: only for the apt step, not in the environment of every container of the image.
+ARG DEBIAN_FRONTEND=noninteractive
 # Exactly the shared libraries the two executables link (ldd on the build stage's output).
 RUN apt-get update -qq \
  && apt-get install -y -qq --no-install-recommends \
