@@ -1,7 +1,8 @@
 # Cipher planning service: build stage with the project's own bootstrap script (the same steps CI
 # runs), then a small Debian 12 runtime image with the two executables and the configuration.
 #   docker build -f docker/Dockerfile -t cipher .        (from the repository root)
-#   docker compose -f docker/compose.yaml up --build     (server + one-shot client demo)
+#   docker compose -f docker/compose.yaml up --build --abort-on-container-exit --exit-code-from demo
+#       (server + one-shot demo client; without the two flags the server keeps running after it)
 
 FROM debian:12 AS build
 ENV DEBIAN_FRONTEND=noninteractive
