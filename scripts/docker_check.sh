@@ -13,9 +13,15 @@
 # each service (entrypoint/command/user/environment/volumes from compose.yaml) is a process
 # chrooted into the runtime root with its own mount/IPC namespace and /dev/shm; all of them share
 # one private network namespace with only loopback (like `network_mode: host` on a host of their
-# own, isolated from other DDS traffic on this machine). The one-shot service must exit 0 with a
-# solved, valid plan; the server then gets its stop signal and must exit 0 within
-# stop_grace_period.
+# own, isolated from other DDS traffic on this machine); a service without `init: true` is PID 1
+# of its own PID namespace. The one-shot service must exit 0 with a solved, valid plan; the server
+# then gets its stop signal from outside and must exit 0 within stop_grace_period. Last, the
+# image's bare ENTRYPOINT as PID 1 (default SHM+UDP profile) with a client sharing a 64 MB
+# /dev/shm, as `docker run --ipc=host --network=host` would have it.
+#
+# The debootstrap result is cached as a tarball, the root after each RUN as a layer keyed like
+# Docker's cache (parent, instruction, content of copied files); use --no-cache after changing
+# how this script emulates a step.
 #
 # Usage (root): scripts/docker_check.sh [--no-cache] [--fresh-base] [--jobs N] [--verbose] [--clean]
 #   --no-cache    rebuild every layer (the debootstrap tarball stays cached)
@@ -75,7 +81,7 @@ cleanup_mounts() {
 trap cleanup_mounts EXIT
 
 python3 - "$repo" "$work" "$@" <<'PY' || return $?
-import argparse, ctypes, hashlib, json, os, re, shlex, shutil, signal, stat, subprocess, sys, time
+import argparse, ctypes, fcntl, hashlib, json, os, re, shlex, shutil, signal, stat, subprocess, sys, time
 import yaml
 
 REPO, WORK = sys.argv[1], sys.argv[2]
@@ -113,6 +119,7 @@ LIBC = ctypes.CDLL(None, use_errno=True)
 MS_RDONLY, MS_NOSUID, MS_NODEV, MS_NOEXEC = 1, 2, 4, 8
 MS_REMOUNT, MS_BIND, MS_REC, MS_PRIVATE = 32, 4096, 16384, 1 << 18
 CLONE_NEWNS, CLONE_NEWUTS, CLONE_NEWIPC, CLONE_NEWNET = 0x20000, 0x04000000, 0x08000000, 0x40000000
+CLONE_NEWPID = 0x20000000
 
 
 def _check(rc, what):
@@ -224,12 +231,47 @@ def container_env(cfg_env, extra=(), home="/root", hostname=None):
     return env
 
 
-def spawn(root, argv, env, cwd, user, hostname, nice=False, binds=(), stdout=None, stderr=None, shm=None):
+def reap_as_parent(child):
+    """The process between us and a PID 1 in its own PID namespace: passes our signals on (from
+    outside that namespace, as `docker stop` does) and exits with the child's status."""
+    for fd in os.listdir("/proc/self/fd"):  # what exec would close (Popen's error pipe above all)
+        try:
+            if fcntl.fcntl(int(fd), fcntl.F_GETFD) & fcntl.FD_CLOEXEC:
+                os.close(int(fd))
+        except OSError:
+            pass
+    for s in (signal.SIGTERM, signal.SIGINT, signal.SIGHUP, signal.SIGQUIT, signal.SIGUSR1, signal.SIGUSR2):
+        signal.signal(s, lambda n, _f: os.kill(child, n))
+    try:
+        _, status = os.waitpid(child, 0)
+    except ChildProcessError:
+        os._exit(125)
+    code = os.waitstatus_to_exitcode(status)
+    os._exit(code if code >= 0 else 128 - code)
+
+
+def pid1_pid(p):
+    """Host pid of the PID 1 under a spawn(..., pid1=True) process, or None."""
+    for _ in range(50):
+        try:
+            with open(f"/proc/{p.pid}/task/{p.pid}/children") as f:
+                kids = f.read().split()
+            if kids:
+                return int(kids[0])
+        except OSError:
+            return None
+        time.sleep(0.02)
+    return None
+
+
+def spawn(root, argv, env, cwd, user, hostname, nice=False, binds=(), stdout=None, stderr=None, shm=None,
+          pid1=False):
     """Starts argv chrooted into root: private mount/UTS/IPC namespaces, fresh /proc, host /dev
     (bound, without its submounts), a new devpts, a 64 MB /dev/shm, read-only /sys, the host's
     resolv.conf, a generated hosts file, `binds` [(host dir, container dir)]. shm: a host folder
-    to use as /dev/shm instead (shared between processes, like --ipc=host). Network: the
-    caller's namespace."""
+    to use as /dev/shm instead (shared between processes, like --ipc=host). pid1: argv runs as
+    PID 1 of a new PID namespace (a container without --init), under a process that passes
+    signals on. Network: the caller's namespace."""
     uid, gid, groups, _ = resolve_user(root, user)
     binds = [(src, mkdirs(root, dst)) for src, dst in binds]
     for f in ("/etc/resolv.conf", "/etc/hosts"):
@@ -245,9 +287,13 @@ def spawn(root, argv, env, cwd, user, hostname, nice=False, binds=(), stdout=Non
             if nice:
                 os.nice(15)
                 os.sched_setaffinity(0, cpus)
-            unshare(CLONE_NEWNS | CLONE_NEWUTS | CLONE_NEWIPC)
+            unshare(CLONE_NEWNS | CLONE_NEWUTS | CLONE_NEWIPC | (CLONE_NEWPID if pid1 else 0))
             mount(None, "/", None, MS_REC | MS_PRIVATE)
             sethostname(hostname)
+            if pid1:
+                child = os.fork()
+                if child:
+                    reap_as_parent(child)
             r = lambda p: os.path.join(root, p.lstrip("/"))
             mount("proc", r("/proc"), "proc", MS_NOSUID | MS_NODEV | MS_NOEXEC)
             mount("/dev", r("/dev"), None, MS_BIND)
@@ -654,10 +700,10 @@ class Builder:
         for d in self.deps(target):
             if d.index not in self.done:
                 self.build(d)
-        self.build_stage(target)
+        self.build_stage(target, target is self.stages[-1])
         return self.done[target.index]
 
-    # COPY sources: list of (container-relative dest name, host path) after globbing
+    # A COPY source -> the context-relative paths it names ("." for all), after globbing.
     def context_sources(self, src):
         src = os.path.normpath(src.lstrip("/")) if src not in (".", "./") else "."
         if src == ".":
@@ -686,7 +732,7 @@ class Builder:
                             h.update(hashlib.sha256(fh.read()).digest())
         return h.hexdigest()
 
-    def build_stage(self, st):
+    def build_stage(self, st, is_target):
         label = f"stage {st.label}"
         root = os.path.join(WORK, "stages", f"{st.index}-{st.label}", "rootfs")
         parent = self.stage_ref(st.base)
@@ -714,24 +760,36 @@ class Builder:
                     extra = self.context_digest(srcs)
             k = sha(k, instr, raw, extra)
             keys.append(k)
-        start = 0
-        if not ARGS.no_cache:
+        final = keys[-1] if keys else key
+        # A finished intermediate stage's root is only read afterwards (COPY --from): when it was
+        # finished with the same key it is used as it is. The target's root is changed by the checks.
+        marker = os.path.join(os.path.dirname(root), "finished-key")
+        reuse = not is_target and not ARGS.no_cache and os.path.exists(marker) and open(marker).read() == final
+        start = len(keys) if reuse else 0
+        if not ARGS.no_cache and not reuse:
             for i in range(len(keys) - 1, -1, -1):
                 if st.instrs[i][1] == "RUN" and os.path.exists(self.layer(keys[i])):
                     start = i + 1
                     break
-        discard(os.path.dirname(root))
-        os.makedirs(root)
-        if start:
-            log(f"{label}: instructions 1-{start} from the layer cache")
-            sh(["tar", "-C", root, "--numeric-owner", "-xpf", self.layer(keys[start - 1])])
-            self.used_layers.add(keys[start - 1])
-        elif parent:
-            log(f"{label}: FROM {st.base} (copy of that stage's root)")
-            sh(["cp", "-a", proot + "/.", root])
+        if reuse:
+            log(f"{label}: all {len(keys)} instructions cached, its root from the last run reused")
+            for k in keys:
+                if os.path.exists(self.layer(k)):
+                    self.used_layers.add(k)
         else:
-            log(f"{label}: FROM {st.base} (debootstrap'd bookworm minbase{', slimmed' if st.base.endswith('-slim') else ''})")
-            make_base(st.base, root)
+            discard(os.path.dirname(root))
+            os.makedirs(root)
+            if start:
+                log(f"{label}: instructions 1-{start} from the layer cache")
+                sh(["tar", "-C", root, "--numeric-owner", "-xpf", self.layer(keys[start - 1])])
+                self.used_layers.add(keys[start - 1])
+            elif parent:
+                log(f"{label}: FROM {st.base} (copy of that stage's root)")
+                sh(["cp", "-a", proot + "/.", root])
+            else:
+                slim = ", slimmed" if st.base.endswith("-slim") else ""
+                log(f"{label}: FROM {st.base} (debootstrap'd bookworm minbase{slim})")
+                make_base(st.base, root)
         n = len(st.instrs)
         for i, (no, instr, raw) in enumerate(st.instrs):
             apply_fs = i >= start
@@ -776,7 +834,10 @@ class Builder:
                     self.save_layer(root, keys[i])
             else:
                 raise CheckError(f"{where}: {instr} is not supported by this check")
-        self.done[st.index] = (root, cfg, keys[-1] if keys else key)
+        if not is_target and not ARGS.no_cache:
+            with open(marker, "w") as f:
+                f.write(final)
+        self.done[st.index] = (root, cfg, final)
 
     @staticmethod
     def fail(where, msg):
@@ -1125,7 +1186,9 @@ def runtime_checks(root, cfg, stages):
         _, _, _, home = resolve_user(root, user)
         host = str(svc.get("hostname") or name)
         env = container_env(cfg["env"], env_list(svc.get("environment")), home=home, hostname=host)
-        return argv, user, binds, wd, env, host
+        # init: true puts tini in as PID 1, which passes signals on: the same as signalling the
+        # process directly. Without it the process is PID 1 (signals it has no handler for are lost).
+        return argv, user, binds, wd, env, host, not svc.get("init")
 
     # One private network namespace for every service: loopback with multicast (Fast DDS's
     # discovery), nothing else; other DDS participants on this machine cannot interfere. A private
@@ -1142,29 +1205,30 @@ def runtime_checks(root, cfg, stages):
     started = []
     try:
         for name in daemons:
-            argv, user, binds, wd, env, host = service_proc(name, services[name])
+            argv, user, binds, wd, env, host, pid1 = service_proc(name, services[name])
             logpath = os.path.join(WORK, "logs", f"service-{name}.log")
             log(f"service {name}: start {argv} as {user or 'root'} in {wd} (log {logpath})")
             out = open(logpath, "wb")
-            p = spawn(root, argv, env, wd, user, host, binds=binds, stdout=out, stderr=subprocess.STDOUT)
+            p = spawn(root, argv, env, wd, user, host, pid1=pid1, binds=binds, stdout=out, stderr=subprocess.STDOUT)
             started.append((name, p, logpath))
             time.sleep(1.0)
             check(f"service {name} is running", p.poll() is None,
                   "" if p.poll() is None else f"exited {p.returncode}: {tail(logpath, 20)}")
             try:
-                with open(f"/proc/{p.pid}/status") as f:
+                with open(f"/proc/{pid1_pid(p) if pid1 else p.pid}/status") as f:
                     uid_line = next(l for l in f if l.startswith("Uid:"))
                 want = resolve_user(root, user)[0]
-                check(f"service {name} runs as uid {want}", int(uid_line.split()[1]) == want, uid_line.strip())
+                check(f"service {name} runs as uid {want}{' (PID 1, no init)' if pid1 else ' (under init)'}",
+                      int(uid_line.split()[1]) == want, uid_line.strip())
             except (OSError, StopIteration):
                 pass
         for name in oneshots:
-            argv, user, binds, wd, env, host = service_proc(name, services[name])
+            argv, user, binds, wd, env, host, pid1 = service_proc(name, services[name])
             logpath = os.path.join(WORK, "logs", f"service-{name}.log")
             log(f"service {name}: run {argv} as {user or 'root'} in {wd}")
             t = time.monotonic()
             with open(logpath, "wb") as out:
-                p = spawn(root, argv, env, wd, user, host, binds=binds, stdout=out, stderr=subprocess.STDOUT)
+                p = spawn(root, argv, env, wd, user, host, pid1=pid1, binds=binds, stdout=out, stderr=subprocess.STDOUT)
                 try:
                     rc = p.wait(timeout=180)
                 except subprocess.TimeoutExpired:
@@ -1235,15 +1299,23 @@ def image_defaults(root, cfg):
     mount("shm", shm, "tmpfs", MS_NOSUID | MS_NODEV, "size=64m,mode=1777")
     argv = (cfg["entrypoint"] or []) + (cfg["cmd"] or [])
     logpath = os.path.join(WORK, "logs", "image-defaults-server.log")
-    log(f"image defaults: start {argv} as {cfg['user'] or 'root'}, /dev/shm shared with the client (64 MB)")
+    log(f"image defaults: start {argv} as {cfg['user'] or 'root'} and PID 1 (docker run without --init), "
+        "/dev/shm shared with the client (64 MB)")
     _, _, _, home = resolve_user(root, cfg["user"])
     with open(logpath, "wb") as out:
         p = spawn(root, argv, container_env(cfg["env"], home=home, hostname="server"), cfg["workdir"],
-                  cfg["user"], "server", stdout=out, stderr=subprocess.STDOUT, shm=shm)
+                  cfg["user"], "server", stdout=out, stderr=subprocess.STDOUT, shm=shm, pid1=True)
     try:
         time.sleep(1.5)
         check("image defaults: the ENTRYPOINT alone starts a server", p.poll() is None,
               "" if p.poll() is None else tail(logpath, 20))
+        nspid = ""
+        try:
+            with open(f"/proc/{pid1_pid(p)}/status") as f:
+                nspid = next((l.split()[-1] for l in f if l.startswith("NSpid:")), "")
+        except (OSError, TypeError):
+            pass
+        check("image defaults: the server is PID 1 in its PID namespace", nspid == "1", f"NSpid {nspid}")
         segs = sorted(os.listdir(shm))
         used = sum(os.path.getsize(os.path.join(shm, f)) for f in segs)
         check("image defaults: the server maps its shared-memory segment in a 64 MB /dev/shm",
@@ -1267,7 +1339,8 @@ def image_defaults(root, cfg):
             except subprocess.TimeoutExpired:
                 p.kill()
                 rc = p.wait()
-            check("image defaults: the server exits 0 on SIGTERM", rc == 0, f"exit {rc} after {time.monotonic() - t:.1f}s")
+            check("image defaults: the server (PID 1) exits 0 on SIGTERM from outside its namespace", rc == 0,
+                  f"exit {rc} after {time.monotonic() - t:.1f}s")
         left = os.listdir(shm)
         log(f"image defaults: /dev/shm after the stop: {len(left)} files {left[:6]}")
 
