@@ -52,6 +52,22 @@ TEST_P(KinoPlanners, SameSeedGivesTheSamePlan) {
   }
 }
 
+TEST_P(KinoPlanners, SecondOrderUnicyclesAndDoubleIntegratorsGetValidatedPlans) {
+  for (const char* file :
+       {"rooms_70x70_second/seeds/8/1.yaml", "medium_clutter_70x70_double/seeds/8/1.yaml"}) {
+    const Problem problem = test::loadShared(file);
+    PlanRequest request;
+    request.planner = GetParam();
+    request.timeLimitS = 60.0;
+    const Plan plan = runPlanner(problem, request);  // validated: box footprints, state bounds, rest
+    ASSERT_EQ(plan.status, PlanStatus::Solved) << file << ": " << plan.reason;
+    expectActionsReproduceStates(problem, plan);
+    for (const Trajectory& t : plan.result) {
+      for (int c : problem.robots.front().type->velocityIndices) EXPECT_EQ(t.states.back()[c], 0.0) << file;
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Pipeline, KinoPlanners, ::testing::Values("kino-cipher", "kino-pp-rg-rrt"));
 
 TEST(KinoSelection, RequestsWithVelocityStateTypesGoToTheKinodynamicCounterpart) {

@@ -79,6 +79,7 @@ Plan runPlanner(const Problem& problem, const PlanRequest& request, const Planne
     plan.result = std::move(output.trajectories);
     ValidationOptions vopts;
     vopts.goalTolerance = request.goalTolerance;
+    vopts.requireActions = planner->kinodynamic();
     const ValidationReport report = validatePlan(problem, plan, vopts);
     events::PlanValidated ev;
     ev.valid = report.valid();
