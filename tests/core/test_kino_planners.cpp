@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "cipher/planning/registry.hpp"
 #include "cipher/planning/run.hpp"
 #include "test_helpers.hpp"
@@ -66,6 +68,23 @@ TEST_P(KinoPlanners, SecondOrderUnicyclesAndDoubleIntegratorsGetValidatedPlans) 
       for (int c : problem.robots.front().type->velocityIndices) EXPECT_EQ(t.states.back()[c], 0.0) << file;
     }
   }
+}
+
+TEST_P(KinoPlanners, AYawToleranceMakesRobotsEndFacingTheirGoalHeading) {
+  Problem problem = test::loadShared("rooms_70x70/seeds/4/1.yaml");
+  for (std::size_t i = 0; i < problem.robots.size(); ++i) problem.robots[i].goal[2] = -1.0 + 0.5 * i;
+  PlanRequest request;
+  request.planner = GetParam();
+  request.timeLimitS = 60.0;
+  request.yawTolerance = 0.01;
+  const Plan plan = runPlanner(problem, request);  // the validator checks the final yaw too
+  ASSERT_EQ(plan.status, PlanStatus::Solved) << plan.reason;
+  for (std::size_t i = 0; i < plan.result.size(); ++i) {
+    const double miss = std::remainder(plan.result[i].states.back()[2] - problem.robots[i].goal[2], 2 * M_PI);
+    EXPECT_LT(std::abs(miss), 1e-6) << "robot " << i;
+  }
+  request.yawTolerance = std::nan("");
+  EXPECT_THROW(runPlanner(problem, request), InputError);
 }
 
 INSTANTIATE_TEST_SUITE_P(Pipeline, KinoPlanners, ::testing::Values("kino-cipher", "kino-pp-rg-rrt"));

@@ -9,6 +9,8 @@ PpRgRrtPlanner::PpRgRrtPlanner(bool kinodynamic) {
   if (kinodynamic) {
     prioritized_.kinodynamic = true;
     regions_ = RegionSettings::kinodynamicDefaults();
+    params_.declare("goal_yaw", prioritized_.goalYaw,
+                    "turn to the goal's heading at the end (default: the final heading is free)");
   }
   regions_.declare(params_);
   prioritized_.declare(params_);

@@ -76,4 +76,8 @@ void ParameterSet::setAll(const std::map<std::string, std::string>& options) {
   for (const auto& [name, value] : options) set(name, value);
 }
 
+bool ParameterSet::has(const std::string& name) const {
+  return std::any_of(specs_.begin(), specs_.end(), [&](const Spec& s) { return s.name == name; });
+}
+
 }  // namespace cipher

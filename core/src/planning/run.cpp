@@ -31,6 +31,16 @@ Plan runPlanner(const Problem& problem, const PlanRequest& request, const Planne
                 ProgressObserver* observer, CancelToken cancel) {
   const auto started = std::chrono::steady_clock::now();
   checkProblem(problem);
+  if (!(request.goalTolerance > 0.0) || !std::isfinite(request.goalTolerance)) {
+    throw InputError(
+        InputErrorCode::InvalidValue, "goal_tolerance", -1,
+        fmt::format("goal tolerance must be a positive distance, got {}", request.goalTolerance));
+  }
+  if (std::isnan(request.yawTolerance) || std::isinf(request.yawTolerance)) {
+    throw InputError(
+        InputErrorCode::InvalidValue, "yaw_tolerance", -1,
+        fmt::format("yaw tolerance must be a number (negative: free), got {}", request.yawTolerance));
+  }
   if (!(request.timeLimitS > 0.0) || !std::isfinite(request.timeLimitS)) {
     throw InputError(
         InputErrorCode::InvalidValue, "time_limit", -1,
@@ -43,6 +53,8 @@ Plan runPlanner(const Problem& problem, const PlanRequest& request, const Planne
   }
   std::unique_ptr<Planner> planner = registry.create(plannerName);
   planner->params().setAll(request.options);
+  if (request.yawTolerance >= 0.0 && planner->params().has("goal_yaw"))
+    planner->params().set("goal_yaw", "true");
   for (std::size_t i = 0; i < problem.robots.size(); ++i) {
     if (!planner->supports(*problem.robots[i].type)) {
       throw InputError(InputErrorCode::UnsupportedRobotType, "type", static_cast<int>(i),
@@ -80,6 +92,7 @@ Plan runPlanner(const Problem& problem, const PlanRequest& request, const Planne
     ValidationOptions vopts;
     vopts.goalTolerance = request.goalTolerance;
     vopts.requireActions = planner->kinodynamic();
+    vopts.yawTolerance = request.yawTolerance;
     const ValidationReport report = validatePlan(problem, plan, vopts);
     events::PlanValidated ev;
     ev.valid = report.valid();

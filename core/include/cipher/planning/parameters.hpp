@@ -31,6 +31,7 @@ class ParameterSet {
   void set(const std::string& name, const std::string& value);
   void setAll(const std::map<std::string, std::string>& options);
 
+  bool has(const std::string& name) const;
   const std::vector<Spec>& specs() const { return specs_; }
 
  private:

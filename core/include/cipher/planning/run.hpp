@@ -16,7 +16,10 @@ struct PlanRequest {
   double timeLimitS = 60.0;
   std::uint64_t seed = 1;
   std::map<std::string, std::string> options;  ///< planner parameters by name
-  double goalTolerance = 0.1;
+  double goalTolerance = 0.1;                  ///< final position within this of the goal (m)
+  /// Final heading within this of the goal's (rad), or negative: free. Planners with a
+  /// `goal_yaw` parameter (the kinodynamic ones) are told to turn to it.
+  double yawTolerance = -1.0;
 };
 
 /// The single entry point every front end uses (CLI, server, benchmark): checks the problem,
