@@ -58,6 +58,19 @@ void ParameterSet::declare(const std::string& name, bool& target, const std::str
                     [&target] { return std::string(target ? "true" : "false"); }});
 }
 
+void ParameterSet::declare(const std::string& name, std::string& target, std::vector<std::string> choices,
+                           const std::string& description) {
+  std::string range;
+  for (const std::string& c : choices) range += (range.empty() ? "" : "|") + c;
+  specs_.push_back({name, description, target, range,
+                    [&target, choices = std::move(choices)](const std::string& text) {
+                      if (std::find(choices.begin(), choices.end(), text) == choices.end()) return false;
+                      target = text;
+                      return true;
+                    },
+                    [&target] { return target; }});
+}
+
 void ParameterSet::set(const std::string& name, const std::string& value) {
   auto it = std::find_if(specs_.begin(), specs_.end(), [&](const Spec& s) { return s.name == name; });
   if (it == specs_.end()) {

@@ -25,6 +25,9 @@ class ParameterSet {
   void declare(const std::string& name, double& target, double lo, double hi, const std::string& description);
   void declare(const std::string& name, int& target, int lo, int hi, const std::string& description);
   void declare(const std::string& name, bool& target, const std::string& description);
+  /// Declares a text parameter bound to `target` that takes one of `choices`.
+  void declare(const std::string& name, std::string& target, std::vector<std::string> choices,
+               const std::string& description);
 
   /// Sets a parameter from text. Throws InputError(InvalidOption) naming the option if the name is
   /// unknown or the value is out of range.
