@@ -1,0 +1,240 @@
+// Kinodynamic planning on OMPL's control planners (cipher::kino::planControl).
+//
+// The validator on main checks first-order unicycle plans only; its support for the
+// second-order (box) and double-integrator types is being added on another branch. Until it
+// lands, first-order plans go through runPlanner (which validates them), and the other types'
+// trajectories are checked here, independently of the planner: every action re-integrated with
+// the type's propagator, bounds, rest at the goal, boxes, and every pair of robots, continuously.
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+
+#include "cipher/geometry/geometry.hpp"
+#include "cipher/kinodynamic/control_planner.hpp"
+#include "test_helpers.hpp"
+
+namespace cipher {
+namespace {
+
+const std::vector<std::string> kTypes = {"unicycle_first_order_0_sphere", "unicycle_second_order_0",
+                                         "double_integrator_0"};
+constexpr double kDt = 0.1;
+
+Robot makeRobot(const std::string& type, const Eigen::Vector2d& start, const Eigen::Vector2d& goal) {
+  Robot r;
+  r.type = findRobotType(type);
+  r.start = Eigen::VectorXd::Zero(r.type->stateDim);
+  r.goal = Eigen::VectorXd::Zero(r.type->stateDim);
+  r.start.head<2>() = start;
+  r.goal.head<2>() = goal;
+  return r;
+}
+
+/// 12 x 8 m, one 2 x 3 m box in the middle, between the robot's start and goal.
+Problem oneBoxProblem(const std::string& type) {
+  Problem p = test::openProblem(12.0);
+  p.workspace.max = Eigen::Vector2d(12.0, 8.0);
+  p.workspace.obstacles = {{Eigen::Vector2d(6.0, 4.0), Eigen::Vector2d(2.0, 3.0)}};
+  p.robots = {makeRobot(type, {2.0, 4.0}, {10.0, 4.0})};
+  return p;
+}
+
+double angleGap(double a, double b) {
+  return std::abs(std::remainder(a - b, 2.0 * M_PI));
+}
+
+/// FORMATS.md's kinodynamic rules, checked here without the planner's code: starts at the
+/// start, actions within bounds, each action integrates to the next state within 1e-3, states
+/// within the type's bounds.
+void expectDynamicallyConsistent(const Robot& r, const Trajectory& t) {
+  const RobotType& type = *r.type;
+  ASSERT_FALSE(t.states.empty());
+  ASSERT_EQ(t.actions.size() + 1, t.states.size());
+  EXPECT_LT((t.states.front() - r.start).cwiseAbs().maxCoeff(), 1e-9);
+  for (std::size_t k = 0; k < t.actions.size(); ++k) {
+    ASSERT_EQ(t.actions[k].size(), static_cast<Eigen::Index>(type.actionLower.size()));
+    for (Eigen::Index c = 0; c < t.actions[k].size(); ++c) {
+      EXPECT_GE(t.actions[k][c], type.actionLower[static_cast<std::size_t>(c)] - 1e-9) << "action " << k;
+      EXPECT_LE(t.actions[k][c], type.actionUpper[static_cast<std::size_t>(c)] + 1e-9) << "action " << k;
+    }
+    const Eigen::VectorXd predicted = type.propagate(t.states[k], t.actions[k], kDt);
+    for (Eigen::Index c = 0; c < predicted.size(); ++c) {
+      const double gap = c == type.yawIndex ? angleGap(predicted[c], t.states[k + 1][c])
+                                            : std::abs(predicted[c] - t.states[k + 1][c]);
+      ASSERT_LE(gap, 1e-3) << type.name << " step " << k << " component " << c;
+    }
+  }
+  for (std::size_t k = 0; k < t.states.size(); ++k) {
+    for (Eigen::Index c = 0; c < t.states[k].size(); ++c) {
+      EXPECT_GE(t.states[k][c], type.stateLower[static_cast<std::size_t>(c)] - 1e-9) << "state " << k;
+      EXPECT_LE(t.states[k][c], type.stateUpper[static_cast<std::size_t>(c)] + 1e-9) << "state " << k;
+    }
+  }
+}
+
+void expectEndsAtRest(const Robot& r, const Trajectory& t, double tolerance = 0.1) {
+  ASSERT_FALSE(t.states.empty());
+  const Eigen::VectorXd& last = t.states.back();
+  EXPECT_LE((last.head<2>() - r.goalPosition()).norm(), tolerance) << r.type->name;
+  for (int v : r.type->velocityIndices) EXPECT_EQ(last[v], 0.0) << r.type->name << " velocity " << v;
+}
+
+/// Inside the workspace and clear of every box (the robot's bounding disk), between samples too.
+void expectClearOfBoxes(const Workspace& ws, const Robot& r, const Trajectory& t) {
+  for (std::size_t k = 0; k + 1 < t.states.size(); ++k) {
+    const Eigen::Vector2d a = t.states[k].head<2>();
+    const Eigen::Vector2d b = t.states[k + 1].head<2>();
+    ASSERT_TRUE(ws.contains(b)) << "state " << k + 1;
+    for (const Box& box : ws.obstacles) {
+      ASSERT_GE(geometry::segmentBoxDistance(a, b, box), r.radius()) << r.type->name << " step " << k;
+    }
+  }
+}
+
+/// Smallest gap between two bounding disks over all time (each resting at its last state after
+/// it), continuous between samples; negative if they ever overlap.
+double smallestGap(const Trajectory& a, double ra, const Trajectory& b, double rb) {
+  const auto at = [](const Trajectory& t, std::size_t k) -> Eigen::Vector2d {
+    return t.states[std::min(k, t.states.size() - 1)].head<2>();
+  };
+  const std::size_t length = std::max(a.states.size(), b.states.size());
+  double gap = (at(a, 0) - at(b, 0)).norm() - ra - rb;
+  for (std::size_t k = 0; k + 1 < length; ++k) {
+    gap = std::min(
+        gap, geometry::closestApproach(at(a, k), at(a, k + 1), at(b, k), at(b, k + 1)).distance - ra - rb);
+  }
+  return gap;
+}
+
+void expectValidKinoPlan(const Problem& problem, const std::vector<Trajectory>& trajectories) {
+  ASSERT_EQ(trajectories.size(), problem.robots.size());
+  for (std::size_t i = 0; i < trajectories.size(); ++i) {
+    SCOPED_TRACE("robot " + std::to_string(i));
+    expectDynamicallyConsistent(problem.robots[i], trajectories[i]);
+    expectEndsAtRest(problem.robots[i], trajectories[i]);
+    expectClearOfBoxes(problem.workspace, problem.robots[i], trajectories[i]);
+    for (std::size_t j = i + 1; j < trajectories.size(); ++j) {
+      EXPECT_GE(smallestGap(trajectories[i], problem.robots[i].radius(), trajectories[j],
+                            problem.robots[j].radius()),
+                0.0)
+          << "robots " << i << " and " << j;
+    }
+  }
+}
+
+kino::ControlPlanningResult planOne(const Problem& p, const std::vector<MovingDisk>& others = {},
+                                    kino::ControlPlanningOptions options = {}, double seconds = 30.0) {
+  return kino::planControl(p.workspace, p.robots.front(), others, options, StopCondition::after(seconds));
+}
+
+TEST(KinoControlPlanner, EveryTypeGetsAroundOneBoxAndStopsAtItsGoal) {
+  for (const std::string& type : kTypes) {
+    SCOPED_TRACE(type);
+    const Problem p = oneBoxProblem(type);
+    const auto result = planOne(p);
+    ASSERT_TRUE(result.solved) << result.message;
+    ASSERT_EQ(result.trajectories.size(), 1u);
+    expectValidKinoPlan(p, result.trajectories);
+  }
+}
+
+TEST(KinoControlPlanner, RrtAndKpieceAreSelectable) {
+  for (const auto kind : {kino::ControlPlannerKind::Rrt, kino::ControlPlannerKind::Kpiece1}) {
+    SCOPED_TRACE(kino::toString(kind));
+    for (const std::string& type : kTypes) {
+      SCOPED_TRACE(type);
+      const Problem p = oneBoxProblem(type);
+      kino::ControlPlanningOptions options;
+      options.planner = kind;
+      const auto result = planOne(p, {}, options);
+      ASSERT_TRUE(result.solved) << result.message;
+      expectValidKinoPlan(p, result.trajectories);
+    }
+  }
+}
+
+TEST(KinoControlPlanner, PlannerNamesRoundTrip) {
+  for (const std::string& name : kino::controlPlannerNames()) {
+    const auto kind = kino::parseControlPlanner(name);
+    ASSERT_TRUE(kind.has_value()) << name;
+    EXPECT_EQ(kino::toString(*kind), name);
+  }
+  EXPECT_FALSE(kino::parseControlPlanner("prm").has_value());
+}
+
+// A robot crossing the straight line from start to goal back and forth for the whole time, and
+// one that drives onto that line and rests there for ever: the trajectory must keep clear of both
+// at every instant.
+TEST(KinoControlPlanner, AvoidsMovingObstaclesAndTheirRest) {
+  Trajectory crossing;
+  for (int lap = 0; lap < 4; ++lap) {
+    for (int k = 0; k <= 120; ++k) {
+      const double y = lap % 2 == 0 ? 7.0 - 0.05 * k : 1.0 + 0.05 * k;
+      crossing.states.push_back(Eigen::Vector3d(5.0, y, 0.0));
+    }
+  }
+  Trajectory resting;
+  for (int k = 0; k <= 60; ++k) resting.states.push_back(Eigen::Vector3d(8.5, 7.0 - 0.05 * k, 0.0));
+  const std::vector<MovingDisk> others = {{&crossing, 0.4, nullptr}, {&resting, 0.4, nullptr}};
+  for (const std::string& type : kTypes) {
+    SCOPED_TRACE(type);
+    Problem p = test::openProblem(12.0);
+    p.workspace.max = Eigen::Vector2d(12.0, 8.0);
+    p.robots = {makeRobot(type, {1.0, 4.0}, {11.0, 4.0})};
+    const auto result = planOne(p, others);
+    ASSERT_TRUE(result.solved) << result.message;
+    expectValidKinoPlan(p, result.trajectories);
+    const Trajectory& t = result.trajectories.front();
+    EXPECT_GE(smallestGap(t, p.robots[0].radius(), crossing, 0.4), 0.0);
+    EXPECT_GE(smallestGap(t, p.robots[0].radius(), resting, 0.4), 0.0);
+  }
+}
+
+TEST(KinoControlPlanner, SameSeedGivesTheSameTrajectory) {
+  for (const std::string& type : kTypes) {
+    SCOPED_TRACE(type);
+    const Problem p = oneBoxProblem(type);
+    kino::ControlPlanningOptions options;
+    options.seed = 7;
+    const auto a = planOne(p, {}, options);
+    const auto b = planOne(p, {}, options);
+    ASSERT_TRUE(a.solved && b.solved);
+    const Trajectory& ta = a.trajectories.front();
+    const Trajectory& tb = b.trajectories.front();
+    ASSERT_EQ(ta.states.size(), tb.states.size());
+    for (std::size_t k = 0; k < ta.states.size(); ++k) ASSERT_EQ(ta.states[k], tb.states[k]) << "state " << k;
+    for (std::size_t k = 0; k < ta.actions.size(); ++k)
+      ASSERT_EQ(ta.actions[k], tb.actions[k]) << "action " << k;
+  }
+}
+
+TEST(KinoControlPlanner, ReturnsPromptlyWhenStopped) {
+  Problem p = test::sealedGoalWorkspace();
+  p.robots = {makeRobot("unicycle_second_order_0", {3.0, 10.0}, {15.0, 10.0})};
+  const auto started = std::chrono::steady_clock::now();
+  const auto result = planOne(p, {}, {}, 0.2);
+  const double seconds = secondsSince(started);
+  EXPECT_FALSE(result.solved);
+  EXPECT_TRUE(result.stopped);
+  EXPECT_LT(seconds, 0.35);
+}
+
+TEST(KinoControlPlanner, JointPlanningKeepsEveryPairApart) {
+  // Two robots swapping sides: their straight lines cross in the middle.
+  Problem p = test::openProblem(8.0);
+  p.robots = {makeRobot("double_integrator_0", {1.0, 4.0}, {7.0, 4.0}),
+              makeRobot("double_integrator_0", {7.0, 4.0}, {1.0, 4.0})};
+  const auto result = kino::planControlJoint(p.workspace, p.robots, {}, {}, StopCondition::after(30.0));
+  ASSERT_TRUE(result.solved) << result.message;
+  expectValidKinoPlan(p, result.trajectories);
+}
+
+TEST(KinoControlPlanner, OnlyTypesWithASteeringManoeuvre) {
+  for (const std::string& type : kTypes) EXPECT_TRUE(kino::canPlan(*findRobotType(type))) << type;
+  EXPECT_FALSE(kino::canPlan(*findRobotType("car_first_order_0")));
+}
+
+}  // namespace
+}  // namespace cipher
