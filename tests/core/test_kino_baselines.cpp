@@ -1,4 +1,5 @@
-// Kinodynamic planning on OMPL's control planners (cipher::kino::planControl).
+// Kinodynamic planning on OMPL's control planners (cipher::kino::planControl) and the two
+// kinodynamic baselines built on it.
 //
 // The validator on main checks first-order unicycle plans only; its support for the
 // second-order (box) and double-integrator types is being added on another branch. Until it
@@ -11,8 +12,12 @@
 #include <chrono>
 #include <cmath>
 
+#include "cipher/baselines/kino_baselines.hpp"
 #include "cipher/geometry/geometry.hpp"
 #include "cipher/kinodynamic/control_planner.hpp"
+#include "cipher/planning/registry.hpp"
+#include "cipher/planning/run.hpp"
+#include "cipher/validate/validate.hpp"
 #include "test_helpers.hpp"
 
 namespace cipher {
@@ -234,6 +239,112 @@ TEST(KinoControlPlanner, JointPlanningKeepsEveryPairApart) {
 TEST(KinoControlPlanner, OnlyTypesWithASteeringManoeuvre) {
   for (const std::string& type : kTypes) EXPECT_TRUE(kino::canPlan(*findRobotType(type))) << type;
   EXPECT_FALSE(kino::canPlan(*findRobotType("car_first_order_0")));
+}
+
+// --- the baselines --------------------------------------------------------------------------
+
+/// 14 x 14 m with one box; three robots whose straight lines cross.
+Problem smallFleet(const std::string& type, int robots) {
+  Problem p = test::openProblem(14.0);
+  p.workspace.obstacles = {{Eigen::Vector2d(7.0, 7.0), Eigen::Vector2d(2.0, 2.0)}};
+  p.robots = {makeRobot(type, {2.0, 2.0}, {12.0, 12.0}), makeRobot(type, {12.0, 2.0}, {2.0, 12.0}),
+              makeRobot(type, {7.0, 12.5}, {7.0, 1.5})};
+  p.robots.resize(static_cast<std::size_t>(robots));
+  return p;
+}
+
+Plan runKino(const Problem& problem, const std::string& planner, double seconds, std::uint64_t seed = 1) {
+  PlanRequest request;
+  request.planner = planner;
+  request.timeLimitS = seconds;
+  request.seed = seed;
+  return runPlanner(problem, request);
+}
+
+PlannerOutput solveDirectly(const Problem& problem, const std::string& planner, double seconds) {
+  auto p = PlannerRegistry::builtin().create(planner);
+  PlanningContext context{StopCondition::after(seconds), 1, nullptr};
+  return p->solve(problem, context);
+}
+
+class KinoBaselines : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(KinoBaselines, SolveThreeFirstOrderRobotsWithAValidatedPlan) {
+  const Problem problem = smallFleet("unicycle_first_order_0_sphere", 3);
+  const Plan plan = runKino(problem, GetParam(), 60.0);
+  ASSERT_EQ(plan.status, PlanStatus::Solved) << plan.reason;
+  EXPECT_TRUE(validatePlan(problem, plan).valid());
+  expectValidKinoPlan(problem, plan.result);
+}
+
+TEST_P(KinoBaselines, SolveSecondOrderAndDoubleIntegratorFleets) {
+  // Checked here, not by runPlanner: see the comment at the top of the file.
+  for (const char* type : {"unicycle_second_order_0", "double_integrator_0"}) {
+    SCOPED_TRACE(type);
+    const Problem problem = smallFleet(type, GetParam() == "kino-coupled-rrt" ? 2 : 3);
+    const PlannerOutput out = solveDirectly(problem, GetParam(), 60.0);
+    ASSERT_EQ(out.status, PlanStatus::Solved) << out.reason;
+    expectValidKinoPlan(problem, out.trajectories);
+  }
+}
+
+TEST_P(KinoBaselines, HonourAShortDeadline) {
+  Problem problem = test::sealedGoalWorkspace();
+  problem.robots = {makeRobot("unicycle_first_order_0_sphere", {3.0, 10.0}, {15.0, 10.0}),
+                    makeRobot("unicycle_first_order_0_sphere", {3.0, 4.0}, {6.0, 16.0})};
+  const auto started = std::chrono::steady_clock::now();
+  const Plan plan = runKino(problem, GetParam(), 0.2);
+  EXPECT_LT(secondsSince(started), 0.35);
+  EXPECT_EQ(plan.status, PlanStatus::Timeout) << plan.reason;
+}
+
+TEST_P(KinoBaselines, SameSeedGivesTheSamePlan) {
+  const Problem problem = smallFleet("unicycle_first_order_0_sphere", 2);
+  const Plan a = runKino(problem, GetParam(), 60.0, 5);
+  const Plan b = runKino(problem, GetParam(), 60.0, 5);
+  ASSERT_EQ(a.status, PlanStatus::Solved) << a.reason;
+  ASSERT_EQ(b.status, PlanStatus::Solved) << b.reason;
+  for (std::size_t i = 0; i < a.result.size(); ++i) {
+    ASSERT_EQ(a.result[i].states.size(), b.result[i].states.size());
+    for (std::size_t k = 0; k < a.result[i].states.size(); ++k)
+      ASSERT_EQ(a.result[i].states[k], b.result[i].states[k]);
+  }
+}
+
+TEST_P(KinoBaselines, DeclareParametersAndTypes) {
+  auto planner = PlannerRegistry::builtin().create(GetParam());
+  EXPECT_TRUE(planner->kinodynamic());
+  for (const std::string& type : kTypes) EXPECT_TRUE(planner->supports(*findRobotType(type))) << type;
+  EXPECT_FALSE(planner->supports(*findRobotType("car_first_order_0")));
+  planner->params().set("planner", "rrt");
+  planner->params().set("max_steps", "30");
+  planner->params().set("goal_bias", "0.2");
+  planner->params().set("clearance", "0.05");
+  EXPECT_THROW(planner->params().set("planner", "prm"), InputError);
+  EXPECT_THROW(planner->params().set("goal_bias", "2"), InputError);
+}
+
+INSTANTIATE_TEST_SUITE_P(Both, KinoBaselines, ::testing::Values("kino-decoupled-rrt", "kino-coupled-rrt"),
+                         [](const ::testing::TestParamInfo<std::string>& param) {
+                           return param.param == "kino-decoupled-rrt" ? std::string("Decoupled")
+                                                                      : std::string("Coupled");
+                         });
+
+TEST(KinoBaselines, DecoupledRestartsReportProgress) {
+  class Counter : public ProgressObserver {
+   public:
+    void onEvent(const ProgressEvent& e) override {
+      if (const auto* r = std::get_if<events::RobotPlanned>(&e); r != nullptr && r->success) ++planned;
+    }
+    int planned = 0;
+  } counter;
+  const Problem problem = smallFleet("unicycle_first_order_0_sphere", 3);
+  PlanRequest request;
+  request.planner = "kino-decoupled-rrt";
+  request.timeLimitS = 60.0;
+  const Plan plan = runPlanner(problem, request, &counter);
+  ASSERT_EQ(plan.status, PlanStatus::Solved) << plan.reason;
+  EXPECT_GE(counter.planned, 3);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include "cipher/baselines/coupled_rrt.hpp"
 #include "cipher/baselines/decoupled_rrt.hpp"
+#include "cipher/baselines/kino_baselines.hpp"
 #include "cipher/planners/cipher_planner.hpp"
 #include "cipher/planners/pp_rg_rrt.hpp"
 
@@ -23,6 +24,11 @@ PlannerRegistry makeBuiltin() {
                [] { return std::make_unique<CipherPlanner>(); });
   registry.add("pp-rg-rrt", "CIPHER phases 1-3 with prioritized planning (region-guided RRT-Connect)",
                [] { return std::make_unique<PpRgRrtPlanner>(); });
+  registry.add("kino-decoupled-rrt",
+               "prioritized kinodynamic planning: OMPL SST/RRT/KPIECE1 per robot against the earlier ones",
+               [] { return std::make_unique<KinoDecoupledRrtPlanner>(); });
+  registry.add("kino-coupled-rrt", "one OMPL control planner in the composite state space (few robots only)",
+               [] { return std::make_unique<KinoCoupledRrtPlanner>(); });
   return registry;
 }
 }  // namespace

@@ -1,0 +1,176 @@
+#include "cipher/baselines/kino_baselines.hpp"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <numeric>
+
+namespace cipher {
+
+void KinoBaselineSettings::declare(ParameterSet& params) {
+  params.declare("dt", dt, 0.01, 1.0, "plan time step (s): every control lasts a whole number of steps");
+  params.declare("clearance", clearance, 0.0, 1.0, "extra distance kept from obstacles and robots (m)");
+  params.declare("planner", planner, kino::controlPlannerNames(), "OMPL control planner");
+  params.declare("goal_bias", goalBias, 0.0, 1.0, "probability of sampling the goal");
+  params.declare("min_steps", minSteps, 1, 100000, "shortest control duration (steps of dt)");
+  params.declare("max_steps", maxSteps, 1, 100000, "longest control duration (steps of dt)");
+  params.declare("connect_radius", connectRadius, 0.0, 1e6,
+                 "distance to the goal (m) from which a tree state tries to steer there and stop");
+  params.declare("time_weight", timeWeight, 0.0, 1e6, "weight of time (per s) in the state distance");
+  params.declare("horizon", horizon, 0.0, 1e7, "latest time of a tree state (s); 0 = automatic");
+  params.declare("yaw_tolerance", yawTolerance, 0.0, 3.2, "final yaw tolerance (rad); 0 = any yaw");
+  params.declare("sst_selection_radius", sstSelectionRadius, 0.0, 1e6, "SST selection radius");
+  params.declare("sst_pruning_radius", sstPruningRadius, 0.0, 1e6, "SST pruning (witness) radius");
+  params.declare("kpiece_cell_size", kpieceCellSize, 1e-3, 1e6, "KPIECE1 projection cell size (m)");
+  params.declare("control_samples", controlSamples, 1, 1000, "RRT: controls tried per extension");
+}
+
+kino::ControlPlanningOptions KinoBaselineSettings::options(std::uint64_t seed) const {
+  kino::ControlPlanningOptions o;
+  o.dt = dt;
+  o.clearance = clearance;
+  o.planner = kino::parseControlPlanner(planner).value_or(kino::ControlPlannerKind::Sst);
+  o.goalBias = goalBias;
+  o.minSteps = minSteps;
+  o.maxSteps = std::max(minSteps, maxSteps);
+  o.connectRadius = connectRadius;
+  o.timeWeight = timeWeight;
+  o.horizon = horizon;
+  if (yawTolerance > 0.0) o.yawTolerance = yawTolerance;
+  o.sstSelectionRadius = sstSelectionRadius;
+  o.sstPruningRadius = sstPruningRadius;
+  o.kpieceCellSize = kpieceCellSize;
+  o.controlSamples = controlSamples;
+  o.seed = seed;
+  return o;
+}
+
+namespace {
+
+std::uint64_t robotSeed(std::uint64_t seed, int attempt, int robot) {
+  return seed * 1000003ULL + static_cast<std::uint64_t>(attempt) * 7919ULL +
+         static_cast<std::uint64_t>(robot);
+}
+
+}  // namespace
+
+KinoDecoupledRrtPlanner::KinoDecoupledRrtPlanner() {
+  settings_.declare(params_);
+  params_.declare("robot_time_limit", robotTimeLimit_, 0.01, 1e6,
+                  "control-planner seconds per robot and attempt");
+  params_.declare("max_restarts", maxRestarts_, 0, 1000000, "priority reorderings before giving up");
+  params_.declare("avoid_later_starts", avoidLaterStarts_,
+                  "first try each robot clear of the starts of the robots after it (then without)");
+}
+
+PlannerOutput KinoDecoupledRrtPlanner::solve(const Problem& problem, const PlanningContext& context) {
+  const std::size_t n = problem.robots.size();
+  PlannerOutput out;
+  out.dt = settings_.dt;
+  const StopCondition& stop = context.stop;
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  double treeStates = 0.0;
+
+  std::string lastFailure = "no attempt finished";
+  for (int attempt = 0; attempt <= maxRestarts_; ++attempt) {
+    std::vector<Trajectory> trajectories(n);
+    std::vector<MovingDisk> placed;
+    placed.reserve(n);
+    int failedAt = -1;
+    for (std::size_t pos = 0; pos < n && failedAt < 0; ++pos) {
+      if (stop.shouldStop()) break;
+      const int robot = order[pos];
+      const Robot& r = problem.robots[static_cast<std::size_t>(robot)];
+      const auto robotStarted = std::chrono::steady_clock::now();
+      const kino::ControlPlanningOptions options = settings_.options(robotSeed(context.seed, attempt, robot));
+
+      kino::ControlPlanningResult result;
+      // The robots after this one wait at their starts until they are planned; keeping clear of
+      // them is a heuristic (it may block a passage), so it gets half the budget and a retry.
+      std::vector<Trajectory> waiting;
+      if (avoidLaterStarts_ && pos + 1 < n) {
+        waiting.reserve(n - pos - 1);
+        std::vector<MovingDisk> obstacles = placed;
+        for (std::size_t later = pos + 1; later < n; ++later) {
+          const Robot& w = problem.robots[static_cast<std::size_t>(order[later])];
+          waiting.push_back(Trajectory{{w.start}, {}});
+          obstacles.push_back({&waiting.back(), w.radius()});
+        }
+        result = kino::planControl(problem.workspace, r, obstacles, options,
+                                   stop.withBudget(0.5 * robotTimeLimit_));
+        treeStates += static_cast<double>(result.treeStates);
+        if (!result.solved && !stop.shouldStop()) {
+          spdlog::debug("kino-decoupled-rrt: robot {} not placed clear of later starts ({}); trying without",
+                        robot, result.message);
+        }
+      }
+      if (!result.solved && !stop.shouldStop()) {
+        const double budget = avoidLaterStarts_ && pos + 1 < n ? 0.5 * robotTimeLimit_ : robotTimeLimit_;
+        result = kino::planControl(problem.workspace, r, placed, options, stop.withBudget(budget));
+        treeStates += static_cast<double>(result.treeStates);
+      }
+      const double seconds = secondsSince(robotStarted);
+      if (!result.solved) {
+        if (stop.shouldStop()) break;
+        failedAt = static_cast<int>(pos);
+        lastFailure = fmt::format("robot {}: {}", robot, result.message);
+        context.emit(events::RobotPlanned{robot, seconds, 0.0, false});
+        break;
+      }
+      spdlog::debug("kino-decoupled-rrt: robot {} placed {} in {:.3f} s ({} states, {} tree states)", robot,
+                    pos, seconds, result.trajectories.front().states.size(), result.treeStates);
+      trajectories[static_cast<std::size_t>(robot)] = std::move(result.trajectories.front());
+      placed.push_back({&trajectories[static_cast<std::size_t>(robot)], r.radius()});
+      context.emit(events::RobotPlanned{robot, seconds,
+                                        trajectories[static_cast<std::size_t>(robot)].pathLength(), true});
+    }
+    out.stats["restarts"] = attempt;
+    out.stats["tree_states"] = treeStates;
+    if (stop.shouldStop()) {
+      out.status = statusFor(stop.reason());
+      out.reason = fmt::format("stopped after {} priority restarts; last failure: {}", attempt, lastFailure);
+      return out;
+    }
+    if (failedAt < 0) {
+      out.status = PlanStatus::Solved;
+      out.trajectories = std::move(trajectories);
+      return out;
+    }
+    const int failedRobot = order[static_cast<std::size_t>(failedAt)];
+    order.erase(order.begin() + failedAt);
+    order.insert(order.begin(), failedRobot);
+    context.emit(
+        events::Message{fmt::format("{}; restarting with robot {} first", lastFailure, failedRobot)});
+    spdlog::debug("kino-decoupled-rrt: {}; restart {}", lastFailure, attempt + 1);
+  }
+  out.status = PlanStatus::Failed;
+  out.reason = fmt::format("gave up after {} priority restarts; last failure: {}", maxRestarts_, lastFailure);
+  return out;
+}
+
+KinoCoupledRrtPlanner::KinoCoupledRrtPlanner() {
+  settings_.declare(params_);
+}
+
+PlannerOutput KinoCoupledRrtPlanner::solve(const Problem& problem, const PlanningContext& context) {
+  PlannerOutput out;
+  out.dt = settings_.dt;
+  context.emit(events::PhaseStarted{"kino-coupled-rrt"});
+  const kino::ControlPlanningResult result = kino::planControlJoint(
+      problem.workspace, problem.robots, {}, settings_.options(context.seed), context.stop);
+  context.emit(events::PhaseFinished{"kino-coupled-rrt", result.seconds, result.solved});
+  out.stats["tree_states"] = static_cast<double>(result.treeStates);
+  if (!result.solved) {
+    out.status = statusFor(context.stop.reason());
+    out.reason = fmt::format("{} in the composite space of {} robots: {}", settings_.planner,
+                             problem.robots.size(), result.message);
+    return out;
+  }
+  out.status = PlanStatus::Solved;
+  out.trajectories = result.trajectories;
+  return out;
+}
+
+}  // namespace cipher
