@@ -71,7 +71,7 @@ PlannerOutput KinoDecoupledRrtPlanner::solve(const Problem& problem, const Plann
   const StopCondition& stop = context.stop;
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
-  double treeStates = 0.0;
+  double propagations = 0.0;
 
   std::string lastFailure = "no attempt finished";
   for (int attempt = 0; attempt <= maxRestarts_; ++attempt) {
@@ -100,7 +100,7 @@ PlannerOutput KinoDecoupledRrtPlanner::solve(const Problem& problem, const Plann
         }
         result = kino::planControl(problem.workspace, r, obstacles, options,
                                    stop.withBudget(0.5 * robotTimeLimit_));
-        treeStates += static_cast<double>(result.treeStates);
+        propagations += static_cast<double>(result.propagations);
         if (!result.solved && !stop.shouldStop()) {
           spdlog::debug("kino-decoupled-rrt: robot {} not placed clear of later starts ({}); trying without",
                         robot, result.message);
@@ -109,7 +109,7 @@ PlannerOutput KinoDecoupledRrtPlanner::solve(const Problem& problem, const Plann
       if (!result.solved && !stop.shouldStop()) {
         const double budget = avoidLaterStarts_ && pos + 1 < n ? 0.5 * robotTimeLimit_ : robotTimeLimit_;
         result = kino::planControl(problem.workspace, r, placed, options, stop.withBudget(budget));
-        treeStates += static_cast<double>(result.treeStates);
+        propagations += static_cast<double>(result.propagations);
       }
       const double seconds = secondsSince(robotStarted);
       if (!result.solved) {
@@ -119,15 +119,15 @@ PlannerOutput KinoDecoupledRrtPlanner::solve(const Problem& problem, const Plann
         context.emit(events::RobotPlanned{robot, seconds, 0.0, false});
         break;
       }
-      spdlog::debug("kino-decoupled-rrt: robot {} placed {} in {:.3f} s ({} states, {} tree states)", robot,
-                    pos, seconds, result.trajectories.front().states.size(), result.treeStates);
+      spdlog::debug("kino-decoupled-rrt: robot {} placed {} in {:.3f} s ({} states, {} propagation steps)",
+                    robot, pos, seconds, result.trajectories.front().states.size(), result.propagations);
       trajectories[static_cast<std::size_t>(robot)] = std::move(result.trajectories.front());
       placed.push_back({&trajectories[static_cast<std::size_t>(robot)], r.radius()});
       context.emit(events::RobotPlanned{robot, seconds,
                                         trajectories[static_cast<std::size_t>(robot)].pathLength(), true});
     }
     out.stats["restarts"] = attempt;
-    out.stats["tree_states"] = treeStates;
+    out.stats["propagations"] = propagations;
     if (stop.shouldStop()) {
       out.status = statusFor(stop.reason());
       out.reason = fmt::format("stopped after {} priority restarts; last failure: {}", attempt, lastFailure);
@@ -161,7 +161,7 @@ PlannerOutput KinoCoupledRrtPlanner::solve(const Problem& problem, const Plannin
   const kino::ControlPlanningResult result = kino::planControlJoint(
       problem.workspace, problem.robots, {}, settings_.options(context.seed), context.stop);
   context.emit(events::PhaseFinished{"kino-coupled-rrt", result.seconds, result.solved});
-  out.stats["tree_states"] = static_cast<double>(result.treeStates);
+  out.stats["propagations"] = static_cast<double>(result.propagations);
   if (!result.solved) {
     out.status = statusFor(context.stop.reason());
     out.reason = fmt::format("{} in the composite space of {} robots: {}", settings_.planner,

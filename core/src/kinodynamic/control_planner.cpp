@@ -1,7 +1,6 @@
 #include "cipher/kinodynamic/control_planner.hpp"
 
 #include <ompl/base/OptimizationObjective.h>
-#include <ompl/base/PlannerData.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ProjectionEvaluator.h>
 #include <ompl/base/StateSampler.h>
@@ -614,6 +613,7 @@ class KinoPropagator : public oc::StatePropagator {
       const Eigen::Map<const Eigen::VectorXd> action(u + m.actionOffset, m.actionDim);
       to[i] = m.type->propagate(from[i], action, duration);
     }
+    ++steps_;
     // `result` may be `state`: everything is read before it is written.
     for (std::size_t i = 0; i < to.size(); ++i) model_->write(to[i], i, result);
     const bool ok = t >= 0.0 && model_->stepValid(from, to, model_->stepOf(t), model_->options().clearance);
@@ -622,8 +622,12 @@ class KinoPropagator : public oc::StatePropagator {
 
   bool canPropagateBackward() const override { return false; }
 
+  /// Steps propagated so far (a measure of the search's work).
+  std::size_t steps() const { return steps_; }
+
  private:
   ModelPtr model_;
+  mutable std::size_t steps_ = 0;
 };
 
 class KinoValidityChecker : public ob::StateValidityChecker {
@@ -1001,7 +1005,8 @@ ControlPlanningResult planControlJoint(const Workspace& workspace, const std::ve
       });
 
   auto si = std::make_shared<oc::SpaceInformation>(space, cspace);
-  si->setStatePropagator(std::make_shared<KinoPropagator>(si.get(), model));
+  auto propagator = std::make_shared<KinoPropagator>(si.get(), model);
+  si->setStatePropagator(propagator);
   si->setPropagationStepSize(dt);
   si->setMinMaxControlDuration(static_cast<unsigned int>(options.minSteps),
                                static_cast<unsigned int>(options.maxSteps));
@@ -1051,17 +1056,13 @@ ControlPlanningResult planControlJoint(const Workspace& workspace, const std::ve
   planner->setProblemDefinition(pdef);
   planner->setup();
   const ob::PlannerStatus status = planner->solve(omplx::toOmpl(stop));
-  {
-    ob::PlannerData data(si);
-    planner->getPlannerData(data);
-    result.treeStates = data.numVertices();
-  }
+  result.propagations = propagator->steps();
   result.seconds = secondsSince(started);
   if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) {
     result.stopped = stop.shouldStop();
     result.message =
-        fmt::format("{} found no exact solution in {:.2f} s ({} states; {})", toString(options.planner),
-                    result.seconds, result.treeStates, status.asString());
+        fmt::format("{} found no exact solution in {:.2f} s ({} propagation steps; {})",
+                    toString(options.planner), result.seconds, result.propagations, status.asString());
     return result;
   }
 
@@ -1081,8 +1082,9 @@ ControlPlanningResult planControlJoint(const Workspace& workspace, const std::ve
   }
   assemble(std::move(trajectories), steps);
   result.seconds = secondsSince(started);
-  spdlog::debug("kino {}: {} robot(s), {} in {:.3f} s, {} tree states, {} steps", toString(options.planner),
-                n, result.solved ? "solved" : result.message, result.seconds, result.treeStates, steps);
+  spdlog::debug("kino {}: {} robot(s), {} in {:.3f} s, {} propagation steps, {} plan steps",
+                toString(options.planner), n, result.solved ? "solved" : result.message, result.seconds,
+                result.propagations, steps);
   return result;
 }
 

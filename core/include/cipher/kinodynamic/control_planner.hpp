@@ -54,7 +54,7 @@ struct ControlPlanningOptions {
   double sstSelectionRadius = 0.5;
   double sstPruningRadius = 0.2;
   double kpieceCellSize = 1.0;  ///< KPIECE1's projection cell (m)
-  int controlSamples = 1;       ///< RRT: controls tried per extension, the best kept
+  int controlSamples = 5;       ///< RRT: controls tried per extension, the best kept
   /// Region bias: with probability `biasShare` the state sampler takes its position from
   /// `positionSampler` (robot 0 only), otherwise uniformly from the workspace.
   PositionSampler positionSampler;
@@ -67,10 +67,10 @@ struct ControlPlanningResult {
   /// One per robot when solved: states every dt from the start, actions (one fewer), ending at
   /// rest within the tolerance of the goal.
   std::vector<Trajectory> trajectories;
-  std::string message;         ///< why not, when not solved
-  bool stopped = false;        ///< the stop condition ended the search
-  double seconds = 0.0;        ///< wall time of the search
-  std::size_t treeStates = 0;  ///< states in the planner's data at the end
+  std::string message;           ///< why not, when not solved
+  bool stopped = false;          ///< the stop condition ended the search
+  double seconds = 0.0;          ///< wall time of the search
+  std::size_t propagations = 0;  ///< propagation steps the search took (its work)
 };
 
 /// Plans one robot with an OMPL control planner over (its state, time): workspace, boxes (its
