@@ -11,6 +11,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <map>
 
 #include "cipher/baselines/kino_baselines.hpp"
 #include "cipher/geometry/geometry.hpp"
@@ -197,6 +198,29 @@ TEST(KinoControlPlanner, AvoidsMovingObstaclesAndTheirRest) {
   }
 }
 
+TEST(KinoControlPlanner, PositionSamplerBiasesTheSamples) {
+  // All samples from a band above the box (region bias with biasShare 1): the tree is drawn over
+  // the box, and the plan is still valid and reproducible.
+  const Problem p = oneBoxProblem("unicycle_first_order_0_sphere");
+  int calls = 0;
+  kino::ControlPlanningOptions options;
+  options.biasShare = 1.0;
+  options.positionSampler = [&calls](const std::function<double()>& uniform01) {
+    ++calls;
+    return Eigen::Vector2d(1.0 + 10.0 * uniform01(), 6.0 + 1.5 * uniform01());
+  };
+  const auto a = planOne(p, {}, options);
+  ASSERT_TRUE(a.solved) << a.message;
+  EXPECT_GT(calls, 0);
+  expectValidKinoPlan(p, a.trajectories);
+  double highest = 0.0;
+  for (const Eigen::VectorXd& s : a.trajectories.front().states) highest = std::max(highest, s[1]);
+  EXPECT_GT(highest, 5.5) << "the trajectory should pass above the box, where the samples are";
+  const auto b = planOne(p, {}, options);
+  ASSERT_TRUE(b.solved);
+  EXPECT_EQ(a.trajectories.front().states, b.trajectories.front().states);
+}
+
 TEST(KinoControlPlanner, SameSeedGivesTheSameTrajectory) {
   for (const std::string& type : kTypes) {
     SCOPED_TRACE(type);
@@ -253,11 +277,13 @@ Problem smallFleet(const std::string& type, int robots) {
   return p;
 }
 
-Plan runKino(const Problem& problem, const std::string& planner, double seconds, std::uint64_t seed = 1) {
+Plan runKino(const Problem& problem, const std::string& planner, double seconds, std::uint64_t seed = 1,
+             const std::map<std::string, std::string>& options = {}) {
   PlanRequest request;
   request.planner = planner;
   request.timeLimitS = seconds;
   request.seed = seed;
+  request.options = options;
   return runPlanner(problem, request);
 }
 
@@ -269,19 +295,35 @@ PlannerOutput solveDirectly(const Problem& problem, const std::string& planner, 
 
 class KinoBaselines : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(KinoBaselines, SolveThreeFirstOrderRobotsWithAValidatedPlan) {
-  const Problem problem = smallFleet("unicycle_first_order_0_sphere", 3);
+/// Three robots for the prioritized planner; two for the composite one, whose search space grows
+/// with every robot (three take it 0.1-3 s here, ten times that under the sanitizers).
+int fleetSize(const std::string& planner) {
+  return planner == "kino-coupled-rrt" ? 2 : 3;
+}
+
+TEST_P(KinoBaselines, SolveAFirstOrderFleetWithAValidatedPlan) {
+  const Problem problem = smallFleet("unicycle_first_order_0_sphere", fleetSize(GetParam()));
   const Plan plan = runKino(problem, GetParam(), 60.0);
   ASSERT_EQ(plan.status, PlanStatus::Solved) << plan.reason;
   EXPECT_TRUE(validatePlan(problem, plan).valid());
   expectValidKinoPlan(problem, plan.result);
 }
 
+TEST_P(KinoBaselines, SolveWithEveryControlPlanner) {
+  const Problem problem = smallFleet("unicycle_first_order_0_sphere", 2);
+  for (const std::string& name : kino::controlPlannerNames()) {
+    SCOPED_TRACE(name);
+    const Plan plan = runKino(problem, GetParam(), 60.0, 1, {{"planner", name}});
+    ASSERT_EQ(plan.status, PlanStatus::Solved) << plan.reason;
+    expectValidKinoPlan(problem, plan.result);
+  }
+}
+
 TEST_P(KinoBaselines, SolveSecondOrderAndDoubleIntegratorFleets) {
   // Checked here, not by runPlanner: see the comment at the top of the file.
   for (const char* type : {"unicycle_second_order_0", "double_integrator_0"}) {
     SCOPED_TRACE(type);
-    const Problem problem = smallFleet(type, GetParam() == "kino-coupled-rrt" ? 2 : 3);
+    const Problem problem = smallFleet(type, fleetSize(GetParam()));
     const PlannerOutput out = solveDirectly(problem, GetParam(), 60.0);
     ASSERT_EQ(out.status, PlanStatus::Solved) << out.reason;
     expectValidKinoPlan(problem, out.trajectories);

@@ -14,7 +14,7 @@ namespace cipher {
 struct KinoBaselineSettings {
   double dt = 0.1;
   double clearance = 0.02;
-  std::string planner = "sst";  ///< sst | rrt | kpiece
+  std::string planner = "rrt";  ///< sst | rrt | kpiece
   double goalBias = 0.05;
   int minSteps = 1;
   int maxSteps = 20;
@@ -25,7 +25,7 @@ struct KinoBaselineSettings {
   double sstSelectionRadius = 0.5;
   double sstPruningRadius = 0.2;
   double kpieceCellSize = 1.0;
-  int controlSamples = 1;
+  int controlSamples = 5;
 
   void declare(ParameterSet& params);
   /// planControl options for `seed`.
