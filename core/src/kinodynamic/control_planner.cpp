@@ -804,6 +804,21 @@ class SeededSST : public oc::SST {
   SeededSST(const oc::SpaceInformationPtr& si, std::uint_fast32_t seed) : oc::SST(si) {
     rng_.setLocalSeed(seed);
   }
+  SeededSST(const SeededSST&) = delete;
+  SeededSST& operator=(const SeededSST&) = delete;
+  // OMPL 1.5.2's SST::freeMemory deletes its witnesses without freeing the state and control
+  // each one allocated (LeakSanitizer reports them); free those first.
+  ~SeededSST() override {
+    if (!witnesses_) return;
+    std::vector<Motion*> witnesses;
+    witnesses_->list(witnesses);
+    for (Motion* w : witnesses) {
+      if (w->state_ != nullptr) si_->freeState(w->state_);
+      if (w->control_ != nullptr) siC_->freeControl(w->control_);
+      w->state_ = nullptr;
+      w->control_ = nullptr;
+    }
+  }
 };
 class SeededRRT : public oc::RRT {
  public:
