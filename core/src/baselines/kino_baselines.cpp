@@ -89,15 +89,23 @@ PlannerOutput KinoDecoupledRrtPlanner::solve(const Problem& problem, const Plann
       kino::ControlPlanningResult result;
       // The robots after this one wait at their starts until they are planned; keeping clear of
       // them is a heuristic (it may block a passage), so it gets half the budget and a retry.
+      // Starts that would block this robot's own start or goal are left out (as the geometric
+      // baseline's path constraints do): with them the first try could never succeed.
       std::vector<Trajectory> waiting;
-      if (avoidLaterStarts_ && pos + 1 < n) {
-        waiting.reserve(n - pos - 1);
-        std::vector<MovingDisk> obstacles = placed;
+      waiting.reserve(n);
+      std::vector<MovingDisk> obstacles = placed;
+      if (avoidLaterStarts_) {
         for (std::size_t later = pos + 1; later < n; ++later) {
           const Robot& w = problem.robots[static_cast<std::size_t>(order[later])];
+          const double keep = r.radius() + w.radius() + settings_.clearance;
+          if ((w.startPosition() - r.startPosition()).norm() < keep ||
+              (w.startPosition() - r.goalPosition()).norm() < keep)
+            continue;
           waiting.push_back(Trajectory{{w.start}, {}});
           obstacles.push_back({&waiting.back(), w.radius()});
         }
+      }
+      if (!waiting.empty()) {
         result = kino::planControl(problem.workspace, r, obstacles, options,
                                    stop.withBudget(0.5 * robotTimeLimit_));
         propagations += static_cast<double>(result.propagations);
@@ -107,7 +115,7 @@ PlannerOutput KinoDecoupledRrtPlanner::solve(const Problem& problem, const Plann
         }
       }
       if (!result.solved && !stop.shouldStop()) {
-        const double budget = avoidLaterStarts_ && pos + 1 < n ? 0.5 * robotTimeLimit_ : robotTimeLimit_;
+        const double budget = waiting.empty() ? robotTimeLimit_ : 0.5 * robotTimeLimit_;
         result = kino::planControl(problem.workspace, r, placed, options, stop.withBudget(budget));
         propagations += static_cast<double>(result.propagations);
       }
