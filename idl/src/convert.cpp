@@ -58,95 +58,61 @@ long long nowNs() {
       .count();
 }
 
-// ---- error codes: the one place where core codes meet wire codes ----
+// ---- error codes and statuses: the one place where core values meet wire values ----
+
+namespace {
+
+struct InputCodePair {
+  InputErrorCode core;
+  msg::ErrorCode wire;
+};
+// Every cipher::InputErrorCode and its wire code (the first block of msg::ErrorCode).
+constexpr InputCodePair kInputCodes[] = {
+    {InputErrorCode::FileNotFound, msg::ERROR_FILE_NOT_FOUND},
+    {InputErrorCode::MalformedYaml, msg::ERROR_MALFORMED_YAML},
+    {InputErrorCode::MissingField, msg::ERROR_MISSING_FIELD},
+    {InputErrorCode::InvalidValue, msg::ERROR_INVALID_VALUE},
+    {InputErrorCode::NonFiniteNumber, msg::ERROR_NON_FINITE_NUMBER},
+    {InputErrorCode::UnknownRobotType, msg::ERROR_UNKNOWN_ROBOT_TYPE},
+    {InputErrorCode::UnsupportedRobotType, msg::ERROR_UNSUPPORTED_ROBOT_TYPE},
+    {InputErrorCode::InvalidWorkspace, msg::ERROR_INVALID_WORKSPACE},
+    {InputErrorCode::InvalidObstacle, msg::ERROR_INVALID_OBSTACLE},
+    {InputErrorCode::NoRobots, msg::ERROR_NO_ROBOTS},
+    {InputErrorCode::TooManyRobots, msg::ERROR_TOO_MANY_ROBOTS},
+    {InputErrorCode::StartOutsideWorkspace, msg::ERROR_START_OUTSIDE_WORKSPACE},
+    {InputErrorCode::GoalOutsideWorkspace, msg::ERROR_GOAL_OUTSIDE_WORKSPACE},
+    {InputErrorCode::StartInObstacle, msg::ERROR_START_IN_OBSTACLE},
+    {InputErrorCode::GoalInObstacle, msg::ERROR_GOAL_IN_OBSTACLE},
+    {InputErrorCode::StartsOverlap, msg::ERROR_STARTS_OVERLAP},
+    {InputErrorCode::GoalsOverlap, msg::ERROR_GOALS_OVERLAP},
+    {InputErrorCode::UnknownPlanner, msg::ERROR_UNKNOWN_PLANNER},
+    {InputErrorCode::InvalidOption, msg::ERROR_INVALID_OPTION},
+};
+
+struct StatusPair {
+  PlanStatus core;
+  msg::GoalStatus wire;
+};
+constexpr StatusPair kStatuses[] = {
+    {PlanStatus::Solved, msg::STATUS_SUCCEEDED},        {PlanStatus::Failed, msg::STATUS_ABORTED},
+    {PlanStatus::Timeout, msg::STATUS_TIMED_OUT},       {PlanStatus::Cancelled, msg::STATUS_CANCELED},
+    {PlanStatus::InvalidRequest, msg::STATUS_REJECTED},
+};
+
+}  // namespace
 
 msg::ErrorCode toWire(InputErrorCode code) {
-  switch (code) {
-    case InputErrorCode::FileNotFound:
-      return msg::ERROR_FILE_NOT_FOUND;
-    case InputErrorCode::MalformedYaml:
-      return msg::ERROR_MALFORMED_YAML;
-    case InputErrorCode::MissingField:
-      return msg::ERROR_MISSING_FIELD;
-    case InputErrorCode::InvalidValue:
-      return msg::ERROR_INVALID_VALUE;
-    case InputErrorCode::NonFiniteNumber:
-      return msg::ERROR_NON_FINITE_NUMBER;
-    case InputErrorCode::UnknownRobotType:
-      return msg::ERROR_UNKNOWN_ROBOT_TYPE;
-    case InputErrorCode::UnsupportedRobotType:
-      return msg::ERROR_UNSUPPORTED_ROBOT_TYPE;
-    case InputErrorCode::InvalidWorkspace:
-      return msg::ERROR_INVALID_WORKSPACE;
-    case InputErrorCode::InvalidObstacle:
-      return msg::ERROR_INVALID_OBSTACLE;
-    case InputErrorCode::NoRobots:
-      return msg::ERROR_NO_ROBOTS;
-    case InputErrorCode::TooManyRobots:
-      return msg::ERROR_TOO_MANY_ROBOTS;
-    case InputErrorCode::StartOutsideWorkspace:
-      return msg::ERROR_START_OUTSIDE_WORKSPACE;
-    case InputErrorCode::GoalOutsideWorkspace:
-      return msg::ERROR_GOAL_OUTSIDE_WORKSPACE;
-    case InputErrorCode::StartInObstacle:
-      return msg::ERROR_START_IN_OBSTACLE;
-    case InputErrorCode::GoalInObstacle:
-      return msg::ERROR_GOAL_IN_OBSTACLE;
-    case InputErrorCode::StartsOverlap:
-      return msg::ERROR_STARTS_OVERLAP;
-    case InputErrorCode::GoalsOverlap:
-      return msg::ERROR_GOALS_OVERLAP;
-    case InputErrorCode::UnknownPlanner:
-      return msg::ERROR_UNKNOWN_PLANNER;
-    case InputErrorCode::InvalidOption:
-      return msg::ERROR_INVALID_OPTION;
+  for (const auto& pair : kInputCodes) {
+    if (pair.core == code) return pair.wire;
   }
   return msg::ERROR_INTERNAL;
 }
 
 std::optional<InputErrorCode> fromWire(msg::ErrorCode code) {
-  switch (code) {
-    case msg::ERROR_FILE_NOT_FOUND:
-      return InputErrorCode::FileNotFound;
-    case msg::ERROR_MALFORMED_YAML:
-      return InputErrorCode::MalformedYaml;
-    case msg::ERROR_MISSING_FIELD:
-      return InputErrorCode::MissingField;
-    case msg::ERROR_INVALID_VALUE:
-      return InputErrorCode::InvalidValue;
-    case msg::ERROR_NON_FINITE_NUMBER:
-      return InputErrorCode::NonFiniteNumber;
-    case msg::ERROR_UNKNOWN_ROBOT_TYPE:
-      return InputErrorCode::UnknownRobotType;
-    case msg::ERROR_UNSUPPORTED_ROBOT_TYPE:
-      return InputErrorCode::UnsupportedRobotType;
-    case msg::ERROR_INVALID_WORKSPACE:
-      return InputErrorCode::InvalidWorkspace;
-    case msg::ERROR_INVALID_OBSTACLE:
-      return InputErrorCode::InvalidObstacle;
-    case msg::ERROR_NO_ROBOTS:
-      return InputErrorCode::NoRobots;
-    case msg::ERROR_TOO_MANY_ROBOTS:
-      return InputErrorCode::TooManyRobots;
-    case msg::ERROR_START_OUTSIDE_WORKSPACE:
-      return InputErrorCode::StartOutsideWorkspace;
-    case msg::ERROR_GOAL_OUTSIDE_WORKSPACE:
-      return InputErrorCode::GoalOutsideWorkspace;
-    case msg::ERROR_START_IN_OBSTACLE:
-      return InputErrorCode::StartInObstacle;
-    case msg::ERROR_GOAL_IN_OBSTACLE:
-      return InputErrorCode::GoalInObstacle;
-    case msg::ERROR_STARTS_OVERLAP:
-      return InputErrorCode::StartsOverlap;
-    case msg::ERROR_GOALS_OVERLAP:
-      return InputErrorCode::GoalsOverlap;
-    case msg::ERROR_UNKNOWN_PLANNER:
-      return InputErrorCode::UnknownPlanner;
-    case msg::ERROR_INVALID_OPTION:
-      return InputErrorCode::InvalidOption;
-    default:
-      return std::nullopt;
+  for (const auto& pair : kInputCodes) {
+    if (pair.wire == code) return pair.core;
   }
+  return std::nullopt;
 }
 
 const char* toString(msg::ErrorCode code) {
@@ -197,36 +163,17 @@ const char* toString(msg::GoalStatus status) {
 }
 
 msg::GoalStatus toWire(PlanStatus status) {
-  switch (status) {
-    case PlanStatus::Solved:
-      return msg::STATUS_SUCCEEDED;
-    case PlanStatus::Failed:
-      return msg::STATUS_ABORTED;
-    case PlanStatus::Timeout:
-      return msg::STATUS_TIMED_OUT;
-    case PlanStatus::Cancelled:
-      return msg::STATUS_CANCELED;
-    case PlanStatus::InvalidRequest:
-      return msg::STATUS_REJECTED;
+  for (const auto& pair : kStatuses) {
+    if (pair.core == status) return pair.wire;
   }
   return msg::STATUS_ABORTED;
 }
 
 PlanStatus planStatusFor(msg::GoalStatus status) {
-  switch (status) {
-    case msg::STATUS_SUCCEEDED:
-      return PlanStatus::Solved;
-    case msg::STATUS_TIMED_OUT:
-      return PlanStatus::Timeout;
-    case msg::STATUS_CANCELED:
-      return PlanStatus::Cancelled;
-    case msg::STATUS_REJECTED:
-      return PlanStatus::InvalidRequest;
-    case msg::STATUS_ABORTED:
-    case msg::STATUS_UNKNOWN:
-      break;
+  for (const auto& pair : kStatuses) {
+    if (pair.wire == status) return pair.core;
   }
-  return PlanStatus::Failed;
+  return PlanStatus::Failed;  // ABORTED, UNKNOWN
 }
 
 // ---- problem ----
@@ -321,188 +268,221 @@ PlanRequest requestOf(const msg::Goal& goal) {
 }
 
 // ---- progress events ----
+// Each event's fields are listed once (Wire<E>::fields) and copied in both directions by the same
+// code; Wire<E> also names the union member and its kind (the variant's order is the kinds').
 
 namespace {
-struct ToWire {
-  msg::ProgressEvent out;
-  void operator()(const events::PhaseStarted& e) {
-    msg::PhaseStarted m;
-    m.phase(e.phase);
-    out.phase_started(m);
-  }
-  void operator()(const events::PhaseFinished& e) {
-    msg::PhaseFinished m;
-    m.phase(e.phase);
-    m.seconds(e.seconds);
-    m.success(e.success);
-    out.phase_finished(m);
-  }
-  void operator()(const events::RobotPlanned& e) {
-    msg::RobotPlanned m;
-    m.robot(e.robot);
-    m.seconds(e.seconds);
-    m.path_length(e.pathLength);
-    m.success(e.success);
-    out.robot_planned(m);
-  }
-  void operator()(const events::MapfSolved& e) {
-    msg::MapfSolved m;
-    m.solved(e.solved);
-    m.sum_of_costs(e.sumOfCosts);
-    m.makespan(e.makespan);
-    m.nodes_expanded(e.nodesExpanded);
-    m.low_level_expansions(e.lowLevelExpansions);
-    m.seconds(e.seconds);
-    m.message(e.message);
-    out.mapf_solved(m);
-  }
-  void operator()(const events::ConflictsFound& e) {
-    msg::ConflictsFound m;
-    m.count(e.count);
-    for (const auto& c : e.first) {
-      msg::ConflictSummary s;
-      s.robot_a(c.robotA);
-      s.robot_b(c.robotB);
-      s.time(c.time);
-      s.position(vec(c.position));
-      m.first().push_back(s);
-    }
-    out.conflicts_found(m);
-  }
-  void operator()(const events::CellRefined& e) {
-    msg::CellRefined m;
-    m.cell(e.cell);
-    m.level(e.level);
-    m.min(vec(e.min));
-    m.max(vec(e.max));
-    m.children(e.children);
-    out.cell_refined(m);
-  }
-  void operator()(const events::AreaExpanded& e) {
-    msg::AreaExpanded m;
-    m.ring(e.ring);
-    m.cells(e.cells);
-    m.robots(std::vector<int32_t>(e.robots.begin(), e.robots.end()));
-    out.area_expanded(m);
-  }
-  void operator()(const events::FallbackEntered& e) {
-    msg::FallbackEntered m;
-    m.planner(e.planner);
-    m.reason(e.reason);
-    out.fallback_entered(m);
-  }
-  void operator()(const events::PlanValidated& e) {
-    msg::PlanValidated m;
-    m.valid(e.valid);
-    m.violations(e.violations);
-    m.first_violation(e.firstViolation);
-    out.plan_validated(m);
-  }
-  void operator()(const events::Message& e) {
-    msg::Note m;
-    m.text(e.text);
-    out.text_note(m);
+
+template <typename A, typename B>
+std::enable_if_t<std::is_arithmetic_v<A> && std::is_arithmetic_v<B>> assign(const A& from, B& to) {
+  to = static_cast<B>(from);
+}
+void assign(const std::string& from, std::string& to) {
+  to = from;
+}
+void assign(const Eigen::Vector2d& from, msg::Vector2& to) {
+  to = vec(from);
+}
+void assign(const msg::Vector2& from, Eigen::Vector2d& to) {
+  to = vec(from);
+}
+void assign(const events::ConflictSummary& from, msg::ConflictSummary& to);
+void assign(const msg::ConflictSummary& from, events::ConflictSummary& to);
+template <typename A, typename B>
+void assign(const std::vector<A>& from, std::vector<B>& to) {
+  to.resize(from.size());
+  for (std::size_t i = 0; i < from.size(); ++i) assign(from[i], to[i]);
+}
+
+// f(core field, wire field) for every field; the direction is f's.
+struct ToWireField {
+  template <typename C, typename W>
+  void operator()(const C& core, W& wire) const {
+    assign(core, wire);
   }
 };
+struct FromWireField {
+  template <typename C, typename W>
+  void operator()(C& core, const W& wire) const {
+    assign(wire, core);
+  }
+};
+
+template <typename Event>
+struct Wire;
+
+template <>
+struct Wire<events::ConflictSummary> {
+  template <typename F, typename E, typename M>
+  static void fields(F f, E& e, M& m) {
+    f(e.robotA, m.robot_a());
+    f(e.robotB, m.robot_b());
+    f(e.time, m.time());
+    f(e.position, m.position());
+  }
+};
+
+void assign(const events::ConflictSummary& from, msg::ConflictSummary& to) {
+  Wire<events::ConflictSummary>::fields(ToWireField{}, from, to);
+}
+void assign(const msg::ConflictSummary& from, events::ConflictSummary& to) {
+  Wire<events::ConflictSummary>::fields(FromWireField{}, to, from);
+}
+
+// The union member of each event: its kind, setter and getter.
+#define CIPHER_EVENT_MEMBER(Type, member, kindValue)     \
+  using Msg = msg::Type;                                 \
+  static constexpr msg::EventKind kind = msg::kindValue; \
+  static void put(msg::ProgressEvent& u, Msg&& m) {      \
+    u.member(std::move(m));                              \
+  }                                                      \
+  static const Msg& get(const msg::ProgressEvent& u) {   \
+    return u.member();                                   \
+  }
+
+template <>
+struct Wire<events::PhaseStarted> {
+  CIPHER_EVENT_MEMBER(PhaseStarted, phase_started, EVENT_PHASE_STARTED)
+  template <typename F, typename E, typename M>
+  static void fields(F f, E& e, M& m) {
+    f(e.phase, m.phase());
+  }
+};
+template <>
+struct Wire<events::PhaseFinished> {
+  CIPHER_EVENT_MEMBER(PhaseFinished, phase_finished, EVENT_PHASE_FINISHED)
+  template <typename F, typename E, typename M>
+  static void fields(F f, E& e, M& m) {
+    f(e.phase, m.phase());
+    f(e.seconds, m.seconds());
+    f(e.success, m.success());
+  }
+};
+template <>
+struct Wire<events::RobotPlanned> {
+  CIPHER_EVENT_MEMBER(RobotPlanned, robot_planned, EVENT_ROBOT_PLANNED)
+  template <typename F, typename E, typename M>
+  static void fields(F f, E& e, M& m) {
+    f(e.robot, m.robot());
+    f(e.seconds, m.seconds());
+    f(e.pathLength, m.path_length());
+    f(e.success, m.success());
+  }
+};
+template <>
+struct Wire<events::MapfSolved> {
+  CIPHER_EVENT_MEMBER(MapfSolved, mapf_solved, EVENT_MAPF_SOLVED)
+  template <typename F, typename E, typename M>
+  static void fields(F f, E& e, M& m) {
+    f(e.solved, m.solved());
+    f(e.sumOfCosts, m.sum_of_costs());
+    f(e.makespan, m.makespan());
+    f(e.nodesExpanded, m.nodes_expanded());
+    f(e.lowLevelExpansions, m.low_level_expansions());
+    f(e.seconds, m.seconds());
+    f(e.message, m.message());
+  }
+};
+template <>
+struct Wire<events::ConflictsFound> {
+  CIPHER_EVENT_MEMBER(ConflictsFound, conflicts_found, EVENT_CONFLICTS_FOUND)
+  template <typename F, typename E, typename M>
+  static void fields(F f, E& e, M& m) {
+    f(e.count, m.count());
+    f(e.first, m.first());
+  }
+};
+template <>
+struct Wire<events::CellRefined> {
+  CIPHER_EVENT_MEMBER(CellRefined, cell_refined, EVENT_CELL_REFINED)
+  template <typename F, typename E, typename M>
+  static void fields(F f, E& e, M& m) {
+    f(e.cell, m.cell());
+    f(e.level, m.level());
+    f(e.min, m.min());
+    f(e.max, m.max());
+    f(e.children, m.children());
+  }
+};
+template <>
+struct Wire<events::AreaExpanded> {
+  CIPHER_EVENT_MEMBER(AreaExpanded, area_expanded, EVENT_AREA_EXPANDED)
+  template <typename F, typename E, typename M>
+  static void fields(F f, E& e, M& m) {
+    f(e.ring, m.ring());
+    f(e.cells, m.cells());
+    f(e.robots, m.robots());
+  }
+};
+template <>
+struct Wire<events::FallbackEntered> {
+  CIPHER_EVENT_MEMBER(FallbackEntered, fallback_entered, EVENT_FALLBACK_ENTERED)
+  template <typename F, typename E, typename M>
+  static void fields(F f, E& e, M& m) {
+    f(e.planner, m.planner());
+    f(e.reason, m.reason());
+  }
+};
+template <>
+struct Wire<events::PlanValidated> {
+  CIPHER_EVENT_MEMBER(PlanValidated, plan_validated, EVENT_PLAN_VALIDATED)
+  template <typename F, typename E, typename M>
+  static void fields(F f, E& e, M& m) {
+    f(e.valid, m.valid());
+    f(e.violations, m.violations());
+    f(e.firstViolation, m.first_violation());
+  }
+};
+template <>
+struct Wire<events::Message> {
+  CIPHER_EVENT_MEMBER(Note, text_note, EVENT_MESSAGE)
+  template <typename F, typename E, typename M>
+  static void fields(F f, E& e, M& m) {
+    f(e.text, m.text());
+  }
+};
+#undef CIPHER_EVENT_MEMBER
+
+template <std::size_t I = 0>
+ProgressEvent eventFromWire(const msg::ProgressEvent& event) {
+  if constexpr (I == std::variant_size_v<ProgressEvent>) {
+    return events::Message{"unknown progress event"};
+  } else {
+    using Event = std::variant_alternative_t<I, ProgressEvent>;
+    if (event._d() != Wire<Event>::kind) return eventFromWire<I + 1>(event);
+    Event out;
+    Wire<Event>::fields(FromWireField{}, out, Wire<Event>::get(event));
+    return out;
+  }
+}
+
 }  // namespace
 
 msg::ProgressEvent toWire(const ProgressEvent& event) {
-  ToWire visitor;
-  std::visit(visitor, event);
-  return visitor.out;
+  msg::ProgressEvent out;
+  std::visit(
+      [&](const auto& e) {
+        using W = Wire<std::decay_t<decltype(e)>>;
+        typename W::Msg m;
+        W::fields(ToWireField{}, e, m);
+        W::put(out, std::move(m));
+      },
+      event);
+  return out;
 }
 
 ProgressEvent fromWire(const msg::ProgressEvent& event) {
-  switch (event._d()) {
-    case msg::EVENT_PHASE_STARTED:
-      return events::PhaseStarted{event.phase_started().phase()};
-    case msg::EVENT_PHASE_FINISHED: {
-      const auto& m = event.phase_finished();
-      return events::PhaseFinished{m.phase(), m.seconds(), m.success()};
-    }
-    case msg::EVENT_ROBOT_PLANNED: {
-      const auto& m = event.robot_planned();
-      return events::RobotPlanned{m.robot(), m.seconds(), m.path_length(), m.success()};
-    }
-    case msg::EVENT_MAPF_SOLVED: {
-      const auto& m = event.mapf_solved();
-      return events::MapfSolved{m.solved(),         m.sum_of_costs(),         m.makespan(),
-                                m.nodes_expanded(), m.low_level_expansions(), m.seconds(),
-                                m.message()};
-    }
-    case msg::EVENT_CONFLICTS_FOUND: {
-      const auto& m = event.conflicts_found();
-      events::ConflictsFound e;
-      e.count = m.count();
-      for (const auto& s : m.first())
-        e.first.push_back({s.robot_a(), s.robot_b(), s.time(), vec(s.position())});
-      return e;
-    }
-    case msg::EVENT_CELL_REFINED: {
-      const auto& m = event.cell_refined();
-      return events::CellRefined{m.cell(), m.level(), vec(m.min()), vec(m.max()), m.children()};
-    }
-    case msg::EVENT_AREA_EXPANDED: {
-      const auto& m = event.area_expanded();
-      return events::AreaExpanded{m.ring(), m.cells(),
-                                  std::vector<int>(m.robots().begin(), m.robots().end())};
-    }
-    case msg::EVENT_FALLBACK_ENTERED: {
-      const auto& m = event.fallback_entered();
-      return events::FallbackEntered{m.planner(), m.reason()};
-    }
-    case msg::EVENT_PLAN_VALIDATED: {
-      const auto& m = event.plan_validated();
-      return events::PlanValidated{m.valid(), m.violations(), m.first_violation()};
-    }
-    case msg::EVENT_MESSAGE:
-      return events::Message{event.text_note().text()};
-  }
-  return events::Message{"unknown progress event"};
+  return eventFromWire(event);
 }
 
 // ---- result ----
 
-void fillResult(msg::Result& result, const Problem& problem, const Plan& plan) {
+void fillResultHeader(msg::Result& result, const Plan& plan) {
   result.status(toWire(plan.status));
   result.message(plan.reason);
   result.planner(plan.planner);
   result.planning_time_s(plan.planningTimeS);
   result.dt(plan.dt);
-  result.trajectories().clear();
-  result.trajectories().reserve(plan.result.size());
-  for (std::size_t i = 0; i < plan.result.size(); ++i) {
-    const Trajectory& trajectory = plan.result[i];
-    const RobotType* type = i < problem.robots.size() ? problem.robots[i].type : nullptr;
-    msg::RobotTrajectory out;
-    out.robot_type(type != nullptr ? type->name : std::string());
-    const Eigen::Index stateDim =
-        trajectory.states.empty() ? (type != nullptr ? type->stateDim : 0) : trajectory.states.front().size();
-    out.state_dim(static_cast<std::uint32_t>(stateDim));
-    out.t().reserve(trajectory.states.size());
-    out.states().reserve(trajectory.states.size() * static_cast<std::size_t>(stateDim));
-    for (std::size_t k = 0; k < trajectory.states.size(); ++k) {
-      const Eigen::VectorXd& s = trajectory.states[k];
-      if (s.size() != stateDim) {
-        throw std::invalid_argument(
-            fmt::format("robot {}: state {} has {} components, not {}", i, k, s.size(), stateDim));
-      }
-      out.t().push_back(static_cast<double>(k) * plan.dt);
-      out.states().insert(out.states().end(), s.data(), s.data() + s.size());
-    }
-    const Eigen::Index controlDim = trajectory.actions.empty() ? 0 : trajectory.actions.front().size();
-    out.control_dim(static_cast<std::uint32_t>(controlDim));
-    out.controls().reserve(trajectory.actions.size() * static_cast<std::size_t>(controlDim));
-    for (std::size_t k = 0; k < trajectory.actions.size(); ++k) {
-      const Eigen::VectorXd& a = trajectory.actions[k];
-      if (a.size() != controlDim) {
-        throw std::invalid_argument(
-            fmt::format("robot {}: control {} has {} components, not {}", i, k, a.size(), controlDim));
-      }
-      out.controls().insert(out.controls().end(), a.data(), a.data() + a.size());
-    }
-    result.trajectories().push_back(std::move(out));
-  }
   result.makespan_s(plan.status == PlanStatus::Solved ? plan.makespan() : 0.0);
   result.sum_of_costs(plan.status == PlanStatus::Solved ? plan.sumOfCosts() : 0.0);
   result.stats().clear();
@@ -514,51 +494,108 @@ void fillResult(msg::Result& result, const Problem& problem, const Plan& plan) {
   }
 }
 
-Plan planOf(const msg::Result& result) {
-  Plan plan;
+TrajectoryShape shapeOf(std::size_t robot, const Trajectory& trajectory, const RobotType* type) {
+  const auto sameSize = [robot](const std::vector<Eigen::VectorXd>& rows, const char* what) -> std::uint32_t {
+    const Eigen::Index dim = rows.empty() ? 0 : rows.front().size();
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      if (rows[k].size() != dim) {
+        throw std::invalid_argument(
+            fmt::format("robot {}: {} {} has {} components, not {}", robot, what, k, rows[k].size(), dim));
+      }
+    }
+    return static_cast<std::uint32_t>(dim);
+  };
+  TrajectoryShape shape;
+  shape.stateDim = trajectory.states.empty()
+                       ? static_cast<std::uint32_t>(type != nullptr ? type->stateDim : 0)
+                       : sameSize(trajectory.states, "state");
+  shape.controlDim = sameSize(trajectory.actions, "control");
+  return shape;
+}
+
+void fillResult(msg::Result& result, const Problem& problem, const Plan& plan) {
+  fillResultHeader(result, plan);
+  result.trajectories().clear();
+  result.trajectories().reserve(plan.result.size());
+  for (std::size_t i = 0; i < plan.result.size(); ++i) {
+    const Trajectory& trajectory = plan.result[i];
+    const RobotType* type = i < problem.robots.size() ? problem.robots[i].type : nullptr;
+    const TrajectoryShape shape = shapeOf(i, trajectory, type);
+    msg::RobotTrajectory out;
+    out.robot_type(type != nullptr ? type->name : std::string());
+    out.state_dim(shape.stateDim);
+    out.t().reserve(trajectory.states.size());
+    out.states().reserve(trajectory.states.size() * shape.stateDim);
+    for (std::size_t k = 0; k < trajectory.states.size(); ++k) {
+      const Eigen::VectorXd& s = trajectory.states[k];
+      out.t().push_back(static_cast<double>(k) * plan.dt);
+      out.states().insert(out.states().end(), s.data(), s.data() + s.size());
+    }
+    out.control_dim(shape.controlDim);
+    out.controls().reserve(trajectory.actions.size() * shape.controlDim);
+    for (const Eigen::VectorXd& a : trajectory.actions)
+      out.controls().insert(out.controls().end(), a.data(), a.data() + a.size());
+    result.trajectories().push_back(std::move(out));
+  }
+}
+
+void checkTrajectory(int robot, const std::string& typeName, std::size_t stateDim, std::size_t states,
+                     std::size_t stateNumbers, std::size_t controlDim, std::size_t controlNumbers) {
+  // A type this build knows fixes the state size; a type it does not know (a newer peer's) is
+  // taken as the wire describes it: position first, at least x and y.
+  const RobotType* type = findRobotType(typeName);
+  if (type != nullptr ? stateDim != static_cast<std::size_t>(type->stateDim) : stateDim < 2) {
+    throw InputError(InputErrorCode::InvalidValue, "states", robot,
+                     type != nullptr
+                         ? fmt::format("result trajectory has states of dimension {} ({} expects {})",
+                                       stateDim, type->name, type->stateDim)
+                         : fmt::format("result trajectory has states of dimension {}", stateDim));
+  }
+  if (stateNumbers != states * stateDim) {
+    throw InputError(InputErrorCode::InvalidValue, "states", robot,
+                     fmt::format("result trajectory has {} numbers for {} states of dimension {}",
+                                 stateNumbers, states, stateDim));
+  }
+  const std::size_t rows = controlDim == 0 ? 0 : controlNumbers / controlDim;
+  if ((controlDim == 0 && controlNumbers != 0) || (controlDim != 0 && controlNumbers % controlDim != 0) ||
+      (rows != 0 && rows + 1 != states)) {
+    throw InputError(InputErrorCode::InvalidValue, "actions", robot,
+                     fmt::format("result trajectory has {} control numbers of dimension {} for {} states",
+                                 controlNumbers, controlDim, states));
+  }
+}
+
+void fillPlanHeader(Plan& plan, const msg::Result& result) {
   plan.status = planStatusFor(result.status());
   plan.planner = result.planner();
   plan.planningTimeS = result.planning_time_s();
   plan.dt = result.dt();
   plan.reason = result.message();
+  plan.stats.clear();
+  for (const msg::Statistic& stat : result.stats()) plan.stats[stat.name()] = stat.value();
+}
+
+Plan planOf(const msg::Result& result) {
+  Plan plan;
+  fillPlanHeader(plan, result);
+  const auto rowsOf = [](const std::vector<double>& numbers, std::size_t dim) {
+    std::vector<Eigen::VectorXd> rows;
+    rows.reserve(dim == 0 ? 0 : numbers.size() / dim);
+    for (std::size_t k = 0; dim != 0 && k < numbers.size() / dim; ++k) {
+      rows.emplace_back(
+          Eigen::Map<const Eigen::VectorXd>(numbers.data() + k * dim, static_cast<Eigen::Index>(dim)));
+    }
+    return rows;
+  };
   for (std::size_t i = 0; i < result.trajectories().size(); ++i) {
     const msg::RobotTrajectory& in = result.trajectories()[i];
-    const int robot = static_cast<int>(i);
-    const RobotType* type = findRobotType(in.robot_type());
-    if (type == nullptr) {
-      throw InputError(InputErrorCode::UnknownRobotType, "type", robot,
-                       fmt::format("result names unknown robot type '{}'", in.robot_type()));
-    }
-    const std::size_t stateDim = in.state_dim();
-    const std::size_t count = in.t().size();
-    if (stateDim != static_cast<std::size_t>(type->stateDim) || in.states().size() != count * stateDim) {
-      throw InputError(
-          InputErrorCode::InvalidValue, "states", robot,
-          fmt::format("result trajectory has {} numbers for {} states of dimension {} ({} expects {})",
-                      in.states().size(), count, stateDim, type->name, type->stateDim));
-    }
-    const std::size_t controlDim = in.control_dim();
-    if ((controlDim == 0 && !in.controls().empty()) ||
-        (controlDim != 0 && (in.controls().size() % controlDim != 0))) {
-      throw InputError(InputErrorCode::InvalidValue, "actions", robot,
-                       fmt::format("result trajectory has {} control numbers of dimension {}",
-                                   in.controls().size(), controlDim));
-    }
+    checkTrajectory(static_cast<int>(i), in.robot_type(), in.state_dim(), in.t().size(), in.states().size(),
+                    in.control_dim(), in.controls().size());
     Trajectory trajectory;
-    trajectory.states.reserve(count);
-    for (std::size_t k = 0; k < count; ++k) {
-      trajectory.states.push_back(Eigen::Map<const Eigen::VectorXd>(in.states().data() + k * stateDim,
-                                                                    static_cast<Eigen::Index>(stateDim)));
-    }
-    const std::size_t controls = controlDim == 0 ? 0 : in.controls().size() / controlDim;
-    trajectory.actions.reserve(controls);
-    for (std::size_t k = 0; k < controls; ++k) {
-      trajectory.actions.push_back(Eigen::Map<const Eigen::VectorXd>(in.controls().data() + k * controlDim,
-                                                                     static_cast<Eigen::Index>(controlDim)));
-    }
+    trajectory.states = rowsOf(in.states(), in.state_dim());
+    trajectory.actions = rowsOf(in.controls(), in.control_dim());
     plan.result.push_back(std::move(trajectory));
   }
-  for (const msg::Statistic& stat : result.stats()) plan.stats[stat.name()] = stat.value();
   return plan;
 }
 

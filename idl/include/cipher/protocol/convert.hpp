@@ -55,10 +55,32 @@ PlanRequest requestOf(const msg::Goal& goal);
 msg::ProgressEvent toWire(const ProgressEvent& event);
 ProgressEvent fromWire(const msg::ProgressEvent& event);
 
-/// Copies a plan into a result (status, timing, dt, trajectories, makespan, sum of costs, stats).
+/// The fields of a result that describe the plan as a whole: status, reason, planner, planning
+/// time, dt, makespan and sum of costs (0 unless solved) and stats; not the trajectories.
+void fillResultHeader(msg::Result& result, const Plan& plan);
+/// Copies a plan into a result: fillResultHeader and every trajectory (robot types from `problem`).
+/// Throws std::invalid_argument when a trajectory's states (or actions) differ in size.
 void fillResult(msg::Result& result, const Problem& problem, const Plan& plan);
-/// The plan a result describes (trajectories rebuilt in each robot type's state order).
-/// Throws InputError when a trajectory names an unknown robot type.
+
+/// Numbers per state and per control of a trajectory on the wire (a trajectory without states
+/// takes its type's state size). Throws std::invalid_argument when its states, or its actions,
+/// differ in size.
+struct TrajectoryShape {
+  std::uint32_t stateDim = 0;
+  std::uint32_t controlDim = 0;
+};
+TrajectoryShape shapeOf(std::size_t robot, const Trajectory& trajectory, const RobotType* type);
+
+/// Checks a received trajectory: `stateNumbers` = `states` * `stateDim`, the state size of its
+/// robot type when this build knows the type (any size of at least 2, position first, when it
+/// does not: a newer peer's type), and controls in rows of `controlDim`, one fewer than states.
+/// Throws InputError naming the robot.
+void checkTrajectory(int robot, const std::string& typeName, std::size_t stateDim, std::size_t states,
+                     std::size_t stateNumbers, std::size_t controlDim, std::size_t controlNumbers);
+
+/// A plan's status, planner, planning time, dt, reason and stats from a result (not trajectories).
+void fillPlanHeader(Plan& plan, const msg::Result& result);
+/// The plan a result describes: fillPlanHeader and every trajectory, checked by checkTrajectory.
 Plan planOf(const msg::Result& result);
 
 }  // namespace cipher::protocol
