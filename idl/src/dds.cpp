@@ -195,6 +195,18 @@ dds::ContentFilteredTopic* makeRoutedTopic(dds::DomainParticipant* participant, 
   return filtered;
 }
 
+void MatchedPeers::update(const void* endpoint, const dds::InstanceHandle_t& remote, int change) {
+  auto& counts = counts_[endpoint];
+  const GuidPrefix_t peer = prefixOf(remote);
+  counts[peer] += change;
+  if (counts[peer] <= 0) counts.erase(peer);
+}
+
+bool MatchedPeers::has(const void* endpoint, const GuidPrefix_t& peer) const {
+  auto it = counts_.find(endpoint);
+  return it != counts_.end() && it->second.count(peer) != 0;
+}
+
 GuidPrefix_t prefixOf(const dds::InstanceHandle_t& handle) {
   return eprosima::fastrtps::rtps::iHandle2GUID(handle).guidPrefix;
 }

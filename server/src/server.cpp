@@ -1,6 +1,5 @@
 #include "cipher/server/server.hpp"
 
-#include <cipher/msg/cipher_planningPubSubTypes.h>
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
@@ -22,6 +21,7 @@
 #include "cipher/planning/run.hpp"
 #include "cipher/protocol/convert.hpp"
 #include "cipher/protocol/dds.hpp"
+#include "cipher/protocol/endpoints.hpp"
 #include "cipher/protocol/result_parts.hpp"
 
 namespace cipher::server {
@@ -103,24 +103,13 @@ struct Server::Impl {
   const PlannerRegistry& registry = PlannerRegistry::builtin();
   Clock::time_point startedAt = Clock::now();
 
-  // Listeners before the participant: the participant (and its readers) is destroyed first.
+  // Listeners before the entities: the participant (and its readers) is destroyed first.
   protocol::ReaderListener requestListener;
   protocol::ReaderListener goalListener;
   protocol::WriterListener replyListener;
-  protocol::ParticipantPtr participant;
-
-  dds::TypeSupport goalType = protocol::makeType<msg::GoalPubSubType>();
-  dds::TypeSupport goalResponseType = protocol::makeType<msg::GoalResponsePubSubType>();
-  dds::TypeSupport feedbackType = protocol::makeType<msg::FeedbackPubSubType>();
-  dds::TypeSupport resultType = protocol::makeType<msg::ResultPartPubSubType>();
-  dds::TypeSupport resultRequestType = protocol::makeType<msg::ResultRequestPubSubType>();
-  dds::TypeSupport cancelRequestType = protocol::makeType<msg::CancelRequestPubSubType>();
-  dds::TypeSupport cancelResponseType = protocol::makeType<msg::CancelResponsePubSubType>();
-  dds::TypeSupport statusType = protocol::makeType<msg::ServerStatusPubSubType>();
+  std::unique_ptr<protocol::Endpoints> endpoints;
 
   // Owned by the participant (deleted with it).
-  dds::Publisher* publisher = nullptr;
-  dds::Subscriber* subscriber = nullptr;
   dds::DataReader* goalReader = nullptr;
   dds::DataReader* cancelReader = nullptr;
   dds::DataReader* resultRequestReader = nullptr;
@@ -133,7 +122,7 @@ struct Server::Impl {
   // Which client participants each reply writer has matched (closes the discovery race).
   std::mutex matchMutex;
   std::condition_variable matchChanged;
-  std::map<dds::DataWriter*, std::map<GuidPrefix_t, int>> matchedReaders;
+  protocol::MatchedPeers matchedReaders;
 
   // Goals: queued (bounded) and running; finished results cached for a while.
   mutable std::mutex mutex;
@@ -181,18 +170,7 @@ struct Server::Impl {
     transport.profilesFile = config.profilesFile;
     transport.participantProfile = config.participantProfile;
     transport.udpOnly = config.participantProfile == "cipher_participant_udp";
-    participant = protocol::createParticipant(transport, "cipher-server/" + id);
-    for (const dds::TypeSupport* type :
-         {&goalType, &goalResponseType, &feedbackType, &resultType, &resultRequestType, &cancelRequestType,
-          &cancelResponseType, &statusType}) {
-      if (type->register_type(participant.get()) != ReturnCode_t::RETCODE_OK) {
-        throw std::runtime_error("cannot register DDS type " + type->get_type_name());
-      }
-    }
-    publisher = participant->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
-    subscriber = participant->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
-    if (publisher == nullptr || subscriber == nullptr)
-      throw std::runtime_error("cannot create publisher/subscriber");
+    endpoints = std::make_unique<protocol::Endpoints>(transport, "cipher-server/" + id);
 
     requestListener.onData = [this](dds::DataReader*) { notifyRequests(); };
     goalListener.onData = requestListener.onData;
@@ -206,44 +184,23 @@ struct Server::Impl {
     };
     replyListener.onMatched = [this](dds::DataWriter* writer, const dds::PublicationMatchedStatus& status) {
       std::lock_guard<std::mutex> lock(matchMutex);
-      auto& counts = matchedReaders[writer];
-      const GuidPrefix_t prefix = protocol::prefixOf(status.last_subscription_handle);
-      counts[prefix] += status.current_count_change;
-      if (counts[prefix] <= 0) counts.erase(prefix);
+      matchedReaders.update(writer, status.last_subscription_handle, status.current_count_change);
       matchChanged.notify_all();
     };
 
-    auto routed = [&](const char* name, const dds::TypeSupport& type) {
-      dds::Topic* topic = protocol::makeTopic(participant.get(), name, type.get_type_name());
-      return protocol::makeRoutedTopic(participant.get(), topic, id);
-    };
-    auto reader = [&](dds::TopicDescription* topic, protocol::ReaderListener* listener) {
-      dds::DataReader* r = subscriber->create_datareader(
-          topic, protocol::readerQos(subscriber, protocol::Role::Request), listener, dds::StatusMask::all());
-      if (r == nullptr) throw std::runtime_error("cannot create reader on " + topic->get_name());
-      return r;
-    };
-    auto writer = [&](const char* name, const dds::TypeSupport& type, protocol::Role role,
-                      dds::DataWriterListener* listener) {
-      dds::Topic* topic = protocol::makeTopic(participant.get(), name, type.get_type_name());
-      dds::DataWriter* w = publisher->create_datawriter(topic, protocol::writerQos(publisher, role), listener,
-                                                        dds::StatusMask::all());
-      if (w == nullptr) throw std::runtime_error(std::string("cannot create writer on ") + name);
-      return w;
-    };
+    using protocol::Role;
+    namespace topics = protocol::topics;
+    protocol::Endpoints& e = *endpoints;
     // Writers first, so that by the time a client sees our readers our writers exist too.
-    goalResponseWriter =
-        writer(protocol::topics::kGoalResponse, goalResponseType, protocol::Role::Reply, &replyListener);
-    feedbackWriter =
-        writer(protocol::topics::kFeedback, feedbackType, protocol::Role::Feedback, &replyListener);
-    resultWriter = writer(protocol::topics::kResult, resultType, protocol::Role::Result, &replyListener);
-    cancelResponseWriter =
-        writer(protocol::topics::kCancelResponse, cancelResponseType, protocol::Role::Reply, &replyListener);
-    statusWriter = writer(protocol::topics::kServerStatus, statusType, protocol::Role::Status, nullptr);
-    goalReader = reader(routed(protocol::topics::kGoal, goalType), &goalListener);
-    cancelReader = reader(routed(protocol::topics::kCancelRequest, cancelRequestType), &requestListener);
+    goalResponseWriter = e.writer(topics::kGoalResponse, Role::Reply, &replyListener);
+    feedbackWriter = e.writer(topics::kFeedback, Role::Feedback, &replyListener);
+    resultWriter = e.writer(topics::kResult, Role::Result, &replyListener);
+    cancelResponseWriter = e.writer(topics::kCancelResponse, Role::Reply, &replyListener);
+    statusWriter = e.writer(topics::kServerStatus, Role::Status);
+    goalReader = e.reader(e.routedTopic(topics::kGoal, id), Role::Request, &goalListener);
+    cancelReader = e.reader(e.routedTopic(topics::kCancelRequest, id), Role::Request, &requestListener);
     resultRequestReader =
-        reader(routed(protocol::topics::kResultRequest, resultRequestType), &requestListener);
+        e.reader(e.routedTopic(topics::kResultRequest, id), Role::Request, &requestListener);
   }
 
   void notifyRequests() {
@@ -265,8 +222,7 @@ struct Server::Impl {
     const auto timeout = std::chrono::duration<double>(config.clientMatchTimeoutS);
     return matchChanged.wait_for(lock, timeout, [&] {
       for (dds::DataWriter* w : writers) {
-        auto it = matchedReaders.find(w);
-        if (it == matchedReaders.end() || it->second.count(prefix) == 0) return false;
+        if (!matchedReaders.has(w, prefix)) return false;
       }
       return true;
     });
@@ -703,7 +659,7 @@ struct Server::Impl {
       msg::ServerStatus status = statusSample();
       statusWriter->dispose(&status, dds::HANDLE_NIL);
       statusWriter->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 500000000));
-      participant.reset();
+      endpoints->reset();
       spdlog::info("server={} stopped completed={} rejected={}", id, completed, rejected);
     });
   }

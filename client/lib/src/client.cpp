@@ -1,6 +1,5 @@
 #include "cipher/client/client.hpp"
 
-#include <cipher/msg/cipher_planningPubSubTypes.h>
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
@@ -16,6 +15,7 @@
 #include <thread>
 
 #include "cipher/protocol/convert.hpp"
+#include "cipher/protocol/endpoints.hpp"
 #include "cipher/protocol/result_parts.hpp"
 
 namespace cipher::client {
@@ -148,26 +148,15 @@ struct Client::Impl {
   ClientOptions options;
   std::string id;
 
-  // Listeners before the participant (destroyed after it).
+  // Listeners before the entities (destroyed after the participant).
   protocol::ReaderListener statusListener;
   protocol::ReaderListener responseListener;
   protocol::ReaderListener feedbackListener;
   protocol::ReaderListener resultListener;
   protocol::ReaderListener cancelResponseListener;
   protocol::WriterListener writerListener;
-  protocol::ParticipantPtr participant;
+  std::unique_ptr<protocol::Endpoints> endpoints;
 
-  dds::TypeSupport goalType = protocol::makeType<msg::GoalPubSubType>();
-  dds::TypeSupport goalResponseType = protocol::makeType<msg::GoalResponsePubSubType>();
-  dds::TypeSupport feedbackType = protocol::makeType<msg::FeedbackPubSubType>();
-  dds::TypeSupport resultType = protocol::makeType<msg::ResultPartPubSubType>();
-  dds::TypeSupport resultRequestType = protocol::makeType<msg::ResultRequestPubSubType>();
-  dds::TypeSupport cancelRequestType = protocol::makeType<msg::CancelRequestPubSubType>();
-  dds::TypeSupport cancelResponseType = protocol::makeType<msg::CancelResponsePubSubType>();
-  dds::TypeSupport statusType = protocol::makeType<msg::ServerStatusPubSubType>();
-
-  dds::Publisher* publisher = nullptr;
-  dds::Subscriber* subscriber = nullptr;
   dds::DataWriter* goalWriter = nullptr;
   dds::DataWriter* cancelWriter = nullptr;
   dds::DataWriter* resultRequestWriter = nullptr;
@@ -179,7 +168,7 @@ struct Client::Impl {
 
   mutable std::mutex mutex;
   std::condition_variable changed;
-  std::map<const void*, std::map<GuidPrefix_t, int>> matched;  // endpoint -> remote participants
+  protocol::MatchedPeers matched;
   std::map<std::string, Server> servers;
   std::map<GoalIdBytes, std::shared_ptr<Pending>> pending;
   std::map<std::string, int> outstanding;  // my goals in flight per server
@@ -203,7 +192,7 @@ struct Client::Impl {
       changed.notify_all();
     }
     housekeeper.join();
-    participant.reset();
+    endpoints.reset();
     // Whatever is still pending fails instead of leaving a future that never becomes ready.
     for (auto& [goalId, p] : pending) {
       if (p->done) continue;
@@ -216,33 +205,16 @@ struct Client::Impl {
   }
 
   void createEntities() {
-    participant = protocol::createParticipant(options.transport, "cipher-client/" + id);
-    for (const dds::TypeSupport* type :
-         {&goalType, &goalResponseType, &feedbackType, &resultType, &resultRequestType, &cancelRequestType,
-          &cancelResponseType, &statusType}) {
-      if (type->register_type(participant.get()) != ReturnCode_t::RETCODE_OK) {
-        throw std::runtime_error("cannot register DDS type " + type->get_type_name());
-      }
-    }
-    publisher = participant->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
-    subscriber = participant->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
-    if (publisher == nullptr || subscriber == nullptr)
-      throw std::runtime_error("cannot create publisher/subscriber");
+    endpoints = std::make_unique<protocol::Endpoints>(options.transport, "cipher-client/" + id);
 
     auto onReaderMatched = [this](dds::DataReader* reader, const dds::SubscriptionMatchedStatus& status) {
       std::lock_guard<std::mutex> lock(mutex);
-      auto& counts = matched[reader];
-      const GuidPrefix_t prefix = protocol::prefixOf(status.last_publication_handle);
-      counts[prefix] += status.current_count_change;
-      if (counts[prefix] <= 0) counts.erase(prefix);
+      matched.update(reader, status.last_publication_handle, status.current_count_change);
       changed.notify_all();
     };
     writerListener.onMatched = [this](dds::DataWriter* writer, const dds::PublicationMatchedStatus& status) {
       std::lock_guard<std::mutex> lock(mutex);
-      auto& counts = matched[writer];
-      const GuidPrefix_t prefix = protocol::prefixOf(status.last_subscription_handle);
-      counts[prefix] += status.current_count_change;
-      if (counts[prefix] <= 0) counts.erase(prefix);
+      matched.update(writer, status.last_subscription_handle, status.current_count_change);
       changed.notify_all();
     };
     for (protocol::ReaderListener* l :
@@ -255,47 +227,24 @@ struct Client::Impl {
     resultListener.onData = [this](dds::DataReader* r) { onResult(r); };
     cancelResponseListener.onData = [this](dds::DataReader* r) { onCancelResponse(r); };
 
-    auto topic = [&](const char* name, const dds::TypeSupport& type) {
-      return protocol::makeTopic(participant.get(), name, type.get_type_name());
-    };
-    auto reader = [&](dds::TopicDescription* t, protocol::Role role, protocol::ReaderListener* l) {
-      dds::DataReader* r =
-          subscriber->create_datareader(t, protocol::readerQos(subscriber, role), l, dds::StatusMask::all());
-      if (r == nullptr) throw std::runtime_error("cannot create reader on " + t->get_name());
-      return r;
-    };
-    auto routed = [&](const char* name, const dds::TypeSupport& type) {
-      return protocol::makeRoutedTopic(participant.get(), topic(name, type), id);
-    };
-    auto writer = [&](const char* name, const dds::TypeSupport& type) {
-      dds::DataWriter* w = publisher->create_datawriter(
-          topic(name, type), protocol::writerQos(publisher, protocol::Role::Request), &writerListener,
-          dds::StatusMask::all());
-      if (w == nullptr) throw std::runtime_error(std::string("cannot create writer on ") + name);
-      return w;
-    };
+    using protocol::Role;
+    namespace topics = protocol::topics;
+    protocol::Endpoints& e = *endpoints;
     // Readers first: by the time a server matches our writers, our readers exist.
-    responseReader = reader(routed(protocol::topics::kGoalResponse, goalResponseType), protocol::Role::Reply,
-                            &responseListener);
-    feedbackReader = reader(routed(protocol::topics::kFeedback, feedbackType), protocol::Role::Feedback,
-                            &feedbackListener);
-    resultReader =
-        reader(routed(protocol::topics::kResult, resultType), protocol::Role::Result, &resultListener);
-    cancelResponseReader = reader(routed(protocol::topics::kCancelResponse, cancelResponseType),
-                                  protocol::Role::Reply, &cancelResponseListener);
-    statusReader =
-        reader(topic(protocol::topics::kServerStatus, statusType), protocol::Role::Status, &statusListener);
-    goalWriter = writer(protocol::topics::kGoal, goalType);
-    cancelWriter = writer(protocol::topics::kCancelRequest, cancelRequestType);
-    resultRequestWriter = writer(protocol::topics::kResultRequest, resultRequestType);
+    responseReader = e.reader(e.routedTopic(topics::kGoalResponse, id), Role::Reply, &responseListener);
+    feedbackReader = e.reader(e.routedTopic(topics::kFeedback, id), Role::Feedback, &feedbackListener);
+    resultReader = e.reader(e.routedTopic(topics::kResult, id), Role::Result, &resultListener);
+    cancelResponseReader =
+        e.reader(e.routedTopic(topics::kCancelResponse, id), Role::Reply, &cancelResponseListener);
+    statusReader = e.reader(e.topic(topics::kServerStatus), Role::Status, &statusListener);
+    goalWriter = e.writer(topics::kGoal, Role::Request, &writerListener);
+    cancelWriter = e.writer(topics::kCancelRequest, Role::Request, &writerListener);
+    resultRequestWriter = e.writer(topics::kResultRequest, Role::Request, &writerListener);
   }
 
   // ---- matching ----
 
-  bool has(const void* endpoint, const GuidPrefix_t& prefix) const {
-    auto it = matched.find(endpoint);
-    return it != matched.end() && it->second.count(prefix) != 0;
-  }
+  bool has(const void* endpoint, const GuidPrefix_t& prefix) const { return matched.has(endpoint, prefix); }
 
   // Every endpoint pair with this server matched in both directions (called with the lock).
   bool ready(const Server& server) const {

@@ -17,6 +17,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -120,6 +121,18 @@ class WriterListener : public dds::DataWriterListener {
   void on_publication_matched(dds::DataWriter* writer, const dds::PublicationMatchedStatus& status) override {
     if (onMatched) onMatched(writer, status);
   }
+};
+
+/// Which remote participants each local endpoint is matched with, counted from its publication
+/// (subscription) matched statuses. Not thread-safe.
+class MatchedPeers {
+ public:
+  /// `change` (current_count_change) for the remote endpoint `remote` of `endpoint`.
+  void update(const void* endpoint, const dds::InstanceHandle_t& remote, int change);
+  bool has(const void* endpoint, const GuidPrefix_t& peer) const;
+
+ private:
+  std::map<const void*, std::map<GuidPrefix_t, int>> counts_;
 };
 
 /// The participant GUID prefix of a remote endpoint's instance handle.
