@@ -28,7 +28,11 @@ participant_profile: cipher_participant
 shutdown_grace_s: 2
 # ServerStatus heartbeat (also re-published on every load change).
 status_period_s: 1
-# Finished results kept for ResultRequest (re-delivery) and for cancel replies.
+# Finished results kept for ResultRequest (re-delivery) and for cancel replies: at most
+# result_cache_size of them, holding at most result_cache_mb MB (MiB) of memory; the oldest go
+# first. A 32-robot plan of 1000 states per robot holds about 1.6 MB, a 128-robot plan about 6 MB.
+# A result larger than the whole bound is sent but not kept (re-fetching it says unknown_goal).
 result_cache_size: 256
+result_cache_mb: 256
 # How long a reply waits for the client's readers to be matched (discovery race).
 client_match_timeout_s: 2

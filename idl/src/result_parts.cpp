@@ -2,9 +2,11 @@
 
 #include <fastcdr/Cdr.h>
 #include <fastcdr/FastBuffer.h>
+#include <fastcdr/exceptions/NotEnoughMemoryException.h>
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstring>
 #include <stdexcept>
 
 namespace cipher::protocol {
@@ -25,7 +27,119 @@ std::size_t encodeInto(const msg::Result& result, std::vector<std::uint8_t>& byt
   return out.getSerializedDataLength();
 }
 
+// ---- the direct path: the calls below mirror the generated msg::Result::serialize and
+// ---- deserialize (cipher_planning.cxx) field for field, so the bytes are the same.
+
+std::size_t stringBound(const std::string& s) {
+  return 4 + s.size() + 1 + 8;
+}
+
+// An upper bound of the encoding: every field with its worst alignment.
+std::size_t boundOf(const OutgoingResult& result, const std::string& clientId) {
+  const msg::Result& h = result.header;
+  std::size_t bound = 4 + 256 + stringBound(clientId) + stringBound(h.server_id()) +
+                      stringBound(h.error_field()) + stringBound(h.message()) + stringBound(h.planner());
+  for (const msg::Statistic& stat : h.stats()) bound += stringBound(stat.name()) + 16;
+  for (std::size_t i = 0; i < result.trajectories.size(); ++i) {
+    const RobotType* type = i < result.types.size() ? result.types[i] : nullptr;
+    const Trajectory& t = result.trajectories[i];
+    bound += 64 + (type != nullptr ? stringBound(type->name) : stringBound({}));
+    bound += 8 * t.states.size();
+    for (const auto& s : t.states) bound += 8 * static_cast<std::size_t>(s.size());
+    for (const auto& a : t.actions) bound += 8 * static_cast<std::size_t>(a.size());
+  }
+  return bound;
+}
+
+// Where a sequence of `n` doubles starts after its length: aligned to 8 relative to `body` (the
+// byte after the encapsulation), as Fast CDR aligns it. Moves `cdr` past the numbers; false when
+// they do not fit in its buffer.
+bool jumpDoubles(cdr::Cdr& cdr, const char* body, std::size_t n, char*& numbers) {
+  const auto offset = static_cast<std::size_t>(cdr.getCurrentPosition() - body);
+  numbers = cdr.getCurrentPosition() + cdr::Cdr::alignment(offset, sizeof(double));
+  return cdr.jump(static_cast<std::size_t>(numbers - cdr.getCurrentPosition()) + sizeof(double) * n);
+}
+
+// A sequence<double> of `count` rows of `dim` numbers, row k at rowAt(k): the bytes of
+// `scdr << std::vector<double>` for the same numbers, copied row by row straight from the plan.
+template <typename RowAt>
+void serializeRows(cdr::Cdr& out, const char* body, std::size_t count, std::uint32_t dim, RowAt rowAt) {
+  const std::size_t n = count * dim;
+  out << static_cast<std::int32_t>(n);
+  if (n == 0) {
+    const double none = 0.0;
+    out.serializeArray(&none, 0);  // what an empty std::vector<double> gives
+    return;
+  }
+  char* numbers = nullptr;
+  if (!jumpDoubles(out, body, n, numbers)) throw std::length_error("result encoding exceeds its bound");
+  const std::size_t rowBytes = sizeof(double) * dim;
+  for (std::size_t k = 0; k < count; ++k) std::memcpy(numbers + k * rowBytes, rowAt(k), rowBytes);
+}
+
 }  // namespace
+
+std::size_t OutgoingResult::memoryBytes() const {
+  // glibc: a block is its size plus 8 bytes of header, in 16-byte steps, 32 bytes at least.
+  const auto block = [](std::size_t bytes) { return std::max<std::size_t>(32, (bytes + 8 + 15) / 16 * 16); };
+  const auto rows = [&](const std::vector<Eigen::VectorXd>& v) {
+    std::size_t total = v.capacity() * sizeof(Eigen::VectorXd);
+    for (const auto& row : v) total += block(sizeof(double) * static_cast<std::size_t>(row.size()));
+    return total;
+  };
+  std::size_t total = sizeof(*this) + header.message().capacity() + header.error_field().capacity() +
+                      types.capacity() * sizeof(const RobotType*) +
+                      trajectories.capacity() * sizeof(Trajectory);
+  for (const Trajectory& t : trajectories) total += rows(t.states) + rows(t.actions);
+  return total;
+}
+
+std::size_t encodeResult(const OutgoingResult& result, const std::string& clientId,
+                         std::vector<std::uint8_t>& bytes) {
+  const std::size_t bound = boundOf(result, clientId);
+  if (bytes.size() < bound) bytes.resize(bound);
+  cdr::FastBuffer buffer(reinterpret_cast<char*>(bytes.data()), bytes.size());
+  cdr::Cdr out(buffer, cdr::Cdr::DEFAULT_ENDIAN, cdr::Cdr::DDS_CDR);
+  out.serialize_encapsulation();
+  const char* body = out.getCurrentPosition();
+  const msg::Result& h = result.header;
+  out << clientId.c_str();
+  out << h.goal_id();
+  out << h.server_id().c_str();
+  out << static_cast<std::uint32_t>(h.status());
+  out << static_cast<std::uint32_t>(h.error_code());
+  out << h.error_field().c_str();
+  out << h.error_robot();
+  out << h.message().c_str();
+  out << h.planner().c_str();
+  out << h.planning_time_s();
+  out << h.dt();
+  out << static_cast<std::int32_t>(result.trajectories.size());
+  double time = 0.0;
+  for (std::size_t i = 0; i < result.trajectories.size(); ++i) {
+    const Trajectory& trajectory = result.trajectories[i];
+    const RobotType* type = i < result.types.size() ? result.types[i] : nullptr;
+    const TrajectoryShape shape = shapeOf(i, trajectory, type);
+    out << (type != nullptr ? type->name.c_str() : "");
+    out << shape.stateDim;
+    const auto& states = trajectory.states;
+    const auto& actions = trajectory.actions;
+    serializeRows(out, body, states.size(), 1, [&](std::size_t k) {
+      time = static_cast<double>(k) * h.dt();  // t[k], as fillResult computes it
+      return &time;
+    });
+    serializeRows(out, body, states.size(), shape.stateDim, [&](std::size_t k) { return states[k].data(); });
+    out << shape.controlDim;
+    serializeRows(out, body, actions.size(), shape.controlDim,
+                  [&](std::size_t k) { return actions[k].data(); });
+  }
+  out << h.makespan_s();
+  out << h.sum_of_costs();
+  out << h.feedback_count();
+  out << h.stats();
+  out << h.stamp_ns();
+  return out.getSerializedDataLength();
+}
 
 std::vector<std::uint8_t> encodeResult(const msg::Result& result) {
   std::vector<std::uint8_t> bytes;
@@ -49,12 +163,24 @@ msg::Result decodeResult(std::vector<std::uint8_t>& bytes) {
 std::size_t ResultSplitter::encode(const msg::Result& result, std::size_t partBytes) {
   if (partBytes == 0) throw std::invalid_argument("result part size 0");
   length_ = encodeInto(result, buffer_);
+  return cut(result, result.client_id(), partBytes);
+}
+
+std::size_t ResultSplitter::encode(const OutgoingResult& result, const std::string& clientId,
+                                   std::size_t partBytes) {
+  if (partBytes == 0) throw std::invalid_argument("result part size 0");
+  length_ = encodeResult(result, clientId, buffer_);
+  return cut(result.header, clientId, partBytes);
+}
+
+std::size_t ResultSplitter::cut(const msg::Result& header, const std::string& clientId,
+                                std::size_t partBytes) {
   partBytes_ = partBytes;
   parts_ = std::max<std::size_t>(1, (length_ + partBytes - 1) / partBytes);
-  clientId_ = result.client_id();
-  serverId_ = result.server_id();
-  goalId_ = result.goal_id();
-  status_ = result.status();
+  clientId_ = clientId;
+  serverId_ = header.server_id();
+  goalId_ = header.goal_id();
+  status_ = header.status();
   return parts_;
 }
 
@@ -80,36 +206,57 @@ std::vector<msg::ResultPart> splitResult(const msg::Result& result, std::size_t 
   return out;
 }
 
+// ---- reassembly ----
+
+PartSequence::PartSequence(const msg::ResultPart& first)
+    : serverId(first.server_id()), parts(first.parts()), totalBytes(first.total_bytes()) {}
+
+std::string PartSequence::refuse(const msg::ResultPart& part, std::size_t received) const {
+  if (part.part() != next || part.parts() != parts || part.total_bytes() != totalBytes ||
+      part.server_id() != serverId) {
+    return fmt::format("expected part {}/{} from {}", next + 1, parts, serverId);
+  }
+  if (received + part.data().size() > totalBytes) return "more bytes than announced";
+  if (next + 1 == parts && received + part.data().size() != totalBytes) {
+    return fmt::format("{} bytes, {} announced", received + part.data().size(), totalBytes);
+  }
+  return {};
+}
+
+namespace {
+
+// Counts `part` as the next one of `sequence` (nullptr: none started); else `forget()`s the goal
+// and throws.
+template <typename Forget>
+void takeNext(PartSequence* sequence, const msg::ResultPart& part, std::size_t received, Forget forget) {
+  const std::string why = sequence == nullptr ? "no part 1 before it" : sequence->refuse(part, received);
+  if (why.empty()) {
+    ++sequence->next;
+    return;
+  }
+  forget();
+  throw std::runtime_error(fmt::format("result part {}/{} of goal {}: {}", part.part() + 1, part.parts(),
+                                       toString(GoalIdBytes(part.goal_id().uuid())), why));
+}
+
+}  // namespace
+
 std::optional<msg::Result> ResultAssembler::add(const msg::ResultPart& part) {
   const GoalIdBytes goal = part.goal_id().uuid();
   if (part.part() == 0) {
-    Partial fresh;
-    fresh.serverId = part.server_id();
-    fresh.parts = part.parts();
-    fresh.totalBytes = part.total_bytes();
-    fresh.bytes = std::move(spare_);  // warm memory from the last result, when there is one
+    Partial fresh{PartSequence(part), std::move(spare_)};  // warm memory from the last result
     fresh.bytes.clear();
     fresh.bytes.reserve(part.total_bytes());
-    partial_[goal] = std::move(fresh);
+    partial_.insert_or_assign(goal, std::move(fresh));
   }
   auto it = partial_.find(goal);
-  const auto fail = [&](const std::string& why) {
-    if (it != partial_.end()) partial_.erase(it);
-    throw std::runtime_error(
-        fmt::format("result part {}/{} of goal {}: {}", part.part() + 1, part.parts(), toString(goal), why));
-  };
-  if (it == partial_.end()) fail("no part 1 before it");
+  takeNext(it == partial_.end() ? nullptr : &it->second.sequence, part,
+           it == partial_.end() ? 0 : it->second.bytes.size(), [&] {
+             if (it != partial_.end()) partial_.erase(it);
+           });
   Partial& p = it->second;
-  if (part.part() != p.next || part.parts() != p.parts || part.total_bytes() != p.totalBytes ||
-      part.server_id() != p.serverId) {
-    fail(fmt::format("expected part {}/{} from {}", p.next + 1, p.parts, p.serverId));
-  }
-  if (p.bytes.size() + part.data().size() > p.totalBytes) fail("more bytes than announced");
   p.bytes.insert(p.bytes.end(), part.data().begin(), part.data().end());
-  ++p.next;
-  if (p.next < p.parts) return std::nullopt;
-  if (p.bytes.size() != p.totalBytes)
-    fail(fmt::format("{} bytes, {} announced", p.bytes.size(), p.totalBytes));
+  if (p.sequence.next < p.sequence.parts) return std::nullopt;
   std::vector<std::uint8_t> bytes = std::move(p.bytes);
   partial_.erase(it);
   msg::Result result = decodeResult(bytes);
@@ -118,6 +265,229 @@ std::optional<msg::Result> ResultAssembler::add(const msg::ResultPart& part) {
 }
 
 void ResultAssembler::drop(const GoalIdBytes& goal) {
+  partial_.erase(goal);
+}
+
+// ---- streaming decode into the plan ----
+
+namespace {
+
+// Reads a sequence<double>'s length into `n` and jumps over its numbers (aligned as Fast CDR
+// aligns them, relative to `body`); false when they are not all in.
+bool jumpNumbers(cdr::Cdr& in, const char* body, std::uint32_t& n) {
+  in >> n;
+  char* numbers = nullptr;
+  return n == 0 || jumpDoubles(in, body, n, numbers);
+}
+
+// Reads a sequence<double> of rows of `dim` numbers (complete: checked before) into `into`.
+void readRows(cdr::Cdr& in, const char* body, std::vector<Eigen::VectorXd>& into, std::uint32_t dim) {
+  std::uint32_t n = 0;
+  in >> n;
+  if (n == 0) return;
+  char* numbers = nullptr;
+  if (!jumpDoubles(in, body, n, numbers)) {
+    throw cdr::exception::NotEnoughMemoryException(
+        cdr::exception::NotEnoughMemoryException::NOT_ENOUGH_MEMORY_MESSAGE_DEFAULT);
+  }
+  const bool swap = in.endianness() != cdr::Cdr::DEFAULT_ENDIAN;
+  const std::size_t rowBytes = sizeof(double) * dim;
+  into.reserve(n / dim);
+  for (std::uint32_t k = 0; k < n / dim; ++k) {
+    Eigen::VectorXd row(static_cast<Eigen::Index>(dim));
+    char* bytes = reinterpret_cast<char*>(row.data());
+    std::memcpy(bytes, numbers + k * rowBytes, rowBytes);
+    for (std::size_t c = 0; swap && c < dim; ++c) std::reverse(bytes + 8 * c, bytes + 8 * c + 8);
+    into.push_back(std::move(row));
+  }
+}
+
+}  // namespace
+
+struct ResultReceiver::Partial {
+  explicit Partial(const msg::ResultPart& first) : sequence(first) {}
+
+  PartSequence sequence;
+  std::vector<std::uint8_t> bytes;    // reserved in full at part 0, so it never moves
+  std::optional<cdr::Cdr::state> at;  // where decoding stopped (points into `bytes`)
+  enum class Stage { Header, Trajectories, Trailer, Done } stage = Stage::Header;
+  std::uint32_t trajectories = 0;  // announced
+  std::uint32_t decoded = 0;       // trajectories read (kept, or skipped after an error)
+  ReceivedResult out;
+  std::string typeName;  // reused for every trajectory
+
+  // Decodes whatever the bytes so far complete; true when the result is done.
+  bool decode();
+
+ private:
+  // A trajectory's numbers as its lengths announce them, and where it ends.
+  struct Extent {
+    std::uint32_t stateDim = 0;
+    std::uint32_t states = 0;
+    std::uint32_t stateNumbers = 0;
+    std::uint32_t controlDim = 0;
+    std::uint32_t controlNumbers = 0;
+    std::optional<cdr::Cdr::state> end;
+  };
+  void header(cdr::Cdr& in);
+  bool measure(cdr::Cdr& in, Extent& extent);
+  void trajectory(cdr::Cdr& in, Extent& extent);
+  void trailer(cdr::Cdr& in);
+  const char* body() const { return reinterpret_cast<const char*>(bytes.data()) + 4; }  // alignment origin
+};
+
+bool ResultReceiver::Partial::decode() {
+  cdr::FastBuffer buffer(reinterpret_cast<char*>(bytes.data()), bytes.size());
+  cdr::Cdr in(buffer, cdr::Cdr::DEFAULT_ENDIAN, cdr::Cdr::DDS_CDR);
+  if (at) {
+    in.setState(*at);
+  } else {
+    if (bytes.size() < 4) return false;
+    in.read_encapsulation();
+  }
+  while (stage != Stage::Done) {
+    cdr::Cdr::state before(in);
+    try {
+      if (stage == Stage::Header) {
+        header(in);
+        stage = Stage::Trajectories;
+      } else if (stage == Stage::Trajectories && decoded == trajectories) {
+        stage = Stage::Trailer;
+      } else if (stage == Stage::Trajectories) {
+        Extent extent;
+        if (!measure(in, extent)) break;
+        if (out.error.empty()) {
+          trajectory(in, extent);
+        } else {
+          in.setState(*extent.end);  // refused already: skip the rest
+        }
+        ++decoded;
+      } else {
+        trailer(in);
+        stage = Stage::Done;
+      }
+    } catch (const cdr::exception::NotEnoughMemoryException&) {
+      in.setState(before);
+      break;
+    }
+  }
+  at.emplace(in);
+  return stage == Stage::Done;
+}
+
+void ResultReceiver::Partial::header(cdr::Cdr& in) {
+  msg::Result& h = out.header;
+  in >> h.client_id();
+  in >> h.goal_id();
+  in >> h.server_id();
+  std::uint32_t value = 0;
+  in >> value;
+  h.status(static_cast<msg::GoalStatus>(value));
+  in >> value;
+  h.error_code(static_cast<msg::ErrorCode>(value));
+  in >> h.error_field();
+  in >> h.error_robot();
+  in >> h.message();
+  in >> h.planner();
+  in >> h.planning_time_s();
+  in >> h.dt();
+  in >> trajectories;
+  // A trajectory takes at least 24 bytes: a corrupt count must not reserve gigabytes.
+  if (trajectories > sequence.totalBytes / 24) {
+    throw std::runtime_error(fmt::format("{} trajectories in {} bytes", trajectories, sequence.totalBytes));
+  }
+  out.plan.result.reserve(trajectories);
+}
+
+// Reads the next trajectory's lengths, jumping over its numbers; true (and `in` back at the
+// trajectory's start) when all of it is in.
+bool ResultReceiver::Partial::measure(cdr::Cdr& in, Extent& extent) {
+  cdr::Cdr::state start(in);
+  in >> typeName;
+  in >> extent.stateDim;
+  bool all = jumpNumbers(in, body(), extent.states) && jumpNumbers(in, body(), extent.stateNumbers);
+  if (all) {
+    in >> extent.controlDim;
+    all = jumpNumbers(in, body(), extent.controlNumbers);
+  }
+  if (all) extent.end.emplace(in);
+  in.setState(start);
+  return all;
+}
+
+void ResultReceiver::Partial::trajectory(cdr::Cdr& in, Extent& extent) {
+  try {
+    checkTrajectory(static_cast<int>(decoded), typeName, extent.stateDim, extent.states, extent.stateNumbers,
+                    extent.controlDim, extent.controlNumbers);
+  } catch (const InputError& e) {
+    out.error = e.what();
+    out.plan.result.clear();
+    in.setState(*extent.end);
+    return;
+  }
+  // The fields of RobotTrajectory::deserialize, the numbers read row by row into the plan.
+  Trajectory trajectory;
+  std::uint32_t value = 0;
+  in >> typeName;
+  in >> value;
+  jumpNumbers(in, body(), value);  // t[k] = k * dt: the plan's own time base, not kept
+  readRows(in, body(), trajectory.states, extent.stateDim);
+  in >> value;
+  readRows(in, body(), trajectory.actions, extent.controlDim);
+  out.plan.result.push_back(std::move(trajectory));
+}
+
+void ResultReceiver::Partial::trailer(cdr::Cdr& in) {
+  msg::Result& h = out.header;
+  in >> h.makespan_s();
+  in >> h.sum_of_costs();
+  in >> h.feedback_count();
+  in >> h.stats();
+  in >> h.stamp_ns();
+}
+
+ResultReceiver::ResultReceiver() = default;
+ResultReceiver::~ResultReceiver() = default;
+
+std::optional<ReceivedResult> ResultReceiver::add(const msg::ResultPart& part) {
+  const GoalIdBytes goal = part.goal_id().uuid();
+  if (part.part() == 0) {
+    auto fresh = std::make_unique<Partial>(part);
+    fresh->bytes = std::move(spare_);  // warm memory from the last result
+    fresh->bytes.clear();
+    fresh->bytes.reserve(part.total_bytes());
+    partial_[goal] = std::move(fresh);
+  }
+  auto it = partial_.find(goal);
+  const auto forget = [&] {
+    if (it != partial_.end()) partial_.erase(it);
+  };
+  takeNext(it == partial_.end() ? nullptr : &it->second->sequence, part,
+           it == partial_.end() ? 0 : it->second->bytes.size(), forget);
+  Partial& p = *it->second;
+  p.bytes.insert(p.bytes.end(), part.data().begin(), part.data().end());
+  bool done = false;
+  try {
+    done = p.decode();
+  } catch (const std::exception& e) {
+    forget();
+    throw std::runtime_error(
+        fmt::format("result of goal {} cannot be decoded: {}", toString(goal), e.what()));
+  }
+  if (p.sequence.next < p.sequence.parts) return std::nullopt;
+  if (!done) {
+    forget();
+    throw std::runtime_error(fmt::format("result of goal {} ends before its last field", toString(goal)));
+  }
+  ReceivedResult out = std::move(p.out);
+  fillPlanHeader(out.plan, out.header);
+  if (!out.error.empty()) out.plan.result.clear();
+  spare_ = std::move(p.bytes);
+  partial_.erase(it);
+  return out;
+}
+
+void ResultReceiver::drop(const GoalIdBytes& goal) {
   partial_.erase(goal);
 }
 

@@ -53,6 +53,7 @@ ServerConfig loadServerConfig(const std::string& path) {
                                       "shutdown_grace_s",
                                       "status_period_s",
                                       "result_cache_size",
+                                      "result_cache_mb",
                                       "client_match_timeout_s"};
   for (const auto& entry : root) {
     const std::string key = entry.first.as<std::string>();
@@ -76,6 +77,13 @@ ServerConfig loadServerConfig(const std::string& path) {
   read(root, "shutdown_grace_s", config.shutdownGraceS, path);
   read(root, "status_period_s", config.statusPeriodS, path);
   read(root, "result_cache_size", config.resultCacheSize, path);
+  double cacheMb = static_cast<double>(config.resultCacheBytes) / double(1 << 20);
+  read(root, "result_cache_mb", cacheMb, path);
+  if (!(cacheMb >= 0.0) || !(cacheMb <= 1e9)) {
+    throw InputError(InputErrorCode::InvalidValue, "result_cache_mb", -1,
+                     fmt::format("result_cache_mb must be a number of MB >= 0, got {}", cacheMb), path);
+  }
+  config.resultCacheBytes = static_cast<std::size_t>(cacheMb * double(1 << 20));
   read(root, "client_match_timeout_s", config.clientMatchTimeoutS, path);
   if (config.domain < 0 || config.domain > 232) {
     throw InputError(InputErrorCode::InvalidValue, "domain", -1, "domain id must be in [0, 232]", path);

@@ -89,7 +89,10 @@ struct Server::Impl {
       if (!impl_.feedbackWriter->write(&feedback)) {
         spdlog::warn("goal={} feedback {} not written", goal_.idText, feedback.sequence_number());
       }
-      spdlog::debug("goal={} progress seq={} {}", goal_.idText, feedback.sequence_number(), describe(event));
+      if (spdlog::should_log(spdlog::level::debug)) {  // describe() formats: only when it is logged
+        spdlog::debug("goal={} progress seq={} {}", goal_.idText, feedback.sequence_number(),
+                      describe(event));
+      }
     }
 
    private:
@@ -100,7 +103,7 @@ struct Server::Impl {
 
   ServerConfig config;
   std::string id;
-  const PlannerRegistry& registry = PlannerRegistry::builtin();
+  const PlannerRegistry& registry;
   Clock::time_point startedAt = Clock::now();
 
   // Listeners before the entities: the participant (and its readers) is destroyed first.
@@ -132,8 +135,11 @@ struct Server::Impl {
   std::deque<std::shared_ptr<Goal>> queue;
   std::map<GoalIdBytes, std::shared_ptr<Goal>> goals;
   // Shared, not copied: a result can be several MB (a copy costs milliseconds in page faults).
-  std::map<GoalIdBytes, std::shared_ptr<const msg::Result>> finished;
-  std::deque<GoalIdBytes> finishedOrder;
+  // Oldest first out when there are more than result_cache_size or they hold more than
+  // result_cache_mb.
+  std::map<GoalIdBytes, std::shared_ptr<const protocol::OutgoingResult>> finished;
+  std::deque<std::pair<GoalIdBytes, std::size_t>> finishedOrder;  // with each one's bytes
+  std::size_t finishedBytes = 0;
   std::vector<GuidPrefix_t> lostClients;
   bool requestsPending = false;
   bool statusChanged = true;
@@ -149,7 +155,9 @@ struct Server::Impl {
   std::thread statusThread;
   std::once_flag stopOnce;
 
-  explicit Impl(ServerConfig c) : config(std::move(c)) {
+  explicit Impl(ServerConfig c)
+      : config(std::move(c)),
+        registry(config.registry != nullptr ? *config.registry : PlannerRegistry::builtin()) {
     id = config.serverId.empty() ? defaultServerId() : config.serverId;
     if (config.workers == 0) config.workers = std::max(1u, std::thread::hardware_concurrency());
     createEntities();
@@ -372,40 +380,52 @@ struct Server::Impl {
     markStatusDirty();
   }
 
-  msg::Result resultHeader(const Goal& goal) const {
-    msg::Result result;
-    result.client_id(goal.clientId);
-    result.goal_id().uuid(goal.id);
-    result.server_id(id);
-    result.planner(goal.request.planner);
-    result.error_robot(-1);
+  std::shared_ptr<protocol::OutgoingResult> resultFor(const Goal& goal) const {
+    auto result = std::make_shared<protocol::OutgoingResult>();
+    msg::Result& header = result->header;
+    header.client_id(goal.clientId);
+    header.goal_id().uuid(goal.id);
+    header.server_id(id);
+    header.planner(goal.request.planner);
+    header.error_robot(-1);
     return result;
   }
 
-  void publishResult(const std::shared_ptr<Goal>& goal, msg::Result&& sent) {
-    sent.feedback_count(goal->feedbackSequence.load());
-    sent.stamp_ns(protocol::nowNs());
-    const auto result = std::make_shared<const msg::Result>(std::move(sent));
+  void publishResult(const std::shared_ptr<Goal>& goal, std::shared_ptr<protocol::OutgoingResult> sent) {
+    sent->header.feedback_count(goal->feedbackSequence.load());
+    sent->header.stamp_ns(protocol::nowNs());
+    const std::shared_ptr<const protocol::OutgoingResult> result = std::move(sent);
+    const std::size_t bytes = result->memoryBytes();
+    std::vector<std::shared_ptr<const protocol::OutgoingResult>> evicted;  // freed after sending
     {
       // Book-keeping first: once the result is out, the goal counts as completed everywhere.
       std::lock_guard<std::mutex> lock(mutex);
       goals.erase(goal->id);
       finished[goal->id] = result;
-      finishedOrder.push_back(goal->id);
-      while (finishedOrder.size() > config.resultCacheSize) {
-        finished.erase(finishedOrder.front());
+      finishedOrder.emplace_back(goal->id, bytes);
+      finishedBytes += bytes;
+      while (!finishedOrder.empty() &&
+             (finishedOrder.size() > config.resultCacheSize || finishedBytes > config.resultCacheBytes)) {
+        const auto& [oldest, oldBytes] = finishedOrder.front();
+        auto it = finished.find(oldest);
+        evicted.push_back(std::move(it->second));
+        finished.erase(it);
+        finishedBytes -= oldBytes;
         finishedOrder.pop_front();
       }
       ++completed;
       markStatusDirty();
     }
-    writeResult(*result, goal->idText);
+    writeResult(*result, goal->clientId, goal->idText);
+    if (!evicted.empty()) {
+      spdlog::debug("goal={} result cache: {} oldest results dropped", goal->idText, evicted.size());
+    }
   }
 
   void cancelQueued(const std::shared_ptr<Goal>& goal, const std::string& why) {
-    msg::Result result = resultHeader(*goal);
-    result.status(msg::STATUS_CANCELED);
-    result.message(why);
+    auto result = resultFor(*goal);
+    result->header.status(msg::STATUS_CANCELED);
+    result->header.message(why);
     spdlog::info("goal={} canceled before planning: {}", goal->idText, why);
     publishResult(goal, std::move(result));
   }
@@ -448,41 +468,42 @@ struct Server::Impl {
 
   void handleResultRequest(const msg::ResultRequest& request, const GuidPrefix_t& prefix) {
     const GoalIdBytes goalId = request.goal_id().uuid();
-    msg::Result result;
+    std::shared_ptr<const protocol::OutgoingResult> result;
     {
       std::lock_guard<std::mutex> lock(mutex);
       if (goals.count(goalId) != 0) return;  // still planning: the result follows when done
       auto it = finished.find(goalId);
-      if (it != finished.end()) {
-        result = *it->second;
-      } else {
-        result.goal_id(request.goal_id());
-        result.server_id(id);
-        result.status(msg::STATUS_UNKNOWN);
-        result.error_code(msg::ERROR_UNKNOWN_GOAL);
-        result.error_robot(-1);
-        result.message("this server has no result for the goal");
-      }
+      if (it != finished.end()) result = it->second;
     }
-    // Answer whoever asked (a reconnecting client may have a new id).
-    result.client_id(request.client_id());
+    if (!result) {
+      auto unknown = std::make_shared<protocol::OutgoingResult>();
+      unknown->header.goal_id(request.goal_id());
+      unknown->header.server_id(id);
+      unknown->header.status(msg::STATUS_UNKNOWN);
+      unknown->header.error_code(msg::ERROR_UNKNOWN_GOAL);
+      unknown->header.error_robot(-1);
+      unknown->header.message("this server has no result for the goal (never had it, or no longer)");
+      result = std::move(unknown);
+    }
     waitForClient(prefix, {resultWriter});
     spdlog::info("goal={} result re-sent to client={} status={}", protocol::toString(goalId),
-                 request.client_id(), protocol::toString(result.status()));
-    writeResult(result, protocol::toString(goalId));
+                 request.client_id(), protocol::toString(result->header.status()));
+    // Answer whoever asked (a reconnecting client may have a new id).
+    writeResult(*result, request.client_id(), protocol::toString(goalId));
   }
 
   // Sends a result as its parts (no sample is fragmented by Fast DDS). The result writer keeps
   // every unacknowledged part (KEEP_ALL), so a write blocks while its history is full; it is
   // retried until the client has had kResultWriteTimeout to take the parts.
-  void writeResult(const msg::Result& result, const std::string& goalText) {
+  void writeResult(const protocol::OutgoingResult& result, const std::string& clientId,
+                   const std::string& goalText) {
     static constexpr auto kResultWriteTimeout = std::chrono::seconds(10);
     // Per thread (workers and the dispatcher write results), buffers kept warm between results.
     thread_local protocol::ResultSplitter splitter;
     thread_local msg::ResultPart part;
     std::size_t parts = 0;
     try {
-      parts = splitter.encode(result);
+      parts = splitter.encode(result, clientId);
     } catch (const std::exception& e) {
       spdlog::error("goal={} result not encoded: {}", goalText, e.what());
       return;
@@ -541,13 +562,22 @@ struct Server::Impl {
 
   void plan(const std::shared_ptr<Goal>& goal) {
     spdlog::info("goal={} planning started planner={}", goal->idText, goal->request.planner);
-    msg::Result result = resultHeader(*goal);
+    auto sent = resultFor(*goal);
+    msg::Result& result = sent->header;
     FeedbackStream feedback(*this, *goal);
     try {
-      const Plan plan = runPlanner(goal->problem, goal->request, registry, &feedback, goal->cancel);
-      protocol::fillResult(result, goal->problem, plan);
+      Plan plan = runPlanner(goal->problem, goal->request, registry, &feedback, goal->cancel);
+      protocol::fillResultHeader(result, plan);
       if (plan.status == PlanStatus::Failed) result.error_code(msg::ERROR_NO_PLAN_FOUND);
-      if (plan.status != PlanStatus::Solved) result.trajectories().clear();
+      if (plan.status == PlanStatus::Solved) {
+        // Moved, not copied: encoded straight from here, and kept for re-delivery.
+        for (std::size_t i = 0; i < plan.result.size(); ++i) {
+          const RobotType* type = i < goal->problem.robots.size() ? goal->problem.robots[i].type : nullptr;
+          protocol::shapeOf(i, plan.result[i], type);  // throws for mixed state sizes
+          sent->types.push_back(type);
+        }
+        sent->trajectories = std::move(plan.result);
+      }
     } catch (const InputError& e) {
       const Rejection r = rejectionOf(e);
       result.status(msg::STATUS_REJECTED);
@@ -556,6 +586,7 @@ struct Server::Impl {
       result.error_robot(r.robot);
       result.message(r.message);
     } catch (const std::exception& e) {
+      sent->trajectories.clear();
       result.status(msg::STATUS_ABORTED);
       result.error_code(msg::ERROR_INTERNAL);
       result.message(fmt::format("internal error: {}", e.what()));
@@ -565,7 +596,7 @@ struct Server::Impl {
         goal->idText, protocol::toString(result.status()), result.planning_time_s(), result.makespan_s(),
         result.sum_of_costs(), goal->feedbackSequence.load(),
         result.message().empty() ? "" : " reason=" + result.message());
-    publishResult(goal, std::move(result));
+    publishResult(goal, std::move(sent));
   }
 
   // ---- status ----
@@ -678,7 +709,8 @@ const ServerConfig& Server::config() const {
 }
 Server::Counters Server::counters() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  return {impl_->queue.size(), impl_->active, impl_->completed, impl_->rejected};
+  return {impl_->queue.size(), impl_->active,          impl_->completed,
+          impl_->rejected,     impl_->finished.size(), impl_->finishedBytes};
 }
 
 }  // namespace cipher::server

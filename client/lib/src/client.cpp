@@ -97,18 +97,18 @@ void setError(GoalResult& out, msg::ErrorCode code, const std::string& field, in
   out.message = message;
 }
 
-GoalResult fromResult(const msg::Result& result) {
+GoalResult fromResult(protocol::ReceivedResult&& received) {
+  const msg::Result& result = received.header;
   GoalResult out;
   out.goalId = protocol::toString(result.goal_id().uuid());
   out.serverId = result.server_id();
   out.outcome = outcomeOf(result.status());
   setError(out, result.error_code(), result.error_field(), result.error_robot(), result.message());
-  try {
-    out.plan = protocol::planOf(result);
-  } catch (const InputError& e) {
+  if (received.error.empty()) {
+    out.plan = std::move(received.plan);
+  } else {
     out.outcome = Outcome::Aborted;
-    out.message = e.what();
-    out.plan = Plan{};
+    out.message = received.error;
   }
   out.makespanS = result.makespan_s();
   out.sumOfCosts = result.sum_of_costs();
@@ -140,7 +140,7 @@ struct Client::Impl {
     bool accepted = false;
     unsigned long long nextSequence = 1;
     unsigned long long feedbackReceived = 0;
-    std::optional<msg::Result> parked;  // result waiting for its last feedback samples
+    std::optional<protocol::ReceivedResult> parked;  // result waiting for its last feedback samples
     Clock::time_point parkedAt;
     bool done = false;
   };
@@ -173,8 +173,9 @@ struct Client::Impl {
   std::map<GoalIdBytes, std::shared_ptr<Pending>> pending;
   std::map<std::string, int> outstanding;  // my goals in flight per server
   std::map<GoalIdBytes, std::vector<msg::CancelResponse>> cancelReplies;
-  std::map<GoalIdBytes, std::optional<msg::Result>> fetches;
-  protocol::ResultAssembler assembler;  // results arrive in parts (see ResultPart)
+  std::map<GoalIdBytes, std::optional<protocol::ReceivedResult>> fetches;
+  protocol::ResultReceiver receiver;  // results arrive in parts, decoded as they come (ResultPart)
+  msg::ResultPart part;               // the part being taken (its buffer stays warm)
   bool stopping = false;
   std::atomic<unsigned long long> foreign{0};
   std::thread housekeeper;
@@ -339,7 +340,7 @@ struct Client::Impl {
 
   void fail(const std::shared_ptr<Pending>& p, const std::string& message) {
     spdlog::warn("goal={} server={} transport error: {}", p->idText, p->serverId, message);
-    assembler.drop(p->id);
+    receiver.drop(p->id);
     GoalResult r;
     r.outcome = Outcome::TransportError;
     r.errorCode = "transport_error";
@@ -409,15 +410,14 @@ struct Client::Impl {
       std::lock_guard<std::mutex> lock(mutex);
       auto it = pending.find(feedback.goal_id().uuid());
       if (it != pending.end() && it->second->parked &&
-          it->second->feedbackReceived >= it->second->parked->feedback_count()) {
+          it->second->feedbackReceived >= it->second->parked->header.feedback_count()) {
         const std::shared_ptr<Pending> p = it->second;
-        finish(p, fromResult(*p->parked));
+        finish(p, fromResult(std::move(*p->parked)));
       }
     }
   }
 
   void onResult(dds::DataReader* reader) {
-    msg::ResultPart part;
     dds::SampleInfo info;
     std::lock_guard<std::mutex> lock(mutex);
     while (reader->take_next_sample(&part, &info) == ReturnCode_t::RETCODE_OK) {
@@ -426,27 +426,33 @@ struct Client::Impl {
         ++foreign;
         continue;
       }
-      std::optional<msg::Result> whole;
+      std::optional<protocol::ReceivedResult> whole;
       try {
-        whole = assembler.add(part);
+        whole = receiver.add(part);
       } catch (const std::exception& e) {
         spdlog::warn("{}", e.what());
         continue;
       }
       if (!whole) continue;
-      const msg::Result& result = *whole;
-      const GoalIdBytes goalId = result.goal_id().uuid();
-      auto fetch = fetches.find(goalId);
-      if (fetch != fetches.end()) fetch->second = result;
+      const GoalIdBytes goalId = whole->header.goal_id().uuid();
       auto it = pending.find(goalId);
+      auto fetch = fetches.find(goalId);
+      if (fetch != fetches.end()) {
+        // Asked for again (fetchResult); a copy only when the goal is still pending as well.
+        if (it == pending.end()) {
+          fetch->second = std::move(whole);
+          continue;
+        }
+        fetch->second = *whole;
+      }
       if (it == pending.end()) continue;
       const std::shared_ptr<Pending> p = it->second;
-      if (p->feedbackReceived < result.feedback_count()) {
+      if (p->feedbackReceived < whole->header.feedback_count()) {
         // Feedback and result travel on different topics; give the last events a moment.
-        p->parked = result;
+        p->parked = std::move(whole);
         p->parkedAt = Clock::now();
       } else {
-        finish(p, fromResult(result));
+        finish(p, fromResult(std::move(*whole)));
       }
     }
     changed.notify_all();
@@ -480,8 +486,8 @@ struct Client::Impl {
       for (const auto& p : snapshot) {
         if (p->parked && now - p->parkedAt > Millis(500)) {
           spdlog::warn("goal={} result arrived with {} of {} progress events", p->idText, p->feedbackReceived,
-                       p->parked->feedback_count());
-          finish(p, fromResult(*p->parked));
+                       p->parked->header.feedback_count());
+          finish(p, fromResult(std::move(*p->parked)));
         } else if (!has(resultReader, p->serverPrefix) || !has(responseReader, p->serverPrefix)) {
           fail(p, fmt::format("lost the connection to server {}", p->serverId));
         } else if (now > p->deadline) {
@@ -646,7 +652,7 @@ std::optional<GoalResult> Client::fetchResult(const std::string& goalIdText, con
   if (!impl_->resultRequestWriter->write(&request)) return std::nullopt;
   std::optional<GoalResult> out;
   impl_->changed.wait_until(lock, end, [&] { return impl_->fetches[*id].has_value(); });
-  if (impl_->fetches[*id]) out = fromResult(*impl_->fetches[*id]);
+  if (impl_->fetches[*id]) out = fromResult(std::move(*impl_->fetches[*id]));
   impl_->fetches.erase(*id);
   return out;
 }

@@ -2,7 +2,11 @@
 
 // A Result travels as ResultPart samples of at most RESULT_PART_BYTES each, so no sample is ever
 // fragmented by Fast DDS (see idl/cipher_planning.idl, "cipher/result"). This is the cutting
-// (server) and the reassembly (client).
+// (server) and the reassembly (client), plus the direct path between the core Plan and the CDR
+// bytes that the server and the client use: a plan is encoded straight from its trajectories and
+// decoded straight into them, trajectory by trajectory as the parts arrive, never copied into
+// wire types (for a 32-robot plan those copies and their fresh memory were most of the time
+// between "planned" and "received").
 
 #include <cipher/msg/cipher_planning.h>
 
@@ -10,6 +14,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,6 +29,24 @@ std::vector<std::uint8_t> encodeResult(const msg::Result& result);
 /// throws std::runtime_error when they are not a Result.
 msg::Result decodeResult(std::vector<std::uint8_t>& bytes);
 
+/// A result as the server sends and keeps it: every field but the trajectories in `header` (its
+/// own trajectories stay empty) and the plan's trajectories beside it, moved, not copied.
+struct OutgoingResult {
+  msg::Result header;
+  std::vector<Trajectory> trajectories;  ///< empty unless the plan is solved
+  std::vector<const RobotType*> types;   ///< robot type of each trajectory (nullptr: unnamed)
+
+  /// Heap memory the result holds (each state and action with its allocation), an estimate for
+  /// bounding caches of results.
+  std::size_t memoryBytes() const;
+};
+
+/// The CDR encoding of `result` with its trajectories, addressed to `clientId`: byte for byte what
+/// fillResult and encodeResult give for the same plan. `bytes` grows as needed and keeps its
+/// capacity; returns the encoded length. Throws std::invalid_argument as shapeOf does.
+std::size_t encodeResult(const OutgoingResult& result, const std::string& clientId,
+                         std::vector<std::uint8_t>& bytes);
+
 /// Cuts results into parts, reusing its buffers from one result to the next: a fresh multi-MB
 /// buffer per result costs more in page faults (about 3 ms per MB measured here) than encoding
 /// it. One per writing thread.
@@ -31,11 +54,16 @@ class ResultSplitter {
  public:
   /// Encodes `result`; returns how many parts it has (at least one).
   std::size_t encode(const msg::Result& result, std::size_t partBytes = msg::RESULT_PART_BYTES);
+  /// Encodes `result` for `clientId` (its own client, or whoever asked for it again).
+  std::size_t encode(const OutgoingResult& result, const std::string& clientId,
+                     std::size_t partBytes = msg::RESULT_PART_BYTES);
   /// Part `index` of the last encoded result, into `part` (whose buffers are reused too).
   void fill(std::size_t index, msg::ResultPart& part) const;
   std::size_t bytes() const { return length_; }
 
  private:
+  std::size_t cut(const msg::Result& header, const std::string& clientId, std::size_t partBytes);
+
   std::vector<std::uint8_t> buffer_;
   std::size_t length_ = 0;
   std::size_t partBytes_ = msg::RESULT_PART_BYTES;
@@ -50,8 +78,22 @@ class ResultSplitter {
 std::vector<msg::ResultPart> splitResult(const msg::Result& result,
                                          std::size_t partBytes = msg::RESULT_PART_BYTES);
 
-/// Collects the parts of results (from one reliable writer they arrive in order; a part 0
-/// restarts a goal's result, e.g. when a ResultRequest re-sends it). Not thread-safe.
+/// The order in which one goal's parts must arrive: part 0 first (it restarts the goal's result,
+/// e.g. when a ResultRequest re-sends it), then 1, 2, ... with the same count, size and server.
+struct PartSequence {
+  std::string serverId;
+  std::uint32_t parts = 0;
+  std::uint32_t next = 0;
+  std::uint32_t totalBytes = 0;
+
+  explicit PartSequence(const msg::ResultPart& first);
+  /// Empty when `part` is the next one and its bytes fit in what was announced after `received`;
+  /// else why not.
+  std::string refuse(const msg::ResultPart& part, std::size_t received) const;
+};
+
+/// Collects the parts of results into msg::Result (from one reliable writer they arrive in
+/// order). Not thread-safe.
 class ResultAssembler {
  public:
   /// Adds one part. Returns the whole result when this was its last part; throws
@@ -64,14 +106,41 @@ class ResultAssembler {
 
  private:
   struct Partial {
-    std::string serverId;
-    std::uint32_t parts = 0;
-    std::uint32_t next = 0;
-    std::uint32_t totalBytes = 0;
+    PartSequence sequence;
     std::vector<std::uint8_t> bytes;
   };
   std::map<GoalIdBytes, Partial> partial_;
   std::vector<std::uint8_t> spare_;  // the last decoded result's buffer, for the next one
+};
+
+/// A result decoded from its parts straight into the core plan.
+struct ReceivedResult {
+  msg::Result header;  ///< every field but the trajectories (left empty)
+  Plan plan;           ///< what planOf gives for the whole result
+  std::string error;   ///< non-empty: the trajectories did not check out (checkTrajectory) and
+                       ///< `plan` has none
+};
+
+/// Collects the parts of results like ResultAssembler, but decodes each trajectory into the plan
+/// as soon as its bytes are in, so decoding overlaps the transfer of the later parts and no wire
+/// copy of the trajectories is ever made. Not thread-safe.
+class ResultReceiver {
+ public:
+  ResultReceiver();
+  ~ResultReceiver();
+  ResultReceiver(const ResultReceiver&) = delete;
+  ResultReceiver& operator=(const ResultReceiver&) = delete;
+
+  /// Adds one part. Returns the result when this was its last part; throws std::runtime_error
+  /// (and drops the goal's parts) when the parts do not fit together or do not decode.
+  std::optional<ReceivedResult> add(const msg::ResultPart& part);
+  void drop(const GoalIdBytes& goal);
+  std::size_t partial() const { return partial_.size(); }
+
+ private:
+  struct Partial;
+  std::map<GoalIdBytes, std::unique_ptr<Partial>> partial_;
+  std::vector<std::uint8_t> spare_;
 };
 
 }  // namespace cipher::protocol

@@ -4,6 +4,10 @@
 #include <map>
 #include <string>
 
+namespace cipher {
+class PlannerRegistry;
+}
+
 namespace cipher::server {
 
 /// Server settings: config/server.yaml (every key documented there), overridable by flags.
@@ -23,7 +27,10 @@ struct ServerConfig {
   double shutdownGraceS = 2.0;        ///< on SIGINT/SIGTERM running goals get this long, then are cancelled
   double statusPeriodS = 1.0;         ///< ServerStatus heartbeat
   std::size_t resultCacheSize = 256;  ///< finished results kept for ResultRequest / cancel replies
-  double clientMatchTimeoutS = 2.0;   ///< how long a reply waits for the client's readers to match
+  std::size_t resultCacheBytes = std::size_t{256} << 20;  ///< ... holding at most this much memory
+  double clientMatchTimeoutS = 2.0;  ///< how long a reply waits for the client's readers to match
+  /// Planners served (not in the file); nullptr: PlannerRegistry::builtin(). Must outlive the server.
+  const PlannerRegistry* registry = nullptr;
 };
 
 /// Reads a server.yaml. Relative `profiles` paths are resolved against the file's folder.
