@@ -5,3 +5,5 @@ target_compile_definitions(cipher-dds-bench PRIVATE CIPHER_SERVER_EXE="$<TARGET_
                            CIPHER_PROFILES_FILE="${PROJECT_SOURCE_DIR}/config/dds/profiles.xml")
 add_dependencies(cipher-dds-bench cipher-server)
 cipher_warnings(cipher-dds-bench)
+# dds_support.hpp (problems, child servers) is shared with the DDS tests.
+target_include_directories(cipher-dds-bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/dds)

@@ -5,10 +5,7 @@
 //     throughput.
 
 #include <fmt/format.h>
-#include <signal.h>
-#include <spawn.h>
 #include <spdlog/spdlog.h>
-#include <sys/wait.h>
 #include <unistd.h>
 #include <CLI/CLI.hpp>
 
@@ -23,69 +20,16 @@
 #include <thread>
 
 #include "cipher/client/client.hpp"
-#include "cipher/model/robot_types.hpp"
 #include "cipher/validate/validate.hpp"
-
-extern char** environ;
+#include "dds_support.hpp"  // tests/dds: lanes(), ChildServer
 
 namespace {
 
 using cipher::client::Client;
 using cipher::client::Millis;
+using cipher::testing::ChildServer;
+using cipher::testing::lanes;
 using Clock = std::chrono::steady_clock;
-
-// N robots on parallel lanes across an open workspace: every plan is easy, so the numbers
-// measure the service, not the planner.
-cipher::Problem lanes(int robots) {
-  cipher::Problem problem;
-  problem.workspace.min = Eigen::Vector2d(0, 0);
-  problem.workspace.max = Eigen::Vector2d(60, 3.0 + 1.6 * robots);
-  const cipher::RobotType* type = cipher::findRobotType("unicycle_first_order_0_sphere");
-  for (int i = 0; i < robots; ++i) {
-    cipher::Robot r;
-    r.type = type;
-    r.start = Eigen::Vector3d(5, 2 + 1.6 * i, 0);
-    r.goal = Eigen::Vector3d(55, 2 + 1.6 * i, 0);
-    problem.robots.push_back(r);
-  }
-  return problem;
-}
-
-class ServerProcess {
- public:
-  ServerProcess(const std::string& exe, const std::string& config, int domain, const std::string& id,
-                const std::string& profiles, const std::string& participantProfile) {
-    std::vector<std::string> args = {exe,
-                                     "--config",
-                                     config,
-                                     "--domain",
-                                     std::to_string(domain),
-                                     "--id",
-                                     id,
-                                     "--profiles",
-                                     profiles,
-                                     "--participant-profile",
-                                     participantProfile,
-                                     "--log-level",
-                                     "warn"};
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    if (posix_spawn(&pid_, exe.c_str(), nullptr, nullptr, argv.data(), environ) != 0) {
-      throw std::runtime_error("cannot start " + exe);
-    }
-  }
-  ~ServerProcess() {
-    kill(pid_, SIGTERM);
-    int status = 0;
-    waitpid(pid_, &status, 0);
-  }
-  ServerProcess(const ServerProcess&) = delete;
-  ServerProcess& operator=(const ServerProcess&) = delete;
-
- private:
-  pid_t pid_ = 0;
-};
 
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0.0;
@@ -138,7 +82,8 @@ int main(int argc, char** argv) {
   fmt::print("# Cipher DDS loopback benchmark ({} transport)\n\n", participantProfile);
   // 1. Overhead.
   {
-    ServerProcess server(serverExe, config, domain, "bench-0", profiles, participantProfile);
+    ChildServer server(serverExe, cipher::testing::serverArgs(domain, "bench-0", profiles, participantProfile,
+                                                              {"--config", config}));
     Client client(clientOptions(domain, profiles, participantProfile));
     if (!client.waitForServers(Millis(15000))) {
       fmt::print(stderr, "no server\n");
@@ -157,7 +102,8 @@ int main(int argc, char** argv) {
       std::vector<double> planning;
       for (int i = 0; i < rounds + 3; ++i) {
         request.seed = static_cast<std::uint64_t>(i + 1);
-        const auto result = client.sendGoal(problem, request).result().get();
+        const auto future = client.sendGoal(problem, request).result();
+        const cipher::client::GoalResult& result = future.get();
         if (result.outcome != cipher::client::Outcome::Succeeded ||
             !cipher::validatePlan(problem, result.plan).valid()) {
           fmt::print(stderr, "{} robots: goal not solved: {}\n", robots, result.message);
@@ -180,10 +126,11 @@ int main(int argc, char** argv) {
       "per server |\n|---|---|---|---|---|---|---|---|---|---|\n");
   for (int servers : {1, 2}) {
     const int d = domain + servers;
-    std::vector<std::unique_ptr<ServerProcess>> procs;
+    std::vector<std::unique_ptr<ChildServer>> procs;
     for (int s = 0; s < servers; ++s) {
-      procs.push_back(std::make_unique<ServerProcess>(serverExe, config, d, fmt::format("burst-{}", s),
-                                                      profiles, participantProfile));
+      procs.push_back(std::make_unique<ChildServer>(
+          serverExe, cipher::testing::serverArgs(d, fmt::format("burst-{}", s), profiles, participantProfile,
+                                                 {"--config", config})));
     }
     std::vector<std::unique_ptr<Client>> cs;
     for (int c = 0; c < clients; ++c) {
