@@ -2,36 +2,45 @@
 // server as a child process), each test on its own DDS domain so tests run in parallel.
 
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 
 #include <atomic>
 #include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fstream>
 #include <map>
 #include <mutex>
 #include <optional>
+#include <random>
 #include <set>
 #include <thread>
 
 #include "cipher/client/client.hpp"
 #include "cipher/io/instance_io.hpp"
+#include "cipher/io/plan_io.hpp"
 #include "cipher/model/robot_types.hpp"
+#include "cipher/planning/registry.hpp"
 #include "cipher/protocol/convert.hpp"
+#include "cipher/protocol/endpoints.hpp"
 #include "cipher/protocol/result_parts.hpp"
 #include "cipher/server/server.hpp"
 #include "cipher/validate/validate.hpp"
-
-extern char** environ;
+#include "dds_support.hpp"
 
 namespace {
 
+using cipher::testing::ChildServer;
+using cipher::testing::lanes;
+using cipher::testing::serverArgs;
+namespace dds = eprosima::fastdds::dds;
 using cipher::client::Client;
 using cipher::client::ClientOptions;
 using cipher::client::GoalOptions;
 using cipher::client::GoalResult;
 using cipher::client::Millis;
 using cipher::client::Outcome;
+using eprosima::fastrtps::types::ReturnCode_t;
 using Clock = std::chrono::steady_clock;
 
 std::string instance(const std::string& relative) {
@@ -334,36 +343,15 @@ TEST(DdsService, TwoServersSplitABurstAndAnswerEachGoalOnce) {
 }
 
 TEST(DdsService, KilledServerMakesTheClientFailWithinItsTimeout) {
-  const std::string domain = "118";
-  std::vector<std::string> args = {CIPHER_SERVER_EXE,
-                                   "--domain",
-                                   domain,
-                                   "--workers",
-                                   "1",
-                                   "--id",
-                                   "doomed",
-                                   "--profiles",
-                                   CIPHER_PROFILES_FILE,
-                                   "--participant-profile",
-                                   "cipher_participant_udp",
-                                   "--log-level",
-                                   "warn"};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, CIPHER_SERVER_EXE, nullptr, nullptr, argv.data(), environ), 0);
+  ChildServer server(CIPHER_SERVER_EXE, serverArgs(118, "doomed", CIPHER_PROFILES_FILE,
+                                                   "cipher_participant_udp", {"--workers", "1"}));
+  ASSERT_TRUE(server.started());
   Client client(clientOptions(118));
-  const bool found = client.waitForServers(Millis(15000));
-  if (!found) {
-    kill(pid, SIGKILL);
-    waitpid(pid, nullptr, 0);
-    FAIL() << "the child server never appeared";
-  }
+  ASSERT_TRUE(client.waitForServers(Millis(15000))) << "the child server never appeared";
   const auto handle = client.sendGoal(sealedProblem(), request(60.0));
   std::this_thread::sleep_for(Millis(500));
-  kill(pid, SIGKILL);
-  waitpid(pid, nullptr, 0);
+  server.signal(SIGKILL);
+  server.stop();
   const auto start = Clock::now();
   const GoalResult result = await(handle, Millis(15000));
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
@@ -372,81 +360,12 @@ TEST(DdsService, KilledServerMakesTheClientFailWithinItsTimeout) {
   EXPECT_LT(seconds, 10.0);
 }
 
-// A cipher-server child process, stopped with SIGTERM (SIGKILL if it ignores that for 10 s).
-class ChildServer {
- public:
-  ChildServer(const std::string& domain, const std::string& id, const std::string& participantProfile) {
-    std::vector<std::string> args = {CIPHER_SERVER_EXE,
-                                     "--domain",
-                                     domain,
-                                     "--workers",
-                                     "2",
-                                     "--id",
-                                     id,
-                                     "--profiles",
-                                     CIPHER_PROFILES_FILE,
-                                     "--participant-profile",
-                                     participantProfile,
-                                     "--log-level",
-                                     "warn"};
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    if (posix_spawn(&pid_, CIPHER_SERVER_EXE, nullptr, nullptr, argv.data(), environ) != 0) pid_ = 0;
-  }
-  ~ChildServer() { stop(); }
-  ChildServer(const ChildServer&) = delete;
-  ChildServer& operator=(const ChildServer&) = delete;
-  bool started() const { return pid_ != 0; }
-  void signal(int sig) const {
-    if (pid_ != 0) kill(pid_, sig);
-  }
-  /// Exit status of the server after SIGTERM (-1 when it had to be killed).
-  int stop(Millis timeout = Millis(10000)) {
-    if (pid_ == 0) return status_;
-    kill(pid_, SIGTERM);
-    const auto giveUp = Clock::now() + timeout;
-    int status = 0;
-    while (waitpid(pid_, &status, WNOHANG) == 0) {
-      if (Clock::now() > giveUp) {
-        kill(pid_, SIGKILL);
-        waitpid(pid_, &status, 0);
-        pid_ = 0;
-        return status_ = -1;
-      }
-      std::this_thread::sleep_for(Millis(20));
-    }
-    pid_ = 0;
-    return status_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-
- private:
-  pid_t pid_ = 0;
-  int status_ = -1;
-};
-
-// `robots` robots on parallel 100 m lanes: each trajectory has about 2000 states, so the plan
-// is several MB on the wire.
-cipher::Problem longLanes(int robots) {
-  cipher::Problem problem;
-  problem.workspace.min = Eigen::Vector2d(0, 0);
-  problem.workspace.max = Eigen::Vector2d(110, 3.0 + 1.6 * robots);
-  const cipher::RobotType* type = cipher::findRobotType("unicycle_first_order_0_sphere");
-  for (int i = 0; i < robots; ++i) {
-    cipher::Robot r;
-    r.type = type;
-    r.start = Eigen::Vector3d(5, 2 + 1.6 * i, 0);
-    r.goal = Eigen::Vector3d(105, 2 + 1.6 * i, 0);
-    problem.robots.push_back(r);
-  }
-  return problem;
-}
-
 // Multi-MB results across processes, several at once, with both transport profiles: the results
 // of Fast DDS 2.9 once stalled here ("Buffer too small" with fragmented samples on the
 // writer-side filtered result topic).
 void largeResultsAcrossProcesses(int domain, const std::string& participantProfile) {
-  ChildServer server(std::to_string(domain), "large", participantProfile);
+  ChildServer server(CIPHER_SERVER_EXE, serverArgs(domain, "large", CIPHER_PROFILES_FILE, participantProfile,
+                                                   {"--workers", "2"}));
   ASSERT_TRUE(server.started());
   ClientOptions options = clientOptions(domain);
   options.transport.participantProfile = participantProfile;
@@ -454,7 +373,7 @@ void largeResultsAcrossProcesses(int domain, const std::string& participantProfi
   Client b(options);
   ASSERT_TRUE(a.waitForServers(Millis(15000)));
   ASSERT_TRUE(b.waitForServers(Millis(15000)));
-  const cipher::Problem big = longLanes(64);
+  const cipher::Problem big = lanes(64, 100.0);  // about 2000 states per robot: several MB
   std::vector<cipher::client::GoalHandle> handles;
   for (int i = 0; i < 2; ++i) {
     cipher::PlanRequest r = request(60.0);
@@ -546,7 +465,8 @@ TEST(ResultParts, SplitAndReassembleIsLossless) {
 // The shutdown watchdog: a second SIGTERM while the graceful stop still waits for a running
 // goal (grace period 2 s) ends the server at once with exit status 4.
 TEST(DdsService, SecondSignalEndsTheShutdownAtOnce) {
-  ChildServer server("124", "impatient", "cipher_participant_udp");
+  ChildServer server(CIPHER_SERVER_EXE, serverArgs(124, "impatient", CIPHER_PROFILES_FILE,
+                                                   "cipher_participant_udp", {"--workers", "2"}));
   ASSERT_TRUE(server.started());
   Client client(clientOptions(124));
   ASSERT_TRUE(client.waitForServers(Millis(15000)));
@@ -581,10 +501,25 @@ TEST(DdsConfig, ShippedServerYamlGivesTheDocumentedDefaults) {
   EXPECT_EQ(config.maxRobots, 256u);
   EXPECT_EQ(config.defaultPlanner, "cipher");
   EXPECT_EQ(config.participantProfile, "cipher_participant");
+  EXPECT_EQ(config.resultCacheSize, 256u);
+  EXPECT_EQ(config.resultCacheBytes, std::size_t{256} << 20);
   // Relative to the yaml file, and loadable by Fast DDS.
   EXPECT_EQ(config.profilesFile, CIPHER_PROFILES_FILE);
   EXPECT_TRUE(cipher::protocol::loadProfiles(config.profilesFile));
   EXPECT_THROW(cipher::server::loadServerConfig("/nonexistent/server.yaml"), cipher::InputError);
+}
+
+TEST(DdsConfig, ResultCacheBoundIsReadInMegabytes) {
+  const std::string path = ::testing::TempDir() + "cipher-dds-cache-" + std::to_string(getpid()) + ".yaml";
+  const auto load = [&](const std::string& text) {
+    std::ofstream(path) << text;
+    return cipher::server::loadServerConfig(path);
+  };
+  EXPECT_EQ(load("result_cache_mb: 0.5\n").resultCacheBytes, std::size_t{1} << 19);
+  EXPECT_EQ(load("result_cache_mb: 0\n").resultCacheBytes, 0u);
+  EXPECT_THROW(load("result_cache_mb: -1\n"), cipher::InputError);
+  EXPECT_THROW(load("result_cache_mb: lots\n"), cipher::InputError);
+  std::remove(path.c_str());
 }
 
 TEST(DdsService, ServerFromShippedConfigServesOverSharedMemoryProfile) {
@@ -613,6 +548,336 @@ TEST(DdsService, ShutdownAnswersRunningGoals) {
   EXPECT_EQ(await(running, Millis(5000)).outcome, Outcome::Canceled);
   EXPECT_EQ(await(queued, Millis(5000)).outcome, Outcome::Canceled);
   server.reset();
+}
+
+// ---- plans of any state size, with actions, through every stage ----
+
+// A robot type with 5 numbers per state, as the coming kinodynamic types have (e.g. x, y, yaw,
+// v, steering); not in the table, so the receiving side takes its size from the wire.
+const cipher::RobotType& fiveNumberType() {
+  static const cipher::RobotType type = [] {
+    cipher::RobotType t;
+    t.name = "test_five_number_type";
+    t.stateDim = 5;
+    t.stateNames = {"x", "y", "yaw", "v", "phi"};
+    return t;
+  }();
+  return type;
+}
+
+// A plan whose robots have 3-, 4- and 5-number states, most with actions (2 numbers per row,
+// len(states) - 1 rows), with values that round-trip only if every bit does.
+cipher::Plan mixedPlan(std::vector<const cipher::RobotType*>& types, std::uint32_t seed, int robots,
+                       int states) {
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> value(-1e3, 1e3);
+  const std::vector<const cipher::RobotType*> pool = {cipher::findRobotType("unicycle_first_order_0_sphere"),
+                                                      cipher::findRobotType("double_integrator_0"),
+                                                      &fiveNumberType()};
+  cipher::Plan plan;
+  plan.status = cipher::PlanStatus::Solved;
+  plan.planner = "hand-made";
+  plan.planningTimeS = 0.125;
+  plan.dt = 0.1;
+  plan.stats = {{"conflicts", 3.0}, {"refinements", 1.0}};
+  types.clear();
+  for (int robot = 0; robot < robots; ++robot) {
+    types.push_back(pool[static_cast<std::size_t>(robot) % pool.size()]);
+    cipher::Trajectory t;
+    const int count = robot == robots - 1 ? 0 : states + robot;  // the last one: no states at all
+    for (int k = 0; k < count; ++k) {
+      Eigen::VectorXd state(types.back()->stateDim);
+      for (Eigen::Index c = 0; c < state.size(); ++c) state[c] = value(random);
+      t.states.push_back(state);
+      if (k > 0 && robot % 4 != 1) t.actions.push_back(Eigen::Vector2d(value(random), value(random)));
+    }
+    plan.result.push_back(t);
+  }
+  return plan;
+}
+
+// Bit for bit: every state and action (memcmp, so even -0.0 and NaN payloads count), and the
+// plan file a client would write.
+void expectSamePlan(const cipher::Plan& sent, const cipher::Plan& got) {
+  ASSERT_EQ(got.result.size(), sent.result.size());
+  for (std::size_t robot = 0; robot < sent.result.size(); ++robot) {
+    const auto& a = sent.result[robot];
+    const auto& b = got.result[robot];
+    ASSERT_EQ(b.states.size(), a.states.size()) << "robot " << robot;
+    ASSERT_EQ(b.actions.size(), a.actions.size()) << "robot " << robot;
+    for (std::size_t k = 0; k < a.states.size(); ++k) {
+      ASSERT_EQ(b.states[k].size(), a.states[k].size());
+      ASSERT_EQ(std::memcmp(b.states[k].data(), a.states[k].data(), sizeof(double) * a.states[k].size()), 0)
+          << "robot " << robot << " state " << k;
+    }
+    for (std::size_t k = 0; k < a.actions.size(); ++k) {
+      ASSERT_EQ(b.actions[k].size(), a.actions[k].size());
+      ASSERT_EQ(std::memcmp(b.actions[k].data(), a.actions[k].data(), sizeof(double) * a.actions[k].size()),
+                0)
+          << "robot " << robot << " action " << k;
+    }
+  }
+  EXPECT_EQ(got.status, sent.status);
+  EXPECT_EQ(got.planner, sent.planner);
+  EXPECT_EQ(got.planningTimeS, sent.planningTimeS);
+  EXPECT_EQ(got.dt, sent.dt);
+  EXPECT_EQ(got.stats, sent.stats);
+  EXPECT_EQ(cipher::formatPlan(got), cipher::formatPlan(sent));
+}
+
+cipher::protocol::OutgoingResult outgoing(const cipher::Plan& plan,
+                                          const std::vector<const cipher::RobotType*>& types) {
+  cipher::protocol::OutgoingResult out;
+  out.header.client_id("me");
+  out.header.server_id("srv");
+  out.header.goal_id().uuid(cipher::protocol::newGoalId());
+  out.header.error_robot(-1);
+  out.header.feedback_count(7);
+  out.header.stamp_ns(1234567);
+  cipher::protocol::fillResultHeader(out.header, plan);
+  out.trajectories = plan.result;
+  out.types = types;
+  return out;
+}
+
+// The server's direct encoding is the generated serializer's, byte for byte (so old and new
+// peers agree), and the client's streaming decoder gives back exactly the plan that was sent,
+// however the bytes are cut into parts, also from the generated encoding.
+TEST(ResultParts, DirectCodecMatchesTheGeneratedOneBitForBit) {
+  for (std::uint32_t seed = 1; seed <= 40; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    std::vector<const cipher::RobotType*> types;
+    cipher::Plan plan = mixedPlan(types, seed, 1 + static_cast<int>(seed % 7), static_cast<int>(seed % 9));
+    plan.reason = std::string(seed % 5, 'm');  // with the client id: every alignment of what follows
+    cipher::protocol::OutgoingResult out = outgoing(plan, types);
+    out.header.client_id(std::string(seed % 11, 'c'));
+    cipher::Problem problem;
+    for (const auto* type : types) {
+      cipher::Robot robot;
+      robot.type = type;
+      problem.robots.push_back(robot);
+    }
+    cipher::msg::Result generated = out.header;
+    cipher::protocol::fillResult(generated, problem, plan);
+    const std::vector<std::uint8_t> reference = cipher::protocol::encodeResult(generated);
+    std::vector<std::uint8_t> direct;
+    direct.resize(cipher::protocol::encodeResult(out, out.header.client_id(), direct));
+    ASSERT_EQ(direct, reference);
+
+    for (const std::size_t partBytes : {std::size_t{7}, std::size_t{64} + seed, std::size_t{60000}}) {
+      cipher::protocol::ResultSplitter splitter;
+      const std::size_t parts = splitter.encode(out, out.header.client_id(), partBytes);
+      cipher::protocol::ResultReceiver receiver;
+      std::optional<cipher::protocol::ReceivedResult> got;
+      for (std::size_t i = 0; i < parts; ++i) {
+        cipher::msg::ResultPart part;
+        splitter.fill(i, part);
+        got = receiver.add(part);
+        ASSERT_EQ(got.has_value(), i + 1 == parts);
+      }
+      EXPECT_EQ(receiver.partial(), 0u);
+      ASSERT_TRUE(got->error.empty()) << got->error;
+      expectSamePlan(plan, got->plan);
+      EXPECT_EQ(got->header.feedback_count(), 7u);
+      EXPECT_EQ(got->header.stamp_ns(), 1234567);
+      EXPECT_EQ(got->header.makespan_s(), generated.makespan_s());
+      EXPECT_EQ(got->header.client_id(), out.header.client_id());
+    }
+    // The generated encoding, cut by splitResult, decodes to the same plan (and planOf agrees).
+    cipher::protocol::ResultReceiver receiver;
+    std::optional<cipher::protocol::ReceivedResult> got;
+    for (const auto& part : cipher::protocol::splitResult(generated, 100)) got = receiver.add(part);
+    ASSERT_TRUE(got.has_value());
+    expectSamePlan(plan, got->plan);
+    expectSamePlan(plan, cipher::protocol::planOf(generated));
+  }
+}
+
+// A trajectory that does not check out (a known type with the wrong state size, or actions that
+// are not len(states) - 1 rows) is refused with a message naming the robot; the parts that follow
+// still decode, and a part out of order is refused.
+TEST(ResultParts, ReceiverRefusesInconsistentTrajectories) {
+  std::vector<const cipher::RobotType*> types;
+  cipher::Plan plan = mixedPlan(types, 3, 3, 6);
+  auto out = outgoing(plan, types);
+  out.types[1] = cipher::findRobotType("unicycle_first_order_0_sphere");  // 3 numbers, but 4 sent
+  cipher::protocol::ResultSplitter splitter;
+  const std::size_t parts = splitter.encode(out, "me", 50);
+  cipher::protocol::ResultReceiver receiver;
+  std::optional<cipher::protocol::ReceivedResult> got;
+  for (std::size_t i = 0; i < parts; ++i) {
+    cipher::msg::ResultPart part;
+    splitter.fill(i, part);
+    got = receiver.add(part);
+  }
+  ASSERT_TRUE(got.has_value());
+  EXPECT_NE(got->error.find("robot 1"), std::string::npos) << got->error;
+  EXPECT_TRUE(got->plan.result.empty());
+  EXPECT_EQ(got->header.feedback_count(), 7u);  // the fields after the trajectories were read
+
+  plan.result[0].actions.pop_back();  // one row short
+  out = outgoing(plan, types);
+  cipher::protocol::ResultReceiver second;
+  for (std::size_t i = 0, n = splitter.encode(out, "me"); i < n; ++i) {
+    cipher::msg::ResultPart part;
+    splitter.fill(i, part);
+    got = second.add(part);
+  }
+  ASSERT_TRUE(got.has_value());
+  EXPECT_NE(got->error.find("robot 0"), std::string::npos) << got->error;
+
+  cipher::protocol::ResultReceiver third;
+  splitter.encode(out, "me", 100);
+  cipher::msg::ResultPart part;
+  splitter.fill(1, part);
+  EXPECT_THROW(third.add(part), std::runtime_error);  // part 2 without part 1
+}
+
+// The same plan (3-, 4- and 5-number states, actions) through DDS itself: the server's result
+// writer and the client's routed result reader, as the service sets them up (domain 126).
+TEST(DdsService, FiveNumberStatesAndActionsCrossDdsBitForBit) {
+  cipher::protocol::TransportOptions transport;
+  transport.domain = 126;
+  transport.profilesFile = CIPHER_PROFILES_FILE;
+  transport.participantProfile = "cipher_participant_udp";
+  cipher::protocol::Endpoints server(transport, "test-server");
+  cipher::protocol::Endpoints client(transport, "test-client");
+  dds::DataWriter* writer = server.writer(cipher::protocol::topics::kResult, cipher::protocol::Role::Result);
+  cipher::protocol::ReaderListener listener;
+  dds::DataReader* reader = client.reader(client.routedTopic(cipher::protocol::topics::kResult, "me"),
+                                          cipher::protocol::Role::Result, &listener);
+  const auto until = Clock::now() + Millis(10000);
+  dds::PublicationMatchedStatus matched;
+  while (Clock::now() < until &&
+         (writer->get_publication_matched_status(matched), matched.current_count) == 0) {
+    std::this_thread::sleep_for(Millis(10));
+  }
+  ASSERT_EQ(matched.current_count, 1);
+
+  std::vector<const cipher::RobotType*> types;
+  const cipher::Plan plan = mixedPlan(types, 126, 6, 4000);  // about 1 MB: 20 parts
+  const auto out = outgoing(plan, types);
+  cipher::protocol::ResultSplitter splitter;
+  const std::size_t parts = splitter.encode(out, "me");
+  ASSERT_GT(parts, 10u);
+  for (std::size_t i = 0; i < parts; ++i) {
+    cipher::msg::ResultPart part;
+    splitter.fill(i, part);
+    ASSERT_TRUE(writer->write(&part));
+  }
+  cipher::protocol::ResultReceiver receiver;
+  std::optional<cipher::protocol::ReceivedResult> got;
+  cipher::msg::ResultPart part;
+  dds::SampleInfo info;
+  while (!got && Clock::now() < until) {
+    if (reader->take_next_sample(&part, &info) != ReturnCode_t::RETCODE_OK) {
+      std::this_thread::sleep_for(Millis(5));
+      continue;
+    }
+    if (info.valid_data) got = receiver.add(part);
+  }
+  ASSERT_TRUE(got.has_value()) << "not every part arrived";
+  ASSERT_TRUE(got->error.empty()) << got->error;
+  expectSamePlan(plan, got->plan);
+}
+
+// A planner that returns one fixed kinodynamic plan: each robot drives its actions (within the
+// unicycle's bounds) from its start, the states integrated exactly as the validator does.
+class ReplayPlanner : public cipher::Planner {
+ public:
+  static cipher::Trajectory drive(const cipher::Robot& robot, double dt, int steps) {
+    cipher::Trajectory t;
+    t.states.push_back(robot.start);
+    for (int k = 0; k < steps; ++k) {
+      const Eigen::Vector2d action(0.5, 0.3 * std::sin(0.1 * k));
+      t.actions.push_back(action);
+      t.states.push_back(robot.type->propagate(t.states.back(), action, dt));
+    }
+    return t;
+  }
+  std::string name() const override { return "replay"; }
+  cipher::PlannerOutput solve(const cipher::Problem& problem, const cipher::PlanningContext&) override {
+    cipher::PlannerOutput out;
+    out.status = cipher::PlanStatus::Solved;
+    out.dt = 0.1;
+    for (const auto& robot : problem.robots) out.trajectories.push_back(drive(robot, out.dt, kSteps));
+    return out;
+  }
+  static constexpr int kSteps = 300;
+};
+
+// Actions through the whole service (domain 127): goal -> server (validated, with its dynamics)
+// -> result -> the client's plan, bit for bit what the planner produced.
+TEST(DdsService, KinodynamicPlanWithActionsRoundTripsBitForBit) {
+  cipher::PlannerRegistry registry;
+  registry.add("replay", "test", [] { return std::make_unique<ReplayPlanner>(); });
+  auto config = serverConfig(127, "kino");
+  config.registry = &registry;
+  cipher::server::Server server(config);
+  Client client(clientOptions(127));
+  ASSERT_TRUE(client.waitForServers(Millis(10000)));
+
+  cipher::Problem problem;
+  problem.workspace.max = Eigen::Vector2d(40, 40);
+  for (int i = 0; i < 3; ++i) {
+    cipher::Robot robot;
+    robot.type = cipher::findRobotType("unicycle_first_order_0_sphere");
+    robot.start = Eigen::Vector3d(5, 5 + 10 * i, 0.1 * i);
+    robot.goal = ReplayPlanner::drive(robot, 0.1, ReplayPlanner::kSteps).states.back();
+    problem.robots.push_back(robot);
+  }
+  const GoalResult result = await(client.sendGoal(problem, request(10.0, "replay")));
+  expectValidPlan(problem, result);
+  cipher::Plan expected;
+  for (const auto& robot : problem.robots)
+    expected.result.push_back(ReplayPlanner::drive(robot, 0.1, ReplayPlanner::kSteps));
+  for (std::size_t i = 0; i < problem.robots.size(); ++i) {
+    ASSERT_EQ(result.plan.result[i].actions.size(), static_cast<std::size_t>(ReplayPlanner::kSteps));
+  }
+  expected.status = result.plan.status;
+  expected.planner = result.plan.planner;
+  expected.planningTimeS = result.plan.planningTimeS;
+  expected.dt = result.plan.dt;
+  expected.stats = result.plan.stats;
+  expectSamePlan(expected, result.plan);
+  // Re-fetched from the server's cache: the same again.
+  const auto again = client.fetchResult(result.goalId, "kino");
+  ASSERT_TRUE(again.has_value());
+  expectSamePlan(expected, again->plan);
+}
+
+// The result cache holds at most result_cache_mb: with room for about two 8-robot plans, the
+// oldest of four are gone (re-fetch: unknown goal) and the newest is served again (domain 128).
+TEST(DdsService, ResultCacheIsBoundedByBytes) {
+  auto config = serverConfig(128, "cache", 1);
+  config.resultCacheBytes = std::size_t{1} << 20;
+  cipher::server::Server server(config);
+  Client client(clientOptions(128));
+  ASSERT_TRUE(client.waitForServers(Millis(10000)));
+  const cipher::Problem problem = lanes(8);  // about 1000 states per robot: ~0.4 MB in memory
+  std::vector<GoalResult> results;
+  for (int i = 0; i < 4; ++i) {
+    cipher::PlanRequest r = request();
+    r.seed = static_cast<std::uint64_t>(i + 1);
+    results.push_back(await(client.sendGoal(problem, r)));
+    expectValidPlan(problem, results.back());
+    if (i == 0) {
+      EXPECT_GT(server.counters().cachedBytes, config.resultCacheBytes / 4);  // the bound bites at 4
+      EXPECT_LT(server.counters().cachedBytes, config.resultCacheBytes);
+    }
+  }
+  const auto counters = server.counters();
+  EXPECT_LE(counters.cachedBytes, config.resultCacheBytes);
+  EXPECT_GE(counters.cachedResults, 1u);
+  EXPECT_LT(counters.cachedResults, 4u);
+  const auto oldest = client.fetchResult(results.front().goalId, "cache");
+  ASSERT_TRUE(oldest.has_value());
+  EXPECT_EQ(oldest->errorCode, "unknown_goal");
+  EXPECT_TRUE(oldest->plan.result.empty());
+  const auto newest = client.fetchResult(results.back().goalId, "cache");
+  ASSERT_TRUE(newest.has_value());
+  expectValidPlan(problem, *newest);
+  expectSamePlan(results.back().plan, newest->plan);
 }
 
 }  // namespace
