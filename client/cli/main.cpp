@@ -126,6 +126,16 @@ cipher::client::ClientOptions clientOptions(int domain, const std::string& profi
   return options;
 }
 
+// The DDS client, or null (logged) when the transport cannot be set up (exit kTransport).
+std::unique_ptr<cipher::client::Client> connect(const cipher::client::ClientOptions& options) {
+  try {
+    return std::make_unique<cipher::client::Client>(options);
+  } catch (const std::exception& e) {
+    spdlog::error("DDS transport error: {}", e.what());
+    return nullptr;
+  }
+}
+
 void printSummary(const cipher::Problem& problem, const cipher::Plan& plan, const PlanArgs& args) {
   fmt::print("status: {}\n", cipher::toString(plan.status));
   fmt::print("planner: {}\n", plan.planner);
@@ -148,13 +158,8 @@ void printSummary(const cipher::Problem& problem, const cipher::Plan& plan, cons
 int runRemotePlan(const cipher::Problem& problem, const cipher::PlanRequest& request, const PlanArgs& args) {
   std::signal(SIGINT, onInterrupt);
   std::signal(SIGTERM, onInterrupt);
-  std::unique_ptr<cipher::client::Client> client;
-  try {
-    client = std::make_unique<cipher::client::Client>(clientOptions(args.domain, args.profiles, args.udp));
-  } catch (const std::exception& e) {
-    spdlog::error("DDS transport error: {}", e.what());
-    return kTransport;
-  }
+  const auto client = connect(clientOptions(args.domain, args.profiles, args.udp));
+  if (!client) return kTransport;
   ProgressDisplay observer(isatty(fileno(stderr)) != 0);
   cipher::client::GoalOptions options;
   options.serverId = args.server;
@@ -217,13 +222,8 @@ int runRemotePlan(const cipher::Problem& problem, const cipher::PlanRequest& req
 }
 
 int runStatus(int domain, double wait, const std::string& profiles, bool udp) {
-  std::unique_ptr<cipher::client::Client> client;
-  try {
-    client = std::make_unique<cipher::client::Client>(clientOptions(domain, profiles, udp));
-  } catch (const std::exception& e) {
-    spdlog::error("DDS transport error: {}", e.what());
-    return kTransport;
-  }
+  const auto client = connect(clientOptions(domain, profiles, udp));
+  if (!client) return kTransport;
   client->waitForServers(std::chrono::milliseconds(static_cast<long long>(wait * 1000.0)));
   // Give servers that appear together a moment to be seen together.
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
@@ -244,13 +244,8 @@ int runStatus(int domain, double wait, const std::string& profiles, bool udp) {
 
 int runCancel(const std::string& goalId, const std::string& server, int domain, double wait,
               const std::string& profiles, bool udp) {
-  std::unique_ptr<cipher::client::Client> client;
-  try {
-    client = std::make_unique<cipher::client::Client>(clientOptions(domain, profiles, udp));
-  } catch (const std::exception& e) {
-    spdlog::error("DDS transport error: {}", e.what());
-    return kTransport;
-  }
+  const auto client = connect(clientOptions(domain, profiles, udp));
+  if (!client) return kTransport;
   const auto outcome =
       client->cancel(goalId, server, std::chrono::milliseconds(static_cast<long long>(wait * 1000.0)));
   switch (outcome) {

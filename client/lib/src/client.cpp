@@ -348,130 +348,142 @@ struct Client::Impl {
     finish(p, std::move(r));
   }
 
-  void onResponse(dds::DataReader* reader) {
-    msg::GoalResponse response;
+  // Takes every sample of `reader` into `sample` and hands those addressed to this client to
+  // `handle` (others are counted: the routing filter should never let one through).
+  template <typename Sample, typename Handle>
+  void takeReplies(dds::DataReader* reader, Sample& sample, Handle handle) {
     dds::SampleInfo info;
-    std::lock_guard<std::mutex> lock(mutex);
-    while (reader->take_next_sample(&response, &info) == ReturnCode_t::RETCODE_OK) {
+    while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
-      if (response.client_id() != id) {
+      if (sample.client_id() != id) {
         ++foreign;
         continue;
       }
-      auto it = pending.find(response.goal_id().uuid());
-      if (it == pending.end()) continue;
+      handle(sample);
+    }
+  }
+
+  void onResponse(dds::DataReader* reader) {
+    msg::GoalResponse response;
+    std::lock_guard<std::mutex> lock(mutex);
+    takeReplies(reader, response, [&](const msg::GoalResponse& r) {
+      auto it = pending.find(r.goal_id().uuid());
+      if (it == pending.end()) return;
       const std::shared_ptr<Pending> p = it->second;
-      if (response.accepted()) {
+      if (r.accepted()) {
         p->accepted = true;
         p->deadline =
             Clock::now() +
             std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(p->timeLimitS)) +
             p->resultMargin;
-        spdlog::debug("goal={} accepted by server={} queue_position={}", p->idText, response.server_id(),
-                      response.queue_position());
-      } else {
-        GoalResult r;
-        r.outcome = Outcome::Rejected;
-        r.serverId = response.server_id();
-        setError(r, response.error_code(), response.error_field(), response.error_robot(),
-                 response.message());
-        r.plan.status = PlanStatus::InvalidRequest;
-        r.plan.reason = response.message();
-        finish(p, std::move(r));
+        spdlog::debug("goal={} accepted by server={} queue_position={}", p->idText, r.server_id(),
+                      r.queue_position());
+        return;
       }
-    }
+      GoalResult rejected;
+      rejected.outcome = Outcome::Rejected;
+      rejected.serverId = r.server_id();
+      setError(rejected, r.error_code(), r.error_field(), r.error_robot(), r.message());
+      rejected.plan.status = PlanStatus::InvalidRequest;
+      rejected.plan.reason = r.message();
+      finish(p, std::move(rejected));
+    });
   }
 
   void onFeedback(dds::DataReader* reader) {
     msg::Feedback feedback;
-    dds::SampleInfo info;
-    while (reader->take_next_sample(&feedback, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data) continue;
-      if (feedback.client_id() != id) {
-        ++foreign;
-        continue;
-      }
+    takeReplies(reader, feedback, [&](const msg::Feedback& f) {
       ProgressCallback callback;
       {
         std::lock_guard<std::mutex> lock(mutex);
-        auto it = pending.find(feedback.goal_id().uuid());
-        if (it == pending.end()) continue;
+        auto it = pending.find(f.goal_id().uuid());
+        if (it == pending.end()) return;
         Pending& p = *it->second;
-        if (feedback.sequence_number() != p.nextSequence) {
-          spdlog::warn("goal={} progress sequence {} where {} was expected", p.idText,
-                       feedback.sequence_number(), p.nextSequence);
+        if (f.sequence_number() != p.nextSequence) {
+          spdlog::warn("goal={} progress sequence {} where {} was expected", p.idText, f.sequence_number(),
+                       p.nextSequence);
         }
-        p.nextSequence = feedback.sequence_number() + 1;
+        p.nextSequence = f.sequence_number() + 1;
         ++p.feedbackReceived;
         callback = p.progress;
       }
-      if (callback)
-        callback(protocol::fromWire(feedback.event()), feedback.sequence_number(), feedback.elapsed_s());
+      if (callback) callback(protocol::fromWire(f.event()), f.sequence_number(), f.elapsed_s());
       std::lock_guard<std::mutex> lock(mutex);
-      auto it = pending.find(feedback.goal_id().uuid());
+      auto it = pending.find(f.goal_id().uuid());
       if (it != pending.end() && it->second->parked &&
           it->second->feedbackReceived >= it->second->parked->header.feedback_count()) {
         const std::shared_ptr<Pending> p = it->second;
         finish(p, fromResult(std::move(*p->parked)));
       }
-    }
+    });
   }
 
   void onResult(dds::DataReader* reader) {
-    dds::SampleInfo info;
     std::lock_guard<std::mutex> lock(mutex);
-    while (reader->take_next_sample(&part, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data) continue;
-      if (part.client_id() != id) {
-        ++foreign;
-        continue;
-      }
+    takeReplies(reader, part, [&](const msg::ResultPart& taken) {
       std::optional<protocol::ReceivedResult> whole;
       try {
-        whole = receiver.add(part);
+        whole = receiver.add(taken);
       } catch (const std::exception& e) {
         spdlog::warn("{}", e.what());
-        continue;
+        return;
       }
-      if (!whole) continue;
-      const GoalIdBytes goalId = whole->header.goal_id().uuid();
-      auto it = pending.find(goalId);
-      auto fetch = fetches.find(goalId);
-      if (fetch != fetches.end()) {
-        // Asked for again (fetchResult); a copy only when the goal is still pending as well.
-        if (it == pending.end()) {
-          fetch->second = std::move(whole);
-          continue;
-        }
-        fetch->second = *whole;
-      }
-      if (it == pending.end()) continue;
-      const std::shared_ptr<Pending> p = it->second;
-      if (p->feedbackReceived < whole->header.feedback_count()) {
-        // Feedback and result travel on different topics; give the last events a moment.
-        p->parked = std::move(whole);
-        p->parkedAt = Clock::now();
-      } else {
-        finish(p, fromResult(std::move(*whole)));
-      }
-    }
+      if (whole) deliver(std::move(*whole));
+    });
     changed.notify_all();
+  }
+
+  // A whole result: to its pending goal (after its last feedback) and to a fetchResult waiting
+  // for it. Called with the lock.
+  void deliver(protocol::ReceivedResult&& result) {
+    const GoalIdBytes goalId = result.header.goal_id().uuid();
+    auto it = pending.find(goalId);
+    auto fetch = fetches.find(goalId);
+    if (fetch != fetches.end()) {
+      // Asked for again (fetchResult); a copy only when the goal is still pending as well.
+      if (it == pending.end()) {
+        fetch->second = std::move(result);
+        return;
+      }
+      fetch->second = result;
+    }
+    if (it == pending.end()) return;
+    const std::shared_ptr<Pending> p = it->second;
+    if (p->feedbackReceived < result.header.feedback_count()) {
+      // Feedback and result travel on different topics; give the last events a moment.
+      p->parked = std::move(result);
+      p->parkedAt = Clock::now();
+    } else {
+      finish(p, fromResult(std::move(result)));
+    }
   }
 
   void onCancelResponse(dds::DataReader* reader) {
     msg::CancelResponse response;
-    dds::SampleInfo info;
     std::lock_guard<std::mutex> lock(mutex);
-    while (reader->take_next_sample(&response, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data) continue;
-      if (response.client_id() != id) {
-        ++foreign;
-        continue;
-      }
-      auto it = cancelReplies.find(response.goal_id().uuid());
-      if (it != cancelReplies.end()) it->second.push_back(response);
-    }
+    takeReplies(reader, response, [&](const msg::CancelResponse& r) {
+      auto it = cancelReplies.find(r.goal_id().uuid());
+      if (it != cancelReplies.end()) it->second.push_back(r);
+    });
     changed.notify_all();
+  }
+
+  // ---- requests that wait for a reply (cancel, fetchResult) ----
+
+  enum class Asked { NoServer, NotWritten, Sent };
+
+  // Waits (until `end`) for `found()`, the servers to ask, then writes `request` about goal
+  // `goal` from this client and waits for `answered()`. Called with the lock, which the waits
+  // release; the reply arrives through a reader callback that notifies `changed`.
+  template <typename Request, typename Found, typename Answered>
+  Asked ask(std::unique_lock<std::mutex>& lock, Clock::time_point end, dds::DataWriter* writer,
+            Request& request, const GoalIdBytes& goal, Found found, Answered answered) {
+    if (!changed.wait_until(lock, end, found)) return Asked::NoServer;
+    request.client_id(id);
+    request.goal_id().uuid(goal);
+    if (!writer->write(&request)) return Asked::NotWritten;
+    changed.wait_until(lock, end, answered);
+    return Asked::Sent;
   }
 
   // ---- timeouts and lost servers ----
@@ -585,74 +597,56 @@ bool GoalHandle::cancel(Millis timeout) const {
 CancelOutcome Client::cancel(const std::string& goalIdText, const std::string& serverId, Millis timeout) {
   const auto id = protocol::parseGoalId(goalIdText);
   if (!id) return CancelOutcome::UnknownGoal;
-  const auto end = Clock::now() + timeout;
   std::unique_lock<std::mutex> lock(impl_->mutex);
   // Targets: the named server, or every server known so far (waiting briefly for discovery).
   std::vector<std::string> targets;
-  impl_->changed.wait_until(lock, end, [&] {
+  const auto found = [&] {
     targets.clear();
     for (const auto& [sid, server] : impl_->servers) {
       if ((serverId.empty() || sid == serverId) && impl_->ready(server)) targets.push_back(sid);
     }
     return !targets.empty();
-  });
-  if (targets.empty()) return CancelOutcome::NoServer;
-  impl_->cancelReplies[*id].clear();
-  msg::CancelRequest request;
-  request.server_id(serverId.empty() ? protocol::kBroadcast : serverId);
-  request.client_id(impl_->id);
-  request.goal_id().uuid(*id);
-  if (!impl_->cancelWriter->write(&request)) {
-    impl_->cancelReplies.erase(*id);
-    return CancelOutcome::NoAnswer;
-  }
+  };
   CancelOutcome outcome = CancelOutcome::NoAnswer;
-  impl_->changed.wait_until(lock, end, [&] {
-    const auto& replies = impl_->cancelReplies[*id];
+  const auto answered = [&] {
     std::size_t unknown = 0;
-    for (const auto& r : replies) {
-      if (r.code() == msg::CANCEL_ACCEPTED) {
-        outcome = CancelOutcome::Accepted;
-        return true;
-      }
-      if (r.code() == msg::CANCEL_ALREADY_DONE) {
-        outcome = CancelOutcome::AlreadyDone;
+    for (const auto& r : impl_->cancelReplies[*id]) {
+      if (r.code() == msg::CANCEL_ACCEPTED || r.code() == msg::CANCEL_ALREADY_DONE) {
+        outcome = r.code() == msg::CANCEL_ACCEPTED ? CancelOutcome::Accepted : CancelOutcome::AlreadyDone;
         return true;
       }
       ++unknown;
     }
-    if (unknown >= targets.size()) {
-      outcome = CancelOutcome::UnknownGoal;
-      return true;
-    }
-    return false;
-  });
+    if (unknown < targets.size()) return false;
+    outcome = CancelOutcome::UnknownGoal;
+    return true;
+  };
+  impl_->cancelReplies[*id].clear();
+  msg::CancelRequest request;
+  request.server_id(serverId.empty() ? protocol::kBroadcast : serverId);
+  const auto asked =
+      impl_->ask(lock, Clock::now() + timeout, impl_->cancelWriter, request, *id, found, answered);
   impl_->cancelReplies.erase(*id);
-  return outcome;
+  return asked == Impl::Asked::NoServer ? CancelOutcome::NoServer : outcome;
 }
 
 std::optional<GoalResult> Client::fetchResult(const std::string& goalIdText, const std::string& serverId,
                                               Millis timeout) {
   const auto id = protocol::parseGoalId(goalIdText);
   if (!id) return std::nullopt;
-  const auto end = Clock::now() + timeout;
   std::unique_lock<std::mutex> lock(impl_->mutex);
-  const Impl::Server* server = nullptr;
-  impl_->changed.wait_until(lock, end, [&] {
+  const auto found = [&] {
     auto it = impl_->servers.find(serverId);
-    server = it != impl_->servers.end() && impl_->ready(it->second) ? &it->second : nullptr;
-    return server != nullptr;
-  });
-  if (server == nullptr) return std::nullopt;
-  impl_->fetches[*id].reset();
+    return it != impl_->servers.end() && impl_->ready(it->second);
+  };
+  auto& fetched = impl_->fetches[*id];
+  fetched.reset();
   msg::ResultRequest request;
   request.server_id(serverId);
-  request.client_id(impl_->id);
-  request.goal_id().uuid(*id);
-  if (!impl_->resultRequestWriter->write(&request)) return std::nullopt;
+  impl_->ask(lock, Clock::now() + timeout, impl_->resultRequestWriter, request, *id, found,
+             [&] { return fetched.has_value(); });
   std::optional<GoalResult> out;
-  impl_->changed.wait_until(lock, end, [&] { return impl_->fetches[*id].has_value(); });
-  if (impl_->fetches[*id]) out = fromResult(std::move(*impl_->fetches[*id]));
+  if (fetched) out = fromResult(std::move(*fetched));
   impl_->fetches.erase(*id);
   return out;
 }
