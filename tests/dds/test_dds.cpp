@@ -640,6 +640,37 @@ cipher::protocol::OutgoingResult outgoing(const cipher::Plan& plan,
   return out;
 }
 
+// Goal direction: every number of every start and goal crosses as it is, whatever the state size
+// (3 and 4 here; the server plans only types its table knows, and names an unknown one).
+TEST(ResultParts, ProblemStatesCrossWithEveryNumber) {
+  cipher::Problem problem;
+  problem.workspace.max = Eigen::Vector2d(10, 10);
+  for (const char* name :
+       {"unicycle_first_order_0_sphere", "double_integrator_0", "unicycle_second_order_0"}) {
+    cipher::Robot robot;
+    robot.type = cipher::findRobotType(name);
+    robot.start = Eigen::VectorXd::LinSpaced(robot.type->stateDim, 0.1, 1.0 / 3.0);
+    robot.goal = Eigen::VectorXd::LinSpaced(robot.type->stateDim, -0.7, 1e-9);
+    problem.robots.push_back(robot);
+  }
+  const cipher::Problem back = cipher::protocol::fromWire(cipher::protocol::toWire(problem));
+  ASSERT_EQ(back.robots.size(), problem.robots.size());
+  for (std::size_t i = 0; i < problem.robots.size(); ++i) {
+    EXPECT_EQ(back.robots[i].type, problem.robots[i].type);
+    EXPECT_EQ(back.robots[i].start, problem.robots[i].start);
+    EXPECT_EQ(back.robots[i].goal, problem.robots[i].goal);
+  }
+  cipher::msg::Problem unknown = cipher::protocol::toWire(problem);
+  unknown.robots()[2].type(fiveNumberType().name);
+  try {
+    cipher::protocol::fromWire(unknown);
+    ADD_FAILURE() << "an unknown robot type was accepted";
+  } catch (const cipher::InputError& e) {
+    EXPECT_EQ(e.code(), cipher::InputErrorCode::UnknownRobotType);
+    EXPECT_EQ(e.robot(), 2);
+  }
+}
+
 // The server's direct encoding is the generated serializer's, byte for byte (so old and new
 // peers agree), and the client's streaming decoder gives back exactly the plan that was sent,
 // however the bytes are cut into parts, also from the generated encoding.
