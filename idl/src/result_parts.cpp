@@ -281,7 +281,8 @@ bool jumpNumbers(cdr::Cdr& in, const char* body, std::uint32_t& n) {
 }
 
 // Reads a sequence<double> of rows of `dim` numbers (complete: checked before) into `into`.
-void readRows(cdr::Cdr& in, const char* body, std::vector<Eigen::VectorXd>& into, std::uint32_t dim) {
+void readRows(cdr::Cdr& in, const char* body, bool swap, std::vector<Eigen::VectorXd>& into,
+              std::uint32_t dim) {
   std::uint32_t n = 0;
   in >> n;
   if (n == 0) return;
@@ -290,7 +291,6 @@ void readRows(cdr::Cdr& in, const char* body, std::vector<Eigen::VectorXd>& into
     throw cdr::exception::NotEnoughMemoryException(
         cdr::exception::NotEnoughMemoryException::NOT_ENOUGH_MEMORY_MESSAGE_DEFAULT);
   }
-  const bool swap = in.endianness() != cdr::Cdr::DEFAULT_ENDIAN;
   const std::size_t rowBytes = sizeof(double) * dim;
   into.reserve(n / dim);
   for (std::uint32_t k = 0; k < n / dim; ++k) {
@@ -315,6 +315,7 @@ struct ResultReceiver::Partial {
   std::uint32_t decoded = 0;       // trajectories read (kept, or skipped after an error)
   ReceivedResult out;
   std::string typeName;  // reused for every trajectory
+  bool swap = false;     // the sender's byte order is not ours
 
   // Decodes whatever the bytes so far complete; true when the result is done.
   bool decode();
@@ -344,6 +345,7 @@ bool ResultReceiver::Partial::decode() {
   } else {
     if (bytes.size() < 4) return false;
     in.read_encapsulation();
+    swap = in.endianness() != cdr::Cdr::DEFAULT_ENDIAN;
   }
   while (stage != Stage::Done) {
     cdr::Cdr::state before(in);
@@ -431,9 +433,9 @@ void ResultReceiver::Partial::trajectory(cdr::Cdr& in, Extent& extent) {
   in >> typeName;
   in >> value;
   jumpNumbers(in, body(), value);  // t[k] = k * dt: the plan's own time base, not kept
-  readRows(in, body(), trajectory.states, extent.stateDim);
+  readRows(in, body(), swap, trajectory.states, extent.stateDim);
   in >> value;
-  readRows(in, body(), trajectory.actions, extent.controlDim);
+  readRows(in, body(), swap, trajectory.actions, extent.controlDim);
   out.plan.result.push_back(std::move(trajectory));
 }
 

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fastcdr/Cdr.h>
+#include <fastcdr/FastBuffer.h>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -713,6 +715,35 @@ TEST(ResultParts, DirectCodecMatchesTheGeneratedOneBitForBit) {
       EXPECT_EQ(got->header.stamp_ns(), 1234567);
       EXPECT_EQ(got->header.makespan_s(), generated.makespan_s());
       EXPECT_EQ(got->header.client_id(), out.header.client_id());
+    }
+    // A big-endian peer's encoding (the generated serializer, other byte order) decodes the same.
+    {
+      std::vector<char> big(4 + cipher::msg::Result::getCdrSerializedSize(generated));
+      eprosima::fastcdr::FastBuffer buffer(big.data(), big.size());
+      eprosima::fastcdr::Cdr cdr(buffer, eprosima::fastcdr::Cdr::BIG_ENDIANNESS,
+                                 eprosima::fastcdr::Cdr::DDS_CDR);
+      cdr.serialize_encapsulation();
+      generated.serialize(cdr);
+      const std::size_t length = cdr.getSerializedDataLength();
+      const std::size_t partBytes = 50;
+      const std::size_t parts = (length + partBytes - 1) / partBytes;
+      cipher::protocol::ResultReceiver receiver;
+      std::optional<cipher::protocol::ReceivedResult> got;
+      for (std::size_t i = 0; i < parts; ++i) {
+        cipher::msg::ResultPart part;
+        part.client_id(generated.client_id());
+        part.goal_id(generated.goal_id());
+        part.server_id(generated.server_id());
+        part.part(static_cast<std::uint32_t>(i));
+        part.parts(static_cast<std::uint32_t>(parts));
+        part.total_bytes(static_cast<std::uint32_t>(length));
+        part.data().assign(big.begin() + static_cast<std::ptrdiff_t>(i * partBytes),
+                           big.begin() + static_cast<std::ptrdiff_t>(std::min(length, (i + 1) * partBytes)));
+        got = receiver.add(part);
+      }
+      ASSERT_TRUE(got.has_value());
+      expectSamePlan(plan, got->plan);
+      EXPECT_EQ(got->header.stamp_ns(), 1234567);
     }
     // The generated encoding, cut by splitResult, decodes to the same plan (and planOf agrees).
     cipher::protocol::ResultReceiver receiver;
