@@ -673,6 +673,24 @@ TEST(ResultParts, ProblemStatesCrossWithEveryNumber) {
   }
 }
 
+// `out` cut into parts of `partBytes` and fed to a fresh receiver in order; the result it gives
+// after the last part (and nothing before it).
+std::optional<cipher::protocol::ReceivedResult> receiveAll(const cipher::protocol::OutgoingResult& out,
+                                                           std::size_t partBytes) {
+  cipher::protocol::ResultSplitter splitter;
+  const std::size_t parts = splitter.encode(out, out.header.client_id(), partBytes);
+  cipher::protocol::ResultReceiver receiver;
+  std::optional<cipher::protocol::ReceivedResult> got;
+  for (std::size_t i = 0; i < parts; ++i) {
+    cipher::msg::ResultPart part;
+    splitter.fill(i, part);
+    got = receiver.add(part);
+    EXPECT_EQ(got.has_value(), i + 1 == parts) << "part " << i + 1 << " of " << parts;
+  }
+  EXPECT_EQ(receiver.partial(), 0u);
+  return got;
+}
+
 // The server's direct encoding is the generated serializer's, byte for byte (so old and new
 // peers agree), and the client's streaming decoder gives back exactly the plan that was sent,
 // however the bytes are cut into parts, also from the generated encoding.
@@ -698,17 +716,8 @@ TEST(ResultParts, DirectCodecMatchesTheGeneratedOneBitForBit) {
     ASSERT_EQ(direct, reference);
 
     for (const std::size_t partBytes : {std::size_t{7}, std::size_t{64} + seed, std::size_t{60000}}) {
-      cipher::protocol::ResultSplitter splitter;
-      const std::size_t parts = splitter.encode(out, out.header.client_id(), partBytes);
-      cipher::protocol::ResultReceiver receiver;
-      std::optional<cipher::protocol::ReceivedResult> got;
-      for (std::size_t i = 0; i < parts; ++i) {
-        cipher::msg::ResultPart part;
-        splitter.fill(i, part);
-        got = receiver.add(part);
-        ASSERT_EQ(got.has_value(), i + 1 == parts);
-      }
-      EXPECT_EQ(receiver.partial(), 0u);
+      const auto got = receiveAll(out, partBytes);
+      ASSERT_TRUE(got.has_value());
       ASSERT_TRUE(got->error.empty()) << got->error;
       expectSamePlan(plan, got->plan);
       EXPECT_EQ(got->header.feedback_count(), 7u);
@@ -763,15 +772,7 @@ TEST(ResultParts, ReceiverRefusesInconsistentTrajectories) {
   cipher::Plan plan = mixedPlan(types, 3, 3, 6);
   auto out = outgoing(plan, types);
   out.types[1] = cipher::findRobotType("unicycle_first_order_0_sphere");  // 3 numbers, but 4 sent
-  cipher::protocol::ResultSplitter splitter;
-  const std::size_t parts = splitter.encode(out, "me", 50);
-  cipher::protocol::ResultReceiver receiver;
-  std::optional<cipher::protocol::ReceivedResult> got;
-  for (std::size_t i = 0; i < parts; ++i) {
-    cipher::msg::ResultPart part;
-    splitter.fill(i, part);
-    got = receiver.add(part);
-  }
+  auto got = receiveAll(out, 50);
   ASSERT_TRUE(got.has_value());
   EXPECT_NE(got->error.find("robot 1"), std::string::npos) << got->error;
   EXPECT_TRUE(got->plan.result.empty());
@@ -779,16 +780,12 @@ TEST(ResultParts, ReceiverRefusesInconsistentTrajectories) {
 
   plan.result[0].actions.pop_back();  // one row short
   out = outgoing(plan, types);
-  cipher::protocol::ResultReceiver second;
-  for (std::size_t i = 0, n = splitter.encode(out, "me"); i < n; ++i) {
-    cipher::msg::ResultPart part;
-    splitter.fill(i, part);
-    got = second.add(part);
-  }
+  got = receiveAll(out, 60000);
   ASSERT_TRUE(got.has_value());
   EXPECT_NE(got->error.find("robot 0"), std::string::npos) << got->error;
 
   cipher::protocol::ResultReceiver third;
+  cipher::protocol::ResultSplitter splitter;
   splitter.encode(out, "me", 100);
   cipher::msg::ResultPart part;
   splitter.fill(1, part);
