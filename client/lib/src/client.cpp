@@ -1,6 +1,5 @@
 #include "cipher/client/client.hpp"
 
-#include <cipher/msg/cipher_planningPubSubTypes.h>
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
@@ -16,6 +15,7 @@
 #include <thread>
 
 #include "cipher/protocol/convert.hpp"
+#include "cipher/protocol/endpoints.hpp"
 #include "cipher/protocol/result_parts.hpp"
 
 namespace cipher::client {
@@ -97,18 +97,18 @@ void setError(GoalResult& out, msg::ErrorCode code, const std::string& field, in
   out.message = message;
 }
 
-GoalResult fromResult(const msg::Result& result) {
+GoalResult fromResult(protocol::ReceivedResult&& received) {
+  const msg::Result& result = received.header;
   GoalResult out;
   out.goalId = protocol::toString(result.goal_id().uuid());
   out.serverId = result.server_id();
   out.outcome = outcomeOf(result.status());
   setError(out, result.error_code(), result.error_field(), result.error_robot(), result.message());
-  try {
-    out.plan = protocol::planOf(result);
-  } catch (const InputError& e) {
+  if (received.error.empty()) {
+    out.plan = std::move(received.plan);
+  } else {
     out.outcome = Outcome::Aborted;
-    out.message = e.what();
-    out.plan = Plan{};
+    out.message = received.error;
   }
   out.makespanS = result.makespan_s();
   out.sumOfCosts = result.sum_of_costs();
@@ -140,7 +140,7 @@ struct Client::Impl {
     bool accepted = false;
     unsigned long long nextSequence = 1;
     unsigned long long feedbackReceived = 0;
-    std::optional<msg::Result> parked;  // result waiting for its last feedback samples
+    std::optional<protocol::ReceivedResult> parked;  // result waiting for its last feedback samples
     Clock::time_point parkedAt;
     bool done = false;
   };
@@ -148,26 +148,15 @@ struct Client::Impl {
   ClientOptions options;
   std::string id;
 
-  // Listeners before the participant (destroyed after it).
+  // Listeners before the entities (destroyed after the participant).
   protocol::ReaderListener statusListener;
   protocol::ReaderListener responseListener;
   protocol::ReaderListener feedbackListener;
   protocol::ReaderListener resultListener;
   protocol::ReaderListener cancelResponseListener;
   protocol::WriterListener writerListener;
-  protocol::ParticipantPtr participant;
+  std::unique_ptr<protocol::Endpoints> endpoints;
 
-  dds::TypeSupport goalType = protocol::makeType<msg::GoalPubSubType>();
-  dds::TypeSupport goalResponseType = protocol::makeType<msg::GoalResponsePubSubType>();
-  dds::TypeSupport feedbackType = protocol::makeType<msg::FeedbackPubSubType>();
-  dds::TypeSupport resultType = protocol::makeType<msg::ResultPartPubSubType>();
-  dds::TypeSupport resultRequestType = protocol::makeType<msg::ResultRequestPubSubType>();
-  dds::TypeSupport cancelRequestType = protocol::makeType<msg::CancelRequestPubSubType>();
-  dds::TypeSupport cancelResponseType = protocol::makeType<msg::CancelResponsePubSubType>();
-  dds::TypeSupport statusType = protocol::makeType<msg::ServerStatusPubSubType>();
-
-  dds::Publisher* publisher = nullptr;
-  dds::Subscriber* subscriber = nullptr;
   dds::DataWriter* goalWriter = nullptr;
   dds::DataWriter* cancelWriter = nullptr;
   dds::DataWriter* resultRequestWriter = nullptr;
@@ -179,13 +168,14 @@ struct Client::Impl {
 
   mutable std::mutex mutex;
   std::condition_variable changed;
-  std::map<const void*, std::map<GuidPrefix_t, int>> matched;  // endpoint -> remote participants
+  protocol::MatchedPeers matched;
   std::map<std::string, Server> servers;
   std::map<GoalIdBytes, std::shared_ptr<Pending>> pending;
   std::map<std::string, int> outstanding;  // my goals in flight per server
   std::map<GoalIdBytes, std::vector<msg::CancelResponse>> cancelReplies;
-  std::map<GoalIdBytes, std::optional<msg::Result>> fetches;
-  protocol::ResultAssembler assembler;  // results arrive in parts (see ResultPart)
+  std::map<GoalIdBytes, std::optional<protocol::ReceivedResult>> fetches;
+  protocol::ResultReceiver receiver;  // results arrive in parts, decoded as they come (ResultPart)
+  msg::ResultPart part;               // the part being taken (its buffer stays warm)
   bool stopping = false;
   std::atomic<unsigned long long> foreign{0};
   std::thread housekeeper;
@@ -203,7 +193,7 @@ struct Client::Impl {
       changed.notify_all();
     }
     housekeeper.join();
-    participant.reset();
+    endpoints.reset();
     // Whatever is still pending fails instead of leaving a future that never becomes ready.
     for (auto& [goalId, p] : pending) {
       if (p->done) continue;
@@ -216,33 +206,16 @@ struct Client::Impl {
   }
 
   void createEntities() {
-    participant = protocol::createParticipant(options.transport, "cipher-client/" + id);
-    for (const dds::TypeSupport* type :
-         {&goalType, &goalResponseType, &feedbackType, &resultType, &resultRequestType, &cancelRequestType,
-          &cancelResponseType, &statusType}) {
-      if (type->register_type(participant.get()) != ReturnCode_t::RETCODE_OK) {
-        throw std::runtime_error("cannot register DDS type " + type->get_type_name());
-      }
-    }
-    publisher = participant->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
-    subscriber = participant->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
-    if (publisher == nullptr || subscriber == nullptr)
-      throw std::runtime_error("cannot create publisher/subscriber");
+    endpoints = std::make_unique<protocol::Endpoints>(options.transport, "cipher-client/" + id);
 
     auto onReaderMatched = [this](dds::DataReader* reader, const dds::SubscriptionMatchedStatus& status) {
       std::lock_guard<std::mutex> lock(mutex);
-      auto& counts = matched[reader];
-      const GuidPrefix_t prefix = protocol::prefixOf(status.last_publication_handle);
-      counts[prefix] += status.current_count_change;
-      if (counts[prefix] <= 0) counts.erase(prefix);
+      matched.update(reader, status.last_publication_handle, status.current_count_change);
       changed.notify_all();
     };
     writerListener.onMatched = [this](dds::DataWriter* writer, const dds::PublicationMatchedStatus& status) {
       std::lock_guard<std::mutex> lock(mutex);
-      auto& counts = matched[writer];
-      const GuidPrefix_t prefix = protocol::prefixOf(status.last_subscription_handle);
-      counts[prefix] += status.current_count_change;
-      if (counts[prefix] <= 0) counts.erase(prefix);
+      matched.update(writer, status.last_subscription_handle, status.current_count_change);
       changed.notify_all();
     };
     for (protocol::ReaderListener* l :
@@ -255,47 +228,24 @@ struct Client::Impl {
     resultListener.onData = [this](dds::DataReader* r) { onResult(r); };
     cancelResponseListener.onData = [this](dds::DataReader* r) { onCancelResponse(r); };
 
-    auto topic = [&](const char* name, const dds::TypeSupport& type) {
-      return protocol::makeTopic(participant.get(), name, type.get_type_name());
-    };
-    auto reader = [&](dds::TopicDescription* t, protocol::Role role, protocol::ReaderListener* l) {
-      dds::DataReader* r =
-          subscriber->create_datareader(t, protocol::readerQos(subscriber, role), l, dds::StatusMask::all());
-      if (r == nullptr) throw std::runtime_error("cannot create reader on " + t->get_name());
-      return r;
-    };
-    auto routed = [&](const char* name, const dds::TypeSupport& type) {
-      return protocol::makeRoutedTopic(participant.get(), topic(name, type), id);
-    };
-    auto writer = [&](const char* name, const dds::TypeSupport& type) {
-      dds::DataWriter* w = publisher->create_datawriter(
-          topic(name, type), protocol::writerQos(publisher, protocol::Role::Request), &writerListener,
-          dds::StatusMask::all());
-      if (w == nullptr) throw std::runtime_error(std::string("cannot create writer on ") + name);
-      return w;
-    };
+    using protocol::Role;
+    namespace topics = protocol::topics;
+    protocol::Endpoints& e = *endpoints;
     // Readers first: by the time a server matches our writers, our readers exist.
-    responseReader = reader(routed(protocol::topics::kGoalResponse, goalResponseType), protocol::Role::Reply,
-                            &responseListener);
-    feedbackReader = reader(routed(protocol::topics::kFeedback, feedbackType), protocol::Role::Feedback,
-                            &feedbackListener);
-    resultReader =
-        reader(routed(protocol::topics::kResult, resultType), protocol::Role::Result, &resultListener);
-    cancelResponseReader = reader(routed(protocol::topics::kCancelResponse, cancelResponseType),
-                                  protocol::Role::Reply, &cancelResponseListener);
-    statusReader =
-        reader(topic(protocol::topics::kServerStatus, statusType), protocol::Role::Status, &statusListener);
-    goalWriter = writer(protocol::topics::kGoal, goalType);
-    cancelWriter = writer(protocol::topics::kCancelRequest, cancelRequestType);
-    resultRequestWriter = writer(protocol::topics::kResultRequest, resultRequestType);
+    responseReader = e.reader(e.routedTopic(topics::kGoalResponse, id), Role::Reply, &responseListener);
+    feedbackReader = e.reader(e.routedTopic(topics::kFeedback, id), Role::Feedback, &feedbackListener);
+    resultReader = e.reader(e.routedTopic(topics::kResult, id), Role::Result, &resultListener);
+    cancelResponseReader =
+        e.reader(e.routedTopic(topics::kCancelResponse, id), Role::Reply, &cancelResponseListener);
+    statusReader = e.reader(e.topic(topics::kServerStatus), Role::Status, &statusListener);
+    goalWriter = e.writer(topics::kGoal, Role::Request, &writerListener);
+    cancelWriter = e.writer(topics::kCancelRequest, Role::Request, &writerListener);
+    resultRequestWriter = e.writer(topics::kResultRequest, Role::Request, &writerListener);
   }
 
   // ---- matching ----
 
-  bool has(const void* endpoint, const GuidPrefix_t& prefix) const {
-    auto it = matched.find(endpoint);
-    return it != matched.end() && it->second.count(prefix) != 0;
-  }
+  bool has(const void* endpoint, const GuidPrefix_t& prefix) const { return matched.has(endpoint, prefix); }
 
   // Every endpoint pair with this server matched in both directions (called with the lock).
   bool ready(const Server& server) const {
@@ -390,7 +340,7 @@ struct Client::Impl {
 
   void fail(const std::shared_ptr<Pending>& p, const std::string& message) {
     spdlog::warn("goal={} server={} transport error: {}", p->idText, p->serverId, message);
-    assembler.drop(p->id);
+    receiver.drop(p->id);
     GoalResult r;
     r.outcome = Outcome::TransportError;
     r.errorCode = "transport_error";
@@ -398,125 +348,142 @@ struct Client::Impl {
     finish(p, std::move(r));
   }
 
-  void onResponse(dds::DataReader* reader) {
-    msg::GoalResponse response;
+  // Takes every sample of `reader` into `sample` and hands those addressed to this client to
+  // `handle` (others are counted: the routing filter should never let one through).
+  template <typename Sample, typename Handle>
+  void takeReplies(dds::DataReader* reader, Sample& sample, Handle handle) {
     dds::SampleInfo info;
-    std::lock_guard<std::mutex> lock(mutex);
-    while (reader->take_next_sample(&response, &info) == ReturnCode_t::RETCODE_OK) {
+    while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
-      if (response.client_id() != id) {
+      if (sample.client_id() != id) {
         ++foreign;
         continue;
       }
-      auto it = pending.find(response.goal_id().uuid());
-      if (it == pending.end()) continue;
+      handle(sample);
+    }
+  }
+
+  void onResponse(dds::DataReader* reader) {
+    msg::GoalResponse response;
+    std::lock_guard<std::mutex> lock(mutex);
+    takeReplies(reader, response, [&](const msg::GoalResponse& r) {
+      auto it = pending.find(r.goal_id().uuid());
+      if (it == pending.end()) return;
       const std::shared_ptr<Pending> p = it->second;
-      if (response.accepted()) {
+      if (r.accepted()) {
         p->accepted = true;
         p->deadline =
             Clock::now() +
             std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(p->timeLimitS)) +
             p->resultMargin;
-        spdlog::debug("goal={} accepted by server={} queue_position={}", p->idText, response.server_id(),
-                      response.queue_position());
-      } else {
-        GoalResult r;
-        r.outcome = Outcome::Rejected;
-        r.serverId = response.server_id();
-        setError(r, response.error_code(), response.error_field(), response.error_robot(),
-                 response.message());
-        r.plan.status = PlanStatus::InvalidRequest;
-        r.plan.reason = response.message();
-        finish(p, std::move(r));
+        spdlog::debug("goal={} accepted by server={} queue_position={}", p->idText, r.server_id(),
+                      r.queue_position());
+        return;
       }
-    }
+      GoalResult rejected;
+      rejected.outcome = Outcome::Rejected;
+      rejected.serverId = r.server_id();
+      setError(rejected, r.error_code(), r.error_field(), r.error_robot(), r.message());
+      rejected.plan.status = PlanStatus::InvalidRequest;
+      rejected.plan.reason = r.message();
+      finish(p, std::move(rejected));
+    });
   }
 
   void onFeedback(dds::DataReader* reader) {
     msg::Feedback feedback;
-    dds::SampleInfo info;
-    while (reader->take_next_sample(&feedback, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data) continue;
-      if (feedback.client_id() != id) {
-        ++foreign;
-        continue;
-      }
+    takeReplies(reader, feedback, [&](const msg::Feedback& f) {
       ProgressCallback callback;
       {
         std::lock_guard<std::mutex> lock(mutex);
-        auto it = pending.find(feedback.goal_id().uuid());
-        if (it == pending.end()) continue;
+        auto it = pending.find(f.goal_id().uuid());
+        if (it == pending.end()) return;
         Pending& p = *it->second;
-        if (feedback.sequence_number() != p.nextSequence) {
-          spdlog::warn("goal={} progress sequence {} where {} was expected", p.idText,
-                       feedback.sequence_number(), p.nextSequence);
+        if (f.sequence_number() != p.nextSequence) {
+          spdlog::warn("goal={} progress sequence {} where {} was expected", p.idText, f.sequence_number(),
+                       p.nextSequence);
         }
-        p.nextSequence = feedback.sequence_number() + 1;
+        p.nextSequence = f.sequence_number() + 1;
         ++p.feedbackReceived;
         callback = p.progress;
       }
-      if (callback)
-        callback(protocol::fromWire(feedback.event()), feedback.sequence_number(), feedback.elapsed_s());
+      if (callback) callback(protocol::fromWire(f.event()), f.sequence_number(), f.elapsed_s());
       std::lock_guard<std::mutex> lock(mutex);
-      auto it = pending.find(feedback.goal_id().uuid());
+      auto it = pending.find(f.goal_id().uuid());
       if (it != pending.end() && it->second->parked &&
-          it->second->feedbackReceived >= it->second->parked->feedback_count()) {
+          it->second->feedbackReceived >= it->second->parked->header.feedback_count()) {
         const std::shared_ptr<Pending> p = it->second;
-        finish(p, fromResult(*p->parked));
+        finish(p, fromResult(std::move(*p->parked)));
       }
-    }
+    });
   }
 
   void onResult(dds::DataReader* reader) {
-    msg::ResultPart part;
-    dds::SampleInfo info;
     std::lock_guard<std::mutex> lock(mutex);
-    while (reader->take_next_sample(&part, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data) continue;
-      if (part.client_id() != id) {
-        ++foreign;
-        continue;
-      }
-      std::optional<msg::Result> whole;
+    takeReplies(reader, part, [&](const msg::ResultPart& taken) {
+      std::optional<protocol::ReceivedResult> whole;
       try {
-        whole = assembler.add(part);
+        whole = receiver.add(taken);
       } catch (const std::exception& e) {
         spdlog::warn("{}", e.what());
-        continue;
+        return;
       }
-      if (!whole) continue;
-      const msg::Result& result = *whole;
-      const GoalIdBytes goalId = result.goal_id().uuid();
-      auto fetch = fetches.find(goalId);
-      if (fetch != fetches.end()) fetch->second = result;
-      auto it = pending.find(goalId);
-      if (it == pending.end()) continue;
-      const std::shared_ptr<Pending> p = it->second;
-      if (p->feedbackReceived < result.feedback_count()) {
-        // Feedback and result travel on different topics; give the last events a moment.
-        p->parked = result;
-        p->parkedAt = Clock::now();
-      } else {
-        finish(p, fromResult(result));
-      }
-    }
+      if (whole) deliver(std::move(*whole));
+    });
     changed.notify_all();
+  }
+
+  // A whole result: to its pending goal (after its last feedback) and to a fetchResult waiting
+  // for it. Called with the lock.
+  void deliver(protocol::ReceivedResult&& result) {
+    const GoalIdBytes goalId = result.header.goal_id().uuid();
+    auto it = pending.find(goalId);
+    auto fetch = fetches.find(goalId);
+    if (fetch != fetches.end()) {
+      // Asked for again (fetchResult); a copy only when the goal is still pending as well.
+      if (it == pending.end()) {
+        fetch->second = std::move(result);
+        return;
+      }
+      fetch->second = result;
+    }
+    if (it == pending.end()) return;
+    const std::shared_ptr<Pending> p = it->second;
+    if (p->feedbackReceived < result.header.feedback_count()) {
+      // Feedback and result travel on different topics; give the last events a moment.
+      p->parked = std::move(result);
+      p->parkedAt = Clock::now();
+    } else {
+      finish(p, fromResult(std::move(result)));
+    }
   }
 
   void onCancelResponse(dds::DataReader* reader) {
     msg::CancelResponse response;
-    dds::SampleInfo info;
     std::lock_guard<std::mutex> lock(mutex);
-    while (reader->take_next_sample(&response, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data) continue;
-      if (response.client_id() != id) {
-        ++foreign;
-        continue;
-      }
-      auto it = cancelReplies.find(response.goal_id().uuid());
-      if (it != cancelReplies.end()) it->second.push_back(response);
-    }
+    takeReplies(reader, response, [&](const msg::CancelResponse& r) {
+      auto it = cancelReplies.find(r.goal_id().uuid());
+      if (it != cancelReplies.end()) it->second.push_back(r);
+    });
     changed.notify_all();
+  }
+
+  // ---- requests that wait for a reply (cancel, fetchResult) ----
+
+  enum class Asked { NoServer, NotWritten, Sent };
+
+  // Waits (until `end`) for `found()`, the servers to ask, then writes `request` about goal
+  // `goal` from this client and waits for `answered()`. Called with the lock, which the waits
+  // release; the reply arrives through a reader callback that notifies `changed`.
+  template <typename Request, typename Found, typename Answered>
+  Asked ask(std::unique_lock<std::mutex>& lock, Clock::time_point end, dds::DataWriter* writer,
+            Request& request, const GoalIdBytes& goal, Found found, Answered answered) {
+    if (!changed.wait_until(lock, end, found)) return Asked::NoServer;
+    request.client_id(id);
+    request.goal_id().uuid(goal);
+    if (!writer->write(&request)) return Asked::NotWritten;
+    changed.wait_until(lock, end, answered);
+    return Asked::Sent;
   }
 
   // ---- timeouts and lost servers ----
@@ -531,8 +498,8 @@ struct Client::Impl {
       for (const auto& p : snapshot) {
         if (p->parked && now - p->parkedAt > Millis(500)) {
           spdlog::warn("goal={} result arrived with {} of {} progress events", p->idText, p->feedbackReceived,
-                       p->parked->feedback_count());
-          finish(p, fromResult(*p->parked));
+                       p->parked->header.feedback_count());
+          finish(p, fromResult(std::move(*p->parked)));
         } else if (!has(resultReader, p->serverPrefix) || !has(responseReader, p->serverPrefix)) {
           fail(p, fmt::format("lost the connection to server {}", p->serverId));
         } else if (now > p->deadline) {
@@ -630,74 +597,56 @@ bool GoalHandle::cancel(Millis timeout) const {
 CancelOutcome Client::cancel(const std::string& goalIdText, const std::string& serverId, Millis timeout) {
   const auto id = protocol::parseGoalId(goalIdText);
   if (!id) return CancelOutcome::UnknownGoal;
-  const auto end = Clock::now() + timeout;
   std::unique_lock<std::mutex> lock(impl_->mutex);
   // Targets: the named server, or every server known so far (waiting briefly for discovery).
   std::vector<std::string> targets;
-  impl_->changed.wait_until(lock, end, [&] {
+  const auto found = [&] {
     targets.clear();
     for (const auto& [sid, server] : impl_->servers) {
       if ((serverId.empty() || sid == serverId) && impl_->ready(server)) targets.push_back(sid);
     }
     return !targets.empty();
-  });
-  if (targets.empty()) return CancelOutcome::NoServer;
-  impl_->cancelReplies[*id].clear();
-  msg::CancelRequest request;
-  request.server_id(serverId.empty() ? protocol::kBroadcast : serverId);
-  request.client_id(impl_->id);
-  request.goal_id().uuid(*id);
-  if (!impl_->cancelWriter->write(&request)) {
-    impl_->cancelReplies.erase(*id);
-    return CancelOutcome::NoAnswer;
-  }
+  };
   CancelOutcome outcome = CancelOutcome::NoAnswer;
-  impl_->changed.wait_until(lock, end, [&] {
-    const auto& replies = impl_->cancelReplies[*id];
+  const auto answered = [&] {
     std::size_t unknown = 0;
-    for (const auto& r : replies) {
-      if (r.code() == msg::CANCEL_ACCEPTED) {
-        outcome = CancelOutcome::Accepted;
-        return true;
-      }
-      if (r.code() == msg::CANCEL_ALREADY_DONE) {
-        outcome = CancelOutcome::AlreadyDone;
+    for (const auto& r : impl_->cancelReplies[*id]) {
+      if (r.code() == msg::CANCEL_ACCEPTED || r.code() == msg::CANCEL_ALREADY_DONE) {
+        outcome = r.code() == msg::CANCEL_ACCEPTED ? CancelOutcome::Accepted : CancelOutcome::AlreadyDone;
         return true;
       }
       ++unknown;
     }
-    if (unknown >= targets.size()) {
-      outcome = CancelOutcome::UnknownGoal;
-      return true;
-    }
-    return false;
-  });
+    if (unknown < targets.size()) return false;
+    outcome = CancelOutcome::UnknownGoal;
+    return true;
+  };
+  impl_->cancelReplies[*id].clear();
+  msg::CancelRequest request;
+  request.server_id(serverId.empty() ? protocol::kBroadcast : serverId);
+  const auto asked =
+      impl_->ask(lock, Clock::now() + timeout, impl_->cancelWriter, request, *id, found, answered);
   impl_->cancelReplies.erase(*id);
-  return outcome;
+  return asked == Impl::Asked::NoServer ? CancelOutcome::NoServer : outcome;
 }
 
 std::optional<GoalResult> Client::fetchResult(const std::string& goalIdText, const std::string& serverId,
                                               Millis timeout) {
   const auto id = protocol::parseGoalId(goalIdText);
   if (!id) return std::nullopt;
-  const auto end = Clock::now() + timeout;
   std::unique_lock<std::mutex> lock(impl_->mutex);
-  const Impl::Server* server = nullptr;
-  impl_->changed.wait_until(lock, end, [&] {
+  const auto found = [&] {
     auto it = impl_->servers.find(serverId);
-    server = it != impl_->servers.end() && impl_->ready(it->second) ? &it->second : nullptr;
-    return server != nullptr;
-  });
-  if (server == nullptr) return std::nullopt;
-  impl_->fetches[*id].reset();
+    return it != impl_->servers.end() && impl_->ready(it->second);
+  };
+  auto& fetched = impl_->fetches[*id];
+  fetched.reset();
   msg::ResultRequest request;
   request.server_id(serverId);
-  request.client_id(impl_->id);
-  request.goal_id().uuid(*id);
-  if (!impl_->resultRequestWriter->write(&request)) return std::nullopt;
+  impl_->ask(lock, Clock::now() + timeout, impl_->resultRequestWriter, request, *id, found,
+             [&] { return fetched.has_value(); });
   std::optional<GoalResult> out;
-  impl_->changed.wait_until(lock, end, [&] { return impl_->fetches[*id].has_value(); });
-  if (impl_->fetches[*id]) out = fromResult(*impl_->fetches[*id]);
+  if (fetched) out = fromResult(std::move(*fetched));
   impl_->fetches.erase(*id);
   return out;
 }
