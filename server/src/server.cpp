@@ -304,6 +304,8 @@ struct Server::Impl {
     if (wire.options().empty() && goal->request.planner == config.defaultPlanner) {
       goal->request.options = config.defaultOptions;
     }
+    // Robots with velocity states go to the kinodynamic counterpart (as runPlanner does).
+    goal->request.planner = plannerFor(goal->problem, goal->request.planner, registry);
     std::unique_ptr<Planner> planner = registry.create(goal->request.planner);
     planner->params().setAll(goal->request.options);
     for (std::size_t i = 0; i < goal->problem.robots.size(); ++i) {

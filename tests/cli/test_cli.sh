@@ -88,6 +88,12 @@ if [ -x "$server" ]; then
   check dds_plan_solves 0 "^status: solved" -- timeout 60 "$cipher" plan "$ex4" --domain 202 --udp -q \
       -o "$work/d4.yaml" --svg "$work/d4.svg"
   check dds_plan_valid 0 "^valid: 4 robots" -- "$cipher" validate "$ex4" "$work/d4.yaml"
+  # A kinodynamic request (second-order unicycles) goes to kino-cipher and comes back with actions.
+  check dds_kinodynamic_solves 0 "^planner: kino-cipher" -- timeout 60 "$cipher" plan \
+      "$instances/rooms_70x70_second/seeds/4/1.yaml" --domain 202 --udp -q -o "$work/k4.yaml"
+  check dds_kinodynamic_valid 0 "^valid: 4 robots" -- "$cipher" validate "$instances/rooms_70x70_second/seeds/4/1.yaml" \
+      "$work/k4.yaml"
+  check dds_kinodynamic_actions 0 "actions:" -- grep -m1 "actions:" "$work/k4.yaml"
   check dds_bad_input_local 2 "robot 1: field 'start'.*start_in_obstacle" -- "$cipher" plan "$work/occupied.yaml" \
       --domain 202 --udp
   check dds_unknown_planner 2 "rejected by server cli-test.*unknown planner 'nope'" -- timeout 30 "$cipher" plan \

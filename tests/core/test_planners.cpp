@@ -208,8 +208,10 @@ TEST(CoupledRrt, CancelStopsPlanningPromptly) {
 }
 
 TEST(Planners, RejectUnsupportedRobotTypesBeforePlanning) {
-  const Problem problem = test::loadShared("open_70x70_double/seeds/2/1.yaml");
-  for (const char* planner : {"decoupled-rrt", "coupled-rrt"}) {
+  // Known, but no planner has its dynamics yet (the double integrator and second-order unicycle
+  // go to the kino- planners, see test_kino_planners.cpp).
+  const Problem problem = test::loadShared("open_70x70_car/seeds/2/1.yaml");
+  for (const char* planner : {"decoupled-rrt", "coupled-rrt", "cipher", "kino-cipher"}) {
     try {
       plan(problem, planner);
       FAIL() << "expected UnsupportedRobotType";

@@ -239,9 +239,8 @@ TEST(DdsService, BadInputIsRejectedWithFieldAndServerKeepsServing) {
        cipher::InputErrorCode::InvalidValue, "time_limit_s", -1},
       {"unsupported type",
        [](cipher::Problem& p, cipher::PlanRequest&) {
-         p.robots[0].type = cipher::findRobotType("double_integrator_0");
-         p.robots[0].start = Eigen::Vector4d(2, 2, 0, 0);
-         p.robots[0].goal = Eigen::Vector4d(3, 3, 0, 0);
+         // Known, but no planner has its dynamics (car_first_order_0 has no propagator yet).
+         p.robots[0].type = cipher::findRobotType("car_first_order_0");
        },
        cipher::InputErrorCode::UnsupportedRobotType, "type", 0},
   };
