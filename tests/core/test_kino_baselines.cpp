@@ -1,11 +1,10 @@
 // Kinodynamic planning on OMPL's control planners (cipher::kino::planControl) and the two
 // kinodynamic baselines built on it.
 //
-// The validator on main checks first-order unicycle plans only; its support for the
-// second-order (box) and double-integrator types is being added on another branch. Until it
-// lands, first-order plans go through runPlanner (which validates them), and the other types'
-// trajectories are checked here, independently of the planner: every action re-integrated with
-// the type's propagator, bounds, rest at the goal, boxes, and every pair of robots, continuously.
+// Plans of the baselines go through runPlanner, whose validator checks every type (the
+// second-order box and the double integrator included). Every trajectory is also checked here,
+// independently of both the planner and the validator: each action re-integrated with the type's
+// propagator, bounds, rest at the goal, boxes, and every pair of robots, continuously.
 
 #include <gtest/gtest.h>
 
@@ -287,12 +286,6 @@ Plan runKino(const Problem& problem, const std::string& planner, double seconds,
   return runPlanner(problem, request);
 }
 
-PlannerOutput solveDirectly(const Problem& problem, const std::string& planner, double seconds) {
-  auto p = PlannerRegistry::builtin().create(planner);
-  PlanningContext context{StopCondition::after(seconds), 1, nullptr};
-  return p->solve(problem, context);
-}
-
 class KinoBaselines : public ::testing::TestWithParam<std::string> {};
 
 /// Three robots for the prioritized planner; two for the composite one, whose search space grows
@@ -319,14 +312,31 @@ TEST_P(KinoBaselines, SolveWithEveryControlPlanner) {
   }
 }
 
-TEST_P(KinoBaselines, SolveSecondOrderAndDoubleIntegratorFleets) {
-  // Checked here, not by runPlanner: see the comment at the top of the file.
+TEST_P(KinoBaselines, SolveSecondOrderAndDoubleIntegratorFleetsWithValidatedPlans) {
   for (const char* type : {"unicycle_second_order_0", "double_integrator_0"}) {
     SCOPED_TRACE(type);
     const Problem problem = smallFleet(type, fleetSize(GetParam()));
-    const PlannerOutput out = solveDirectly(problem, GetParam(), 60.0);
-    ASSERT_EQ(out.status, PlanStatus::Solved) << out.reason;
-    expectValidKinoPlan(problem, out.trajectories);
+    const Plan plan = runKino(problem, GetParam(), 60.0);
+    ASSERT_EQ(plan.status, PlanStatus::Solved) << plan.reason;
+    expectValidKinoPlan(problem, plan.result);
+  }
+}
+
+TEST_P(KinoBaselines, EndFacingTheGoalHeadingWhenTheRequestHasAYawTolerance) {
+  for (const char* type : {"unicycle_first_order_0_sphere", "unicycle_second_order_0"}) {
+    SCOPED_TRACE(type);
+    Problem problem = smallFleet(type, fleetSize(GetParam()));
+    for (std::size_t i = 0; i < problem.robots.size(); ++i) problem.robots[i].goal[2] = -1.0 + 1.1 * i;
+    PlanRequest request;
+    request.planner = GetParam();
+    request.timeLimitS = 60.0;
+    request.yawTolerance = 0.01;  // runPlanner sets goal_yaw; the validator checks the final yaw
+    const Plan plan = runPlanner(problem, request);
+    ASSERT_EQ(plan.status, PlanStatus::Solved) << plan.reason;
+    expectValidKinoPlan(problem, plan.result);
+    for (std::size_t i = 0; i < plan.result.size(); ++i) {
+      EXPECT_LT(angleGap(plan.result[i].states.back()[2], problem.robots[i].goal[2]), 1e-6) << "robot " << i;
+    }
   }
 }
 
@@ -362,6 +372,7 @@ TEST_P(KinoBaselines, DeclareParametersAndTypes) {
   planner->params().set("max_steps", "30");
   planner->params().set("goal_bias", "0.2");
   planner->params().set("clearance", "0.05");
+  planner->params().set("goal_yaw", "true");
   EXPECT_THROW(planner->params().set("planner", "prm"), InputError);
   EXPECT_THROW(planner->params().set("goal_bias", "2"), InputError);
 }

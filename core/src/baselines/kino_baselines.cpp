@@ -19,7 +19,8 @@ void KinoBaselineSettings::declare(ParameterSet& params) {
                  "distance to the goal (m) from which a tree state tries to steer there and stop");
   params.declare("time_weight", timeWeight, 0.0, 1e6, "weight of time (per s) in the state distance");
   params.declare("horizon", horizon, 0.0, 1e7, "latest time of a tree state (s); 0 = automatic");
-  params.declare("yaw_tolerance", yawTolerance, 0.0, 3.2, "final yaw tolerance (rad); 0 = any yaw");
+  params.declare("goal_yaw", goalYaw,
+                 "turn to the goal's heading at the end (default: the final heading is free)");
   params.declare("sst_selection_radius", sstSelectionRadius, 0.0, 1e6, "SST selection radius");
   params.declare("sst_pruning_radius", sstPruningRadius, 0.0, 1e6, "SST pruning (witness) radius");
   params.declare("kpiece_cell_size", kpieceCellSize, 1e-3, 1e6, "KPIECE1 projection cell size (m)");
@@ -37,7 +38,8 @@ kino::ControlPlanningOptions KinoBaselineSettings::options(std::uint64_t seed) c
   o.connectRadius = connectRadius;
   o.timeWeight = timeWeight;
   o.horizon = horizon;
-  if (yawTolerance > 0.0) o.yawTolerance = yawTolerance;
+  // The manoeuvre turns exactly onto the goal heading; the tolerance only absorbs rounding.
+  if (goalYaw) o.yawTolerance = 1e-6;
   o.sstSelectionRadius = sstSelectionRadius;
   o.sstPruningRadius = sstPruningRadius;
   o.kpieceCellSize = kpieceCellSize;

@@ -21,7 +21,7 @@ struct KinoBaselineSettings {
   double connectRadius = 5.0;
   double timeWeight = 0.05;
   double horizon = 0.0;
-  double yawTolerance = 0.0;  ///< 0: any final yaw
+  bool goalYaw = false;  ///< end facing the goal's heading (within 1e-6 rad); false: heading free
   double sstSelectionRadius = 0.5;
   double sstPruningRadius = 0.2;
   double kpieceCellSize = 1.0;
