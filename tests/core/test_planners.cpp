@@ -208,8 +208,10 @@ TEST(CoupledRrt, CancelStopsPlanningPromptly) {
 }
 
 TEST(Planners, RejectUnsupportedRobotTypesBeforePlanning) {
-  const Problem problem = test::loadShared("open_70x70_double/seeds/2/1.yaml");
-  for (const char* planner : {"decoupled-rrt", "coupled-rrt"}) {
+  // No planner has dynamics for this type (a request with velocity-state types would go to the
+  // kinodynamic counterpart, kino-decoupled-rrt or kino-coupled-rrt, instead).
+  const Problem problem = test::loadShared("open_70x70_car/seeds/2/1.yaml");
+  for (const char* planner : {"decoupled-rrt", "coupled-rrt", "kino-decoupled-rrt", "kino-coupled-rrt"}) {
     try {
       plan(problem, planner);
       FAIL() << "expected UnsupportedRobotType";
