@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <string>
 #include <variant>
 #include <vector>
 
@@ -44,6 +45,25 @@ Problem corridorProblem() {
   return problem;
 }
 
+// The swap with robots of a kinodynamic type, at rest, heading along x.
+Robot kinoRobot(const char* typeName, double sx, double sy, double gx, double gy) {
+  Robot r;
+  r.type = findRobotType(typeName);
+  r.start = Eigen::VectorXd::Zero(r.type->stateDim);
+  r.start[0] = sx;
+  r.start[1] = sy;
+  r.goal = r.start;
+  r.goal[0] = gx;
+  r.goal[1] = gy;
+  return r;
+}
+
+Problem kinoSwapProblem(const char* typeName) {
+  Problem problem = test::openProblem(24.0);
+  problem.robots = {kinoRobot(typeName, 2.0, 10.0, 21.0, 10.0), kinoRobot(typeName, 21.0, 10.0, 2.0, 10.0)};
+  return problem;
+}
+
 PlanRequest cipherRequest(double timeLimit) {
   PlanRequest request;
   request.planner = "cipher";
@@ -66,6 +86,34 @@ TEST(Resolution, RefinementAndLocalMapfResolveASwapTheCheapRepairCannot) {
   EXPECT_FALSE(recorder.refined.empty());
   EXPECT_FALSE(recorder.areas.empty());
   for (const auto& cell : recorder.refined) EXPECT_EQ(cell.children, 4);
+}
+
+// Kinodynamic robots are re-planned from their state at the area entry: the escalation keeps
+// each agent's trajectory up to there and continues from that state (a moving robot with
+// velocity states brakes first), so the plan validates with every action, no jump at the splice.
+// The unicycles start 6 m outside the conflict cell (8 m cells: 10 diameters of 0.8 m), so the
+// part kept is several seconds of driving. The double integrators (disks of 0.1 m: 2 m cells)
+// meet in a 2 x 2 m area they both enter at 1 m/s: braking from there leaves no schedule, and
+// the same path is re-timed from the start instead.
+TEST(Resolution, KinodynamicAgentsContinueFromTheirStateAtTheAreaEntry) {
+  for (const char* type :
+       {"unicycle_first_order_0_sphere", "unicycle_second_order_0", "double_integrator_0"}) {
+    SCOPED_TRACE(type);
+    const Problem problem = kinoSwapProblem(type);
+    PlanRequest request = cipherRequest(30.0);
+    request.planner = "kino-cipher";
+    const Plan plan = runPlanner(problem, request);
+    ASSERT_EQ(plan.status, PlanStatus::Solved) << plan.reason;
+    const ValidationReport report = validatePlan(problem, plan);
+    EXPECT_TRUE(report.valid());
+    EXPECT_GE(plan.stats.at("escalations"), 1.0);
+    EXPECT_EQ(plan.stats.at("fallback"), 0.0);
+    for (const Trajectory& t : plan.result) EXPECT_EQ(t.actions.size() + 1, t.states.size());
+    if (std::string(type) != "double_integrator_0") {
+      EXPECT_GE(plan.stats.at("continued"), 1.0);
+      EXPECT_GE(plan.stats.at("kept_steps"), 10.0);
+    }
+  }
 }
 
 TEST(Resolution, SameSeedGivesTheSameRepair) {

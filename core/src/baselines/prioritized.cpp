@@ -34,7 +34,13 @@ PathPlanningOptions PrioritizedSettings::pathOptions(const RegionGuide* guide) c
 }
 
 PathFollowing PrioritizedSettings::follow(const Robot& r, const std::vector<Eigen::Vector2d>& path) const {
+  return follow(r, r.start, path);
+}
+
+PathFollowing PrioritizedSettings::follow(const Robot& r, const Eigen::VectorXd& from,
+                                          const std::vector<Eigen::Vector2d>& path) const {
   PathFollowing f;
+  f.start = from;
   if (!kinodynamic) {
     f.samples = discretizePolyline(path, maxStep(r));
     return f;
@@ -42,9 +48,14 @@ PathFollowing PrioritizedSettings::follow(const Robot& r, const std::vector<Eige
   kino::SteeringOptions steering;
   steering.dt = dt;
   if (goalYaw && r.type->yawIndex >= 0) steering.goalYaw = r.goal[r.type->yawIndex];
-  f.primitives = kino::followPolyline(*r.type, r.start, path, steering);
+  f.primitives = kino::continueAlong(*r.type, from, path, steering);
   f.samples = f.primitives->positions();
   return f;
+}
+
+Eigen::Vector2d PrioritizedSettings::restPosition(const Robot& r, const Eigen::VectorXd& from) const {
+  if (!kinodynamic) return from.head<2>();
+  return kino::brakeToRest(*r.type, from, dt).states.back().head<2>();
 }
 
 std::optional<Trajectory> PrioritizedSettings::timeAlong(const PathFollowing& following, const Robot& r,
@@ -53,7 +64,8 @@ std::optional<Trajectory> PrioritizedSettings::timeAlong(const PathFollowing& fo
                                                          const StopCondition& stop) const {
   tuning.dt = dt;
   if (!following.primitives) {
-    return tuneVelocity(following.samples, r.radius(), r.start, r.type->yawIndex, others, tuning, stop);
+    return tuneVelocity(following.samples, r.radius(), following.start, r.type->yawIndex, others, tuning,
+                        stop);
   }
   tuning.canWait = following.primitives->restable;
   tuning.allowBackUp = following.primitives->reversible;

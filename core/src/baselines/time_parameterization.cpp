@@ -29,10 +29,12 @@ std::vector<Eigen::Vector2d> discretizePolyline(const std::vector<Eigen::Vector2
   return samples;
 }
 
-PositionTrack::PositionTrack(const Trajectory& trajectory) {
-  positions.reserve(trajectory.states.size());
-  for (const Eigen::VectorXd& s : trajectory.states) positions.push_back(s.head<2>());
-  if (positions.empty()) return;
+PositionTrack::PositionTrack(const Trajectory& trajectory, std::size_t fromStep) {
+  const auto& states = trajectory.states;
+  if (states.empty()) return;
+  const std::size_t first = std::min(fromStep, states.size() - 1);
+  positions.reserve(states.size() - first);
+  for (std::size_t k = first; k < states.size(); ++k) positions.push_back(states[k].head<2>());
   lo = hi = positions.front();
   for (std::size_t k = 1; k < positions.size(); ++k) {
     lo = lo.cwiseMin(positions[k]);

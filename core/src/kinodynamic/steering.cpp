@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <stdexcept>
 
@@ -203,6 +204,46 @@ PrimitiveTrack followPolyline(const RobotType& type, const Eigen::VectorXd& star
   }
   if (options.goalYaw && type.yawIndex >= 0) b.turn(wrapAngle(*options.goalYaw - b.state()[type.yawIndex]));
   return b.take();
+}
+
+PrimitiveTrack brakeToRest(const RobotType& type, const Eigen::VectorXd& state, double dt) {
+  if (!hasPrimitives(type)) {
+    throw std::invalid_argument(fmt::format("robot type '{}' has no motion primitives", type.name));
+  }
+  if (state.size() != type.stateDim) {
+    throw std::invalid_argument(
+        fmt::format("state has {} numbers; type '{}' needs {}", state.size(), type.name, type.stateDim));
+  }
+  Builder b(type, state, dt);
+  const int actionDim = static_cast<int>(type.actionLower.size());
+  int steps = 0;
+  for (std::size_t i = 0; i < type.velocityIndices.size() && static_cast<int>(i) < actionDim; ++i) {
+    const double speed = std::abs(state[type.velocityIndices[i]]);
+    const double bound = symmetricBound(type.actionLower, type.actionUpper, i);
+    if (speed > 1e-9) steps = std::max(steps, static_cast<int>(std::ceil(speed / (bound * dt) - 1e-9)));
+  }
+  if (steps == 0) return b.take();
+  Eigen::VectorXd action = Eigen::VectorXd::Zero(actionDim);
+  for (std::size_t i = 0; i < type.velocityIndices.size() && static_cast<int>(i) < actionDim; ++i) {
+    action[static_cast<Eigen::Index>(i)] = -state[type.velocityIndices[i]] / (steps * dt);
+  }
+  for (int j = 0; j < steps; ++j) b.step(action, j + 1 == steps);
+  PrimitiveTrack track = b.take();
+  track.restable.front() = 0;  // moving: it cannot wait there
+  return track;
+}
+
+PrimitiveTrack continueAlong(const RobotType& type, const Eigen::VectorXd& state,
+                             const std::vector<Eigen::Vector2d>& polyline, const SteeringOptions& options) {
+  PrimitiveTrack track = brakeToRest(type, state, options.dt);
+  PrimitiveTrack rest = followPolyline(type, track.states.back(), polyline, options);
+  track.states.insert(track.states.end(), std::make_move_iterator(rest.states.begin() + 1),
+                      std::make_move_iterator(rest.states.end()));
+  track.actions.insert(track.actions.end(), std::make_move_iterator(rest.actions.begin()),
+                       std::make_move_iterator(rest.actions.end()));
+  track.restable.insert(track.restable.end(), rest.restable.begin() + 1, rest.restable.end());
+  track.reversible = rest.reversible && track.actions.size() == rest.actions.size();
+  return track;
 }
 
 Trajectory realize(const PrimitiveTrack& track, const std::vector<std::size_t>& schedule) {

@@ -182,6 +182,8 @@ PlannerOutput CipherPlanner::solve(const Problem& problem, const PlanningContext
     out.stats["refinements"] = resolver.stats().refinements;
     out.stats["expansions"] = resolver.stats().expansions;
     out.stats["escalations"] = resolver.stats().escalations;
+    out.stats["continued"] = resolver.stats().continued;
+    out.stats["kept_steps"] = static_cast<double>(resolver.stats().keptSteps);
     resolved = conflicts.empty();
     context.emit(events::PhaseFinished{"conflict-resolution", secondsSince(started), resolved});
   }

@@ -1,6 +1,7 @@
 #include "cipher/resolution/conflict_resolver.hpp"
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <cmath>
@@ -32,6 +33,8 @@ struct ConflictResolver::State {
   int refinements = 0;
   int expansions = 0;
   int escalated = 0;
+  int continued = 0;
+  long keptSteps = 0;
 
   PathPlanningOptions pathOptions(int robot) const {
     return settings.pathOptions(&regions.guides[static_cast<std::size_t>(robot)]);
@@ -223,6 +226,98 @@ struct ConflictResolver::State {
     return out;
   }
 
+  // A re-planned agent: the step up to which its old trajectory is kept, the path it follows
+  // from where it is at rest after that step, and the whole path from its start (what later
+  // repairs re-time).
+  struct Continuation {
+    std::size_t fromStep = 0;
+    std::vector<Eigen::Vector2d> path;      ///< from the rest position after fromStep to the goal
+    std::vector<Eigen::Vector2d> fullPath;  ///< from the start to the goal
+  };
+
+  // Appends p to a polyline, dropping repeated points and points inside a straight run (the
+  // states of a trajectory along one segment of its path): for a robot with velocity states
+  // every vertex is a stop.
+  static void appendVertex(std::vector<Eigen::Vector2d>& polyline, const Eigen::Vector2d& p) {
+    if (!polyline.empty() && (polyline.back() - p).norm() <= 1e-9) return;
+    if (polyline.size() >= 2) {
+      const Eigen::Vector2d a = polyline[polyline.size() - 2];
+      const Eigen::Vector2d ab = polyline.back() - a;
+      const Eigen::Vector2d ap = p - a;
+      // The last vertex lies on the segment from the one before to p, within a micrometre.
+      const double cross = ap.x() * ab.y() - ap.y() * ab.x();
+      if (ab.dot(p - polyline.back()) > 0.0 && std::abs(cross) <= 1e-6 * ap.norm()) {
+        polyline.back() = p;
+        return;
+      }
+    }
+    polyline.push_back(p);
+  }
+
+  // The agent's path through its local MAPF cells (`cells`, entry to exit), continuing from its
+  // state at the area entry (a moving robot with velocity states first brakes to rest, on the
+  // segment it drives) and joining its old trajectory after the exit.
+  std::optional<Continuation> continuation(const Window& w, double tau, const std::vector<int>& cells,
+                                           int round) {
+    const Robot& r = problem.robots[static_cast<std::size_t>(w.robot)];
+    const auto& states = trajectories[static_cast<std::size_t>(w.robot)].states;
+    const double exitTime = w.exit * tau;
+    Continuation c;
+    c.fromStep =
+        std::min(static_cast<std::size_t>(std::floor(w.entry * tau / settings.dt + 1e-9)), states.size() - 1);
+    for (std::size_t k = 0; k <= c.fromStep; ++k) appendVertex(c.fullPath, states[k].head<2>());
+    const Eigen::Vector2d exitPoint = w.rests ? r.goalPosition() : positionAt(w.robot, exitTime);
+    auto middle = pathThrough(w.robot, settings.restPosition(r, states[c.fromStep]), exitPoint, cells, round);
+    if (!middle) return std::nullopt;
+    for (const auto& p : *middle) appendVertex(c.path, p);
+    if (!w.rests) {
+      for (std::size_t k = 0; k < states.size(); ++k) {
+        if (static_cast<double>(k) * settings.dt > exitTime) appendVertex(c.path, states[k].head<2>());
+      }
+    }
+    appendVertex(c.path, r.goalPosition());
+    for (const auto& p : c.path) appendVertex(c.fullPath, p);
+    return c;
+  }
+
+  // `old` kept up to `plan.fromStep`, then `plan.path` from that state, timed from that step
+  // against the `settled` robots; the spliced trajectory, or nothing.
+  std::optional<Trajectory> timeContinuation(int robot, const Trajectory& old, const Continuation& plan,
+                                             const std::vector<int>& settled,
+                                             const VelocityTuningOptions& tuning) const {
+    const Robot& r = problem.robots[static_cast<std::size_t>(robot)];
+    std::vector<PositionTrack> shifted;
+    shifted.reserve(settled.size());
+    std::vector<MovingDisk> others;
+    for (const int j : settled) {
+      shifted.emplace_back(trajectories[static_cast<std::size_t>(j)], plan.fromStep);
+      others.push_back(
+          {&trajectories[static_cast<std::size_t>(j)], radii[static_cast<std::size_t>(j)], &shifted.back()});
+    }
+    const auto from = static_cast<std::ptrdiff_t>(plan.fromStep);
+    auto tail = settings.timeAlong(settings.follow(r, old.states[plan.fromStep], plan.path), r, others,
+                                   tuning, phaseStop);
+    if (!tail) return std::nullopt;
+    Trajectory spliced;
+    spliced.states.assign(old.states.begin(), old.states.begin() + from + 1);
+    spliced.states.insert(spliced.states.end(), tail->states.begin() + 1, tail->states.end());
+    if (!old.actions.empty()) {
+      spliced.actions.assign(old.actions.begin(), old.actions.begin() + from);
+      spliced.actions.insert(spliced.actions.end(), tail->actions.begin(), tail->actions.end());
+    }
+    return spliced;
+  }
+
+  // `path` (from the start) timed from the start against the `settled` robots.
+  std::optional<Trajectory> timeWhole(int robot, const std::vector<Eigen::Vector2d>& path,
+                                      const std::vector<int>& settled,
+                                      const VelocityTuningOptions& tuning) const {
+    const Robot& r = problem.robots[static_cast<std::size_t>(robot)];
+    std::vector<MovingDisk> others;
+    for (const int j : settled) others.push_back(movingDisk(static_cast<std::size_t>(j)));
+    return settings.timeAlong(settings.follow(r, path), r, others, tuning, phaseStop);
+  }
+
   // One attempt in the area of `rings` rings around the conflict. True when accepted.
   bool resolveInArea(const Conflict& c, int conflictCell, int rings, int round) {
     const std::vector<int> area = dec.area(conflictCell, rings);
@@ -316,10 +411,12 @@ struct ConflictResolver::State {
         mapf::solve(graph, local, options, phaseStop.withBudget(0.25 * phaseStop.secondsLeft()));
     if (!solution.solved) return false;
 
-    // Re-plan each agent: its trajectory up to the entry, a path through its local MAPF cells,
-    // its trajectory after the exit; then re-time against everybody already settled.
+    // Re-plan each agent from its state at the area entry: its trajectory is kept up to there,
+    // then it follows a path through its local MAPF cells and its old trajectory after the exit,
+    // timed from that step against everybody already settled. Failing that, the same path is
+    // timed from the start (the search may then also shift the stretch before the area).
     std::vector<Trajectory> previous;
-    std::vector<std::vector<Eigen::Vector2d>> newPaths;
+    std::vector<Continuation> plans;
     for (std::size_t a = 0; a < windows.size(); ++a) {
       const Window& w = windows[a];
       previous.push_back(trajectories[static_cast<std::size_t>(w.robot)]);
@@ -327,30 +424,9 @@ struct ConflictResolver::State {
       for (const int v : solution.paths[a]) {
         if (cells.empty() || cells.back() != v) cells.push_back(v);
       }
-      const double entryTime = w.entry * tau;
-      const double exitTime = w.exit * tau;
-      const auto& states = previous.back().states;
-      std::vector<Eigen::Vector2d> polyline;
-      const auto append = [&polyline](const Eigen::Vector2d& p) {
-        if (polyline.empty() || (polyline.back() - p).norm() > 1e-9) polyline.push_back(p);
-      };
-      for (std::size_t k = 0; k < states.size() && static_cast<double>(k) * settings.dt < entryTime; ++k) {
-        append(states[k].head<2>());
-      }
-      append(positionAt(w.robot, entryTime));
-      const Eigen::Vector2d exitPoint = w.rests
-                                            ? problem.robots[static_cast<std::size_t>(w.robot)].goalPosition()
-                                            : positionAt(w.robot, exitTime);
-      auto middle = pathThrough(w.robot, polyline.back(), exitPoint, cells, round);
-      if (!middle) return false;
-      for (const auto& p : *middle) append(p);
-      if (!w.rests) {
-        for (std::size_t k = 0; k < states.size(); ++k) {
-          if (static_cast<double>(k) * settings.dt > exitTime) append(states[k].head<2>());
-        }
-      }
-      append(problem.robots[static_cast<std::size_t>(w.robot)].goalPosition());
-      newPaths.push_back(std::move(polyline));
+      auto plan = continuation(w, tau, cells, round);
+      if (!plan) return false;
+      plans.push_back(std::move(*plan));
     }
     VelocityTuningOptions tuning;
     tuning.dt = settings.dt;
@@ -364,45 +440,54 @@ struct ConflictResolver::State {
       }
     };
     // Re-time the agents one after another, each against everybody settled so far (robots not
-    // being repaired and the agents already re-timed); both orders are tried. Each re-timing gets
-    // a bounded number of search states: a schedule that exists is found fast, a failing search
-    // would only burn time.
+    // being repaired and the agents already re-timed); both orders are tried, first from the
+    // area entry, then from the start. Each re-timing gets a bounded number of search states: a
+    // schedule that exists is found fast, a failing search would only burn time.
     std::vector<std::size_t> order(windows.size());
     for (std::size_t a = 0; a < order.size(); ++a) order[a] = a;
     const int orders = windows.size() > 1 ? 2 : 1;
-    for (int attempt = 0; attempt < orders; ++attempt) {
-      if (attempt > 0) std::reverse(order.begin(), order.end());
-      bool timedAll = true;
-      for (std::size_t o = 0; o < order.size() && timedAll; ++o) {
-        const std::size_t a = order[o];
-        const int robot = windows[a].robot;
-        const Robot& r = problem.robots[static_cast<std::size_t>(robot)];
-        std::vector<MovingDisk> others;
-        for (std::size_t j = 0; j < trajectories.size(); ++j) {
-          bool pending = false;
-          for (std::size_t later = o; later < order.size(); ++later) {
-            pending = pending || windows[order[later]].robot == static_cast<int>(j);
+    for (const bool fromEntry : {true, false}) {
+      for (int attempt = 0; attempt < orders; ++attempt) {
+        if (attempt > 0) std::reverse(order.begin(), order.end());
+        bool timedAll = true;
+        for (std::size_t o = 0; o < order.size() && timedAll; ++o) {
+          const std::size_t a = order[o];
+          const int robot = windows[a].robot;
+          std::vector<int> settled;
+          for (std::size_t j = 0; j < trajectories.size(); ++j) {
+            bool pending = false;
+            for (std::size_t later = o; later < order.size(); ++later) {
+              pending = pending || windows[order[later]].robot == static_cast<int>(j);
+            }
+            if (!pending) settled.push_back(static_cast<int>(j));
           }
-          if (!pending) others.push_back(movingDisk(j));
+          auto timed = fromEntry ? timeContinuation(robot, previous[a], plans[a], settled, tuning)
+                                 : timeWhole(robot, plans[a].fullPath, settled, tuning);
+          if (timed) {
+            setTrajectory(robot, std::move(*timed));
+          } else {
+            spdlog::debug("escalation: robot {} found no schedule {} (from step {})", robot,
+                          fromEntry ? "from its area entry" : "from its start",
+                          fromEntry ? plans[a].fromStep : 0);
+            timedAll = false;
+          }
         }
-        auto timed = settings.timeAlong(settings.follow(r, newPaths[a]), r, others, tuning, phaseStop);
-        if (timed) {
-          setTrajectory(robot, std::move(*timed));
-        } else {
-          timedAll = false;
+        const bool accepted =
+            timedAll && std::all_of(windows.begin(), windows.end(),
+                                    [this](const Window& w) { return conflictFree(w.robot); });
+        if (accepted) {
+          if (fromEntry) {
+            continued += static_cast<int>(windows.size());
+            for (const Continuation& plan : plans) keptSteps += static_cast<long>(plan.fromStep);
+          }
+          for (std::size_t a = 0; a < windows.size(); ++a) {
+            paths[static_cast<std::size_t>(windows[a].robot)] = std::move(plans[a].fullPath);
+          }
+          return true;
         }
+        restore();
+        if (phaseStop.shouldStop()) return false;
       }
-      const bool accepted = timedAll && std::all_of(windows.begin(), windows.end(), [this](const Window& w) {
-                              return conflictFree(w.robot);
-                            });
-      if (accepted) {
-        for (std::size_t a = 0; a < windows.size(); ++a) {
-          paths[static_cast<std::size_t>(windows[a].robot)] = std::move(newPaths[a]);
-        }
-        return true;
-      }
-      restore();
-      if (phaseStop.shouldStop()) return false;
     }
     return false;
   }
@@ -449,6 +534,8 @@ ConflictResolver::ConflictResolver(const Problem& problem, const PlanningContext
                                            {},
                                            {},
                                            {},
+                                           0,
+                                           0,
                                            0,
                                            0,
                                            0})) {
@@ -513,6 +600,8 @@ std::vector<Conflict> ConflictResolver::resolve(std::vector<Conflict> conflicts,
   stats_.refinements = state_->refinements;
   stats_.expansions = state_->expansions;
   stats_.escalations = state_->escalated;
+  stats_.continued = state_->continued;
+  stats_.keptSteps = state_->keptSteps;
   return conflicts;
 }
 

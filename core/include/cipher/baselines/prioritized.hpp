@@ -15,6 +15,7 @@ namespace cipher {
 /// step apart at top speed, and for kinodynamic robots the states and actions of the type's
 /// motion primitives behind them.
 struct PathFollowing {
+  Eigen::VectorXd start;  ///< the state the robot follows the path from
   std::vector<Eigen::Vector2d> samples;
   std::optional<kino::PrimitiveTrack> primitives;
 };
@@ -42,6 +43,13 @@ struct PrioritizedSettings {
 
   /// How robot `r` follows `path` (its first vertex is the robot's start position).
   PathFollowing follow(const Robot& r, const std::vector<Eigen::Vector2d>& path) const;
+  /// The same from any state `from` of the robot: how a repair continues a trajectory from one
+  /// of its states. A moving kinodynamic robot first brakes to rest (kino::brakeToRest); `path`
+  /// begins where it stops (restPosition).
+  PathFollowing follow(const Robot& r, const Eigen::VectorXd& from,
+                       const std::vector<Eigen::Vector2d>& path) const;
+  /// Where robot `r` comes to rest from state `from` (its position when it is at rest).
+  Eigen::Vector2d restPosition(const Robot& r, const Eigen::VectorXd& from) const;
   /// A trajectory along `following` that avoids `others` at every instant (the space-time
   /// search of tuneVelocity; kinodynamic robots wait only where they are at rest), or nothing.
   std::optional<Trajectory> timeAlong(const PathFollowing& following, const Robot& r,

@@ -25,7 +25,10 @@ struct PositionTrack {
   std::vector<Eigen::Vector2d> chunkHi;
 
   PositionTrack() = default;
-  explicit PositionTrack(const Trajectory& trajectory);
+  /// The trajectory's positions from state `fromStep` on (the last one when it ends before):
+  /// position k of the track is the trajectory's at step fromStep + k, as seen by a search that
+  /// starts at that step.
+  explicit PositionTrack(const Trajectory& trajectory, std::size_t fromStep = 0);
 };
 
 /// A robot that has already been given a trajectory, as a moving obstacle. `track`, when set,

@@ -45,6 +45,20 @@ bool hasPrimitives(const RobotType& type);
 PrimitiveTrack followPolyline(const RobotType& type, const Eigen::VectorXd& start,
                               const std::vector<Eigen::Vector2d>& polyline, const SteeringOptions& options);
 
+/// The fastest stop from `state`: its velocity components (speed and turn rate of a second-order
+/// unicycle, the velocity of a double integrator; action component i accelerates velocity
+/// component i) brought to zero with one constant deceleration within the action bounds, in
+/// whole steps of dt. A robot on a primitive keeps moving the way it moves, so it stops on the
+/// segment it drives (sooner than the primitive would) or on the spot it turns on. Only `state`
+/// when it is at rest (always for first-order types). Throws std::invalid_argument as
+/// followPolyline.
+PrimitiveTrack brakeToRest(const RobotType& type, const Eigen::VectorXd& state, double dt);
+
+/// Continues from any `state`: brakeToRest, then followPolyline from where it stops (the first
+/// vertex of `polyline` must be that position).
+PrimitiveTrack continueAlong(const RobotType& type, const Eigen::VectorXd& state,
+                             const std::vector<Eigen::Vector2d>& polyline, const SteeringOptions& options);
+
 /// The trajectory that visits `track`'s states in the order of `schedule` (one state index per
 /// time step, each equal to, one more or, for reversible tracks, one less than the one before;
 /// staying only where the track is restable): advancing takes the track's action, waiting the

@@ -35,6 +35,8 @@ struct ResolutionStats {
   int refinements = 0;  ///< cells refined
   int expansions = 0;   ///< rings added to a repair area
   int escalations = 0;  ///< conflicts that needed refinement or expansion
+  int continued = 0;    ///< agents of accepted escalations re-planned from their area entry
+  long keptSteps = 0;   ///< states of their old trajectories those agents kept (before the entry)
 };
 
 /// Holds every robot's geometric path and trajectory and repairs their conflicts.
@@ -50,9 +52,12 @@ struct ResolutionStats {
 ///    local MAPF cells and re-timed against everybody; the area grows until it covers the
 ///    workspace. Time mapping of the local MAPF: one step lasts tau = (side of the smallest
 ///    unblocked leaf in the area) / (largest top speed of the two robots), so one MAPF move
-///    crosses one leaf; trajectory step k is the position at k * tau. Re-planned paths follow the
-///    old trajectory up to the area entry, pass through the centres of the local MAPF cells
-///    (region-guided RRT-Connect between them), then follow the old trajectory after the exit.
+///    crosses one leaf; trajectory step k is the position at k * tau. An agent keeps its
+///    trajectory up to its state at the area entry (a moving robot with velocity states first
+///    brakes to rest on the segment it drives, so the splice needs no jump), continues from there through
+///    the centres of its local MAPF cells (region-guided RRT-Connect between them) and along its
+///    old path after the exit, and is re-timed from that step on; only if no such schedule
+///    exists is the same path re-timed from the start.
 /// A repair is accepted only if the repaired robots then conflict with nobody. A pair that cannot
 /// be repaired is left (for the fallback) and the next conflict is taken up.
 class ConflictResolver {
