@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cmath>
 #include <random>
 #include <stdexcept>
 #include <type_traits>
@@ -248,6 +249,10 @@ void fillGoal(msg::Goal& goal, const PlanRequest& request) {
   goal.time_limit_s(request.timeLimitS);
   goal.seed(request.seed);
   goal.goal_tolerance(request.goalTolerance);
+  // Core: a negative yaw tolerance is "free"; NaN and infinities travel so the server names them.
+  const bool yawGiven = !(request.yawTolerance < 0.0) || std::isinf(request.yawTolerance);
+  goal.has_yaw_tolerance(yawGiven);
+  goal.yaw_tolerance(yawGiven ? request.yawTolerance : 0.0);
   goal.options().clear();
   for (const auto& [name, value] : request.options) {
     msg::Option option;
@@ -262,7 +267,24 @@ PlanRequest requestOf(const msg::Goal& goal) {
   request.planner = goal.planner();
   request.timeLimitS = goal.time_limit_s();
   request.seed = goal.seed();
-  if (goal.goal_tolerance() > 0.0) request.goalTolerance = goal.goal_tolerance();
+  if (goal.goal_tolerance() != 0.0) {
+    if (!(goal.goal_tolerance() > 0.0) || !std::isfinite(goal.goal_tolerance())) {
+      throw InputError(InputErrorCode::InvalidValue, "goal_tolerance", -1,
+                       fmt::format("goal tolerance must be a positive distance in metres (0: the default "
+                                   "0.1), got {}",
+                                   goal.goal_tolerance()));
+    }
+    request.goalTolerance = goal.goal_tolerance();
+  }
+  if (goal.has_yaw_tolerance()) {
+    if (!(goal.yaw_tolerance() >= 0.0) || !std::isfinite(goal.yaw_tolerance())) {
+      throw InputError(InputErrorCode::InvalidValue, "yaw_tolerance", -1,
+                       fmt::format("yaw tolerance must be a finite angle >= 0 in radians (has_yaw_tolerance "
+                                   "false: free), got {}",
+                                   goal.yaw_tolerance()));
+    }
+    request.yawTolerance = goal.yaw_tolerance();
+  }
   for (const msg::Option& option : goal.options()) request.options[option.name()] = option.value();
   return request;
 }

@@ -281,7 +281,7 @@ struct Server::Impl {
   }
 
   // Checks everything that can be checked before planning: the problem (with this server's
-  // limits), planner id, options and robot types. Throws InputError.
+  // limits), goal and yaw tolerances, planner id, options and robot types. Throws InputError.
   std::shared_ptr<Goal> admit(const msg::Goal& wire, const GuidPrefix_t& prefix) {
     auto goal = std::make_shared<Goal>();
     goal->id = wire.goal_id().uuid();
@@ -292,7 +292,7 @@ struct Server::Impl {
     ProblemLimits limits;
     limits.maxRobots = config.maxRobots;
     checkProblem(goal->problem, limits);
-    goal->request = protocol::requestOf(wire);
+    goal->request = protocol::requestOf(wire);  // throws for a bad goal or yaw tolerance
     if (goal->request.planner.empty()) goal->request.planner = config.defaultPlanner;
     if (goal->request.timeLimitS == 0.0) goal->request.timeLimitS = config.defaultTimeLimitS;
     if (!(goal->request.timeLimitS > 0.0) || !std::isfinite(goal->request.timeLimitS)) {
@@ -372,9 +372,14 @@ struct Server::Impl {
     }
     // The response goes out before the goal can reach a worker, so it precedes any feedback.
     goalResponseWriter->write(&response);
-    spdlog::info("goal={} client={} accepted robots={} planner={} time_limit={}s seed={} queue_position={}",
-                 idText, goal->clientId, goal->problem.robots.size(), goal->request.planner,
-                 goal->request.timeLimitS, goal->request.seed, position);
+    spdlog::info(
+        "goal={} client={} accepted robots={} planner={} time_limit={}s seed={} goal_tolerance={}m "
+        "yaw_tolerance={} queue_position={}",
+        idText, goal->clientId, goal->problem.robots.size(), goal->request.planner, goal->request.timeLimitS,
+        goal->request.seed, goal->request.goalTolerance,
+        goal->request.yawTolerance < 0.0 ? std::string("free")
+                                         : fmt::format("{}rad", goal->request.yawTolerance),
+        position);
     std::lock_guard<std::mutex> lock(mutex);
     goals[goal->id] = goal;
     queue.push_back(goal);

@@ -7,10 +7,12 @@
 #include <fastcdr/FastBuffer.h>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -936,6 +938,186 @@ TEST(DdsService, ResultCacheIsBoundedByBytes) {
   ASSERT_TRUE(newest.has_value());
   expectValidPlan(problem, *newest);
   expectSamePlan(results.back().plan, newest->plan);
+}
+
+// ---- goal and yaw tolerances ----
+
+double yawGap(double a, double b) {
+  return std::abs(std::remainder(a - b, 2.0 * M_PI));
+}
+
+// The codec alone: both tolerances map both ways (a free yaw as has_yaw_tolerance = false), 0 is
+// "not given" for goal_tolerance, and requestOf refuses bad values naming the field.
+TEST(GoalCodec, TolerancesMapBothWaysAndBadOnesAreRefused) {
+  cipher::msg::Goal goal;
+  cipher::protocol::fillGoal(goal, cipher::PlanRequest{});
+  EXPECT_EQ(goal.goal_tolerance(), 0.1);
+  EXPECT_FALSE(goal.has_yaw_tolerance());
+  cipher::PlanRequest back = cipher::protocol::requestOf(goal);
+  EXPECT_EQ(back.goalTolerance, 0.1);
+  EXPECT_LT(back.yawTolerance, 0.0);
+
+  cipher::PlanRequest tight;
+  tight.goalTolerance = 0.02;
+  tight.yawTolerance = 0.1;
+  cipher::protocol::fillGoal(goal, tight);
+  EXPECT_EQ(goal.goal_tolerance(), 0.02);
+  EXPECT_TRUE(goal.has_yaw_tolerance());
+  EXPECT_EQ(goal.yaw_tolerance(), 0.1);
+  back = cipher::protocol::requestOf(goal);
+  EXPECT_EQ(back.goalTolerance, 0.02);
+  EXPECT_EQ(back.yawTolerance, 0.1);
+
+  tight.yawTolerance = 0.0;  // exactly the goal heading: still a given tolerance
+  cipher::protocol::fillGoal(goal, tight);
+  EXPECT_TRUE(goal.has_yaw_tolerance());
+  EXPECT_EQ(cipher::protocol::requestOf(goal).yawTolerance, 0.0);
+
+  cipher::msg::Goal unset;  // what a peer that leaves both out sends
+  back = cipher::protocol::requestOf(unset);
+  EXPECT_EQ(back.goalTolerance, 0.1);
+  EXPECT_LT(back.yawTolerance, 0.0);
+  unset.yaw_tolerance(-5.0);  // ignored without the presence flag
+  EXPECT_LT(cipher::protocol::requestOf(unset).yawTolerance, 0.0);
+
+  const auto refusedField = [](const cipher::msg::Goal& g) -> std::string {
+    try {
+      cipher::protocol::requestOf(g);
+    } catch (const cipher::InputError& e) {
+      EXPECT_EQ(e.code(), cipher::InputErrorCode::InvalidValue) << e.what();
+      EXPECT_EQ(e.robot(), -1) << e.what();
+      EXPECT_NE(std::string(e.what()).find(e.field()), std::string::npos) << e.what();
+      return e.field();
+    }
+    return "accepted";
+  };
+  for (double bad : {-1.0, -1e-9, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    SCOPED_TRACE(bad);
+    cipher::msg::Goal g;
+    g.goal_tolerance(bad);
+    EXPECT_EQ(refusedField(g), "goal_tolerance");
+    cipher::msg::Goal y;
+    y.has_yaw_tolerance(true);
+    y.yaw_tolerance(bad);
+    EXPECT_EQ(refusedField(y), "yaw_tolerance");
+  }
+}
+
+// A tight goal tolerance and a yaw tolerance through a real server (domain 147): kino-cipher turns
+// to the goal headings, the plan comes back solved and holds both.
+TEST(DdsService, TightGoalAndYawTolerancesComeBackSolvedAndHeld) {
+  cipher::server::Server server(serverConfig(147, "tolerant"));
+  Client client(clientOptions(147));
+  ASSERT_TRUE(client.waitForServers(Millis(10000)));
+  const cipher::Problem problem = cipher::loadInstance(instance("open_70x70/seeds/2/1.yaml"));
+  cipher::PlanRequest r = request(60.0, "kino-cipher");
+  r.goalTolerance = 0.02;
+  r.yawTolerance = 0.1;
+  const GoalResult result = await(client.sendGoal(problem, r), Millis(90000));
+  ASSERT_EQ(result.outcome, Outcome::Succeeded) << result.message;
+  EXPECT_EQ(result.plan.planner, "kino-cipher");
+  ASSERT_EQ(result.plan.result.size(), problem.robots.size());
+  for (std::size_t i = 0; i < problem.robots.size(); ++i) {
+    const Eigen::VectorXd& last = result.plan.result[i].states.back();
+    const cipher::Robot& robot = problem.robots[i];
+    EXPECT_LE((last.head<2>() - robot.goalPosition()).norm(), 0.02) << "robot " << i;
+    EXPECT_LE(yawGap(last[2], robot.goal[2]), 0.1) << "robot " << i;
+  }
+  cipher::ValidationOptions vopts;
+  vopts.goalTolerance = 0.02;
+  vopts.yawTolerance = 0.1;
+  vopts.requireActions = true;
+  const auto report = cipher::validatePlan(problem, result.plan, vopts);
+  EXPECT_TRUE(report.valid()) << (report.valid() ? "" : report.violations.front().message);
+}
+
+// The server validates with the request's tolerances, not the defaults (domain 148): a planner
+// whose robots stop 0.05 m and 0.2 rad off their goals passes with the defaults (0.1 m, heading
+// free) and with loosened ones, and is refused with a tighter goal or a yaw tolerance.
+TEST(DdsService, ServerValidatesWithTheRequestTolerances) {
+  cipher::PlannerRegistry registry;
+  registry.add("replay", "test", [] { return std::make_unique<ReplayPlanner>(); });
+  auto config = serverConfig(148, "judge", 1);
+  config.registry = &registry;
+  cipher::server::Server server(config);
+  Client client(clientOptions(148));
+  ASSERT_TRUE(client.waitForServers(Millis(10000)));
+
+  cipher::Problem problem;
+  problem.workspace.max = Eigen::Vector2d(40, 40);
+  for (int i = 0; i < 2; ++i) {
+    cipher::Robot robot;
+    robot.type = cipher::findRobotType("unicycle_first_order_0_sphere");
+    robot.start = Eigen::Vector3d(5, 5 + 10 * i, 0.1 * i);
+    robot.goal = ReplayPlanner::drive(robot, 0.1, ReplayPlanner::kSteps).states.back();
+    robot.goal[0] += 0.05;
+    robot.goal[2] += 0.2;
+    problem.robots.push_back(robot);
+  }
+  const auto send = [&](double goalTolerance, double yawTolerance) {
+    cipher::PlanRequest r = request(10.0, "replay");
+    r.goalTolerance = goalTolerance;
+    r.yawTolerance = yawTolerance;
+    return await(client.sendGoal(problem, r));
+  };
+  EXPECT_EQ(send(0.1, -1.0).outcome, Outcome::Succeeded);
+
+  const GoalResult tight = send(0.02, -1.0);
+  EXPECT_EQ(tight.outcome, Outcome::Aborted);
+  EXPECT_EQ(tight.plan.status, cipher::PlanStatus::Failed);
+  EXPECT_TRUE(tight.plan.result.empty());
+  EXPECT_NE(tight.message.find("tolerance 0.02 m"), std::string::npos) << tight.message;
+
+  const GoalResult heading = send(0.1, 0.1);
+  EXPECT_EQ(heading.outcome, Outcome::Aborted);
+  EXPECT_NE(heading.message.find("yaw tolerance 0.1 rad"), std::string::npos) << heading.message;
+
+  const GoalResult loose = send(0.06, 0.25);
+  ASSERT_EQ(loose.outcome, Outcome::Succeeded) << loose.message;
+  cipher::ValidationOptions vopts;
+  vopts.goalTolerance = 0.06;
+  vopts.yawTolerance = 0.25;
+  EXPECT_TRUE(cipher::validatePlan(problem, loose.plan, vopts).valid());
+  vopts.yawTolerance = 0.1;  // the plan really ends 0.2 rad off
+  EXPECT_FALSE(cipher::validatePlan(problem, loose.plan, vopts).valid());
+}
+
+// Bad tolerances are rejected at admission with the protocol's error path, naming the field
+// (domain 149), and the server keeps serving.
+TEST(DdsService, BadTolerancesAreRejectedNamingTheField) {
+  cipher::server::Server server(serverConfig(149, "picky"));
+  Client client(clientOptions(149));
+  ASSERT_TRUE(client.waitForServers(Millis(10000)));
+  const cipher::Problem problem = lanes(2, 10.0);
+  struct Case {
+    double goalTolerance;
+    double yawTolerance;
+    std::string field;
+  };
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::vector<Case> cases = {
+      {-1.0, -1.0, "goal_tolerance"}, {std::nan(""), -1.0, "goal_tolerance"},
+      {inf, -1.0, "goal_tolerance"},  {0.1, std::nan(""), "yaw_tolerance"},
+      {0.1, inf, "yaw_tolerance"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.field + " " + std::to_string(c.goalTolerance) + " " + std::to_string(c.yawTolerance));
+    cipher::PlanRequest r = request();
+    r.goalTolerance = c.goalTolerance;
+    r.yawTolerance = c.yawTolerance;
+    const GoalResult result = await(client.sendGoal(problem, r), Millis(5000));
+    EXPECT_EQ(result.outcome, Outcome::Rejected) << result.message;
+    ASSERT_TRUE(result.inputError.has_value()) << result.errorCode;
+    EXPECT_EQ(*result.inputError, cipher::InputErrorCode::InvalidValue) << result.message;
+    EXPECT_TRUE(result.badInput);
+    EXPECT_EQ(result.errorField, c.field) << result.message;
+    EXPECT_EQ(result.errorRobot, -1);
+    EXPECT_NE(result.message.find(c.field), std::string::npos) << result.message;
+  }
+  // Still serving; a goal tolerance of 0 is "not given" on the wire (0.1).
+  cipher::PlanRequest r = request();
+  r.goalTolerance = 0.0;
+  expectValidPlan(problem, await(client.sendGoal(problem, r)));
 }
 
 }  // namespace

@@ -48,7 +48,10 @@ PlanStatus planStatusFor(msg::GoalStatus status);
 msg::Problem toWire(const Problem& problem);
 Problem fromWire(const msg::Problem& problem);
 
-/// Goal request fields <-> PlanRequest (planner, time limit, seed, tolerance, options).
+/// Goal request fields <-> PlanRequest (planner, time limit, seed, goal and yaw tolerances,
+/// options). A negative yaw tolerance (free) travels as has_yaw_tolerance = false. requestOf takes
+/// goal_tolerance 0 as "not given" (0.1) and throws InputError naming `goal_tolerance` or
+/// `yaw_tolerance` for a negative, NaN or infinite value (idl/cipher_planning.idl).
 void fillGoal(msg::Goal& goal, const PlanRequest& request);
 PlanRequest requestOf(const msg::Goal& goal);
 
