@@ -9,11 +9,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "cipher/client/client.hpp"
@@ -95,6 +97,48 @@ void writeSvg(const cipher::Problem& problem, const cipher::Plan* plan, const st
   out << cipher::renderSvg(problem, plan);
 }
 
+// --goal-tolerance: a positive, finite distance (m).
+void checkGoalToleranceFlag(double value) {
+  if (!(value > 0.0) || !std::isfinite(value)) {
+    throw cipher::InputError(
+        cipher::InputErrorCode::InvalidValue, "--goal-tolerance", -1,
+        fmt::format("the goal tolerance must be a positive distance in metres, got {}", value));
+  }
+}
+
+// --yaw-tolerance: a finite angle >= 0 (rad); leave the flag out for a free final heading.
+void checkYawToleranceFlag(double value) {
+  if (!(value >= 0.0) || !std::isfinite(value)) {
+    throw cipher::InputError(
+        cipher::InputErrorCode::InvalidValue, "--yaw-tolerance", -1,
+        fmt::format("the yaw tolerance must be an angle >= 0 in radians (leave the flag out for a free "
+                    "final heading), got {}",
+                    value));
+  }
+}
+
+// A yaw tolerance only constrains robots whose type has a yaw; say so when none has. Returns
+// whether some robot has one.
+bool warnIfNoYaw(const cipher::Problem& problem) {
+  const bool anyYaw = std::any_of(problem.robots.begin(), problem.robots.end(), [](const cipher::Robot& r) {
+    return r.type != nullptr && r.type->yawIndex >= 0;
+  });
+  if (!anyYaw) spdlog::warn("--yaw-tolerance: no robot of this instance has a yaw; it has no effect");
+  return anyYaw;
+}
+
+// Only planners with a `goal_yaw` parameter turn to the goal heading; any other's plan is checked
+// against the yaw tolerance all the same, and then usually fails. Say so before planning.
+void warnIfPlannerIgnoresYaw(const cipher::Problem& problem, const std::string& requested) {
+  const cipher::PlannerRegistry& registry = cipher::PlannerRegistry::builtin();
+  const std::string name = cipher::plannerFor(problem, requested, registry);
+  if (!registry.contains(name) || registry.create(name)->params().has("goal_yaw")) return;
+  spdlog::warn(
+      "--yaw-tolerance: planner {} does not turn to the goal heading, so its plan will likely fail the yaw "
+      "check; a kinodynamic planner does (e.g. --planner kino-{})",
+      name, name);
+}
+
 struct PlanArgs {
   std::string instance;
   std::string output = "plan.yaml";
@@ -103,6 +147,9 @@ struct PlanArgs {
   double timeLimit = 60.0;
   std::uint64_t seed = 1;
   std::vector<std::string> options;
+  double goalTolerance = 0.1;  // m
+  double yawTolerance = 0.0;   // rad; used only when yawGiven
+  bool yawGiven = false;       // --yaw-tolerance given; otherwise the final heading is free
   bool local = false;
   bool quiet = false;
   int domain = 0;
@@ -204,7 +251,10 @@ int runRemotePlan(const cipher::Problem& problem, const cipher::PlanRequest& req
   cipher::Plan plan = result.plan;
   if (plan.status == cipher::PlanStatus::Solved) {
     // The server validated it; check again here so a corrupted transfer can never pass as solved.
-    const cipher::ValidationOptions vopts;
+    // Same tolerances as the request (the server validated with those).
+    cipher::ValidationOptions vopts;
+    vopts.goalTolerance = request.goalTolerance;
+    vopts.yawTolerance = request.yawTolerance;
     const cipher::ValidationReport report = cipher::validatePlan(problem, plan, vopts);
     if (!report.valid()) {
       plan.status = cipher::PlanStatus::Failed;
@@ -269,11 +319,16 @@ int runCancel(const std::string& goalId, const std::string& server, int domain, 
 }
 
 int runPlan(const PlanArgs& args) {
+  checkGoalToleranceFlag(args.goalTolerance);
+  if (args.yawGiven) checkYawToleranceFlag(args.yawTolerance);
   const cipher::Problem problem = cipher::loadInstance(args.instance);
+  if (args.yawGiven && warnIfNoYaw(problem)) warnIfPlannerIgnoresYaw(problem, args.planner);
   cipher::PlanRequest request;
   request.planner = args.planner;
   request.timeLimitS = args.timeLimit;
   request.seed = args.seed;
+  request.goalTolerance = args.goalTolerance;
+  request.yawTolerance = args.yawGiven ? args.yawTolerance : -1.0;  // core: negative = free
   for (const std::string& option : args.options) {
     const auto eq = option.find('=');
     if (eq == std::string::npos || eq == 0) {
@@ -296,11 +351,17 @@ int runPlan(const PlanArgs& args) {
   return plan.status == cipher::PlanStatus::Solved ? kSolved : kNotSolved;
 }
 
-int runValidate(const std::string& instancePath, const std::string& planPath, double goalTolerance) {
+// `yawTolerance`: none when --yaw-tolerance was not given (final heading free).
+int runValidate(const std::string& instancePath, const std::string& planPath, double goalTolerance,
+                std::optional<double> yawTolerance) {
+  checkGoalToleranceFlag(goalTolerance);
+  if (yawTolerance) checkYawToleranceFlag(*yawTolerance);
   const cipher::Problem problem = cipher::loadInstance(instancePath);
+  if (yawTolerance) warnIfNoYaw(problem);
   const cipher::Plan plan = cipher::loadPlan(planPath);
   cipher::ValidationOptions options;
   options.goalTolerance = goalTolerance;
+  options.yawTolerance = yawTolerance.value_or(-1.0);
   const cipher::ValidationReport report = cipher::validatePlan(problem, plan, options);
   if (report.valid()) {
     fmt::print("valid: {} robots, makespan {:.1f} s, sum of costs {:.2f}\n", problem.robots.size(),
@@ -360,6 +421,13 @@ int main(int argc, char** argv) {
   plan->add_option("--seed", planArgs.seed, "random seed; the same seed gives the same plan")
       ->capture_default_str();
   plan->add_option("--option", planArgs.options, "planner parameter NAME=VALUE (repeatable)");
+  plan->add_option("--goal-tolerance", planArgs.goalTolerance,
+                   "final position within this of the goal (m, > 0); the plan is validated with it")
+      ->capture_default_str();
+  CLI::Option* planYaw = plan->add_option(
+      "--yaw-tolerance", planArgs.yawTolerance,
+      "final heading within this of the goal's (rad, >= 0, types with a yaw): kinodynamic planners turn "
+      "to it and the plan is validated with it; default: the final heading is free");
   plan->add_flag("--local", planArgs.local, "plan in this process instead of through a DDS server");
   plan->add_option("--domain", planArgs.domain, "DDS domain id of the server (server mode)")
       ->capture_default_str();
@@ -377,13 +445,21 @@ int main(int argc, char** argv) {
   std::string valInstance;
   std::string valPlan;
   double valTolerance = 0.1;
+  double valYawTolerance = 0.0;
   CLI::App* validate =
       app.add_subcommand("validate", "Check a plan file against an instance (FORMATS.md rules)");
   validate->add_option("instance", valInstance, "instance file")->required();
   validate->add_option("plan", valPlan, "plan file")->required();
-  validate->add_option("--goal-tolerance", valTolerance, "final position tolerance (m)")
+  validate
+      ->add_option("--goal-tolerance", valTolerance,
+                   "final position within this of the goal (m, > 0), as in the request")
       ->capture_default_str();
-  validate->footer("Exit codes: 0 valid, 1 invalid (each violation printed), 2 unreadable input.");
+  CLI::Option* valYaw = validate->add_option(
+      "--yaw-tolerance", valYawTolerance,
+      "final heading within this of the goal's (rad, >= 0, types with a yaw), as in the request; "
+      "default: the final heading is free");
+  validate->footer(
+      "Exit codes: 0 valid, 1 invalid (each violation printed), 2 unreadable input or bad tolerance.");
 
   std::string renInstance;
   std::string renPlan;
@@ -426,11 +502,15 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : kBadInput;
   }
   spdlog::set_level(spdlog::level::from_str(logLevel));
+  planArgs.yawGiven = planYaw->count() > 0;
   if (planArgs.quiet) spdlog::set_level(spdlog::level::warn);
 
   try {
     if (*plan) return runPlan(planArgs);
-    if (*validate) return runValidate(valInstance, valPlan, valTolerance);
+    if (*validate) {
+      return runValidate(valInstance, valPlan, valTolerance,
+                         valYaw->count() > 0 ? std::optional<double>(valYawTolerance) : std::nullopt);
+    }
     if (*render) return runRender(renInstance, renPlan, renOutput);
     if (*status) return runStatus(ddsDomain, ddsWait, ddsProfiles, ddsUdp);
     if (*cancel) {

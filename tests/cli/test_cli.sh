@@ -24,6 +24,27 @@ check() {  # check NAME EXPECTED_EXIT PATTERN -- command...
   echo "ok   $name"; passed=$((passed + 1))
 }
 
+# within PLAN INSTANCE MAX_DISTANCE [MAX_YAW_GAP]: every robot's last state in PLAN (as `cipher`
+# writes it) is within MAX_DISTANCE (m) of its goal position in INSTANCE (flow lists, robots in
+# order), and with MAX_YAW_GAP within that of the goal yaw (modulo 2 pi). Prints the largest gaps.
+within() {
+  awk -v maxd="$3" -v maxy="${4:-}" '
+    function row(line,   s) { s = line; sub(/\]\]?[[:space:]]*$/, "", s); sub(/.*\[/, "", s); return s }
+    FNR == NR { if ($0 ~ /^[[:space:]]*-?[[:space:]]*goal:/) goal[ng++] = row($0); next }
+    /^[[:space:]]*states:/ { last[nl++] = row($0) }
+    END {
+      if (ng == 0 || nl != ng) { print "robots: " ng " goals, " nl " trajectories"; exit 1 }
+      d = 0; y = 0
+      for (i = 0; i < ng; i++) {
+        split(goal[i], g, /,[[:space:]]*/); split(last[i], s, /,[[:space:]]*/)
+        di = sqrt((s[1] - g[1]) ^ 2 + (s[2] - g[2]) ^ 2); if (di > d) d = di
+        e = s[3] - g[3]; e = atan2(sin(e), cos(e)); if (e < 0) e = -e; if (e > y) y = e
+      }
+      printf "largest distance %.6f m, largest yaw gap %.6f rad\n", d, y
+      exit !(d <= maxd && (maxy == "" || y <= maxy))
+    }' "$2" "$1"
+}
+
 ex4=$instances/examples/simple_4_robots.yaml
 check help 0 "--local" -- "$cipher" plan --help
 check plan_solves 0 "^status: solved" -- "$cipher" plan "$ex4" --local -q -o "$work/p4.yaml" --svg "$work/p4.svg"
@@ -79,6 +100,45 @@ interrupted() {
 check sigint_cancels 1 "" -- interrupted
 check planners_listed 0 "decoupled-rrt" -- "$cipher" planners
 
+# Goal and yaw tolerances (first-order unicycles, 2 robots). A tight goal tolerance holds in the
+# plan file and `validate` accepts the plan with it; a yaw tolerance makes the (kinodynamic)
+# planner end facing the goal heading.
+open2=$instances/open_70x70/seeds/2/1.yaml
+check tight_goal_solves 0 "^status: solved" -- "$cipher" plan "$open2" --local -q --goal-tolerance 0.02 \
+    -o "$work/tight.yaml"
+check tight_goal_holds 0 "largest distance" -- within "$work/tight.yaml" "$open2" 0.02
+check tight_goal_valid 0 "^valid: 2 robots" -- "$cipher" validate "$open2" "$work/tight.yaml" --goal-tolerance 0.02
+check yaw_solves 0 "^status: solved" -- "$cipher" plan "$open2" --local -q --planner kino-cipher \
+    --goal-tolerance 0.02 --yaw-tolerance 0.1 -o "$work/yaw.yaml"
+check yaw_holds 0 "largest distance" -- within "$work/yaw.yaml" "$open2" 0.02 0.1
+check yaw_valid 0 "^valid: 2 robots" -- "$cipher" validate "$open2" "$work/yaw.yaml" --goal-tolerance 0.02 \
+    --yaw-tolerance 0.1
+# The same planner without a yaw tolerance leaves the heading free; validating with one says so.
+check free_yaw_solves 0 "^status: solved" -- "$cipher" plan "$open2" --local -q --planner kino-cipher \
+    -o "$work/free.yaml"
+check free_yaw_missed 1 "goal_yaw_missed: robot" -- "$cipher" validate "$open2" "$work/free.yaml" \
+    --yaw-tolerance 0.1
+# A geometric planner does not turn to the goal heading: warned before planning, then refused.
+check yaw_geometric_warns 1 "planner cipher does not turn to the goal heading" -- "$cipher" plan "$open2" --local -q \
+    --yaw-tolerance 0.1 -o "$work/x.yaml"
+check goal_tolerance_negative 2 "field '--goal-tolerance'.*got -1 \(invalid_value\)" -- \
+    "$cipher" plan "$open2" --local --goal-tolerance -1 -o "$work/x.yaml"
+check goal_tolerance_zero 2 "field '--goal-tolerance'.*got 0 " -- "$cipher" plan "$open2" --local \
+    --goal-tolerance 0 -o "$work/x.yaml"
+check goal_tolerance_nan 2 "--goal-tolerance" -- "$cipher" plan "$open2" --local --goal-tolerance nan \
+    -o "$work/x.yaml"
+check goal_tolerance_text 2 "--goal-tolerance" -- "$cipher" plan "$open2" --local --goal-tolerance far \
+    -o "$work/x.yaml"
+check yaw_tolerance_negative 2 "field '--yaw-tolerance'.*got -0.5 \(invalid_value\)" -- \
+    "$cipher" plan "$open2" --local --yaw-tolerance -0.5 -o "$work/x.yaml"
+check validate_tolerance_negative 2 "field '--goal-tolerance'" -- "$cipher" validate "$open2" "$work/tight.yaml" \
+    --goal-tolerance -1
+check validate_yaw_negative 2 "field '--yaw-tolerance'" -- "$cipher" validate "$open2" "$work/tight.yaml" \
+    --yaw-tolerance -1
+# Checked before any server is looked for (no server on domain 203).
+check dds_goal_tolerance_negative 2 "field '--goal-tolerance'" -- timeout 20 "$cipher" plan "$open2" \
+    --domain 203 --server-timeout 1 --udp --goal-tolerance -1 -o "$work/x.yaml"
+
 # Over DDS: start a server, plan through it, status, cancel, stop it (SIGTERM -> exit 0).
 server=$(dirname "$cipher")/cipher-server
 if [ -x "$server" ]; then
@@ -94,6 +154,12 @@ if [ -x "$server" ]; then
   check dds_kinodynamic_valid 0 "^valid: 4 robots" -- "$cipher" validate "$instances/rooms_70x70_second/seeds/4/1.yaml" \
       "$work/k4.yaml"
   check dds_kinodynamic_actions 0 "actions:" -- grep -m1 "actions:" "$work/k4.yaml"
+  # Tolerances travel to the server, which plans and validates with them.
+  check dds_tolerances_solve 0 "^status: solved" -- timeout 90 "$cipher" plan "$open2" --domain 202 --udp -q \
+      --planner kino-cipher --goal-tolerance 0.02 --yaw-tolerance 0.1 -o "$work/dyaw.yaml"
+  check dds_tolerances_hold 0 "largest distance" -- within "$work/dyaw.yaml" "$open2" 0.02 0.1
+  check dds_tolerances_valid 0 "^valid: 2 robots" -- "$cipher" validate "$open2" "$work/dyaw.yaml" \
+      --goal-tolerance 0.02 --yaw-tolerance 0.1
   check dds_bad_input_local 2 "robot 1: field 'start'.*start_in_obstacle" -- "$cipher" plan "$work/occupied.yaml" \
       --domain 202 --udp
   check dds_unknown_planner 2 "rejected by server cli-test.*unknown planner 'nope'" -- timeout 30 "$cipher" plan \
