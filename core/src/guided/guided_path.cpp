@@ -4,6 +4,8 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
 
+#include "cipher/guided/region_sampler.hpp"
+
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
@@ -11,27 +13,25 @@ namespace cipher {
 
 namespace {
 
-// Draws a share of its samples inside the robot's region-path cells, the rest uniformly.
+// Draws a share of its samples inside the robot's region-path cells, the rest uniformly
+// (sampleGuided: the rule the kinodynamic control planner follows as well).
 class RegionGuidedSampler : public ob::RealVectorStateSampler {
  public:
-  RegionGuidedSampler(const ob::StateSpace* space, const RegionGuide& guide, std::uint_fast32_t seed)
-      : ob::RealVectorStateSampler(space), guide_(guide) {
+  RegionGuidedSampler(const ob::StateSpace* space, const Workspace& ws, const RegionGuide& guide,
+                      std::uint_fast32_t seed)
+      : ob::RealVectorStateSampler(space), ws_(ws), guide_(guide) {
     rng_.setLocalSeed(seed);
   }
 
   void sampleUniform(ob::State* state) override {
-    if (guide_.cells.empty() || rng_.uniform01() >= guide_.bias) {
-      ob::RealVectorStateSampler::sampleUniform(state);
-      return;
-    }
-    const int last = static_cast<int>(guide_.cells.size()) - 1;
-    const Eigen::AlignedBox2d& cell = guide_.cells[static_cast<std::size_t>(rng_.uniformInt(0, last))];
+    const Eigen::Vector2d p = sampleGuided(guide_, ws_, [this] { return rng_.uniform01(); });
     double* v = state->as<ob::RealVectorStateSpace::StateType>()->values;
-    v[0] = rng_.uniformReal(cell.min().x(), cell.max().x());
-    v[1] = rng_.uniformReal(cell.min().y(), cell.max().y());
+    v[0] = p.x();
+    v[1] = p.y();
   }
 
  private:
+  const Workspace& ws_;
   const RegionGuide& guide_;
 };
 
@@ -45,8 +45,8 @@ std::optional<std::vector<Eigen::Vector2d>> planDiskPath(
   auto space = omplx::makePositionSpace(ws, 1);
   if (options.guide != nullptr && !options.guide->cells.empty()) {
     const RegionGuide& guide = *options.guide;
-    omplx::seedSamplers(*space, seed, [&guide](const ob::StateSpace* sp, std::uint_fast32_t local) {
-      return std::make_shared<RegionGuidedSampler>(sp, guide, local);
+    omplx::seedSamplers(*space, seed, [&ws, &guide](const ob::StateSpace* sp, std::uint_fast32_t local) {
+      return std::make_shared<RegionGuidedSampler>(sp, ws, guide, local);
     });
   } else {
     omplx::seedSamplers(*space, seed);
@@ -89,6 +89,28 @@ std::optional<std::vector<Eigen::Vector2d>> planDiskPath(
   // The simplifier keeps the endpoints; pin them exactly so the plan starts and ends on the spot.
   polyline.front() = start;
   polyline.back() = goal;
+  return polyline;
+}
+
+std::optional<std::vector<Eigen::Vector2d>> reducePolyline(const Workspace& ws, double radius,
+                                                           double clearance,
+                                                           const std::vector<Eigen::Vector2d>& positions) {
+  if (positions.size() < 2) return std::nullopt;
+  const omplx::DiskSet disks(ws, std::vector<double>{radius}, clearance);
+  const auto clear = [&](std::size_t a, std::size_t b) {
+    return disks.motionValid(positions[a].data(), positions[b].data());
+  };
+  if (!disks.valid(positions.front().data())) return std::nullopt;
+  std::vector<Eigen::Vector2d> polyline{positions.front()};
+  std::size_t at = 0;
+  while (at + 1 < positions.size()) {
+    if (!clear(at, at + 1)) return std::nullopt;
+    std::size_t to = at + 1;
+    while (to + 1 < positions.size() && clear(at, to + 1)) ++to;
+    if ((positions[to] - polyline.back()).norm() > 1e-12) polyline.push_back(positions[to]);
+    at = to;
+  }
+  if (polyline.size() < 2) polyline.push_back(positions.back());  // start and goal coincide
   return polyline;
 }
 

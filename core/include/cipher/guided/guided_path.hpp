@@ -36,4 +36,14 @@ std::optional<std::vector<Eigen::Vector2d>> planDiskPath(
     const std::vector<omplx::DiskSet::StaticDisk>& staticDisks, const PathPlanningOptions& options,
     std::uint64_t seed, const StopCondition& stop);
 
+/// A polyline with few vertices along `positions` (e.g. a trajectory's positions, one per time
+/// step) for a disk of `radius` among the workspace's boxes, kept `clearance` away: greedy string
+/// pulling, from each kept vertex straight to the last of the following positions up to which
+/// every straight segment from it is collision-free (exact disk checks, no randomness). The first
+/// and last positions are kept exactly. Empty when `positions` has fewer than two entries or a
+/// segment between two consecutive positions is itself not collision-free.
+std::optional<std::vector<Eigen::Vector2d>> reducePolyline(const Workspace& ws, double radius,
+                                                           double clearance,
+                                                           const std::vector<Eigen::Vector2d>& positions);
+
 }  // namespace cipher
