@@ -5,13 +5,17 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <cmath>
+#include <map>
 #include <memory>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "cipher/guided/guided_path.hpp"
 #include "cipher/guided/region_sampler.hpp"
 #include "cipher/ompl/ompl_support.hpp"
+#include "cipher/planning/registry.hpp"
+#include "cipher/planning/run.hpp"
 #include "test_helpers.hpp"
 
 namespace cipher {
@@ -169,6 +173,84 @@ TEST(ReducePolyline, PullsATrajectoryTautAroundTheBoxesAndKeepsItsEnds) {
   // Two consecutive positions whose chord crosses the box: no polyline.
   EXPECT_FALSE(reducePolyline(problem.workspace, radius, clearance, {{2, 10}, {18, 10}}).has_value());
   EXPECT_FALSE(reducePolyline(problem.workspace, radius, clearance, {{2, 10}}).has_value());
+}
+
+void expectActionsReproduceStates(const Problem& problem, const Plan& plan) {
+  ASSERT_EQ(plan.result.size(), problem.robots.size());
+  for (std::size_t i = 0; i < plan.result.size(); ++i) {
+    const Trajectory& t = plan.result[i];
+    const RobotType& type = *problem.robots[i].type;
+    ASSERT_EQ(t.actions.size() + 1, t.states.size()) << "robot " << i;
+    for (std::size_t k = 0; k < t.actions.size(); ++k) {
+      const Eigen::VectorXd next = type.propagate(t.states[k], t.actions[k], plan.dt);
+      ASSERT_LT((next - t.states[k + 1]).cwiseAbs().maxCoeff(), 1e-3) << "robot " << i << " step " << k;
+    }
+  }
+}
+
+PlanRequest controlRequest() {
+  PlanRequest request;
+  request.planner = "kino-cipher";
+  request.timeLimitS = 60.0;
+  request.options = {{"guided_planner", "control"}};
+  return request;
+}
+
+TEST(GuidedControl, KinoCipherSolvesEveryKinodynamicTypeWithTheControlPlanner) {
+  for (const char* file : {"low_clutter_70x70/seeds/4/1.yaml", "open_70x70_second/seeds/4/1.yaml",
+                           "low_clutter_70x70_double/seeds/4/1.yaml"}) {
+    const Problem problem = test::loadShared(file);
+    const Plan plan = runPlanner(problem, controlRequest());  // validated: footprints, bounds, rest
+    ASSERT_EQ(plan.status, PlanStatus::Solved) << file << ": " << plan.reason;
+    EXPECT_EQ(plan.planner, "kino-cipher");
+    expectActionsReproduceStates(problem, plan);
+    // Phase 3 planned the robots with controls (not the primitives fallback).
+    ASSERT_EQ(plan.stats.count("control_planned"), 1u) << file;
+    EXPECT_EQ(plan.stats.at("control_planned"), static_cast<double>(problem.robots.size())) << file;
+    EXPECT_EQ(plan.stats.at("control_fallbacks"), 0.0) << file;
+    for (const Trajectory& t : plan.result) {
+      for (int c : problem.robots.front().type->velocityIndices) EXPECT_EQ(t.states.back()[c], 0.0) << file;
+    }
+  }
+}
+
+TEST(GuidedControl, SameSeedGivesTheSamePlan) {
+  const Problem problem = test::loadShared("low_clutter_70x70/seeds/4/2.yaml");
+  PlanRequest request = controlRequest();
+  request.options["control_planner"] = "sst";
+  const Plan a = runPlanner(problem, request);
+  const Plan b = runPlanner(problem, request);
+  ASSERT_EQ(a.status, PlanStatus::Solved) << a.reason;
+  ASSERT_EQ(b.status, PlanStatus::Solved) << b.reason;
+  ASSERT_EQ(a.result.size(), b.result.size());
+  for (std::size_t i = 0; i < a.result.size(); ++i) {
+    EXPECT_EQ(a.result[i].states, b.result[i].states) << "robot " << i;
+    EXPECT_EQ(a.result[i].actions, b.result[i].actions) << "robot " << i;
+  }
+}
+
+TEST(GuidedControl, PrimitivesStayTheDefault) {
+  const std::unique_ptr<Planner> planner = PlannerRegistry::builtin().create("kino-cipher");
+  std::map<std::string, std::string> defaults;
+  for (const auto& spec : planner->params().specs()) defaults[spec.name] = spec.defaultValue;
+  EXPECT_EQ(defaults["guided_planner"], "primitives");
+  EXPECT_EQ(defaults["control_planner"], "rrt");
+  // The geometric pipeline has no such choice.
+  EXPECT_FALSE(PlannerRegistry::builtin().create("cipher")->params().has("guided_planner"));
+}
+
+TEST(GuidedControl, ABadGuidedPlannerOrControlPlannerIsRefusedNamingTheParameter) {
+  const Problem problem = test::loadShared("open_70x70_second/seeds/2/1.yaml");
+  for (const auto& [name, value] : std::vector<std::pair<std::string, std::string>>{
+           {"guided_planner", "idb-rrt"}, {"guided_planner", ""}, {"control_planner", "prm"}}) {
+    PlanRequest request = controlRequest();
+    request.options[name] = value;
+    const auto e = test::thrown([&] { runPlanner(problem, request); });
+    ASSERT_TRUE(e.has_value()) << name;
+    EXPECT_EQ(e->code(), InputErrorCode::InvalidOption) << e->what();
+    EXPECT_EQ(e->field(), name) << e->what();
+    EXPECT_TRUE(test::contains(e->what(), name)) << e->what();
+  }
 }
 
 }  // namespace

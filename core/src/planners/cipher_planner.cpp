@@ -1,6 +1,7 @@
 #include "cipher/planners/cipher_planner.hpp"
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <chrono>
@@ -9,6 +10,8 @@
 
 #include "cipher/baselines/time_parameterization.hpp"
 #include "cipher/conflicts/conflicts.hpp"
+#include "cipher/guided/region_sampler.hpp"
+#include "cipher/kinodynamic/control_planner.hpp"
 #include "cipher/planning/registry.hpp"
 #include "cipher/resolution/conflict_resolver.hpp"
 
@@ -20,6 +23,11 @@ CipherPlanner::CipherPlanner(Motion motion) : motion_(motion) {
     regions_ = RegionSettings::kinodynamicDefaults();
     params_.declare("goal_yaw", prioritized_.goalYaw,
                     "turn to the goal's heading at the end (default: the final heading is free)");
+    params_.declare("guided_planner", guidedPlanner_, {"primitives", "control"},
+                    "phase 3 planner: guided RRT-Connect followed with motion primitives, or an OMPL "
+                    "control planner sampling the region path (falls back to primitives per robot)");
+    params_.declare("control_planner", controlPlanner_, kino::controlPlannerNames(),
+                    "OMPL control planner of guided_planner=control");
   }
   regions_.declare(params_);
   prioritized_.declare(params_);
@@ -52,7 +60,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Phase 3: every robot alone, region-guided RRT-Connect, timed along the region schedule.
+// Phase 3: every robot alone, region-guided: RRT-Connect followed with primitives and timed along
+// the region schedule, or (guided_planner=control) an OMPL control planner.
 struct GuidedPlanning {
   const Problem& problem;
   const PlanningContext& context;
@@ -61,12 +70,85 @@ struct GuidedPlanning {
   const Decomposition& dec;
   double regionStep;
 
+  /// guided_planner=control: the OMPL control planner to use; none: motion primitives only.
+  std::optional<kino::ControlPlannerKind> control;
+  int controlPlanned = 0;    ///< robots whose phase 3 trajectory the control planner gave
+  int controlFallbacks = 0;  ///< robots the control planner failed, planned with primitives
+
   PathPlanningOptions pathOptions(int robot) const {
     return settings.pathOptions(&regions.guides[static_cast<std::size_t>(robot)]);
   }
 
-  // Phase 3: the robot alone, along its guided path at top speed where the region schedule allows.
+  // Phase 3: the robot alone, with the control planner if asked (falling back to primitives).
   bool planAlone(int robot, ConflictResolver& resolver) {
+    const Robot& r = problem.robots[static_cast<std::size_t>(robot)];
+    if (control && kino::canPlan(*r.type)) {
+      if (planAloneWithControls(robot, resolver)) {
+        ++controlPlanned;
+        return true;
+      }
+      if (context.stop.shouldStop()) return false;
+      ++controlFallbacks;
+    }
+    return planAloneWithPrimitives(robot, resolver);
+  }
+
+  // The robot alone with planControl, its state sampler biased toward the region path; the
+  // geometric path kept for phases 4-5 is the trajectory's positions reduced by string pulling.
+  bool planAloneWithControls(int robot, ConflictResolver& resolver) {
+    const Robot& r = problem.robots[static_cast<std::size_t>(robot)];
+    kino::ControlPlanningOptions options;
+    options.dt = settings.dt;
+    options.clearance = settings.clearance;
+    options.planner = *control;
+    // Planners do not see the request's goal tolerance: planControl's default (0.1 m, the
+    // validator's default) as kino-decoupled-rrt. The closing manoeuvre turns exactly onto the
+    // goal heading; the yaw tolerance only absorbs rounding (as kino-decoupled-rrt).
+    if (settings.goalYaw && r.type->yawIndex >= 0) options.yawTolerance = 1e-6;
+    options.seed = resolutionSeed(context.seed, 0, robot);
+    guideControlPlanner(options, regions.guides[static_cast<std::size_t>(robot)]);
+    kino::ControlPlanningResult result = kino::planControl(problem.workspace, r, {}, options,
+                                                           context.stop.withBudget(settings.robotTimeLimit));
+    if (!result.solved) {
+      if (!context.stop.shouldStop()) {
+        spdlog::info(
+            "kino-cipher: control planner {} found no trajectory for robot {} in {:.2f} s ({}); "
+            "falling back to motion primitives",
+            kino::toString(*control), robot, result.seconds, result.message);
+      }
+      return false;
+    }
+    Trajectory trajectory = std::move(result.trajectories.front());
+    // The resolver re-times a robot by following its path with primitives, which come to rest at
+    // every vertex: the path is the trajectory's positions (one per dt) pulled taut, from each
+    // kept vertex straight to the last position it sees collision-free with the robot's bounding
+    // disk and the settings' clearance, ending exactly on the goal. Rest states are not kept:
+    // a re-timing waits where it needs to anyway. If a chord between two consecutive states
+    // is not clear (the motion itself is, but the straight chord of a turn may graze a box),
+    // the path is planned as the primitives would plan it.
+    std::vector<Eigen::Vector2d> positions;
+    positions.reserve(trajectory.states.size() + 1);
+    for (const Eigen::VectorXd& s : trajectory.states) positions.emplace_back(s.head<2>());
+    if ((positions.back() - r.goalPosition()).norm() > 1e-12) positions.push_back(r.goalPosition());
+    auto path = reducePolyline(problem.workspace, r.radius(), settings.clearance, positions);
+    if (!path) {
+      spdlog::debug(
+          "kino-cipher: robot {}: its control trajectory's polyline is not clear; planning its path "
+          "with guided RRT-Connect",
+          robot);
+      path = planDiskPath(problem.workspace, r.radius(), r.startPosition(), r.goalPosition(), {},
+                          pathOptions(robot), resolutionSeed(context.seed, 0, robot),
+                          context.stop.withBudget(settings.robotTimeLimit));
+      if (!path) return false;
+    }
+    spdlog::debug("kino-cipher: robot {} planned by {} in {:.3f} s: {} states, path of {} vertices", robot,
+                  kino::toString(*control), result.seconds, trajectory.states.size(), path->size());
+    resolver.setPlan(robot, std::move(*path), std::move(trajectory));
+    return true;
+  }
+
+  // The robot alone, along its guided path at top speed where the region schedule allows.
+  bool planAloneWithPrimitives(int robot, ConflictResolver& resolver) {
     const Robot& r = problem.robots[static_cast<std::size_t>(robot)];
     auto path = planDiskPath(problem.workspace, r.radius(), r.startPosition(), r.goalPosition(), {},
                              pathOptions(robot), resolutionSeed(context.seed, 0, robot),
@@ -140,7 +222,12 @@ PlannerOutput CipherPlanner::solve(const Problem& problem, const PlanningContext
   resolution.maxRepairs = maxRepairs_;
   resolution.escalationShare = escalationShare_;
   ConflictResolver resolver(problem, context, prioritized_, regions, *regions.decomposition, resolution);
-  GuidedPlanning guided{problem, context, prioritized_, regions, *regions.decomposition, regionStep_};
+  std::optional<kino::ControlPlannerKind> control;
+  if (motion_ == Motion::Kinodynamic && guidedPlanner_ == "control") {
+    control = kino::parseControlPlanner(controlPlanner_).value_or(kino::ControlPlannerKind::Rrt);
+  }
+  GuidedPlanning guided{problem,     context, prioritized_, regions, *regions.decomposition,
+                        regionStep_, control};
   out.stats["refinements"] = 0;
   out.stats["expansions"] = 0;
 
@@ -155,6 +242,10 @@ PlannerOutput CipherPlanner::solve(const Problem& problem, const PlanningContext
                                       allPlanned});
   }
   context.emit(events::PhaseFinished{"guided-planning", secondsSince(started), allPlanned});
+  if (guided.control) {
+    out.stats["control_planned"] = guided.controlPlanned;
+    out.stats["control_fallbacks"] = guided.controlFallbacks;
+  }
   if (context.stop.shouldStop()) {
     out.status = statusFor(context.stop.reason());
     out.reason = "stopped during guided planning";

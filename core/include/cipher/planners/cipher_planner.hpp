@@ -1,5 +1,7 @@
 #pragma once
 
+#include <string>
+
 #include "cipher/baselines/coupled_rrt.hpp"
 #include "cipher/baselines/prioritized.hpp"
 #include "cipher/planners/region_guidance.hpp"
@@ -24,6 +26,16 @@ namespace cipher {
 /// (kino::followPolyline: turn in place, drive with a bounded speed profile), waiting only where
 /// the robot is at rest, so every trajectory carries actions that obey the dynamics; the
 /// composite fallback is `kino-coupled-rrt`.
+///
+/// `guided_planner` chooses kino-cipher's phase 3: `primitives` (the default) is the guided
+/// RRT-Connect path followed with motion primitives as above; `control` plans each robot alone
+/// with an OMPL control planner (kino::planControl, `control_planner` = rrt | sst | kpiece) whose
+/// state sampler draws positions in the robot's region path with probability `guide_bias`
+/// (sampleGuided), within `robot_time_limit`, falling back to `primitives` for that robot when
+/// it finds nothing. Control trajectories keep the planner's own pace: the region schedule
+/// (`region_step`) applies to the primitives only. The robot's geometric path for phases 4-5 (re-timings
+/// follow it with primitives) is the control trajectory's positions reduced by string pulling
+/// (reducePolyline).
 class CipherPlanner : public Planner {
  public:
   enum class Motion { Geometric, Kinodynamic };
@@ -47,6 +59,8 @@ class CipherPlanner : public Planner {
   int localMapfExpansions_ = 100000;  ///< single-agent search expansions per local MAPF solve
   double escalationShare_ = 0.25;     ///< share of phase 5's time left for one conflict's escalation
   double regionStep_ = 1.0;           ///< MAPF step of the phase 3 region schedule, in cell crossings
+  std::string guidedPlanner_ = "primitives";  ///< kino-cipher phase 3: primitives | control
+  std::string controlPlanner_ = "rrt";        ///< guided_planner=control: rrt | sst | kpiece
 };
 
 }  // namespace cipher
