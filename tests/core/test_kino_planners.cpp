@@ -102,6 +102,27 @@ TEST(KinoSelection, RequestsWithVelocityStateTypesGoToTheKinodynamicCounterpart)
   EXPECT_EQ(plannerFor(first, "kino-cipher", registry), "kino-cipher");
 }
 
+// Planners that stop near the goal (OMPL control planners) aim within the request's tolerance,
+// so a tighter one than the default 0.1 m still gives a validated plan that holds it.
+TEST(KinoGoalTolerance, ControlPlannersStopWithinTheRequestsGoalTolerance) {
+  const Problem problem = test::loadShared("open_70x70/seeds/2/1.yaml");
+  for (const bool control : {false, true}) {
+    PlanRequest request;
+    request.planner = control ? "kino-cipher" : "kino-decoupled-rrt";
+    if (control) request.options["guided_planner"] = "control";
+    request.timeLimitS = 60.0;
+    request.goalTolerance = 0.02;
+    SCOPED_TRACE(request.planner);
+    const Plan plan = runPlanner(problem, request);
+    ASSERT_EQ(plan.status, PlanStatus::Solved) << plan.reason;
+    ASSERT_EQ(plan.result.size(), problem.robots.size());
+    for (std::size_t i = 0; i < plan.result.size(); ++i) {
+      const Eigen::Vector2d end = plan.result[i].states.back().head<2>();
+      EXPECT_LE((end - problem.robots[i].goalPosition()).norm(), 0.02) << "robot " << i;
+    }
+  }
+}
+
 TEST(KinoSelection, GeometricPlannersRefuseVelocityStateTypesWhenAskedDirectly) {
   std::unique_ptr<Planner> cipher = PlannerRegistry::builtin().create("cipher");
   std::unique_ptr<Planner> kino = PlannerRegistry::builtin().create("kino-cipher");

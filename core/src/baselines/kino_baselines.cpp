@@ -19,6 +19,8 @@ void KinoBaselineSettings::declare(ParameterSet& params) {
                  "distance to the goal (m) from which a tree state tries to steer there and stop");
   params.declare("time_weight", timeWeight, 0.0, 1e6, "weight of time (per s) in the state distance");
   params.declare("horizon", horizon, 0.0, 1e7, "latest time of a tree state (s); 0 = automatic");
+  params.declare("goal_tolerance", goalTolerance, 1e-6, 1e6,
+                 "distance from the goal the robots may stop at (m); a request's goal tolerance sets it");
   params.declare("goal_yaw", goalYaw,
                  "turn to the goal's heading at the end (default: the final heading is free)");
   params.declare("sst_selection_radius", sstSelectionRadius, 0.0, 1e6, "SST selection radius");
@@ -38,6 +40,7 @@ kino::ControlPlanningOptions KinoBaselineSettings::options(std::uint64_t seed) c
   o.connectRadius = connectRadius;
   o.timeWeight = timeWeight;
   o.horizon = horizon;
+  o.goalTolerance = goalTolerance;
   // The manoeuvre turns exactly onto the goal heading; the tolerance only absorbs rounding.
   if (goalYaw) o.yawTolerance = 1e-6;
   o.sstSelectionRadius = sstSelectionRadius;

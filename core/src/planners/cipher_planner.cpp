@@ -21,6 +21,9 @@ CipherPlanner::CipherPlanner(Motion motion) : motion_(motion) {
   if (motion == Motion::Kinodynamic) {
     prioritized_.kinodynamic = true;
     regions_ = RegionSettings::kinodynamicDefaults();
+    params_.declare("goal_tolerance", prioritized_.goalTolerance, 1e-6, 1e6,
+                    "guided_planner=control: distance from the goal the robot may stop at (m); a "
+                    "request's goal tolerance sets it");
     params_.declare("goal_yaw", prioritized_.goalYaw,
                     "turn to the goal's heading at the end (default: the final heading is free)");
     params_.declare("guided_planner", guidedPlanner_, {"primitives", "control"},
@@ -101,9 +104,10 @@ struct GuidedPlanning {
     options.dt = settings.dt;
     options.clearance = settings.clearance;
     options.planner = *control;
-    // Planners do not see the request's goal tolerance: planControl's default (0.1 m, the
-    // validator's default) as kino-decoupled-rrt. The closing manoeuvre turns exactly onto the
-    // goal heading; the yaw tolerance only absorbs rounding (as kino-decoupled-rrt).
+    // The request's goal tolerance (runPlanner sets goal_tolerance). The closing manoeuvre
+    // turns exactly onto the goal heading; the yaw tolerance only absorbs rounding (as
+    // kino-decoupled-rrt).
+    options.goalTolerance = settings.goalTolerance;
     if (settings.goalYaw && r.type->yawIndex >= 0) options.yawTolerance = 1e-6;
     options.seed = resolutionSeed(context.seed, 0, robot);
     guideControlPlanner(options, regions.guides[static_cast<std::size_t>(robot)]);

@@ -55,6 +55,10 @@ Plan runPlanner(const Problem& problem, const PlanRequest& request, const Planne
   planner->params().setAll(request.options);
   if (request.yawTolerance >= 0.0 && planner->params().has("goal_yaw"))
     planner->params().set("goal_yaw", "true");
+  // Planners that stop near the goal aim within the tolerance the plan is validated with.
+  if (planner->params().has("goal_tolerance") && request.options.count("goal_tolerance") == 0) {
+    planner->params().set("goal_tolerance", fmt::format("{}", request.goalTolerance));
+  }
   for (std::size_t i = 0; i < problem.robots.size(); ++i) {
     if (!planner->supports(*problem.robots[i].type)) {
       throw InputError(InputErrorCode::UnsupportedRobotType, "type", static_cast<int>(i),

@@ -21,7 +21,8 @@ struct KinoBaselineSettings {
   double connectRadius = 5.0;
   double timeWeight = 0.05;
   double horizon = 0.0;
-  bool goalYaw = false;  ///< end facing the goal's heading (within 1e-6 rad); false: heading free
+  bool goalYaw = false;        ///< end facing the goal's heading (within 1e-6 rad); false: heading free
+  double goalTolerance = 0.1;  ///< distance from the goal the robots may stop at (m)
   double sstSelectionRadius = 0.5;
   double sstPruningRadius = 0.2;
   double kpieceCellSize = 1.0;

@@ -32,6 +32,9 @@ struct PrioritizedSettings {
   /// obey the dynamics) instead of at will at top speed.
   bool kinodynamic = false;
   bool goalYaw = false;  ///< kinodynamic: turn to the goal's heading at the end
+  /// Kinodynamic planners that stop near the goal rather than on it (OMPL control planners):
+  /// the largest distance they may stop from it (m). Motion primitives end on the goal.
+  double goalTolerance = 0.1;
 
   /// Declares these settings as parameters of `params` (names: dt, clearance, rrt_range, ...).
   void declare(ParameterSet& params);
