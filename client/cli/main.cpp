@@ -127,11 +127,12 @@ bool warnIfNoYaw(const cipher::Problem& problem) {
   return anyYaw;
 }
 
-// Only planners with a `goal_yaw` parameter turn to the goal heading; any other's plan is checked
+// Only planners with a `goal_yaw` parameter turn to the goal heading (a request with a yaw
+// tolerance goes to the kino- counterpart where there is one); any other's plan is checked
 // against the yaw tolerance all the same, and then usually fails. Say so before planning.
 void warnIfPlannerIgnoresYaw(const cipher::Problem& problem, const std::string& requested) {
   const cipher::PlannerRegistry& registry = cipher::PlannerRegistry::builtin();
-  const std::string name = cipher::plannerFor(problem, requested, registry);
+  const std::string name = cipher::plannerFor(problem, requested, registry, true);
   if (!registry.contains(name) || registry.create(name)->params().has("goal_yaw")) return;
   spdlog::warn(
       "--yaw-tolerance: planner {} does not turn to the goal heading, so its plan will likely fail the yaw "

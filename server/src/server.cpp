@@ -305,7 +305,8 @@ struct Server::Impl {
       goal->request.options = config.defaultOptions;
     }
     // Robots with velocity states go to the kinodynamic counterpart (as runPlanner does).
-    goal->request.planner = plannerFor(goal->problem, goal->request.planner, registry);
+    goal->request.planner =
+        plannerFor(goal->problem, goal->request.planner, registry, goal->request.yawTolerance >= 0.0);
     std::unique_ptr<Planner> planner = registry.create(goal->request.planner);
     planner->params().setAll(goal->request.options);
     for (std::size_t i = 0; i < goal->problem.robots.size(); ++i) {

@@ -118,9 +118,11 @@ check free_yaw_solves 0 "^status: solved" -- "$cipher" plan "$open2" --local -q 
     -o "$work/free.yaml"
 check free_yaw_missed 1 "goal_yaw_missed: robot" -- "$cipher" validate "$open2" "$work/free.yaml" \
     --yaw-tolerance 0.1
-# A geometric planner does not turn to the goal heading: warned before planning, then refused.
-check yaw_geometric_warns 1 "planner cipher does not turn to the goal heading" -- "$cipher" plan "$open2" --local -q \
-    --yaw-tolerance 0.1 -o "$work/x.yaml"
+# A geometric planner does not turn to the goal heading: a request with a yaw tolerance goes to
+# its kinodynamic counterpart, which does.
+check yaw_picks_kino 0 "^planner: kino-cipher" -- "$cipher" plan "$open2" --local -q --yaw-tolerance 0.1 \
+    -o "$work/auto_yaw.yaml"
+check yaw_picks_kino_holds 0 "largest distance" -- within "$work/auto_yaw.yaml" "$open2" 0.1 0.1
 check goal_tolerance_negative 2 "field '--goal-tolerance'.*got -1 \(invalid_value\)" -- \
     "$cipher" plan "$open2" --local --goal-tolerance -1 -o "$work/x.yaml"
 check goal_tolerance_zero 2 "field '--goal-tolerance'.*got 0 " -- "$cipher" plan "$open2" --local \

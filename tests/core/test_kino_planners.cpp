@@ -100,6 +100,9 @@ TEST(KinoSelection, RequestsWithVelocityStateTypesGoToTheKinodynamicCounterpart)
   // First-order unicycles are planned geometrically unless a kinodynamic planner is asked for.
   EXPECT_EQ(plannerFor(first, "cipher", registry), "cipher");
   EXPECT_EQ(plannerFor(first, "kino-cipher", registry), "kino-cipher");
+  // ... or when the request has a yaw tolerance: geometric planners leave the heading free.
+  EXPECT_EQ(plannerFor(first, "cipher", registry, true), "kino-cipher");
+  EXPECT_EQ(plannerFor(first, "decoupled-rrt", registry, true), "kino-decoupled-rrt");
 }
 
 // Planners that stop near the goal (OMPL control planners) aim within the request's tolerance,

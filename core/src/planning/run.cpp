@@ -7,17 +7,22 @@
 #include <chrono>
 #include <cmath>
 
+#include "cipher/kinodynamic/steering.hpp"
 #include "cipher/planning/registry.hpp"
 #include "cipher/validate/validate.hpp"
 
 namespace cipher {
 
-std::string plannerFor(const Problem& problem, const std::string& requested,
-                       const PlannerRegistry& registry) {
+std::string plannerFor(const Problem& problem, const std::string& requested, const PlannerRegistry& registry,
+                       bool headingRequired) {
   const bool kinodynamicOnly = std::any_of(problem.robots.begin(), problem.robots.end(), [](const Robot& r) {
     return r.type != nullptr && r.type->kinodynamicOnly();
   });
-  if (!kinodynamicOnly || requested.rfind("kino-", 0) == 0) return requested;
+  const bool turnsToHeading =
+      headingRequired && std::any_of(problem.robots.begin(), problem.robots.end(), [](const Robot& r) {
+        return r.type != nullptr && r.type->yawIndex >= 0 && kino::hasPrimitives(*r.type);
+      });
+  if (!(kinodynamicOnly || turnsToHeading) || requested.rfind("kino-", 0) == 0) return requested;
   const std::string counterpart = "kino-" + requested;
   return registry.contains(counterpart) ? counterpart : requested;
 }
@@ -46,10 +51,12 @@ Plan runPlanner(const Problem& problem, const PlanRequest& request, const Planne
         InputErrorCode::InvalidValue, "time_limit", -1,
         fmt::format("time limit must be a positive number of seconds, got {}", request.timeLimitS));
   }
-  const std::string plannerName = plannerFor(problem, request.planner, registry);
+  const std::string plannerName = plannerFor(problem, request.planner, registry, request.yawTolerance >= 0.0);
   if (plannerName != request.planner) {
-    spdlog::info("kinodynamic request (robot types with dynamics only): planning with {} instead of {}",
-                 plannerName, request.planner);
+    spdlog::info(
+        "kinodynamic request (robot types with dynamics only, or a goal heading to reach): planning "
+        "with {} instead of {}",
+        plannerName, request.planner);
   }
   std::unique_ptr<Planner> planner = registry.create(plannerName);
   planner->params().setAll(request.options);

@@ -33,8 +33,11 @@ Plan runPlanner(const Problem& problem, const PlanRequest& request, ProgressObse
 class PlannerRegistry;
 /// The planner that runs a request for `requested`: its kinodynamic counterpart ("kino-" + name,
 /// if `registry` has it) when some robot's type can only be planned kinodynamically (it has
-/// velocity states), else `requested` itself. The plan's `planner` field names the one that ran.
-std::string plannerFor(const Problem& problem, const std::string& requested, const PlannerRegistry& registry);
+/// velocity states), or when `headingRequired` (the request has a yaw tolerance: geometric
+/// planners leave the final heading free) and some robot has a yaw and motion primitives; else
+/// `requested` itself. The plan's `planner` field names the one that ran.
+std::string plannerFor(const Problem& problem, const std::string& requested, const PlannerRegistry& registry,
+                       bool headingRequired = false);
 
 /// The same with planners looked up in `registry` instead of the built-in one.
 Plan runPlanner(const Problem& problem, const PlanRequest& request, const PlannerRegistry& registry,
