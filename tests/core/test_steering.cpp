@@ -146,6 +146,36 @@ TEST_P(PrimitivesPerType, RealizedScheduleWithWaitsKeepsTheDynamics) {
   EXPECT_EQ(backedUp, track.reversible);
 }
 
+// A repair continues a trajectory from any of its states: from every state of a primitive track
+// the robot brakes to rest on the segment it drives (or the spot it turns on), sooner than the
+// primitive would, then follows the new polyline, with exact dynamics throughout.
+TEST_P(PrimitivesPerType, ContinueFromAnyStateBrakesOnTheSegmentThenFollows) {
+  const RobotType& t = type(GetParam());
+  const std::vector<Eigen::Vector2d> polyline = {{1.0, 1.0}, {6.0, 3.0}};
+  const kino::PrimitiveTrack track = kino::followPolyline(t, restState(t, 1.0, 1.0, 0.0), polyline, {});
+  std::size_t moving = 0;
+  for (std::size_t i = 0; i < track.states.size(); ++i) {
+    const kino::PrimitiveTrack brake = kino::brakeToRest(t, track.states[i], 0.1);
+    expectExactMotion(t, brake.states, brake.actions, 0.1);
+    for (int c : t.velocityIndices) EXPECT_EQ(brake.states.back()[c], 0.0) << "state " << i;
+    EXPECT_EQ(brake.actions.empty(), track.restable[i] != 0) << "state " << i;
+    if (!brake.actions.empty()) ++moving;
+    // Stops on the segment, no farther than the primitive's own end.
+    const Eigen::Vector2d stop = brake.states.back().head<2>();
+    EXPECT_LT(distanceToPolyline(stop, polyline), 1e-9) << "state " << i;
+    const Eigen::Vector2d from = track.states[i].head<2>();
+    EXPECT_LE((stop - polyline.front()).norm(), (polyline.back() - polyline.front()).norm() + 1e-9);
+    EXPECT_GE((stop - polyline.front()).norm(), (from - polyline.front()).norm() - 1e-9);
+    const std::vector<Eigen::Vector2d> onward = {stop, {3.0, 5.0}};
+    const kino::PrimitiveTrack next = kino::continueAlong(t, track.states[i], onward, {});
+    expectExactMotion(t, next.states, next.actions, 0.1);
+    EXPECT_EQ(next.states.front(), track.states[i]);
+    EXPECT_LT((Eigen::Vector2d(next.states.back().head<2>()) - onward.back()).norm(), 1e-9);
+    EXPECT_EQ(next.restable.front(), track.restable[i]);
+  }
+  EXPECT_EQ(moving > 0, !t.velocityIndices.empty());
+}
+
 TEST(Primitives, UnicyclesTurnToTheGoalYawWhenAsked) {
   for (const char* name : {"unicycle_first_order_0_sphere", "unicycle_second_order_0"}) {
     const RobotType& t = type(name);
