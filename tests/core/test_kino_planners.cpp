@@ -3,7 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <thread>
+#include <utility>
+#include <variant>
 
 #include "cipher/planning/registry.hpp"
 #include "cipher/planning/run.hpp"
@@ -85,6 +90,89 @@ TEST_P(KinoPlanners, AYawToleranceMakesRobotsEndFacingTheirGoalHeading) {
   }
   request.yawTolerance = std::nan("");
   EXPECT_THROW(runPlanner(problem, request), InputError);
+}
+
+// Second-order unicycles (velocity states) in the sealed-goal workspace: robot 0's goal can never
+// be reached, so the planners run until the deadline or a cancel, through their fallbacks.
+Problem sealedSecondOrderProblem() {
+  Problem problem = test::sealedGoalWorkspace();
+  const RobotType* type = findRobotType("unicycle_second_order_0");
+  for (const auto& [start, goal] : {std::pair{Eigen::Vector2d(2.0, 2.0), Eigen::Vector2d(15.0, 10.0)},
+                                    std::pair{Eigen::Vector2d(5.0, 2.0), Eigen::Vector2d(2.0, 18.0)}}) {
+    Robot r;
+    r.type = type;
+    r.start = Eigen::VectorXd::Zero(type->stateDim);
+    r.start.head<2>() = start;
+    r.goal = Eigen::VectorXd::Zero(type->stateDim);
+    r.goal.head<2>() = goal;
+    problem.robots.push_back(r);
+  }
+  return problem;
+}
+
+double secondsSince(std::chrono::steady_clock::time_point started) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+}
+
+TEST_P(KinoPlanners, AnUnreachableGoalTimesOutWithinTheDeadline) {
+  const Problem problem = sealedSecondOrderProblem();
+  PlanRequest request;
+  request.planner = GetParam();
+  request.timeLimitS = 0.5;
+  const auto started = std::chrono::steady_clock::now();
+  const Plan plan = runPlanner(problem, request);
+  EXPECT_LT(secondsSince(started), 0.5 + 0.15);
+  EXPECT_EQ(plan.status, PlanStatus::Timeout) << plan.reason;
+  EXPECT_TRUE(plan.result.empty());
+}
+
+TEST_P(KinoPlanners, CancelStopsPlanningPromptly) {
+  const Problem problem = sealedSecondOrderProblem();
+  PlanRequest request;
+  request.planner = GetParam();
+  request.timeLimitS = 60.0;
+  CancelToken cancel;
+  std::thread canceller([cancel] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    cancel.cancel();
+  });
+  const auto started = std::chrono::steady_clock::now();
+  const Plan plan = runPlanner(problem, request, nullptr, cancel);
+  const double elapsed = secondsSince(started);
+  canceller.join();
+  EXPECT_EQ(plan.status, PlanStatus::Cancelled) << plan.reason;
+  EXPECT_LT(elapsed, 0.2 + 0.2);
+}
+
+struct EventLog : ProgressObserver {
+  std::vector<std::string> phases;
+  std::vector<int> planned;
+  int validated = 0;
+  void onEvent(const ProgressEvent& event) override {
+    if (const auto* p = std::get_if<events::PhaseStarted>(&event)) phases.push_back(p->phase);
+    if (const auto* r = std::get_if<events::RobotPlanned>(&event)) {
+      if (r->success) planned.push_back(r->robot);
+    }
+    if (const auto* v = std::get_if<events::PlanValidated>(&event)) validated += v->valid ? 1 : -1000;
+  }
+};
+
+TEST_P(KinoPlanners, ReportTheirPhasesEveryRobotAndTheValidation) {
+  const Problem problem = test::loadShared("rooms_70x70_second/seeds/8/1.yaml");
+  PlanRequest request;
+  request.planner = GetParam();
+  request.timeLimitS = 60.0;
+  EventLog log;
+  const Plan plan = runPlanner(problem, request, &log);
+  ASSERT_EQ(plan.status, PlanStatus::Solved) << plan.reason;
+  ASSERT_GE(log.phases.size(), 3u);
+  EXPECT_EQ(log.phases[0], "decomposition");
+  EXPECT_EQ(log.phases[1], "mapf");
+  std::vector<int> robots = log.planned;
+  std::sort(robots.begin(), robots.end());
+  robots.erase(std::unique(robots.begin(), robots.end()), robots.end());
+  EXPECT_EQ(robots.size(), problem.robots.size());
+  EXPECT_EQ(log.validated, 1);
 }
 
 INSTANTIATE_TEST_SUITE_P(Pipeline, KinoPlanners, ::testing::Values("kino-cipher", "kino-pp-rg-rrt"));
