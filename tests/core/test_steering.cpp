@@ -189,6 +189,25 @@ TEST(Primitives, UnicyclesTurnToTheGoalYawWhenAsked) {
   }
 }
 
+TEST(Primitives, NoFinalTurnWhenTheHeadingIsWithinTheGoalYawTolerance) {
+  for (const char* name : {"unicycle_first_order_0_sphere", "unicycle_second_order_0"}) {
+    SCOPED_TRACE(name);
+    const RobotType& t = type(name);
+    kino::SteeringOptions options;
+    options.goalYaw = 0.3 + 0.004;
+    options.goalYawTolerance = 0.005;
+    const kino::PrimitiveTrack within =
+        kino::followPolyline(t, restState(t, 1.0, 1.0, 0.3), {{1.0, 1.0}}, options);
+    EXPECT_TRUE(within.actions.empty());
+    options.goalYawTolerance = 0.003;
+    const kino::PrimitiveTrack beyond =
+        kino::followPolyline(t, restState(t, 1.0, 1.0, 0.3), {{1.0, 1.0}}, options);
+    ASSERT_FALSE(beyond.actions.empty());
+    expectExactMotion(t, beyond.states, beyond.actions, 0.1);
+    EXPECT_NEAR(beyond.states.back()[t.yawIndex], 0.304, 1e-9);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Types, PrimitivesPerType,
                          ::testing::Values("unicycle_first_order_0_sphere", "unicycle_second_order_0",
                                            "double_integrator_0"));

@@ -8,24 +8,15 @@
 #include <limits>
 #include <stdexcept>
 
+#include "kino_util.hpp"
+
 namespace cipher::kino {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
-double wrapAngle(double a) {
-  a = std::fmod(a + kPi, 2.0 * kPi);
-  if (a < 0.0) a += 2.0 * kPi;
-  return a - kPi;
-}
-
-// The smaller magnitude of a bound pair, i.e. what may be used both ways. Step counts round up
-// with a 1e-9 slack, so a speed may exceed its bound by rounding only (far below the
-// validator's epsilon).
-double symmetricBound(const std::vector<double>& lower, const std::vector<double>& upper, std::size_t i) {
-  return std::min(-lower.at(i), upper.at(i));
-}
+using detail::kPi;
+using detail::symmetricBound;
+using detail::wrapAngle;
 
 class Builder {
  public:
@@ -70,30 +61,23 @@ class Builder {
     for (int j = 0; j < p.accelSteps; ++j) step(-accelerate, j + 1 == p.accelSteps);
   }
 
-  void turn(double angle) {
-    if (std::abs(angle) < 1e-12) return;
+  // A rest-to-rest move by `amount` of the coordinate that action component `c` drives: for
+  // unicycles 0 drives along the heading (negative: backwards), 1 turns in place. Second-order
+  // types accelerate that coordinate's velocity, state component velocityIndices[c].
+  void move(std::size_t c, double amount) {
+    if (std::abs(amount) < 1e-12) return;
     Eigen::VectorXd unit = Eigen::VectorXd::Zero(track_.actionDim);
-    unit[1] = 1.0;
+    unit[static_cast<Eigen::Index>(c)] = 1.0;
     if (type_.dynamics == Dynamics::UnicycleFirstOrder) {
-      firstOrderMove(angle, symmetricBound(type_.actionLower, type_.actionUpper, 1), unit);
+      firstOrderMove(amount, symmetricBound(type_.actionLower, type_.actionUpper, c), unit);
     } else {
-      secondOrderMove(angle, symmetricBound(type_.stateLower, type_.stateUpper, 4),
-                      symmetricBound(type_.actionLower, type_.actionUpper, 1), unit);
+      const auto velocity = static_cast<std::size_t>(type_.velocityIndices.at(c));
+      secondOrderMove(amount, symmetricBound(type_.stateLower, type_.stateUpper, velocity),
+                      symmetricBound(type_.actionLower, type_.actionUpper, c), unit);
     }
   }
-
-  // Drive `distance` (negative: backwards) along the current heading.
-  void drive(double distance) {
-    if (std::abs(distance) < 1e-12) return;
-    Eigen::VectorXd unit = Eigen::VectorXd::Zero(track_.actionDim);
-    unit[0] = 1.0;
-    if (type_.dynamics == Dynamics::UnicycleFirstOrder) {
-      firstOrderMove(distance, symmetricBound(type_.actionLower, type_.actionUpper, 0), unit);
-    } else {
-      secondOrderMove(distance, symmetricBound(type_.stateLower, type_.stateUpper, 3),
-                      symmetricBound(type_.actionLower, type_.actionUpper, 0), unit);
-    }
-  }
+  void drive(double distance) { move(0, distance); }
+  void turn(double angle) { move(1, angle); }
 
   void unicycleSegment(const Eigen::Vector2d& to) {
     const Eigen::Vector2d d = to - Eigen::Vector2d(state().head<2>());
@@ -202,7 +186,10 @@ PrimitiveTrack followPolyline(const RobotType& type, const Eigen::VectorXd& star
       b.unicycleSegment(polyline[i]);
     }
   }
-  if (options.goalYaw && type.yawIndex >= 0) b.turn(wrapAngle(*options.goalYaw - b.state()[type.yawIndex]));
+  if (options.goalYaw && type.yawIndex >= 0) {
+    const double turn = wrapAngle(*options.goalYaw - b.state()[type.yawIndex]);
+    if (std::abs(turn) > options.goalYawTolerance) b.turn(turn);
+  }
   return b.take();
 }
 

@@ -34,6 +34,9 @@ struct SteeringOptions {
   double dt = 0.1;
   /// Final heading to turn to at the end of the polyline (unicycles), or none (yaw free).
   std::optional<double> goalYaw;
+  /// No final turn when the heading is already within this of goalYaw (rad); 0: always turn
+  /// exactly onto it.
+  double goalYawTolerance = 0.0;
 };
 
 /// Whether `type` has the primitives above (a propagator of a kind this module knows).
