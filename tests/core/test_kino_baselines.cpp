@@ -259,6 +259,71 @@ TEST(KinoControlPlanner, JointPlanningKeepsEveryPairApart) {
   expectValidKinoPlan(p, result.trajectories);
 }
 
+// A start within connect_radius of the goal, in the open: the plan is the closing manoeuvre alone
+// (brake, then the type's primitives to the goal), here from a moving start for the types with
+// velocity states, with and without a goal yaw.
+TEST(KinoControlPlanner, TheClosingManoeuvreEndsAtRestWithinTheTolerancesForEveryType) {
+  for (const std::string& type : kTypes) {
+    for (const bool withYaw : {false, true}) {
+      SCOPED_TRACE(type + (withYaw ? " with goal yaw" : ""));
+      Problem p = test::openProblem(12.0);
+      p.workspace.max = Eigen::Vector2d(12.0, 8.0);
+      p.robots = {makeRobot(type, {3.0, 4.0}, {6.0, 5.0})};
+      Robot& r = p.robots.front();
+      if (type == "unicycle_first_order_0_sphere") r.start[2] = 2.5;
+      if (type == "unicycle_second_order_0") r.start.tail<3>() = Eigen::Vector3d(0.5, 0.4, -0.3);
+      if (type == "double_integrator_0") r.start.tail<2>() = Eigen::Vector2d(0.8, -0.6);
+      if (r.type->yawIndex >= 0) r.goal[r.type->yawIndex] = -2.0;
+      kino::ControlPlanningOptions options;
+      if (withYaw) options.yawTolerance = 1e-6;
+      const auto result = planOne(p, {}, options);
+      ASSERT_TRUE(result.solved) << result.message;
+      EXPECT_EQ(result.propagations, 0u) << "no search: the manoeuvre from the start";
+      expectValidKinoPlan(p, result.trajectories);
+      const Trajectory& t = result.trajectories.front();
+      if (withYaw && r.type->yawIndex >= 0) {
+        EXPECT_LE(angleGap(t.states.back()[r.type->yawIndex], -2.0), 1e-6);
+      }
+      Plan plan;
+      plan.status = PlanStatus::Solved;
+      plan.dt = kDt;
+      plan.result = result.trajectories;
+      ValidationOptions validation;
+      if (withYaw) validation.yawTolerance = 1e-6;
+      const ValidationReport report = validatePlan(p, plan, validation);
+      EXPECT_TRUE(report.valid()) << (report.valid() ? "" : report.violations.front().message);
+    }
+  }
+}
+
+// What is already within the tolerances is not steered again: no drive when the rest position is
+// within the goal tolerance, no final turn when the heading is within the yaw tolerance.
+TEST(KinoControlPlanner, TheClosingManoeuvreSkipsWhatIsAlreadyWithinTheTolerance) {
+  for (const char* type : {"unicycle_first_order_0_sphere", "unicycle_second_order_0"}) {
+    SCOPED_TRACE(type);
+    Problem p = test::openProblem(12.0);
+    p.robots = {makeRobot(type, {3.0, 4.0}, {3.05, 4.0})};
+    p.robots.front().start[2] = 0.3;
+    p.robots.front().goal[2] = 0.305;
+    kino::ControlPlanningOptions options;
+    options.yawTolerance = 0.01;
+    const auto still = planOne(p, {}, options);
+    ASSERT_TRUE(still.solved) << still.message;
+    EXPECT_EQ(still.trajectories.front().states.size(), 1u) << "already there: nothing to do";
+
+    p.robots.front().goal[2] = 1.3;
+    const auto turned = planOne(p, {}, options);
+    ASSERT_TRUE(turned.solved) << turned.message;
+    expectValidKinoPlan(p, turned.trajectories);
+    const Trajectory& t = turned.trajectories.front();
+    EXPECT_GT(t.states.size(), 1u);
+    for (const Eigen::VectorXd& s : t.states) {
+      EXPECT_LT((s.head<2>() - p.robots.front().startPosition()).norm(), 1e-9) << "turns in place only";
+    }
+    EXPECT_LE(angleGap(t.states.back()[2], 1.3), 0.01);
+  }
+}
+
 TEST(KinoControlPlanner, OnlyTypesWithASteeringManoeuvre) {
   for (const std::string& type : kTypes) EXPECT_TRUE(kino::canPlan(*findRobotType(type))) << type;
   EXPECT_FALSE(kino::canPlan(*findRobotType("car_first_order_0")));

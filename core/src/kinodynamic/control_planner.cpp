@@ -22,13 +22,14 @@
 
 #include <algorithm>
 #include <chrono>
-#include <climits>
 #include <cmath>
 #include <limits>
 #include <memory>
 
 #include "cipher/geometry/geometry.hpp"
+#include "cipher/kinodynamic/steering.hpp"
 #include "cipher/ompl/ompl_support.hpp"
+#include "kino_util.hpp"
 
 namespace ob = ompl::base;
 namespace oc = ompl::control;
@@ -61,12 +62,9 @@ std::vector<std::string> controlPlannerNames() {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-double wrapAngle(double a) {
-  return std::remainder(a, 2.0 * kPi);
-}
+using detail::kPi;
+using detail::symmetricBound;
+using detail::wrapAngle;
 
 std::uint_fast32_t mix(std::uint64_t seed, std::uint64_t salt) {
   // splitmix64 step: decorrelates nearby seeds and the streams of one run.
@@ -76,65 +74,36 @@ std::uint_fast32_t mix(std::uint64_t seed, std::uint64_t salt) {
   return static_cast<std::uint_fast32_t>((z ^ (z >> 31)) & 0xFFFFFFFFULL);
 }
 
-// The dynamics whose steering manoeuvre (brake, turn, drive, stop) is known. The state and
-// action layouts are those of the robot-type table.
-enum class Dynamics { FirstOrderUnicycle, SecondOrderUnicycle, DoubleIntegrator, Unknown };
+using Actions = std::vector<Eigen::VectorXd>;
 
-Dynamics dynamicsOf(const RobotType& t) {
-  if (!t.hasDynamics()) return Dynamics::Unknown;
-  if (t.name == "unicycle_first_order_0_sphere") return Dynamics::FirstOrderUnicycle;
-  if (t.name == "unicycle_second_order_0") return Dynamics::SecondOrderUnicycle;
-  if (t.name == "double_integrator_0") return Dynamics::DoubleIntegrator;
-  return Dynamics::Unknown;
-}
-
-// The largest magnitude allowed in both directions.
-double symmetricBound(const std::vector<double>& lo, const std::vector<double>& hi, int i) {
-  const auto k = static_cast<std::size_t>(i);
-  return std::min(-lo[k], hi[k]);
-}
-
-/// Accelerations, one per step, that move a 1-D Euler double integrator (x += v dt, then
-/// v += a dt) from rest by `displacement` back to rest with |a| <= maxAcc and |v| <= maxVel:
-/// accelerate m steps, cruise c steps, decelerate m steps, with the fewest steps in all.
-/// The displacement is a dt^2 m (m + c), exact up to rounding.
-std::vector<double> restToRest(double displacement, double maxAcc, double maxVel, double dt) {
-  const double d = std::abs(displacement);
-  if (d < 1e-12) return {};
-  const int mMax = static_cast<int>(std::ceil(maxVel / (maxAcc * dt))) + 1;
-  int bestM = 1;
-  long long bestC = 0;
-  long long bestN = LLONG_MAX;
-  for (int m = 1; m <= mMax; ++m) {
-    const double aMax = std::min(maxAcc, maxVel / (m * dt));
-    const double need = d / (aMax * dt * dt * m) - m;
-    const long long c = need <= 0.0 ? 0 : static_cast<long long>(std::ceil(need));
-    const long long n = 2LL * m + c;
-    if (n < bestN) {
-      bestN = n;
-      bestM = m;
-      bestC = c;
+/// Actions that bring a robot of type `t` from `s` to rest as fast as the action bounds allow
+/// (none for first-order types); `s` ends at the rest state. For the types with velocity states
+/// (second-order unicycles, double integrators) action component j is the rate of velocity
+/// component t.velocityIndices[j].
+Actions brake(const RobotType& t, Eigen::VectorXd& s, double dt) {
+  Actions out;
+  const std::size_t n = t.velocityIndices.size();
+  const auto moving = [&] {
+    return std::any_of(t.velocityIndices.begin(), t.velocityIndices.end(),
+                       [&](int v) { return std::abs(s[v]) > 1e-12; });
+  };
+  for (int guard = 0; moving() && guard < 100000; ++guard) {
+    Eigen::VectorXd u = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(t.actionLower.size()));
+    for (std::size_t j = 0; j < n; ++j) {
+      const double bound = symmetricBound(t.actionLower, t.actionUpper, j);
+      u[static_cast<Eigen::Index>(j)] = std::clamp(-s[t.velocityIndices[j]] / dt, -bound, bound);
     }
+    s = t.propagate(s, u, dt);
+    out.push_back(std::move(u));
   }
-  const double aMax = std::min(maxAcc, maxVel / (bestM * dt));
-  const double a =
-      std::clamp(displacement / (dt * dt * bestM * (static_cast<double>(bestM) + bestC)), -aMax, aMax);
-  std::vector<double> out;
-  out.reserve(static_cast<std::size_t>(bestN));
-  out.insert(out.end(), static_cast<std::size_t>(bestM), a);
-  out.insert(out.end(), static_cast<std::size_t>(bestC), 0.0);
-  out.insert(out.end(), static_cast<std::size_t>(bestM), -a);
   return out;
 }
-
-using Actions = std::vector<Eigen::VectorXd>;
 
 // One robot in the compound state space: [position R^2][yaw SO2]?[other components R^k]? per
 // robot, then one time component shared by all.
 struct RobotModel {
   const Robot* robot = nullptr;
   const RobotType* type = nullptr;
-  Dynamics dynamics = Dynamics::Unknown;
   double radius = 0.0;
   unsigned posSub = 0;
   int yawSub = -1;
@@ -173,7 +142,6 @@ class Model {
       RobotModel m;
       m.robot = &r;
       m.type = r.type;
-      m.dynamics = dynamicsOf(*r.type);
       m.radius = r.radius();
       m.posSub = sub++;
       if (r.type->yawIndex >= 0) m.yawSub = static_cast<int>(sub++);
@@ -385,114 +353,39 @@ class Model {
   // --- steering ---------------------------------------------------------------------------
   Eigen::VectorXd holdAction(std::size_t i) const { return Eigen::VectorXd::Zero(robots_[i].actionDim); }
 
-  /// Actions that take robot i from `s` to rest at its goal: brake; if the rest position is not
-  /// already within the tolerance, turn towards the goal (in place), drive there and brake; turn
-  /// to the goal yaw if one is required. `brakeSteps` of them brake: after those the robot is at
-  /// rest and may wait. Nothing is checked for collisions here.
+  /// Actions that take robot i from `s` to rest at its goal: brake (types with velocity states),
+  /// then, at rest, the type's primitives (kino::followPolyline): if the rest position is not
+  /// already within the tolerance, turn towards the goal (in place), drive there and stop; turn
+  /// to the goal yaw if one is required and not already within the tolerance. `brakeSteps` of
+  /// them brake: after those the robot is at rest and may wait. Nothing is checked for
+  /// collisions here.
   std::optional<Actions> steer(std::size_t i, Eigen::VectorXd s, std::size_t& brakeSteps) const {
     const RobotModel& m = robots_[i];
     const RobotType& t = *m.type;
     const double dt = options_.dt;
-    const Eigen::Vector2d goal = m.robot->goalPosition();
-    const double near = 0.9 * options_.goalTolerance;
-    Actions out;
-    const auto apply = [&](const Eigen::VectorXd& u, long count) {
-      for (long c = 0; c < count; ++c) {
-        s = t.propagate(s, u, dt);
-        out.push_back(u);
-      }
-    };
-    const auto action = [](double a, double b) {
-      Eigen::VectorXd u(2);
-      u << a, b;
-      return u;
-    };
-    // Heading towards the goal, forwards or backwards, whichever turns less.
-    const auto heading = [&](double yaw, double& turn, double& sign) {
-      const Eigen::Vector2d d = goal - s.head<2>();
-      const double h = std::atan2(d.y(), d.x());
-      const double fwd = wrapAngle(h - yaw);
-      const double bwd = wrapAngle(h + kPi - yaw);
-      turn = std::abs(fwd) <= std::abs(bwd) ? fwd : bwd;
-      sign = std::abs(fwd) <= std::abs(bwd) ? 1.0 : -1.0;
-    };
-    const bool wantYaw = options_.yawTolerance.has_value() && t.yawIndex >= 0;
-    const double goalYaw = wantYaw ? m.robot->goal[t.yawIndex] : 0.0;
     brakeSteps = 0;
-
-    switch (m.dynamics) {
-      case Dynamics::FirstOrderUnicycle: {
-        const double vmax = symmetricBound(t.actionLower, t.actionUpper, 0);
-        const double wmax = symmetricBound(t.actionLower, t.actionUpper, 1);
-        const auto rotate = [&](double angle) {
-          if (std::abs(angle) < 1e-12) return;
-          const long n = std::max(1L, static_cast<long>(std::ceil(std::abs(angle) / (wmax * dt) - 1e-9)));
-          apply(action(0.0, angle / (static_cast<double>(n) * dt)), n);
-        };
-        const double dist = (goal - s.head<2>()).norm();
-        if (dist > near) {
-          double turn = 0.0;
-          double sign = 1.0;
-          heading(s[2], turn, sign);
-          rotate(turn);
-          const long n = std::max(1L, static_cast<long>(std::ceil(dist / (vmax * dt) - 1e-9)));
-          apply(action(sign * dist / (static_cast<double>(n) * dt), 0.0), n);
-        }
-        if (wantYaw && !yawOk(m, s, 0.9)) rotate(wrapAngle(goalYaw - s[2]));
-        return out;
-      }
-      case Dynamics::SecondOrderUnicycle: {
-        const double amax = symmetricBound(t.actionLower, t.actionUpper, 0);
-        const double wdmax = symmetricBound(t.actionLower, t.actionUpper, 1);
-        const double vmax = symmetricBound(t.stateLower, t.stateUpper, 3);
-        const double wmax = symmetricBound(t.stateLower, t.stateUpper, 4);
-        for (int guard = 0; (std::abs(s[3]) > 1e-12 || std::abs(s[4]) > 1e-12) && guard < 100000; ++guard) {
-          apply(action(std::clamp(-s[3] / dt, -amax, amax), std::clamp(-s[4] / dt, -wdmax, wdmax)), 1);
-        }
-        brakeSteps = out.size();
-        const auto rotate = [&](double angle) {
-          for (double a : restToRest(angle, wdmax, wmax, dt)) apply(action(0.0, a), 1);
-        };
-        const double dist = (goal - s.head<2>()).norm();
-        if (dist > near) {
-          double turn = 0.0;
-          double sign = 1.0;
-          heading(s[2], turn, sign);
-          rotate(turn);
-          for (double a : restToRest(sign * (goal - s.head<2>()).norm(), amax, vmax, dt))
-            apply(action(a, 0.0), 1);
-        }
-        if (wantYaw && !yawOk(m, s, 0.9)) rotate(wrapAngle(goalYaw - s[2]));
-        return out;
-      }
-      case Dynamics::DoubleIntegrator: {
-        const double ax = symmetricBound(t.actionLower, t.actionUpper, 0);
-        const double ay = symmetricBound(t.actionLower, t.actionUpper, 1);
-        const double vx = symmetricBound(t.stateLower, t.stateUpper, 2);
-        const double vy = symmetricBound(t.stateLower, t.stateUpper, 3);
-        for (int guard = 0; (std::abs(s[2]) > 1e-12 || std::abs(s[3]) > 1e-12) && guard < 100000; ++guard) {
-          apply(action(std::clamp(-s[2] / dt, -ax, ax), std::clamp(-s[3] / dt, -ay, ay)), 1);
-        }
-        brakeSteps = out.size();
-        const Eigen::Vector2d d = goal - s.head<2>();
-        const double dist = d.norm();
-        if (dist > near) {
-          // A straight line: the per-axis bounds scale to bounds along the line.
-          const Eigen::Vector2d u = d / dist;
-          const auto along = [&](double bx, double by) {
-            return std::min(std::abs(u.x()) > 1e-12 ? bx / std::abs(u.x()) : kInf,
-                            std::abs(u.y()) > 1e-12 ? by / std::abs(u.y()) : kInf);
-          };
-          for (double a : restToRest(dist, along(ax, ay), along(vx, vy), dt))
-            apply(action(a * u.x(), a * u.y()), 1);
-        }
-        return out;
-      }
-      case Dynamics::Unknown:
-        break;
+    if (!hasPrimitives(t)) {
+      if (t.velocityIndices.empty() && atGoal(i, s)) return Actions{};
+      return std::nullopt;
     }
-    if (t.velocityIndices.empty() && atGoal(i, s)) return out;
-    return std::nullopt;
+    Actions out = brake(t, s, dt);
+    brakeSteps = out.size();
+    for (int v : t.velocityIndices) {
+      if (std::abs(s[v]) > 1e-12) return std::nullopt;
+    }
+    const Eigen::Vector2d goal = m.robot->goalPosition();
+    std::vector<Eigen::Vector2d> polyline{s.head<2>()};
+    if ((goal - s.head<2>()).norm() > 0.9 * options_.goalTolerance) polyline.push_back(goal);
+    SteeringOptions steering;
+    steering.dt = dt;
+    if (options_.yawTolerance && t.yawIndex >= 0) {
+      steering.goalYaw = m.robot->goal[t.yawIndex];
+      steering.goalYawTolerance = 0.9 * *options_.yawTolerance;
+    }
+    PrimitiveTrack track = followPolyline(t, s, polyline, steering);
+    out.insert(out.end(), std::make_move_iterator(track.actions.begin()),
+               std::make_move_iterator(track.actions.end()));
+    return out;
   }
 
   /// The joint manoeuvre that brings every robot from `q` (at step k) to rest at its goal, if it
@@ -925,7 +818,7 @@ bool recheck(const Model& model, const std::vector<Trajectory>& trajectories) {
 }  // namespace
 
 bool canPlan(const RobotType& type) {
-  return dynamicsOf(type) != Dynamics::Unknown;
+  return hasPrimitives(type);
 }
 
 ControlPlanningResult planControl(const Workspace& workspace, const Robot& robot,
