@@ -6,6 +6,8 @@
 #include <chrono>
 #include <numeric>
 
+#include "cipher/baselines/prioritized.hpp"
+
 namespace cipher {
 
 void KinoBaselineSettings::declare(ParameterSet& params) {
@@ -71,95 +73,61 @@ KinoDecoupledRrtPlanner::KinoDecoupledRrtPlanner() {
 
 PlannerOutput KinoDecoupledRrtPlanner::solve(const Problem& problem, const PlanningContext& context) {
   const std::size_t n = problem.robots.size();
-  PlannerOutput out;
-  out.dt = settings_.dt;
   const StopCondition& stop = context.stop;
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
   double propagations = 0.0;
 
-  std::string lastFailure = "no attempt finished";
-  for (int attempt = 0; attempt <= maxRestarts_; ++attempt) {
-    std::vector<Trajectory> trajectories(n);
-    std::vector<MovingDisk> placed;
-    placed.reserve(n);
-    int failedAt = -1;
-    for (std::size_t pos = 0; pos < n && failedAt < 0; ++pos) {
-      if (stop.shouldStop()) break;
-      const int robot = order[pos];
-      const Robot& r = problem.robots[static_cast<std::size_t>(robot)];
-      const auto robotStarted = std::chrono::steady_clock::now();
-      const kino::ControlPlanningOptions options = settings_.options(robotSeed(context.seed, attempt, robot));
+  const auto place = [&](int attempt, const std::vector<int>& priority, std::size_t pos,
+                         const std::vector<MovingDisk>& placed) -> RobotPlacement {
+    const int robot = priority[pos];
+    const Robot& r = problem.robots[static_cast<std::size_t>(robot)];
+    const auto robotStarted = std::chrono::steady_clock::now();
+    const kino::ControlPlanningOptions options = settings_.options(robotSeed(context.seed, attempt, robot));
 
-      kino::ControlPlanningResult result;
-      // The robots after this one wait at their starts until they are planned; keeping clear of
-      // them is a heuristic (it may block a passage), so it gets half the budget and a retry.
-      // Starts that would block this robot's own start or goal are left out (as the geometric
-      // baseline's path constraints do): with them the first try could never succeed.
-      std::vector<Trajectory> waiting;
-      waiting.reserve(n);
-      std::vector<MovingDisk> obstacles = placed;
-      if (avoidLaterStarts_) {
-        for (std::size_t later = pos + 1; later < n; ++later) {
-          const Robot& w = problem.robots[static_cast<std::size_t>(order[later])];
-          const double keep = r.radius() + w.radius() + settings_.clearance;
-          if ((w.startPosition() - r.startPosition()).norm() < keep ||
-              (w.startPosition() - r.goalPosition()).norm() < keep)
-            continue;
-          waiting.push_back(Trajectory{{w.start}, {}});
-          obstacles.push_back({&waiting.back(), w.radius()});
-        }
+    kino::ControlPlanningResult result;
+    // The robots after this one wait at their starts until they are planned; keeping clear of
+    // them is a heuristic (it may block a passage), so it gets half the budget and a retry.
+    // Starts that would block this robot's own start or goal are left out (as the geometric
+    // baseline's path constraints do): with them the first try could never succeed.
+    std::vector<Trajectory> waiting;
+    waiting.reserve(n);
+    std::vector<MovingDisk> obstacles = placed;
+    if (avoidLaterStarts_) {
+      for (std::size_t later = pos + 1; later < n; ++later) {
+        const Robot& w = problem.robots[static_cast<std::size_t>(priority[later])];
+        const double keep = r.radius() + w.radius() + settings_.clearance;
+        if ((w.startPosition() - r.startPosition()).norm() < keep ||
+            (w.startPosition() - r.goalPosition()).norm() < keep)
+          continue;
+        waiting.push_back(Trajectory{{w.start}, {}});
+        obstacles.push_back({&waiting.back(), w.radius()});
       }
-      if (!waiting.empty()) {
-        result = kino::planControl(problem.workspace, r, obstacles, options,
-                                   stop.withBudget(0.5 * robotTimeLimit_));
-        propagations += static_cast<double>(result.propagations);
-        if (!result.solved && !stop.shouldStop()) {
-          spdlog::debug("kino-decoupled-rrt: robot {} not placed clear of later starts ({}); trying without",
-                        robot, result.message);
-        }
-      }
+    }
+    if (!waiting.empty()) {
+      result =
+          kino::planControl(problem.workspace, r, obstacles, options, stop.withBudget(0.5 * robotTimeLimit_));
+      propagations += static_cast<double>(result.propagations);
       if (!result.solved && !stop.shouldStop()) {
-        const double budget = waiting.empty() ? robotTimeLimit_ : 0.5 * robotTimeLimit_;
-        result = kino::planControl(problem.workspace, r, placed, options, stop.withBudget(budget));
-        propagations += static_cast<double>(result.propagations);
+        spdlog::debug("kino-decoupled-rrt: robot {} not placed clear of later starts ({}); trying without",
+                      robot, result.message);
       }
-      const double seconds = secondsSince(robotStarted);
-      if (!result.solved) {
-        if (stop.shouldStop()) break;
-        failedAt = static_cast<int>(pos);
-        lastFailure = fmt::format("robot {}: {}", robot, result.message);
-        context.emit(events::RobotPlanned{robot, seconds, 0.0, false});
-        break;
-      }
-      spdlog::debug("kino-decoupled-rrt: robot {} placed {} in {:.3f} s ({} states, {} propagation steps)",
-                    robot, pos, seconds, result.trajectories.front().states.size(), result.propagations);
-      trajectories[static_cast<std::size_t>(robot)] = std::move(result.trajectories.front());
-      placed.push_back({&trajectories[static_cast<std::size_t>(robot)], r.radius()});
-      context.emit(events::RobotPlanned{robot, seconds,
-                                        trajectories[static_cast<std::size_t>(robot)].pathLength(), true});
     }
-    out.stats["restarts"] = attempt;
-    out.stats["propagations"] = propagations;
-    if (stop.shouldStop()) {
-      out.status = statusFor(stop.reason());
-      out.reason = fmt::format("stopped after {} priority restarts; last failure: {}", attempt, lastFailure);
-      return out;
+    if (!result.solved && !stop.shouldStop()) {
+      const double budget = waiting.empty() ? robotTimeLimit_ : 0.5 * robotTimeLimit_;
+      result = kino::planControl(problem.workspace, r, placed, options, stop.withBudget(budget));
+      propagations += static_cast<double>(result.propagations);
     }
-    if (failedAt < 0) {
-      out.status = PlanStatus::Solved;
-      out.trajectories = std::move(trajectories);
-      return out;
-    }
-    const int failedRobot = order[static_cast<std::size_t>(failedAt)];
-    order.erase(order.begin() + failedAt);
-    order.insert(order.begin(), failedRobot);
-    context.emit(
-        events::Message{fmt::format("{}; restarting with robot {} first", lastFailure, failedRobot)});
-    spdlog::debug("kino-decoupled-rrt: {}; restart {}", lastFailure, attempt + 1);
-  }
-  out.status = PlanStatus::Failed;
-  out.reason = fmt::format("gave up after {} priority restarts; last failure: {}", maxRestarts_, lastFailure);
+    if (!result.solved) return {std::nullopt, fmt::format("robot {}: {}", robot, result.message)};
+    spdlog::debug("kino-decoupled-rrt: robot {} placed {} in {:.3f} s ({} states, {} propagation steps)",
+                  robot, pos, secondsSince(robotStarted), result.trajectories.front().states.size(),
+                  result.propagations);
+    return {std::move(result.trajectories.front()), {}};
+  };
+  PlannerOutput out =
+      runPriorityRestarts(problem, context, std::move(order), maxRestarts_, "kino-decoupled-rrt", place);
+  out.dt = settings_.dt;
+  out.stats["propagations"] = propagations;
   return out;
 }
 

@@ -157,53 +157,70 @@ PlannerOutput planPrioritized(const Problem& problem, const PlanningContext& con
   tuning.clearance = settings.clearance;
   tuning.horizonFactor = settings.horizonFactor;
 
+  const auto place = [&](int attempt, const std::vector<int>& priority, std::size_t pos,
+                         const std::vector<MovingDisk>& placed) -> RobotPlacement {
+    const int robot = priority[pos];
+    const Robot& r = problem.robots[static_cast<std::size_t>(robot)];
+    if (attempt == 0 && pos < keptCount) return {*kept(robot), {}, false};
+    const std::uint64_t seed = robotSeed(context.seed, attempt, robot);
+    const StopCondition robotStop = stop.withBudget(settings.robotTimeLimit);
+
+    const PathPlanningOptions robotPathOptions = settings.pathOptions(guides ? guides(robot) : nullptr);
+    auto path = planDiskPath(problem.workspace, r.radius(), r.startPosition(), r.goalPosition(),
+                             pathConstraints(problem, priority, pos, settings.clearance), robotPathOptions,
+                             seed, robotStop);
+    if (!path) {
+      // The constraints are a heuristic; the space-time search enforces the real ones.
+      path = planDiskPath(problem.workspace, r.radius(), r.startPosition(), r.goalPosition(), {},
+                          robotPathOptions, seed, robotStop);
+    }
+    if (!path) return {std::nullopt, fmt::format("robot {}: RRT-Connect found no path", robot)};
+    VelocityTuningOptions robotTuning = tuning;
+    if (attempt == 0 && keptCount > 0) robotTuning.maxExpansions = keptAttemptExpansions;
+    std::optional<Trajectory> trajectory =
+        settings.timeAlong(settings.follow(r, *path), r, placed, robotTuning, stop);
+    if (!trajectory)
+      return {std::nullopt, fmt::format("robot {}: no collision-free schedule along its path", robot)};
+    return {std::move(trajectory), {}};
+  };
+  out = runPriorityRestarts(problem, context, std::move(order), settings.maxRestarts, "decoupled-rrt", place);
+  out.dt = settings.dt;
+  return out;
+}
+
+PlannerOutput runPriorityRestarts(const Problem& problem, const PlanningContext& context,
+                                  std::vector<int> order, int maxRestarts, const std::string& name,
+                                  const PlaceRobot& place) {
+  const std::size_t n = problem.robots.size();
+  if (order.size() != n) {
+    throw std::invalid_argument(
+        fmt::format("runPriorityRestarts: the order has {} robots, the problem {}", order.size(), n));
+  }
+  PlannerOutput out;
+  const StopCondition& stop = context.stop;
   std::string lastFailure = "no attempt finished";
-  for (int attempt = 0; attempt <= settings.maxRestarts; ++attempt) {
+  for (int attempt = 0; attempt <= maxRestarts; ++attempt) {
     std::vector<Trajectory> trajectories(n);
     std::vector<MovingDisk> placed;
-    placed.reserve(n);
+    placed.reserve(n);  // the disks point into `trajectories`, which never reallocates
     int failedAt = -1;
-    for (std::size_t pos = 0; pos < n && failedAt < 0; ++pos) {
+    for (std::size_t pos = 0; pos < n; ++pos) {
       if (stop.shouldStop()) break;
       const int robot = order[pos];
-      const Robot& r = problem.robots[static_cast<std::size_t>(robot)];
-      if (attempt == 0 && pos < keptCount) {
-        trajectories[static_cast<std::size_t>(robot)] = *kept(robot);
-        placed.push_back({&trajectories[static_cast<std::size_t>(robot)], r.radius()});
-        continue;
-      }
       const auto robotStarted = std::chrono::steady_clock::now();
-      const std::uint64_t seed = robotSeed(context.seed, attempt, robot);
-      const StopCondition robotStop = stop.withBudget(settings.robotTimeLimit);
-
-      const PathPlanningOptions robotPathOptions = settings.pathOptions(guides ? guides(robot) : nullptr);
-      auto path = planDiskPath(problem.workspace, r.radius(), r.startPosition(), r.goalPosition(),
-                               pathConstraints(problem, order, pos, settings.clearance), robotPathOptions,
-                               seed, robotStop);
-      if (!path) {
-        // The constraints are a heuristic; the space-time search enforces the real ones.
-        path = planDiskPath(problem.workspace, r.radius(), r.startPosition(), r.goalPosition(), {},
-                            robotPathOptions, seed, robotStop);
-      }
-      std::optional<Trajectory> trajectory;
-      if (path) {
-        VelocityTuningOptions robotTuning = tuning;
-        if (attempt == 0 && keptCount > 0) robotTuning.maxExpansions = keptAttemptExpansions;
-        trajectory = settings.timeAlong(settings.follow(r, *path), r, placed, robotTuning, stop);
-      }
+      RobotPlacement placement = place(attempt, order, pos, placed);
       const double seconds = secondsSince(robotStarted);
-      if (!trajectory) {
+      if (!placement.trajectory) {
         if (stop.shouldStop()) break;
         failedAt = static_cast<int>(pos);
-        lastFailure = path ? fmt::format("robot {}: no collision-free schedule along its path", robot)
-                           : fmt::format("robot {}: RRT-Connect found no path", robot);
-        context.emit(events::RobotPlanned{robot, seconds, 0.0, false});
+        lastFailure = std::move(placement.failure);
+        if (placement.report) context.emit(events::RobotPlanned{robot, seconds, 0.0, false});
         break;
       }
-      trajectories[static_cast<std::size_t>(robot)] = std::move(*trajectory);
-      placed.push_back({&trajectories[static_cast<std::size_t>(robot)], r.radius()});
-      context.emit(events::RobotPlanned{robot, seconds,
-                                        trajectories[static_cast<std::size_t>(robot)].pathLength(), true});
+      Trajectory& trajectory = trajectories[static_cast<std::size_t>(robot)];
+      trajectory = std::move(*placement.trajectory);
+      placed.push_back({&trajectory, problem.robots[static_cast<std::size_t>(robot)].radius()});
+      if (placement.report) context.emit(events::RobotPlanned{robot, seconds, trajectory.pathLength(), true});
     }
     out.stats["restarts"] = attempt;
     if (stop.shouldStop()) {
@@ -222,11 +239,10 @@ PlannerOutput planPrioritized(const Problem& problem, const PlanningContext& con
     order.insert(order.begin(), failedRobot);
     context.emit(
         events::Message{fmt::format("{}; restarting with robot {} first", lastFailure, failedRobot)});
-    spdlog::debug("decoupled-rrt: {}; restart {}", lastFailure, attempt + 1);
+    spdlog::debug("{}: {}; restart {}", name, lastFailure, attempt + 1);
   }
   out.status = PlanStatus::Failed;
-  out.reason =
-      fmt::format("gave up after {} priority restarts; last failure: {}", settings.maxRestarts, lastFailure);
+  out.reason = fmt::format("gave up after {} priority restarts; last failure: {}", maxRestarts, lastFailure);
   return out;
 }
 

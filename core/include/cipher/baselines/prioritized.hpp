@@ -3,6 +3,8 @@
 #include <functional>
 
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "cipher/baselines/time_parameterization.hpp"
 #include "cipher/guided/guided_path.hpp"
@@ -85,5 +87,31 @@ PlannerOutput planPrioritized(const Problem& problem, const PlanningContext& con
                               const PrioritizedSettings& settings, const GuideProvider& guides = {},
                               std::vector<int> order = {}, const std::vector<const Trajectory*>& keep = {},
                               std::size_t keptAttemptExpansions = 300000);
+
+/// What placing one robot gave: its trajectory, or why it could not be placed.
+struct RobotPlacement {
+  std::optional<Trajectory> trajectory;  ///< nothing: the robot could not be placed
+  std::string failure;                   ///< why not, e.g. "robot 3: ..." (the restart messages quote it)
+  bool report = true;                    ///< emit a RobotPlanned event (false: e.g. a kept trajectory)
+};
+
+/// Places the robot at `position` of the priority order `order` in attempt `attempt` (0: the
+/// first) around `placed`, the trajectories of the robots before it in the order.
+using PlaceRobot = std::function<RobotPlacement(int attempt, const std::vector<int>& order,
+                                                std::size_t position, const std::vector<MovingDisk>& placed)>;
+
+/// The priority-restart loop of prioritized planning (planPrioritized, kino-decoupled-rrt). Each
+/// attempt places the robots one by one in `order` with `place`, emitting a RobotPlanned event for
+/// each (timed around `place`). When a robot cannot be placed it moves to the front of the order,
+/// the others keep their sequence, a Message "<failure>; restarting with robot <r> first" is
+/// emitted and the next attempt starts afresh, up to `maxRestarts` restarts. Returns Solved with
+/// one trajectory per robot; Timeout or Cancelled ("stopped after N priority restarts; last
+/// failure: ...") once the context's stop condition fires (a placement that fails after it fired
+/// is no failure); otherwise Failed ("gave up after N priority restarts; last failure: ...").
+/// stats["restarts"] is the number of restarts made; `name` prefixes the debug log. `order`
+/// must list every robot (std::invalid_argument otherwise). The output's dt is left as it is.
+PlannerOutput runPriorityRestarts(const Problem& problem, const PlanningContext& context,
+                                  std::vector<int> order, int maxRestarts, const std::string& name,
+                                  const PlaceRobot& place);
 
 }  // namespace cipher
