@@ -324,6 +324,24 @@ TEST(KinoControlPlanner, TheClosingManoeuvreSkipsWhatIsAlreadyWithinTheTolerance
   }
 }
 
+// The planner goes by the row's dynamics family and bounds, never by the type's name: a new row
+// of a known family (here a slower, renamed second-order unicycle and double integrator) plans.
+TEST(KinoControlPlanner, ANewTableRowOfAKnownFamilyNeedsNoPlannerChange) {
+  for (const char* base : {"unicycle_second_order_0", "double_integrator_0"}) {
+    SCOPED_TRACE(base);
+    RobotType row = *findRobotType(base);
+    row.name = std::string("slow_") + base;
+    for (double& b : row.actionLower) b *= 0.5;
+    for (double& b : row.actionUpper) b *= 0.5;
+    EXPECT_TRUE(kino::canPlan(row));
+    Problem p = oneBoxProblem(base);
+    p.robots.front().type = &row;
+    const auto result = planOne(p);
+    ASSERT_TRUE(result.solved) << result.message;
+    expectValidKinoPlan(p, result.trajectories);
+  }
+}
+
 TEST(KinoControlPlanner, OnlyTypesWithASteeringManoeuvre) {
   for (const std::string& type : kTypes) EXPECT_TRUE(kino::canPlan(*findRobotType(type))) << type;
   EXPECT_FALSE(kino::canPlan(*findRobotType("car_first_order_0")));

@@ -89,8 +89,8 @@ ControlPlanningResult planControlJoint(const Workspace& workspace, const std::ve
                                        const std::vector<MovingDisk>& others,
                                        const ControlPlanningOptions& options, const StopCondition& stop);
 
-/// Whether planControl can bring robots of this type to rest at a goal (a propagator and a known
-/// steering manoeuvre).
+/// Whether planControl can bring robots of this type to rest at a goal: its dynamics family
+/// (RobotType::dynamics) has the steering primitives of kino::followPolyline (kino::hasPrimitives).
 bool canPlan(const RobotType& type);
 
 }  // namespace cipher::kino
