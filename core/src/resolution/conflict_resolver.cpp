@@ -9,7 +9,9 @@
 #include <utility>
 
 #include "cipher/baselines/time_parameterization.hpp"
+#include "cipher/geometry/geometry.hpp"
 #include "cipher/guided/guided_path.hpp"
+#include "cipher/kinodynamic/steering.hpp"
 
 namespace cipher {
 
@@ -254,6 +256,28 @@ struct ConflictResolver::State {
     polyline.push_back(p);
   }
 
+  static bool atRest(const RobotType& type, const Eigen::VectorXd& state) {
+    return std::all_of(type.velocityIndices.begin(), type.velocityIndices.end(),
+                       [&state](int c) { return std::abs(state[c]) <= 1e-9; });
+  }
+
+  // Whether robot r's braking from `state` keeps its bounding disk clear of the boxes and inside
+  // the workspace (checked along the chords between steps, with 1 mm for the arcs they cut).
+  bool brakingClear(const Robot& r, const Eigen::VectorXd& state) const {
+    if (!settings.kinodynamic || atRest(*r.type, state)) return true;
+    const kino::PrimitiveTrack brake = kino::brakeToRest(*r.type, state, settings.dt);
+    const double reach = r.radius() + 1e-3;
+    const Workspace& ws = problem.workspace;
+    for (std::size_t k = 0; k < brake.states.size(); ++k) {
+      const Eigen::Vector2d p = brake.states[k].head<2>();
+      if ((p.array() - reach < ws.min.array()).any() || (p.array() + reach > ws.max.array()).any())
+        return false;
+      if (k > 0 && !geometry::sweptDiskClearOfObstacles(brake.states[k - 1].head<2>(), p, reach, ws))
+        return false;
+    }
+    return true;
+  }
+
   // The agent's path through its local MAPF cells (`cells`, entry to exit), continuing from its
   // state at the area entry (a moving robot with velocity states first brakes to rest, on the
   // segment it drives) and joining its old trajectory after the exit.
@@ -265,6 +289,12 @@ struct ConflictResolver::State {
     Continuation c;
     c.fromStep =
         std::min(static_cast<std::size_t>(std::floor(w.entry * tau / settings.dt + 1e-9)), states.size() - 1);
+    // A robot on a primitive brakes along the segment it drives (clear: the old trajectory drove
+    // it); one on a curved trajectory (guided_planner=control) may brake off it, so its braking
+    // is checked, and if it is not clear the robot continues from its last rest before instead.
+    if (!brakingClear(r, states[c.fromStep])) {
+      while (c.fromStep > 0 && !atRest(*r.type, states[c.fromStep])) --c.fromStep;
+    }
     for (std::size_t k = 0; k <= c.fromStep; ++k) appendVertex(c.fullPath, states[k].head<2>());
     const Eigen::Vector2d exitPoint = w.rests ? r.goalPosition() : positionAt(w.robot, exitTime);
     auto middle = pathThrough(w.robot, settings.restPosition(r, states[c.fromStep]), exitPoint, cells, round);
