@@ -296,6 +296,11 @@ struct ConflictResolver::State {
       while (c.fromStep > 0 && !atRest(*r.type, states[c.fromStep])) --c.fromStep;
     }
     for (std::size_t k = 0; k <= c.fromStep; ++k) appendVertex(c.fullPath, states[k].head<2>());
+    if (settings.kinodynamic) {  // the braking, step by step (on a primitive: along its segment)
+      for (const Eigen::VectorXd& s : kino::brakeToRest(*r.type, states[c.fromStep], settings.dt).states) {
+        appendVertex(c.fullPath, s.head<2>());
+      }
+    }
     const Eigen::Vector2d exitPoint = w.rests ? r.goalPosition() : positionAt(w.robot, exitTime);
     auto middle = pathThrough(w.robot, settings.restPosition(r, states[c.fromStep]), exitPoint, cells, round);
     if (!middle) return std::nullopt;
