@@ -218,15 +218,7 @@ TEST(GuidedControl, SameSeedGivesTheSamePlan) {
   const Problem problem = test::loadShared("low_clutter_70x70/seeds/4/2.yaml");
   PlanRequest request = controlRequest();
   request.options["control_planner"] = "sst";
-  const Plan a = runPlanner(problem, request);
-  const Plan b = runPlanner(problem, request);
-  ASSERT_EQ(a.status, PlanStatus::Solved) << a.reason;
-  ASSERT_EQ(b.status, PlanStatus::Solved) << b.reason;
-  ASSERT_EQ(a.result.size(), b.result.size());
-  for (std::size_t i = 0; i < a.result.size(); ++i) {
-    EXPECT_EQ(a.result[i].states, b.result[i].states) << "robot " << i;
-    EXPECT_EQ(a.result[i].actions, b.result[i].actions) << "robot " << i;
-  }
+  test::expectSamePlans(runPlanner(problem, request), runPlanner(problem, request));
 }
 
 TEST(GuidedControl, PrimitivesStayTheDefault) {

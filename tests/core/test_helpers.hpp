@@ -9,7 +9,9 @@
 #include <string>
 
 #include "cipher/io/instance_io.hpp"
+#include "cipher/model/plan.hpp"
 #include "cipher/model/problem.hpp"
+#include "cipher/model/robot_types.hpp"
 
 namespace cipher::test {
 
@@ -27,6 +29,31 @@ inline Robot diskRobot(double sx, double sy, double gx, double gy) {
   r.start = Eigen::Vector3d(sx, sy, 0.0);
   r.goal = Eigen::Vector3d(gx, gy, 0.0);
   return r;
+}
+
+/// A robot of type `typeName` at rest (every other state component zero, yaw 0) going from
+/// (sx, sy) to (gx, gy).
+inline Robot restingRobot(const char* typeName, double sx, double sy, double gx, double gy) {
+  Robot r;
+  r.type = findRobotType(typeName);
+  r.start = Eigen::VectorXd::Zero(r.type->stateDim);
+  r.start[0] = sx;
+  r.start[1] = sy;
+  r.goal = r.start;
+  r.goal[0] = gx;
+  r.goal[1] = gy;
+  return r;
+}
+
+/// Both plans solved, with the same states and actions for every robot.
+inline void expectSamePlans(const Plan& a, const Plan& b) {
+  ASSERT_EQ(a.status, PlanStatus::Solved) << a.reason;
+  ASSERT_EQ(b.status, PlanStatus::Solved) << b.reason;
+  ASSERT_EQ(a.result.size(), b.result.size());
+  for (std::size_t i = 0; i < a.result.size(); ++i) {
+    EXPECT_EQ(a.result[i].states, b.result[i].states) << "robot " << i;
+    EXPECT_EQ(a.result[i].actions, b.result[i].actions) << "robot " << i;
+  }
 }
 
 inline Problem openProblem(double size) {

@@ -48,15 +48,7 @@ TEST_P(KinoPlanners, SameSeedGivesTheSamePlan) {
   PlanRequest request;
   request.planner = GetParam();
   request.timeLimitS = 60.0;
-  const Plan a = runPlanner(problem, request);
-  const Plan b = runPlanner(problem, request);
-  ASSERT_EQ(a.status, PlanStatus::Solved) << a.reason;
-  ASSERT_EQ(b.status, PlanStatus::Solved) << b.reason;
-  ASSERT_EQ(a.result.size(), b.result.size());
-  for (std::size_t i = 0; i < a.result.size(); ++i) {
-    EXPECT_EQ(a.result[i].states, b.result[i].states) << "robot " << i;
-    EXPECT_EQ(a.result[i].actions, b.result[i].actions) << "robot " << i;
-  }
+  test::expectSamePlans(runPlanner(problem, request), runPlanner(problem, request));
 }
 
 TEST_P(KinoPlanners, SecondOrderUnicyclesAndDoubleIntegratorsGetValidatedPlans) {
@@ -96,17 +88,8 @@ TEST_P(KinoPlanners, AYawToleranceMakesRobotsEndFacingTheirGoalHeading) {
 // be reached, so the planners run until the deadline or a cancel, through their fallbacks.
 Problem sealedSecondOrderProblem() {
   Problem problem = test::sealedGoalWorkspace();
-  const RobotType* type = findRobotType("unicycle_second_order_0");
-  for (const auto& [start, goal] : {std::pair{Eigen::Vector2d(2.0, 2.0), Eigen::Vector2d(15.0, 10.0)},
-                                    std::pair{Eigen::Vector2d(5.0, 2.0), Eigen::Vector2d(2.0, 18.0)}}) {
-    Robot r;
-    r.type = type;
-    r.start = Eigen::VectorXd::Zero(type->stateDim);
-    r.start.head<2>() = start;
-    r.goal = Eigen::VectorXd::Zero(type->stateDim);
-    r.goal.head<2>() = goal;
-    problem.robots.push_back(r);
-  }
+  problem.robots = {test::restingRobot("unicycle_second_order_0", 2.0, 2.0, 15.0, 10.0),
+                    test::restingRobot("unicycle_second_order_0", 5.0, 2.0, 2.0, 18.0)};
   return problem;
 }
 

@@ -46,21 +46,10 @@ Problem corridorProblem() {
 }
 
 // The swap with robots of a kinodynamic type, at rest, heading along x.
-Robot kinoRobot(const char* typeName, double sx, double sy, double gx, double gy) {
-  Robot r;
-  r.type = findRobotType(typeName);
-  r.start = Eigen::VectorXd::Zero(r.type->stateDim);
-  r.start[0] = sx;
-  r.start[1] = sy;
-  r.goal = r.start;
-  r.goal[0] = gx;
-  r.goal[1] = gy;
-  return r;
-}
-
 Problem kinoSwapProblem(const char* typeName) {
   Problem problem = test::openProblem(24.0);
-  problem.robots = {kinoRobot(typeName, 2.0, 10.0, 21.0, 10.0), kinoRobot(typeName, 21.0, 10.0, 2.0, 10.0)};
+  problem.robots = {test::restingRobot(typeName, 2.0, 10.0, 21.0, 10.0),
+                    test::restingRobot(typeName, 21.0, 10.0, 2.0, 10.0)};
   return problem;
 }
 
