@@ -175,19 +175,6 @@ TEST(ReducePolyline, PullsATrajectoryTautAroundTheBoxesAndKeepsItsEnds) {
   EXPECT_FALSE(reducePolyline(problem.workspace, radius, clearance, {{2, 10}}).has_value());
 }
 
-void expectActionsReproduceStates(const Problem& problem, const Plan& plan) {
-  ASSERT_EQ(plan.result.size(), problem.robots.size());
-  for (std::size_t i = 0; i < plan.result.size(); ++i) {
-    const Trajectory& t = plan.result[i];
-    const RobotType& type = *problem.robots[i].type;
-    ASSERT_EQ(t.actions.size() + 1, t.states.size()) << "robot " << i;
-    for (std::size_t k = 0; k < t.actions.size(); ++k) {
-      const Eigen::VectorXd next = type.propagate(t.states[k], t.actions[k], plan.dt);
-      ASSERT_LT((next - t.states[k + 1]).cwiseAbs().maxCoeff(), 1e-3) << "robot " << i << " step " << k;
-    }
-  }
-}
-
 PlanRequest controlRequest() {
   PlanRequest request;
   request.planner = "kino-cipher";
@@ -203,7 +190,7 @@ TEST(GuidedControl, KinoCipherSolvesEveryKinodynamicTypeWithTheControlPlanner) {
     const Plan plan = runPlanner(problem, controlRequest());  // validated: footprints, bounds, rest
     ASSERT_EQ(plan.status, PlanStatus::Solved) << file << ": " << plan.reason;
     EXPECT_EQ(plan.planner, "kino-cipher");
-    expectActionsReproduceStates(problem, plan);
+    test::expectActionsReproduceStates(problem, plan);
     // Phase 3 planned the robots with controls (not the primitives fallback).
     ASSERT_EQ(plan.stats.count("control_planned"), 1u) << file;
     EXPECT_EQ(plan.stats.at("control_planned"), static_cast<double>(problem.robots.size())) << file;

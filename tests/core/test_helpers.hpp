@@ -56,6 +56,21 @@ inline void expectSamePlans(const Plan& a, const Plan& b) {
   }
 }
 
+/// Every robot's actions (one fewer than its states) integrate with its type's propagator to the
+/// next state within 1e-3 (FORMATS.md).
+inline void expectActionsReproduceStates(const Problem& problem, const Plan& plan) {
+  ASSERT_EQ(plan.result.size(), problem.robots.size());
+  for (std::size_t i = 0; i < plan.result.size(); ++i) {
+    const Trajectory& t = plan.result[i];
+    const RobotType& type = *problem.robots[i].type;
+    ASSERT_EQ(t.actions.size() + 1, t.states.size()) << "robot " << i;
+    for (std::size_t k = 0; k < t.actions.size(); ++k) {
+      const Eigen::VectorXd next = type.propagate(t.states[k], t.actions[k], plan.dt);
+      ASSERT_LT((next - t.states[k + 1]).cwiseAbs().maxCoeff(), 1e-3) << "robot " << i << " step " << k;
+    }
+  }
+}
+
 inline Problem openProblem(double size) {
   Problem p;
   p.workspace.min = Eigen::Vector2d(0.0, 0.0);

@@ -17,19 +17,6 @@
 namespace cipher {
 namespace {
 
-void expectActionsReproduceStates(const Problem& problem, const Plan& plan) {
-  ASSERT_EQ(plan.result.size(), problem.robots.size());
-  for (std::size_t i = 0; i < plan.result.size(); ++i) {
-    const Trajectory& t = plan.result[i];
-    const RobotType& type = *problem.robots[i].type;
-    ASSERT_EQ(t.actions.size() + 1, t.states.size()) << "robot " << i;
-    for (std::size_t k = 0; k < t.actions.size(); ++k) {
-      const Eigen::VectorXd next = type.propagate(t.states[k], t.actions[k], plan.dt);
-      ASSERT_LT((next - t.states[k + 1]).cwiseAbs().maxCoeff(), 1e-3) << "robot " << i << " step " << k;
-    }
-  }
-}
-
 class KinoPlanners : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(KinoPlanners, FirstOrderUnicyclesOnASeventyMetreMapGetValidatedPlansWithActions) {
@@ -40,7 +27,7 @@ TEST_P(KinoPlanners, FirstOrderUnicyclesOnASeventyMetreMapGetValidatedPlansWithA
   const Plan plan = runPlanner(problem, request);
   ASSERT_EQ(plan.status, PlanStatus::Solved) << plan.reason;
   EXPECT_EQ(plan.planner, GetParam());
-  expectActionsReproduceStates(problem, plan);
+  test::expectActionsReproduceStates(problem, plan);
 }
 
 TEST_P(KinoPlanners, SameSeedGivesTheSamePlan) {
@@ -60,7 +47,7 @@ TEST_P(KinoPlanners, SecondOrderUnicyclesAndDoubleIntegratorsGetValidatedPlans) 
     request.timeLimitS = 60.0;
     const Plan plan = runPlanner(problem, request);  // validated: box footprints, state bounds, rest
     ASSERT_EQ(plan.status, PlanStatus::Solved) << file << ": " << plan.reason;
-    expectActionsReproduceStates(problem, plan);
+    test::expectActionsReproduceStates(problem, plan);
     for (const Trajectory& t : plan.result) {
       for (int c : problem.robots.front().type->velocityIndices) EXPECT_EQ(t.states.back()[c], 0.0) << file;
     }
