@@ -11,6 +11,12 @@ workers: 0
 queue_size: 64
 # Larger problems are rejected with TOO_MANY_ROBOTS.
 max_robots: 256
+# Admission limits, the same checks as local planning (core/planning/admission.hpp): more
+# obstacles, or a workspace spanning more coarse cells of 5 diameters of the largest robot, are
+# rejected with LIMIT_EXCEEDED naming the field. A goal also travels as one sample of at most
+# MAX_GOAL_BYTES (60000 bytes, about 1800 boxes; the client refuses larger ones).
+max_obstacles: 100000
+max_workspace_cells: 250000
 # Planner for goals that name none, its options when the goal gives none, and the time limit
 # for goals that say 0. Longer time limits are clamped to max_time_limit_s.
 default_planner: cipher
@@ -36,3 +42,6 @@ result_cache_size: 256
 result_cache_mb: 256
 # How long a reply waits for the client's readers to be matched (discovery race).
 client_match_timeout_s: 2
+# At start, how long to listen for another live server with the same id in the domain; if one
+# is found the server refuses to start (exit 3, naming its host and pid). 0: no check.
+unique_id_wait_s: 1

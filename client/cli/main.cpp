@@ -1,6 +1,7 @@
 // `cipher`: plan, validate and render multi-robot plans from the command line.
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
@@ -212,6 +213,9 @@ int runRemotePlan(const cipher::Problem& problem, const cipher::PlanRequest& req
   cipher::client::GoalOptions options;
   options.serverId = args.server;
   options.serverTimeout = std::chrono::milliseconds(static_cast<long long>(args.serverTimeout * 1000.0));
+  options.onResubmit = [](const std::string& from, const std::string& to, const std::string& why) {
+    spdlog::warn("{}: goal resubmitted to server {} (was on {})", why, to, from);
+  };
   cipher::client::ProgressCallback progress;
   if (!args.quiet) {
     progress = [&observer](const cipher::ProgressEvent& e, unsigned long long, double) {
@@ -267,6 +271,9 @@ int runRemotePlan(const cipher::Problem& problem, const cipher::PlanRequest& req
   if (!args.svg.empty()) writeSvg(problem, &plan, args.svg);
   fmt::print("goal: {}\n", result.goalId);
   fmt::print("server: {}\n", result.serverId);
+  if (!result.resubmittedFrom.empty()) {
+    fmt::print("resubmitted_from: [{}]\n", fmt::join(result.resubmittedFrom, ", "));
+  }
   printSummary(problem, plan, args);
   fmt::print("round_trip_s: {:.3f}\n", result.roundTripS);
   return plan.status == cipher::PlanStatus::Solved ? kSolved : kNotSolved;
@@ -309,6 +316,10 @@ int runCancel(const std::string& goalId, const std::string& server, int domain, 
     case cipher::client::CancelOutcome::UnknownGoal:
       fmt::print("unknown goal: {}\n", goalId);
       return kNotSolved;
+    case cipher::client::CancelOutcome::NotOwner:
+      spdlog::error("goal {} belongs to another client: only the participant that sent it may cancel it",
+                    goalId);
+      return kNotSolved;
     case cipher::client::CancelOutcome::NoServer:
       spdlog::error("no Cipher server on DDS domain {} within {} s", domain, wait);
       return kTransport;
@@ -337,6 +348,17 @@ int runPlan(const PlanArgs& args) {
                                fmt::format("'{}' is not NAME=VALUE", option));
     }
     request.options[option.substr(0, eq)] = option.substr(eq + 1);
+  }
+  // What a server would default (protocol: empty planner, time limit 0) is refused here as it is
+  // locally, so `cipher plan` answers the same in both modes.
+  if (request.planner.empty()) {
+    throw cipher::InputError(cipher::InputErrorCode::UnknownPlanner, "--planner", -1,
+                             "the planner id is empty");
+  }
+  if (!(request.timeLimitS > 0.0) || !std::isfinite(request.timeLimitS)) {
+    throw cipher::InputError(
+        cipher::InputErrorCode::InvalidValue, "--time-limit", -1,
+        fmt::format("time limit must be a positive number of seconds, got {}", request.timeLimitS));
   }
   if (!args.local) return runRemotePlan(problem, request, args);
   std::signal(SIGINT, onInterrupt);

@@ -88,6 +88,7 @@ constexpr InputCodePair kInputCodes[] = {
     {InputErrorCode::GoalsOverlap, msg::ERROR_GOALS_OVERLAP},
     {InputErrorCode::UnknownPlanner, msg::ERROR_UNKNOWN_PLANNER},
     {InputErrorCode::InvalidOption, msg::ERROR_INVALID_OPTION},
+    {InputErrorCode::LimitExceeded, msg::ERROR_LIMIT_EXCEEDED},
 };
 
 struct StatusPair {
@@ -135,6 +136,8 @@ const char* toString(msg::ErrorCode code) {
       return "internal_error";
     case msg::ERROR_UNKNOWN_GOAL:
       return "unknown_goal";
+    case msg::ERROR_NOT_OWNER:
+      return "not_owner";
     default:
       return "unknown_error";
   }

@@ -19,6 +19,12 @@ namespace cipher::protocol {
 
 using eprosima::fastrtps::types::ReturnCode_t;
 
+namespace {
+// Filter expressions of the routing filter: the route alone, or the route and "*".
+constexpr const char* kRouteOnly = "route";
+constexpr const char* kRouteOrBroadcast = "route or broadcast";
+}  // namespace
+
 void ParticipantDeleter::operator()(dds::DomainParticipant* participant) const {
   if (participant == nullptr) return;
   participant->set_listener(nullptr);
@@ -180,17 +186,21 @@ dds::DataReaderQos readerQos(dds::Subscriber* subscriber, Role role) {
 
 dds::Topic* makeTopic(dds::DomainParticipant* participant, const std::string& name,
                       const std::string& typeName) {
+  // A participant has each topic once: a second reader or writer on it shares it.
+  if (auto* existing = dynamic_cast<dds::Topic*>(participant->lookup_topicdescription(name))) return existing;
   dds::Topic* topic = participant->create_topic(name, typeName, dds::TOPIC_QOS_DEFAULT);
   if (topic == nullptr) throw std::runtime_error(fmt::format("cannot create topic {}", name));
   return topic;
 }
 
 dds::ContentFilteredTopic* makeRoutedTopic(dds::DomainParticipant* participant, dds::Topic* topic,
-                                           const std::string& route) {
+                                           const std::string& route, Broadcast broadcast) {
   // Filtered topic names are local to the participant; one per (topic, route).
   const std::string name = fmt::format("{}/route/{}", topic->get_name(), route);
+  // The expression says whether "*" passes too (RouteFilterFactory reads it).
+  const char* expression = broadcast == Broadcast::Accepted ? kRouteOrBroadcast : kRouteOnly;
   dds::ContentFilteredTopic* filtered =
-      participant->create_contentfilteredtopic(name, topic, "route", {route}, kRouteFilterClass);
+      participant->create_contentfilteredtopic(name, topic, expression, {route}, kRouteFilterClass);
   if (filtered == nullptr) throw std::runtime_error(fmt::format("cannot create filtered topic {}", name));
   return filtered;
 }
@@ -238,16 +248,20 @@ namespace {
 #pragma GCC diagnostic ignored "-Wnon-virtual-dtor"
 class RouteFilter final : public dds::IContentFilter {
  public:
-  explicit RouteFilter(std::string route) : route_(std::move(route)) {}
+  RouteFilter(std::string route, bool broadcast) : route_(std::move(route)), broadcast_(broadcast) {}
   bool evaluate(const SerializedPayload& payload, const FilterSampleInfo& /*info*/,
                 const GUID_t& /*reader*/) const override {
     const std::string route = routeOf(payload);
-    return route == route_ || route == kBroadcast;
+    return route == route_ || (broadcast_ && route == kBroadcast);
   }
-  void setRoute(std::string route) { route_ = std::move(route); }
+  void set(std::string route, bool broadcast) {
+    route_ = std::move(route);
+    broadcast_ = broadcast;
+  }
 
  private:
   std::string route_;
+  bool broadcast_;
 };
 #pragma GCC diagnostic pop
 
@@ -256,7 +270,7 @@ class RouteFilter final : public dds::IContentFilter {
 ReturnCode_t RouteFilterFactory::create_content_filter(const char* /*filter_class_name*/,
                                                        const char* /*type_name*/,
                                                        const dds::TopicDataType* /*data_type*/,
-                                                       const char* /*filter_expression*/,
+                                                       const char* filter_expression,
                                                        const ParameterSeq& filter_parameters,
                                                        dds::IContentFilter*& filter_instance) {
   if (filter_parameters.length() != 1) return ReturnCode_t::RETCODE_BAD_PARAMETER;
@@ -264,11 +278,13 @@ ReturnCode_t RouteFilterFactory::create_content_filter(const char* /*filter_clas
   // Parameters arrive as written in the expression parameters, possibly quoted.
   if (route.size() >= 2 && route.front() == '\'' && route.back() == '\'')
     route = route.substr(1, route.size() - 2);
+  const bool broadcast = filter_expression != nullptr && std::string(filter_expression) == kRouteOrBroadcast;
+  if (route.empty() || route == kBroadcast) return ReturnCode_t::RETCODE_BAD_PARAMETER;
   if (filter_instance != nullptr) {
-    static_cast<RouteFilter*>(filter_instance)->setRoute(std::move(route));
+    static_cast<RouteFilter*>(filter_instance)->set(std::move(route), broadcast);
   } else {
     // Ownership passes to Fast DDS, which hands it back to delete_content_filter.
-    filter_instance = std::make_unique<RouteFilter>(std::move(route)).release();
+    filter_instance = std::make_unique<RouteFilter>(std::move(route), broadcast).release();
   }
   return ReturnCode_t::RETCODE_OK;
 }

@@ -9,17 +9,31 @@ namespace cipher::protocol {
 
 using eprosima::fastrtps::types::ReturnCode_t;
 
+namespace {
+
+// Samples are never fragmented (idl/cipher_planning.idl, RESULT_PART_BYTES): anything larger than
+// one RTPS message is not ours.
+constexpr std::size_t kMaxSampleBytes = 65536;
+
+template <typename PubSubType>
+dds::TypeSupport makeGuarded(std::size_t maxBytes = kMaxSampleBytes) {
+  return dds::TypeSupport(std::make_unique<Guarded<PubSubType>>(maxBytes).release());
+}
+
+}  // namespace
+
 Endpoints::Endpoints(const TransportOptions& options, const std::string& name)
     : participant_(createParticipant(options, name)) {  // types_ first: declared before it
   // The type of every topic: the one table of topic -> message type.
-  types_.emplace(topics::kGoal, makeType<msg::GoalPubSubType>());
-  types_.emplace(topics::kGoalResponse, makeType<msg::GoalResponsePubSubType>());
-  types_.emplace(topics::kFeedback, makeType<msg::FeedbackPubSubType>());
-  types_.emplace(topics::kResult, makeType<msg::ResultPartPubSubType>());
-  types_.emplace(topics::kResultRequest, makeType<msg::ResultRequestPubSubType>());
-  types_.emplace(topics::kCancelRequest, makeType<msg::CancelRequestPubSubType>());
-  types_.emplace(topics::kCancelResponse, makeType<msg::CancelResponsePubSubType>());
-  types_.emplace(topics::kServerStatus, makeType<msg::ServerStatusPubSubType>());
+  // Every type guarded: a malformed sample is dropped, never thrown (guarded.hpp).
+  types_.emplace(topics::kGoal, makeGuarded<msg::GoalPubSubType>(msg::MAX_GOAL_BYTES));
+  types_.emplace(topics::kGoalResponse, makeGuarded<msg::GoalResponsePubSubType>());
+  types_.emplace(topics::kFeedback, makeGuarded<msg::FeedbackPubSubType>());
+  types_.emplace(topics::kResult, makeGuarded<msg::ResultPartPubSubType>());
+  types_.emplace(topics::kResultRequest, makeGuarded<msg::ResultRequestPubSubType>());
+  types_.emplace(topics::kCancelRequest, makeGuarded<msg::CancelRequestPubSubType>());
+  types_.emplace(topics::kCancelResponse, makeGuarded<msg::CancelResponsePubSubType>());
+  types_.emplace(topics::kServerStatus, makeGuarded<msg::ServerStatusPubSubType>());
   for (auto& [topicName, type] : types_) {
     if (type.register_type(participant_.get()) != ReturnCode_t::RETCODE_OK) {
       throw std::runtime_error("cannot register DDS type " + type.get_type_name());
@@ -38,8 +52,9 @@ dds::Topic* Endpoints::topic(const char* name) {
   return makeTopic(participant_.get(), name, it->second.get_type_name());
 }
 
-dds::ContentFilteredTopic* Endpoints::routedTopic(const char* name, const std::string& route) {
-  return makeRoutedTopic(participant_.get(), topic(name), route);
+dds::ContentFilteredTopic* Endpoints::routedTopic(const char* name, const std::string& route,
+                                                  Broadcast broadcast) {
+  return makeRoutedTopic(participant_.get(), topic(name), route, broadcast);
 }
 
 dds::DataWriter* Endpoints::writer(const char* name, Role role, dds::DataWriterListener* listener) {

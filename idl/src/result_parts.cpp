@@ -1,5 +1,7 @@
 #include "cipher/protocol/result_parts.hpp"
 
+#include "cipher/protocol/guarded.hpp"
+
 #include <fastcdr/Cdr.h>
 #include <fastcdr/FastBuffer.h>
 #include <fastcdr/exceptions/NotEnoughMemoryException.h>
@@ -393,6 +395,7 @@ void ResultReceiver::Partial::header(cdr::Cdr& in) {
   in >> h.planner();
   in >> h.planning_time_s();
   in >> h.dt();
+  if (const std::string why = malformation(h); !why.empty()) throw std::runtime_error(why);
   in >> trajectories;
   // A trajectory takes at least 24 bytes: a corrupt count must not reserve gigabytes.
   if (trajectories > sequence.totalBytes / 24) {
@@ -448,12 +451,31 @@ void ResultReceiver::Partial::trailer(cdr::Cdr& in) {
   in >> h.stamp_ns();
 }
 
-ResultReceiver::ResultReceiver() = default;
 ResultReceiver::~ResultReceiver() = default;
+
+ResultReceiver::ResultReceiver() = default;
+ResultReceiver::ResultReceiver(Limits limits) : limits_(limits) {}
+
+std::size_t ResultReceiver::bufferedBytes() const {
+  std::size_t total = 0;
+  for (const auto& [goal, p] : partial_) total += p->sequence.totalBytes;
+  return total;
+}
 
 std::optional<ReceivedResult> ResultReceiver::add(const msg::ResultPart& part) {
   const GoalIdBytes goal = part.goal_id().uuid();
   if (part.part() == 0) {
+    // Bounded before anything is reserved: per result, and over every partial result.
+    partial_.erase(goal);
+    if (part.total_bytes() > limits_.maxResultBytes) {
+      throw std::runtime_error(fmt::format("result of goal {} announces {} bytes, over the limit of {}",
+                                           toString(goal), part.total_bytes(), limits_.maxResultBytes));
+    }
+    if (bufferedBytes() + part.total_bytes() > limits_.maxBufferedBytes) {
+      throw std::runtime_error(
+          fmt::format("result of goal {} ({} bytes) would exceed the {} bytes buffered for partial results",
+                      toString(goal), part.total_bytes(), limits_.maxBufferedBytes));
+    }
     auto fresh = std::make_unique<Partial>(part);
     fresh->bytes = std::move(spare_);  // warm memory from the last result
     fresh->bytes.clear();

@@ -43,6 +43,8 @@ ServerConfig loadServerConfig(const std::string& path) {
                                       "workers",
                                       "queue_size",
                                       "max_robots",
+                                      "max_obstacles",
+                                      "max_workspace_cells",
                                       "default_planner",
                                       "default_time_limit_s",
                                       "max_time_limit_s",
@@ -54,7 +56,8 @@ ServerConfig loadServerConfig(const std::string& path) {
                                       "status_period_s",
                                       "result_cache_size",
                                       "result_cache_mb",
-                                      "client_match_timeout_s"};
+                                      "client_match_timeout_s",
+                                      "unique_id_wait_s"};
   for (const auto& entry : root) {
     const std::string key = entry.first.as<std::string>();
     bool ok = false;
@@ -67,6 +70,8 @@ ServerConfig loadServerConfig(const std::string& path) {
   read(root, "workers", config.workers, path);
   read(root, "queue_size", config.queueSize, path);
   read(root, "max_robots", config.maxRobots, path);
+  read(root, "max_obstacles", config.limits.maxObstacles, path);
+  read(root, "max_workspace_cells", config.limits.maxWorkspaceCells, path);
   read(root, "default_planner", config.defaultPlanner, path);
   read(root, "default_time_limit_s", config.defaultTimeLimitS, path);
   read(root, "max_time_limit_s", config.maxTimeLimitS, path);
@@ -85,6 +90,7 @@ ServerConfig loadServerConfig(const std::string& path) {
   }
   config.resultCacheBytes = static_cast<std::size_t>(cacheMb * double(1 << 20));
   read(root, "client_match_timeout_s", config.clientMatchTimeoutS, path);
+  read(root, "unique_id_wait_s", config.uniqueIdWaitS, path);
   if (config.domain < 0 || config.domain > 232) {
     throw InputError(InputErrorCode::InvalidValue, "domain", -1, "domain id must be in [0, 232]", path);
   }

@@ -17,6 +17,7 @@
 #include <set>
 #include <thread>
 
+#include "cipher/planning/admission.hpp"
 #include "cipher/planning/registry.hpp"
 #include "cipher/planning/run.hpp"
 #include "cipher/protocol/convert.hpp"
@@ -46,6 +47,9 @@ std::string hostName() {
   if (gethostname(host, sizeof(host) - 1) != 0) return "unknown";
   return host;
 }
+
+// Longest id a client or server may use (routing strings).
+constexpr std::size_t kMaxIdLength = 256;
 
 struct Rejection {
   msg::ErrorCode code = msg::ERROR_NONE;
@@ -122,10 +126,21 @@ struct Server::Impl {
   dds::DataWriter* cancelResponseWriter = nullptr;
   dds::DataWriter* statusWriter = nullptr;
 
-  // Which client participants each reply writer has matched (closes the discovery race).
+  // Which client participants each reply writer has matched (closes the discovery race), and the
+  // replies waiting for that: sent by the replier thread as soon as the client's readers match
+  // (or the match timeout passes), so no client's discovery ever holds up another's requests.
+  struct Deferred {
+    GuidPrefix_t client;
+    std::vector<dds::DataWriter*> writers;
+    Clock::time_point deadline;
+    std::function<void(bool matched)> send;
+  };
   std::mutex matchMutex;
   std::condition_variable matchChanged;
   protocol::MatchedPeers matchedReaders;
+  std::deque<Deferred> deferred;
+  bool replierStopped = false;
+  std::thread replier;
 
   // Goals: queued (bounded) and running; finished results cached for a while.
   mutable std::mutex mutex;
@@ -137,7 +152,11 @@ struct Server::Impl {
   // Shared, not copied: a result can be several MB (a copy costs milliseconds in page faults).
   // Oldest first out when there are more than result_cache_size or they hold more than
   // result_cache_mb.
-  std::map<GoalIdBytes, std::shared_ptr<const protocol::OutgoingResult>> finished;
+  struct Finished {
+    std::shared_ptr<const protocol::OutgoingResult> result;
+    GuidPrefix_t owner;  // the participant that sent the goal
+  };
+  std::map<GoalIdBytes, Finished> finished;
   std::deque<std::pair<GoalIdBytes, std::size_t>> finishedOrder;  // with each one's bytes
   std::size_t finishedBytes = 0;
   std::vector<GuidPrefix_t> lostClients;
@@ -147,6 +166,7 @@ struct Server::Impl {
   bool stopping = false;  // workers drain and exit
   bool stopDispatch = false;
   std::size_t active = 0;
+  std::size_t awaitingResponse = 0;  // accepted, response not yet sent (not queued yet)
   unsigned long long completed = 0;
   unsigned long long rejected = 0;
 
@@ -161,7 +181,9 @@ struct Server::Impl {
     id = config.serverId.empty() ? defaultServerId() : config.serverId;
     if (config.workers == 0) config.workers = std::max(1u, std::thread::hardware_concurrency());
     createEntities();
+    requireUniqueId();
     for (unsigned i = 0; i < config.workers; ++i) workers.emplace_back([this] { workerLoop(); });
+    replier = std::thread([this] { replyLoop(); });
     dispatcher = std::thread([this] { dispatchLoop(); });
     statusThread = std::thread([this] { statusLoop(); });
     spdlog::info(
@@ -206,7 +228,8 @@ struct Server::Impl {
     cancelResponseWriter = e.writer(topics::kCancelResponse, Role::Reply, &replyListener);
     statusWriter = e.writer(topics::kServerStatus, Role::Status);
     goalReader = e.reader(e.routedTopic(topics::kGoal, id), Role::Request, &goalListener);
-    cancelReader = e.reader(e.routedTopic(topics::kCancelRequest, id), Role::Request, &requestListener);
+    cancelReader = e.reader(e.routedTopic(topics::kCancelRequest, id, protocol::Broadcast::Accepted),
+                            Role::Request, &requestListener);
     resultRequestReader =
         e.reader(e.routedTopic(topics::kResultRequest, id), Role::Request, &requestListener);
   }
@@ -223,17 +246,96 @@ struct Server::Impl {
     statusDirty.notify_all();
   }
 
-  // Waits until the reply writers have matched the readers of the client participant `prefix`,
-  // so a reply written now reaches it (RELIABLE only covers matched readers).
-  bool waitForClient(const GuidPrefix_t& prefix, std::initializer_list<dds::DataWriter*> writers) {
-    std::unique_lock<std::mutex> lock(matchMutex);
-    const auto timeout = std::chrono::duration<double>(config.clientMatchTimeoutS);
-    return matchChanged.wait_for(lock, timeout, [&] {
-      for (dds::DataWriter* w : writers) {
-        if (!matchedReaders.has(w, prefix)) return false;
+  // A server id is unique in its domain: another live server's status with the same id (kept on
+  // offer, TRANSIENT_LOCAL) within unique_id_wait_s makes this one refuse to start.
+  void requireUniqueId() {
+    if (config.uniqueIdWaitS <= 0.0) return;
+    dds::DataReader* reader =
+        endpoints->reader(endpoints->topic(protocol::topics::kServerStatus), protocol::Role::Status, nullptr);
+    const GuidPrefix_t self = endpoints->participant()->guid().guidPrefix;
+    const auto end = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                        std::chrono::duration<double>(config.uniqueIdWaitS));
+    std::string holder;
+    while (holder.empty() && Clock::now() < end) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      msg::ServerStatus status;
+      dds::SampleInfo info;
+      for (protocol::Taken taken;
+           (taken = protocol::takeNext(reader, status, info, endpoints->malformed())) !=
+           protocol::Taken::None;) {
+        if (taken != protocol::Taken::Sample || !info.valid_data || status.server_id() != id) continue;
+        if (protocol::prefixOf(info.publication_handle) == self) continue;
+        holder = fmt::format("host {} pid {}", status.hostname(), status.pid());
       }
-      return true;
-    });
+    }
+    endpoints->subscriber()->delete_datareader(reader);
+    if (!holder.empty()) {
+      throw std::runtime_error(fmt::format(
+          "server id '{}' is taken by a running server ({}) on DDS domain {}; choose another --id", id,
+          holder, config.domain));
+    }
+  }
+
+  // Sends a reply once the reply writers `writers` have matched the readers of the client
+  // participant `client`, so it reaches it (RELIABLE only covers matched readers); after
+  // client_match_timeout_s it is sent anyway. Never blocks the caller. Replies to one client keep
+  // their order.
+  void defer(const GuidPrefix_t& client, std::vector<dds::DataWriter*> writers,
+             std::function<void(bool matched)> send) {
+    static constexpr std::size_t kMaxDeferred = 10000;
+    {
+      std::lock_guard<std::mutex> lock(matchMutex);
+      if (!replierStopped && deferred.size() < kMaxDeferred) {
+        const auto wait = std::chrono::duration_cast<Clock::duration>(
+            std::chrono::duration<double>(std::max(0.0, config.clientMatchTimeoutS)));
+        deferred.push_back({client, std::move(writers), Clock::now() + wait, std::move(send)});
+        matchChanged.notify_all();
+        return;
+      }
+    }
+    send(matchedAll(client, writers));  // shutting down, or too many waiting: now, as it is
+  }
+
+  bool matchedAll(const GuidPrefix_t& client, const std::vector<dds::DataWriter*>& writers) {
+    std::lock_guard<std::mutex> lock(matchMutex);
+    return std::all_of(writers.begin(), writers.end(),
+                       [&](dds::DataWriter* w) { return matchedReaders.has(w, client); });
+  }
+
+  void replyLoop() {
+    std::unique_lock<std::mutex> lock(matchMutex);
+    for (;;) {
+      matchChanged.wait_for(lock, std::chrono::milliseconds(20));
+      const auto now = Clock::now();
+      std::vector<std::pair<std::function<void(bool)>, bool>> due;
+      std::set<GuidPrefix_t> held;  // clients with an earlier reply still waiting
+      for (auto it = deferred.begin(); it != deferred.end();) {
+        const bool matched = std::all_of(it->writers.begin(), it->writers.end(), [&](dds::DataWriter* w) {
+          return matchedReaders.has(w, it->client);
+        });
+        if (held.count(it->client) == 0 && (matched || now >= it->deadline || replierStopped)) {
+          due.emplace_back(std::move(it->send), matched);
+          it = deferred.erase(it);
+        } else {
+          held.insert(it->client);
+          ++it;
+        }
+      }
+      const bool done = replierStopped && deferred.empty();
+      lock.unlock();
+      for (auto& [send, matched] : due) send(matched);
+      lock.lock();
+      if (done) return;
+    }
+  }
+
+  void stopReplier() {
+    {
+      std::lock_guard<std::mutex> lock(matchMutex);
+      replierStopped = true;
+      matchChanged.notify_all();
+    }
+    if (replier.joinable()) replier.join();
   }
 
   // ---- requests (dispatcher thread) ----
@@ -256,28 +358,53 @@ struct Server::Impl {
     }
   }
 
-  void drainGoals() {
-    msg::Goal goal;
+  // Takes every sample of `reader` and hands the well-formed ones with their sender to `handle`;
+  // malformed ones are dropped (and reported), never thrown.
+  template <typename Sample, typename Handle>
+  void drain(dds::DataReader* reader, Handle handle) {
+    Sample sample;
     dds::SampleInfo info;
-    while (goalReader->take_next_sample(&goal, &info) == ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data) handleGoal(goal, protocol::prefixOf(info.publication_handle));
+    for (protocol::Taken taken; (taken = protocol::takeNext(reader, sample, info, endpoints->malformed())) !=
+                                protocol::Taken::None;) {
+      if (taken != protocol::Taken::Sample || !info.valid_data) continue;
+      const GuidPrefix_t sender = protocol::prefixOf(info.publication_handle);
+      if (!routable(sample.client_id())) {
+        // A reply to "*" (or to nobody) would reach every client: not answered at all.
+        spdlog::warn("{} from participant {} ignored: client_id '{}' cannot be replied to",
+                     reader->get_topicdescription()->get_name(), protocol::toString(sender),
+                     sample.client_id().substr(0, kMaxIdLength));
+        std::lock_guard<std::mutex> lock(mutex);
+        ++rejected;
+        continue;
+      }
+      try {
+        handle(sample, sender);
+      } catch (const std::exception& e) {
+        spdlog::error("{} from participant {} not handled: {}", reader->get_topicdescription()->get_name(),
+                      protocol::toString(sender), e.what());
+      }
     }
+  }
+
+  static bool routable(const std::string& clientId) {
+    return !clientId.empty() && clientId != protocol::kBroadcast && clientId.size() <= kMaxIdLength;
+  }
+
+  void drainGoals() {
+    drain<msg::Goal>(goalReader,
+                     [this](const msg::Goal& g, const GuidPrefix_t& from) { handleGoal(g, from); });
   }
 
   void drainCancels() {
-    msg::CancelRequest request;
-    dds::SampleInfo info;
-    while (cancelReader->take_next_sample(&request, &info) == ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data) handleCancel(request, protocol::prefixOf(info.publication_handle));
-    }
+    drain<msg::CancelRequest>(cancelReader, [this](const msg::CancelRequest& r, const GuidPrefix_t& from) {
+      handleCancel(r, from);
+    });
   }
 
   void drainResultRequests() {
-    msg::ResultRequest request;
-    dds::SampleInfo info;
-    while (resultRequestReader->take_next_sample(&request, &info) == ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data) handleResultRequest(request, protocol::prefixOf(info.publication_handle));
-    }
+    drain<msg::ResultRequest>(
+        resultRequestReader,
+        [this](const msg::ResultRequest& r, const GuidPrefix_t& from) { handleResultRequest(r, from); });
   }
 
   // Checks everything that can be checked before planning: the problem (with this server's
@@ -289,10 +416,8 @@ struct Server::Impl {
     goal->clientId = wire.client_id();
     goal->clientPrefix = prefix;
     goal->problem = protocol::fromWire(wire.problem());
-    ProblemLimits limits;
-    limits.maxRobots = config.maxRobots;
-    checkProblem(goal->problem, limits);
     goal->request = protocol::requestOf(wire);  // throws for a bad goal or yaw tolerance
+    // The protocol's defaults ("0 / empty = the server's"): planner and time limit only.
     if (goal->request.planner.empty()) goal->request.planner = config.defaultPlanner;
     if (goal->request.timeLimitS == 0.0) goal->request.timeLimitS = config.defaultTimeLimitS;
     if (!(goal->request.timeLimitS > 0.0) || !std::isfinite(goal->request.timeLimitS)) {
@@ -300,22 +425,16 @@ struct Server::Impl {
           InputErrorCode::InvalidValue, "time_limit_s", -1,
           fmt::format("time limit must be a positive number of seconds, got {}", wire.time_limit_s()));
     }
-    goal->request.timeLimitS = std::min(goal->request.timeLimitS, config.maxTimeLimitS);
     if (wire.options().empty() && goal->request.planner == config.defaultPlanner) {
       goal->request.options = config.defaultOptions;
     }
-    // Robots with velocity states go to the kinodynamic counterpart (as runPlanner does).
-    goal->request.planner =
-        plannerFor(goal->problem, goal->request.planner, registry, goal->request.yawTolerance >= 0.0);
-    std::unique_ptr<Planner> planner = registry.create(goal->request.planner);
-    planner->params().setAll(goal->request.options);
-    for (std::size_t i = 0; i < goal->problem.robots.size(); ++i) {
-      if (!planner->supports(*goal->problem.robots[i].type)) {
-        throw InputError(InputErrorCode::UnsupportedRobotType, "type", static_cast<int>(i),
-                         fmt::format("unsupported robot type '{}' for planner {}",
-                                     goal->problem.robots[i].type->name, goal->request.planner));
-      }
-    }
+    // The same admission as local planning, with this server's limits; then the time limit is
+    // clamped to max_time_limit_s (documented in config/server.yaml).
+    AdmissionLimits limits = config.limits;
+    limits.maxRobots = config.maxRobots;
+    Admission admission = admitRequest(goal->problem, goal->request, registry, limits);
+    goal->request.planner = admission.plannerName;
+    goal->request.timeLimitS = std::min(goal->request.timeLimitS, config.maxTimeLimitS);
     return goal;
   }
 
@@ -335,11 +454,12 @@ struct Server::Impl {
             fmt::format("protocol version {} is not {}", wire.protocol_version(), msg::PROTOCOL_VERSION)};
       } else if (goals.count(goalId) != 0 || finished.count(goalId) != 0) {
         rejection = {msg::ERROR_DUPLICATE_GOAL_ID, "goal_id", -1, "a goal with this id was already received"};
-      } else if (queue.size() >= config.queueSize) {
+      } else if (queue.size() + awaitingResponse >= config.queueSize) {
         rejection = {msg::ERROR_QUEUE_FULL, "", -1,
-                     fmt::format("the queue is full ({} goals waiting, {} running)", queue.size(), active)};
+                     fmt::format("the queue is full ({} goals waiting, {} running)",
+                                 queue.size() + awaitingResponse, active)};
       }
-      position = queue.size();
+      position = queue.size() + awaitingResponse;
     }
     if (rejection.code == msg::ERROR_NONE) {
       try {
@@ -347,10 +467,6 @@ struct Server::Impl {
       } catch (const InputError& e) {
         rejection = rejectionOf(e);
       }
-    }
-    if (!waitForClient(prefix, {goalResponseWriter, feedbackWriter, resultWriter})) {
-      spdlog::warn("goal={} client={} readers not matched after {} s; replying anyway", idText,
-                   wire.client_id(), config.clientMatchTimeoutS);
     }
     msg::GoalResponse response;
     response.client_id(wire.client_id());
@@ -363,16 +479,26 @@ struct Server::Impl {
     response.message(rejection.message);
     response.queue_position(static_cast<std::uint32_t>(position));
     response.stamp_ns(protocol::nowNs());
+    const std::string clientId = wire.client_id();
+    const auto unmatched = [this, idText, clientId](bool matched) {
+      if (!matched) {
+        spdlog::warn("goal={} client={} readers not matched after {} s; replying anyway", idText, clientId,
+                     config.clientMatchTimeoutS);
+      }
+    };
     if (!response.accepted()) {
       spdlog::warn("goal={} client={} rejected code={} {}", idText, wire.client_id(),
                    protocol::toString(rejection.code), rejection.message);
-      goalResponseWriter->write(&response);
-      std::lock_guard<std::mutex> lock(mutex);
-      ++rejected;
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        ++rejected;
+      }
+      defer(prefix, {goalResponseWriter}, [this, response, unmatched](bool matched) mutable {
+        unmatched(matched);
+        goalResponseWriter->write(&response);
+      });
       return;
     }
-    // The response goes out before the goal can reach a worker, so it precedes any feedback.
-    goalResponseWriter->write(&response);
     spdlog::info(
         "goal={} client={} accepted robots={} planner={} time_limit={}s seed={} goal_tolerance={}m "
         "yaw_tolerance={} queue_position={}",
@@ -381,11 +507,31 @@ struct Server::Impl {
         goal->request.yawTolerance < 0.0 ? std::string("free")
                                          : fmt::format("{}rad", goal->request.yawTolerance),
         position);
-    std::lock_guard<std::mutex> lock(mutex);
-    goals[goal->id] = goal;
-    queue.push_back(goal);
-    workAvailable.notify_one();
-    markStatusDirty();
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      goals[goal->id] = goal;
+      ++awaitingResponse;
+      markStatusDirty();
+    }
+    // The response goes out before the goal can reach a worker, so it precedes any feedback.
+    defer(prefix, {goalResponseWriter, feedbackWriter, resultWriter},
+          [this, goal, response, unmatched](bool matched) mutable {
+            unmatched(matched);
+            goalResponseWriter->write(&response);
+            bool shuttingDown = false;
+            {
+              std::lock_guard<std::mutex> lock(mutex);
+              --awaitingResponse;
+              if (goal->cancel.cancelled()) return;  // cancelled meanwhile: already answered
+              shuttingDown = !accepting;
+              if (!shuttingDown) {
+                queue.push_back(goal);
+                workAvailable.notify_one();
+              }
+              markStatusDirty();
+            }
+            if (shuttingDown) cancelQueued(goal, "the server is shutting down");
+          });
   }
 
   std::shared_ptr<protocol::OutgoingResult> resultFor(const Goal& goal) const {
@@ -409,14 +555,14 @@ struct Server::Impl {
       // Book-keeping first: once the result is out, the goal counts as completed everywhere.
       std::lock_guard<std::mutex> lock(mutex);
       goals.erase(goal->id);
-      finished[goal->id] = result;
+      finished[goal->id] = {result, goal->clientPrefix};
       finishedOrder.emplace_back(goal->id, bytes);
       finishedBytes += bytes;
       while (!finishedOrder.empty() &&
              (finishedOrder.size() > config.resultCacheSize || finishedBytes > config.resultCacheBytes)) {
         const auto& [oldest, oldBytes] = finishedOrder.front();
         auto it = finished.find(oldest);
-        evicted.push_back(std::move(it->second));
+        evicted.push_back(std::move(it->second.result));
         finished.erase(it);
         finishedBytes -= oldBytes;
         finishedOrder.pop_front();
@@ -446,44 +592,72 @@ struct Server::Impl {
     {
       std::lock_guard<std::mutex> lock(mutex);
       auto it = goals.find(goalId);
-      if (it != goals.end()) {
+      auto done = finished.find(goalId);
+      if (it != goals.end() && it->second->clientPrefix != prefix) {
+        code = msg::CANCEL_NOT_OWNER;
+      } else if (it != goals.end()) {
         code = msg::CANCEL_ACCEPTED;
         it->second->cancel.cancel();
         if (!it->second->running) {
           dequeued = it->second;
           queue.erase(std::remove(queue.begin(), queue.end(), dequeued), queue.end());
         }
-      } else if (finished.count(goalId) != 0) {
-        code = msg::CANCEL_ALREADY_DONE;
+      } else if (done != finished.end()) {
+        code = done->second.owner == prefix ? msg::CANCEL_ALREADY_DONE : msg::CANCEL_NOT_OWNER;
       }
     }
-    spdlog::info("goal={} cancel requested by client={}: {}", idText, request.client_id(),
-                 code == msg::CANCEL_ACCEPTED       ? "canceling"
-                 : code == msg::CANCEL_ALREADY_DONE ? "already done"
-                                                    : "unknown");
-    waitForClient(prefix, {cancelResponseWriter});
+    const char* what = code == msg::CANCEL_ACCEPTED       ? "canceling"
+                       : code == msg::CANCEL_ALREADY_DONE ? "the goal already finished"
+                       : code == msg::CANCEL_NOT_OWNER
+                           ? "the goal belongs to another participant; not canceled"
+                           : "this server does not know the goal";
+    if (code == msg::CANCEL_NOT_OWNER) {
+      spdlog::warn("goal={} cancel refused for client={} (participant {}): not the goal's owner", idText,
+                   request.client_id(), protocol::toString(prefix));
+    } else {
+      spdlog::info("goal={} cancel requested by client={}: {}", idText, request.client_id(), what);
+    }
     msg::CancelResponse response;
     response.client_id(request.client_id());
     response.goal_id(request.goal_id());
     response.server_id(id);
     response.code(code);
-    response.message(code == msg::CANCEL_ACCEPTED       ? "canceling"
-                     : code == msg::CANCEL_ALREADY_DONE ? "the goal already finished"
-                                                        : "this server does not know the goal");
-    cancelResponseWriter->write(&response);
-    if (dequeued) cancelQueued(dequeued, "canceled by request");
+    response.message(what);
+    defer(prefix, {cancelResponseWriter}, [this, response, dequeued](bool /*matched*/) mutable {
+      cancelResponseWriter->write(&response);
+      if (dequeued) cancelQueued(dequeued, "canceled by request");
+    });
   }
 
   void handleResultRequest(const msg::ResultRequest& request, const GuidPrefix_t& prefix) {
     const GoalIdBytes goalId = request.goal_id().uuid();
     std::shared_ptr<const protocol::OutgoingResult> result;
+    bool owner = true;
     {
       std::lock_guard<std::mutex> lock(mutex);
-      if (goals.count(goalId) != 0) return;  // still planning: the result follows when done
+      auto running = goals.find(goalId);
+      if (running != goals.end() && running->second->clientPrefix == prefix) {
+        return;  // still planning: the result follows when done
+      }
+      owner = running == goals.end();
       auto it = finished.find(goalId);
-      if (it != finished.end()) result = it->second;
+      if (it != finished.end()) {
+        owner = it->second.owner == prefix;
+        if (owner) result = it->second.result;
+      }
     }
-    if (!result) {
+    if (!owner) {
+      auto refused = std::make_shared<protocol::OutgoingResult>();
+      refused->header.goal_id(request.goal_id());
+      refused->header.server_id(id);
+      refused->header.status(msg::STATUS_UNKNOWN);
+      refused->header.error_code(msg::ERROR_NOT_OWNER);
+      refused->header.error_robot(-1);
+      refused->header.message("the goal belongs to another participant; its result is not sent");
+      spdlog::warn("goal={} result request refused for client={} (participant {}): not the goal's owner",
+                   protocol::toString(goalId), request.client_id(), protocol::toString(prefix));
+      result = std::move(refused);
+    } else if (!result) {
       auto unknown = std::make_shared<protocol::OutgoingResult>();
       unknown->header.goal_id(request.goal_id());
       unknown->header.server_id(id);
@@ -493,11 +667,12 @@ struct Server::Impl {
       unknown->header.message("this server has no result for the goal (never had it, or no longer)");
       result = std::move(unknown);
     }
-    waitForClient(prefix, {resultWriter});
-    spdlog::info("goal={} result re-sent to client={} status={}", protocol::toString(goalId),
-                 request.client_id(), protocol::toString(result->header.status()));
-    // Answer whoever asked (a reconnecting client may have a new id).
-    writeResult(*result, request.client_id(), protocol::toString(goalId));
+    const std::string clientId = request.client_id();
+    defer(prefix, {resultWriter}, [this, result, clientId, goalId](bool /*matched*/) {
+      spdlog::info("goal={} result re-sent to client={} status={}", protocol::toString(goalId), clientId,
+                   protocol::toString(result->header.status()));
+      writeResult(*result, clientId, protocol::toString(goalId));
+    });
   }
 
   // Sends a result as its parts (no sample is fragmented by Fast DDS). The result writer keeps
@@ -622,7 +797,7 @@ struct Server::Impl {
     status.default_planner(config.defaultPlanner);
     for (const auto& entry : registry.entries()) status.planners().push_back(entry.name);
     std::lock_guard<std::mutex> lock(mutex);
-    status.queue_length(static_cast<std::uint32_t>(queue.size()));
+    status.queue_length(static_cast<std::uint32_t>(queue.size() + awaitingResponse));
     status.active_goals(static_cast<std::uint32_t>(active));
     status.goals_completed(completed);
     status.accepting(accepting);
@@ -659,9 +834,13 @@ struct Server::Impl {
       {
         std::lock_guard<std::mutex> lock(mutex);
         accepting = false;
+        markStatusDirty();
+      }
+      stopReplier();  // every waiting reply sent now; later ones are sent at once
+      {
+        std::lock_guard<std::mutex> lock(mutex);
         queued.assign(queue.begin(), queue.end());
         queue.clear();
-        markStatusDirty();
       }
       for (const auto& goal : queued) cancelQueued(goal, "the server is shutting down");
       // Running goals get the grace period, then their cancel flag.
@@ -717,8 +896,15 @@ const ServerConfig& Server::config() const {
 }
 Server::Counters Server::counters() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  return {impl_->queue.size(), impl_->active,          impl_->completed,
-          impl_->rejected,     impl_->finished.size(), impl_->finishedBytes};
+  Counters c;
+  c.queued = impl_->queue.size() + impl_->awaitingResponse;
+  c.active = impl_->active;
+  c.completed = impl_->completed;
+  c.rejected = impl_->rejected;
+  c.cachedResults = impl_->finished.size();
+  c.cachedBytes = impl_->finishedBytes;
+  c.malformed = impl_->endpoints ? impl_->endpoints->malformed().total() : 0;
+  return c;
 }
 
 }  // namespace cipher::server

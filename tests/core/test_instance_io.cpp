@@ -528,6 +528,18 @@ TEST(InstanceErrors, NoRobots) {
   expectRefused(env + "robots: []\n", InputErrorCode::NoRobots, -1, "robots");
 }
 
+TEST(InstanceErrors, UnknownKeysAreRefusedNotIgnored) {
+  // `radius: -1` in a robot was silently ignored: a misspelt or unsupported field must be named.
+  expectRefused(base(kRobot0Start, "    start: [1, 1, 0]\n    radius: -1\n"), InputErrorCode::InvalidValue, 0,
+                "radius");
+  expectRefused(base("      size: [2, 2]\n", "      size: [2, 2]\n      height: 3\n"),
+                InputErrorCode::InvalidValue, -1, "environment.obstacles[0].height");
+  expectRefused(base("  max: [10, 10]\n", "  max: [10, 10]\n  resolution: 0.1\n"),
+                InputErrorCode::InvalidValue, -1, "environment.resolution");
+  expectRefused(std::string(kBase) + "name: extra\n", InputErrorCode::InvalidValue, -1, "name");
+  expectRefused(std::string(kBase) + "robot_types: []\n", InputErrorCode::InvalidValue, -1, "robot_types");
+}
+
 TEST(InstanceErrors, TooManyRobots) {
   ProblemLimits limits;
   limits.maxRobots = 2;

@@ -31,12 +31,19 @@
 #include "cipher/server/server.hpp"
 #include "cipher/validate/validate.hpp"
 #include "dds_support.hpp"
+#include "dds_test_helpers.hpp"
 
 namespace {
 
+using cipher::testing::await;
 using cipher::testing::ChildServer;
+using cipher::testing::clientOptions;
+using cipher::testing::instance;
 using cipher::testing::lanes;
+using cipher::testing::request;
+using cipher::testing::sealedProblem;
 using cipher::testing::serverArgs;
+using cipher::testing::serverConfig;
 namespace dds = eprosima::fastdds::dds;
 using cipher::client::Client;
 using cipher::client::ClientOptions;
@@ -46,65 +53,6 @@ using cipher::client::Millis;
 using cipher::client::Outcome;
 using eprosima::fastrtps::types::ReturnCode_t;
 using Clock = std::chrono::steady_clock;
-
-std::string instance(const std::string& relative) {
-  return std::string(CIPHER_INSTANCES_DIR) + "/" + relative;
-}
-
-// A robot sealed in a closed room: no planner can reach the goal, so planning runs until the
-// deadline or a cancel.
-cipher::Problem sealedProblem() {
-  return cipher::parseInstance(R"(
-environment:
-  min: [0, 0]
-  max: [20, 20]
-  obstacles:
-    - {type: box, center: [15, 12.5], size: [10, 1]}
-    - {type: box, center: [15, 7.5], size: [10, 1]}
-    - {type: box, center: [10.5, 10], size: [1, 6]}
-    - {type: box, center: [19.5, 10], size: [1, 6]}
-robots:
-  - {type: unicycle_first_order_0_sphere, start: [2, 2, 0], goal: [15, 10, 0]}
-)",
-                               "sealed");
-}
-
-cipher::server::ServerConfig serverConfig(int domain, const std::string& id, unsigned workers = 2) {
-  cipher::server::ServerConfig config;
-  config.domain = domain;
-  config.serverId = id;
-  config.workers = workers;
-  config.profilesFile = CIPHER_PROFILES_FILE;
-  config.participantProfile = "cipher_participant_udp";
-  config.shutdownGraceS = 0.5;
-  config.statusPeriodS = 0.5;
-  return config;
-}
-
-ClientOptions clientOptions(int domain) {
-  ClientOptions options;
-  options.transport.domain = domain;
-  options.transport.profilesFile = CIPHER_PROFILES_FILE;
-  options.transport.participantProfile = "cipher_participant_udp";
-  return options;
-}
-
-cipher::PlanRequest request(double timeLimit = 10.0, const std::string& planner = "decoupled-rrt") {
-  cipher::PlanRequest r;
-  r.planner = planner;
-  r.timeLimitS = timeLimit;
-  r.seed = 3;
-  return r;
-}
-
-GoalResult await(const cipher::client::GoalHandle& handle, Millis timeout = Millis(30000)) {
-  auto future = handle.result();
-  if (future.wait_for(timeout) != std::future_status::ready) {
-    ADD_FAILURE() << "goal " << handle.goalId() << " got no result within " << timeout.count() << " ms";
-    return {};
-  }
-  return future.get();
-}
 
 void expectValidPlan(const cipher::Problem& problem, const GoalResult& result) {
   ASSERT_EQ(result.outcome, Outcome::Succeeded) << result.message;
@@ -502,6 +450,9 @@ TEST(DdsConfig, ShippedServerYamlGivesTheDocumentedDefaults) {
   EXPECT_EQ(config.workers, 0u);
   EXPECT_EQ(config.queueSize, 64u);
   EXPECT_EQ(config.maxRobots, 256u);
+  EXPECT_EQ(config.limits.maxObstacles, 100000u);
+  EXPECT_EQ(config.limits.maxWorkspaceCells, 250000u);
+  EXPECT_EQ(config.uniqueIdWaitS, 1.0);
   EXPECT_EQ(config.defaultPlanner, "cipher");
   EXPECT_EQ(config.participantProfile, "cipher_participant");
   EXPECT_EQ(config.resultCacheSize, 256u);

@@ -8,10 +8,12 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <condition_variable>
 #include <map>
 #include <mutex>
 #include <random>
+#include <set>
 #include <thread>
 
 #include "cipher/protocol/convert.hpp"
@@ -52,6 +54,8 @@ const char* toString(CancelOutcome outcome) {
       return "already_done";
     case CancelOutcome::UnknownGoal:
       return "unknown_goal";
+    case CancelOutcome::NotOwner:
+      return "not_owner";
     case CancelOutcome::NoServer:
       return "no_server";
     case CancelOutcome::NoAnswer:
@@ -61,6 +65,17 @@ const char* toString(CancelOutcome outcome) {
 }
 
 namespace {
+
+// Bounds of what a server's status may claim (beyond them it is not believed).
+constexpr std::size_t kMaxIdLength = 256;
+constexpr unsigned kMaxWorkers = 4096;
+
+// Seconds as a steady-clock duration, saturated (a time limit of 1e10 s must not overflow).
+Clock::duration boundedSeconds(double seconds) {
+  constexpr double kMaxSeconds = 1e7;  // 115 days
+  const double bounded = std::isfinite(seconds) ? std::clamp(seconds, 0.0, kMaxSeconds) : kMaxSeconds;
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(bounded));
+}
 
 std::string defaultClientId() {
   char host[256] = {};
@@ -131,6 +146,12 @@ struct Client::Impl {
     std::string idText;
     std::string serverId;
     GuidPrefix_t serverPrefix;
+    msg::Goal wire;               // kept for a resubmission to another server
+    std::set<std::string> tried;  // servers this goal was sent to
+    std::vector<std::string> resubmittedFrom;
+    bool resubmit = true;
+    ResubmitCallback onResubmit;
+    Millis responseTimeout{0};
     ProgressCallback progress;
     std::promise<GoalResult> promise;
     Clock::time_point sent;
@@ -174,14 +195,23 @@ struct Client::Impl {
   std::map<std::string, int> outstanding;  // my goals in flight per server
   std::map<GoalIdBytes, std::vector<msg::CancelResponse>> cancelReplies;
   std::map<GoalIdBytes, std::optional<protocol::ReceivedResult>> fetches;
-  protocol::ResultReceiver receiver;  // results arrive in parts, decoded as they come (ResultPart)
-  msg::ResultPart part;               // the part being taken (its buffer stays warm)
+  // Results arrive in parts, decoded as they come (ResultPart); only parts of my own goals (or
+  // fetches) from the server they went to are buffered, within the receiver's limits.
+  protocol::ResultReceiver receiver;
+  msg::ResultPart part;  // the part being taken (its buffer stays warm)
   bool stopping = false;
   std::atomic<unsigned long long> foreign{0};
+  std::atomic<unsigned long long> unexpected{0};
+  std::map<GoalIdBytes, GuidPrefix_t> fetchFrom;  // the server each fetch asked
   std::thread housekeeper;
 
-  explicit Impl(ClientOptions o) : options(std::move(o)) {
+  explicit Impl(ClientOptions o) : options(std::move(o)), receiver(options.resultLimits) {
     id = options.clientId.empty() ? defaultClientId() : options.clientId;
+    if (id == protocol::kBroadcast || id.size() > kMaxIdLength) {
+      throw std::invalid_argument(
+          fmt::format("client id '{}' cannot route replies (not \"*\", at most {} characters)",
+                      id.substr(0, kMaxIdLength), kMaxIdLength));
+    }
     createEntities();
     housekeeper = std::thread([this] { housekeepingLoop(); });
   }
@@ -270,12 +300,14 @@ struct Client::Impl {
     return out;
   }
 
-  // The least loaded accepting server, counting my own goals not yet reflected in its status.
-  const Server* pick(const std::string& wanted) const {
+  // The least loaded accepting server, counting my own goals not yet reflected in its status
+  // (`wanted` only, when given; never one of `exclude`).
+  const Server* pick(const std::string& wanted, const std::set<std::string>& exclude = {}) const {
     const Server* best = nullptr;
     double bestLoad = 0.0;
     for (const auto& [sid, server] : servers) {
       if (!wanted.empty() && sid != wanted) continue;
+      if (exclude.count(sid) != 0) continue;
       if (!server.info.accepting || !ready(server)) continue;
       auto it = outstanding.find(sid);
       const double mine = it == outstanding.end() ? 0.0 : it->second;
@@ -291,19 +323,46 @@ struct Client::Impl {
 
   // ---- incoming samples (DDS threads) ----
 
+  // Why a status sample is not believed (empty: it is): ids that cannot route, numbers no
+  // server has, an id that another live participant already holds.
+  std::string implausible(const msg::ServerStatus& status, const GuidPrefix_t& sender) const {
+    if (status.server_id().empty() || status.server_id() == protocol::kBroadcast ||
+        status.server_id().size() > kMaxIdLength) {
+      return fmt::format("server id '{}' cannot be addressed", status.server_id().substr(0, kMaxIdLength));
+    }
+    if (status.workers() == 0 || status.workers() > kMaxWorkers) {
+      return fmt::format("server {} claims {} workers", status.server_id(), status.workers());
+    }
+    auto it = servers.find(status.server_id());
+    if (it != servers.end() && it->second.prefix != sender && ready(it->second)) {
+      return fmt::format("server id {} is already held by participant {}", status.server_id(),
+                         protocol::toString(it->second.prefix));
+    }
+    return {};
+  }
+
   void onStatus(dds::DataReader* reader) {
     msg::ServerStatus status;
     dds::SampleInfo info;
     std::lock_guard<std::mutex> lock(mutex);
-    while (reader->take_next_sample(&status, &info) == ReturnCode_t::RETCODE_OK) {
+    for (;;) {
+      const protocol::Taken taken = protocol::takeNext(reader, status, info, endpoints->malformed());
+      if (taken == protocol::Taken::None) break;
+      if (taken == protocol::Taken::Malformed) continue;
       if (!info.valid_data) {
         for (auto& [sid, server] : servers) {
           if (server.instance == info.instance_handle) server.alive = false;
         }
         continue;
       }
+      const GuidPrefix_t sender = protocol::prefixOf(info.publication_handle);
+      if (const std::string why = implausible(status, sender); !why.empty()) {
+        ++unexpected;
+        spdlog::warn("status ignored: {}", why);
+        continue;
+      }
       Server& server = servers[status.server_id()];
-      server.prefix = protocol::prefixOf(info.publication_handle);
+      server.prefix = sender;
       server.instance = info.instance_handle;
       server.alive = true;
       ServerInfo& s = server.info;
@@ -331,11 +390,45 @@ struct Client::Impl {
     result.goalId = p->idText;
     if (result.serverId.empty()) result.serverId = p->serverId;
     result.feedbackReceived = p->feedbackReceived;
+    result.resubmittedFrom = p->resubmittedFrom;
     result.roundTripS = std::chrono::duration<double>(Clock::now() - p->sent).count();
     pending.erase(p->id);
     if (--outstanding[p->serverId] <= 0) outstanding.erase(p->serverId);
     p->promise.set_value(std::move(result));
     changed.notify_all();
+  }
+
+  // The goal's server is gone (or never answered): resubmit it to another server it was not sent
+  // to yet (GoalOptions::resubmit), else fail it. Returns the notice for onResubmit, if any.
+  // Called with the lock.
+  std::function<void()> lost(const std::shared_ptr<Pending>& p, const std::string& why) {
+    const Server* next = p->resubmit ? pick({}, p->tried) : nullptr;
+    if (next == nullptr) {
+      fail(p, p->tried.size() > 1 ? fmt::format("{} (after resubmitting to {} servers)", why, p->tried.size())
+                                  : why);
+      return {};
+    }
+    const std::string from = p->serverId;
+    receiver.drop(p->id);
+    if (--outstanding[from] <= 0) outstanding.erase(from);
+    p->serverId = next->info.id;
+    p->serverPrefix = next->prefix;
+    p->tried.insert(p->serverId);
+    p->resubmittedFrom.push_back(from);
+    p->accepted = false;
+    p->nextSequence = 1;
+    p->feedbackReceived = 0;
+    p->parked.reset();
+    p->deadline = Clock::now() + p->responseTimeout;
+    ++outstanding[p->serverId];
+    p->wire.server_id(p->serverId);
+    spdlog::warn("goal={} {}; resubmitted to server {}", p->idText, why, p->serverId);
+    if (!goalWriter->write(&p->wire)) {
+      fail(p, fmt::format("{}; the goal could not be resubmitted to server {}", why, p->serverId));
+      return {};
+    }
+    if (!p->onResubmit) return {};
+    return [callback = p->onResubmit, from, to = p->serverId, why] { callback(from, to, why); };
   }
 
   void fail(const std::shared_ptr<Pending>& p, const std::string& message) {
@@ -349,33 +442,46 @@ struct Client::Impl {
   }
 
   // Takes every sample of `reader` into `sample` and hands those addressed to this client to
-  // `handle` (others are counted: the routing filter should never let one through).
+  // `handle` with the sender's participant (others are counted: the routing filter of a Cipher
+  // server never lets one through; malformed samples are dropped and reported).
   template <typename Sample, typename Handle>
   void takeReplies(dds::DataReader* reader, Sample& sample, Handle handle) {
     dds::SampleInfo info;
-    while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data) continue;
+    for (;;) {
+      const protocol::Taken taken = protocol::takeNext(reader, sample, info, endpoints->malformed());
+      if (taken == protocol::Taken::None) break;
+      if (taken == protocol::Taken::Malformed || !info.valid_data) continue;
       if (sample.client_id() != id) {
         ++foreign;
         continue;
       }
-      handle(sample);
+      handle(sample, protocol::prefixOf(info.publication_handle));
     }
+  }
+
+  // The pending goal a reply is about, when it comes from the server that goal went to; else
+  // nullptr (and counted: a stale server, or a forged reply).
+  std::shared_ptr<Pending> pendingFrom(const GoalIdBytes& goal, const GuidPrefix_t& sender) {
+    auto it = pending.find(goal);
+    if (it == pending.end()) return nullptr;
+    if (it->second->serverPrefix != sender) {
+      ++unexpected;
+      spdlog::debug("goal={} reply from participant {} ignored: the goal went to server {}",
+                    it->second->idText, protocol::toString(sender), it->second->serverId);
+      return nullptr;
+    }
+    return it->second;
   }
 
   void onResponse(dds::DataReader* reader) {
     msg::GoalResponse response;
     std::lock_guard<std::mutex> lock(mutex);
-    takeReplies(reader, response, [&](const msg::GoalResponse& r) {
-      auto it = pending.find(r.goal_id().uuid());
-      if (it == pending.end()) return;
-      const std::shared_ptr<Pending> p = it->second;
+    takeReplies(reader, response, [&](const msg::GoalResponse& r, const GuidPrefix_t& sender) {
+      const std::shared_ptr<Pending> p = pendingFrom(r.goal_id().uuid(), sender);
+      if (!p) return;
       if (r.accepted()) {
         p->accepted = true;
-        p->deadline =
-            Clock::now() +
-            std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(p->timeLimitS)) +
-            p->resultMargin;
+        p->deadline = Clock::now() + boundedSeconds(p->timeLimitS) + p->resultMargin;
         spdlog::debug("goal={} accepted by server={} queue_position={}", p->idText, r.server_id(),
                       r.queue_position());
         return;
@@ -392,13 +498,13 @@ struct Client::Impl {
 
   void onFeedback(dds::DataReader* reader) {
     msg::Feedback feedback;
-    takeReplies(reader, feedback, [&](const msg::Feedback& f) {
+    takeReplies(reader, feedback, [&](const msg::Feedback& f, const GuidPrefix_t& sender) {
       ProgressCallback callback;
       {
         std::lock_guard<std::mutex> lock(mutex);
-        auto it = pending.find(f.goal_id().uuid());
-        if (it == pending.end()) return;
-        Pending& p = *it->second;
+        const std::shared_ptr<Pending> from = pendingFrom(f.goal_id().uuid(), sender);
+        if (!from) return;
+        Pending& p = *from;
         if (f.sequence_number() != p.nextSequence) {
           spdlog::warn("goal={} progress sequence {} where {} was expected", p.idText, f.sequence_number(),
                        p.nextSequence);
@@ -420,7 +526,16 @@ struct Client::Impl {
 
   void onResult(dds::DataReader* reader) {
     std::lock_guard<std::mutex> lock(mutex);
-    takeReplies(reader, part, [&](const msg::ResultPart& taken) {
+    takeReplies(reader, part, [&](const msg::ResultPart& taken, const GuidPrefix_t& sender) {
+      // Only parts that were asked for: of a pending goal from its server, or of a fetch from
+      // the server asked. Anything else is not buffered at all.
+      const GoalIdBytes goal = taken.goal_id().uuid();
+      const auto fetch = fetchFrom.find(goal);
+      const bool fetched = fetch != fetchFrom.end() && fetch->second == sender;
+      if (!fetched && !pendingFrom(goal, sender)) {
+        ++unexpected;
+        return;
+      }
       std::optional<protocol::ReceivedResult> whole;
       try {
         whole = receiver.add(taken);
@@ -461,7 +576,12 @@ struct Client::Impl {
   void onCancelResponse(dds::DataReader* reader) {
     msg::CancelResponse response;
     std::lock_guard<std::mutex> lock(mutex);
-    takeReplies(reader, response, [&](const msg::CancelResponse& r) {
+    takeReplies(reader, response, [&](const msg::CancelResponse& r, const GuidPrefix_t& sender) {
+      auto server = servers.find(r.server_id());
+      if (server == servers.end() || server->second.prefix != sender) {
+        ++unexpected;  // not from the server it names
+        return;
+      }
       auto it = cancelReplies.find(r.goal_id().uuid());
       if (it != cancelReplies.end()) it->second.push_back(r);
     });
@@ -495,20 +615,38 @@ struct Client::Impl {
       const auto now = Clock::now();
       std::vector<std::shared_ptr<Pending>> snapshot;
       for (auto& [goalId, p] : pending) snapshot.push_back(p);
+      std::vector<std::function<void()>> notices;
       for (const auto& p : snapshot) {
+        if (p->done) continue;
         if (p->parked && now - p->parkedAt > Millis(500)) {
           spdlog::warn("goal={} result arrived with {} of {} progress events", p->idText, p->feedbackReceived,
                        p->parked->header.feedback_count());
           finish(p, fromResult(std::move(*p->parked)));
         } else if (!has(resultReader, p->serverPrefix) || !has(responseReader, p->serverPrefix)) {
-          fail(p, fmt::format("lost the connection to server {}", p->serverId));
+          notices.push_back(lost(p, fmt::format("lost the connection to server {}", p->serverId)));
+        } else if (now > p->deadline && !p->accepted) {
+          // A server that never answers (hung, or not a real server) is treated like a lost one.
+          notices.push_back(lost(p, fmt::format("no response from server {}", p->serverId)));
         } else if (now > p->deadline) {
-          fail(p, p->accepted ? fmt::format("no result from server {} within the time limit + {} ms",
-                                            p->serverId, p->resultMargin.count())
-                              : fmt::format("no response from server {}", p->serverId));
+          fail(p, fmt::format("no result from server {} within the time limit + {} ms", p->serverId,
+                              p->resultMargin.count()));
         }
       }
+      lock.unlock();  // callbacks may call back into the client
+      for (const auto& notice : notices) {
+        if (notice) notice();
+      }
+      lock.lock();
     }
+  }
+
+  // The server a pending goal is with now (it changes when the goal is resubmitted).
+  std::string serverOf(const std::string& goalText) const {
+    const auto goal = protocol::parseGoalId(goalText);
+    std::lock_guard<std::mutex> lock(mutex);
+    if (!goal) return {};
+    auto it = pending.find(*goal);
+    return it == pending.end() ? std::string() : it->second->serverId;
   }
 };
 
@@ -517,6 +655,14 @@ Client::~Client() = default;
 
 unsigned long long Client::foreignSamples() const {
   return impl_->foreign.load();
+}
+
+unsigned long long Client::unexpectedSamples() const {
+  return impl_->unexpected.load();
+}
+
+unsigned long long Client::malformedSamples() const {
+  return impl_->endpoints->malformed().total();
 }
 
 const std::string& Client::id() const {
@@ -550,12 +696,31 @@ GoalHandle Client::sendGoal(const Problem& problem, const PlanRequest& request, 
   handle.client_ = this;
   handle.result_ = p->promise.get_future().share();
 
-  msg::Goal goal;
+  p->resubmit = options.resubmit;
+  p->onResubmit = options.onResubmit;
+  p->responseTimeout = options.responseTimeout;
+  msg::Goal& goal = p->wire;
   goal.client_id(impl_->id);
   goal.goal_id().uuid(p->id);
   goal.protocol_version(msg::PROTOCOL_VERSION);
   protocol::fillGoal(goal, request);
   goal.problem(protocol::toWire(problem));
+  // A goal travels as one sample (idl/cipher_planning.idl, MAX_GOAL_BYTES): refused here, typed.
+  const std::size_t bytes = 4 + msg::Goal::getCdrSerializedSize(goal);
+  if (bytes > msg::MAX_GOAL_BYTES) {
+    GoalResult r;
+    r.outcome = Outcome::Rejected;
+    r.goalId = p->idText;
+    setError(
+        r, msg::ERROR_LIMIT_EXCEEDED, "problem", -1,
+        fmt::format("field 'problem': the goal encodes to {} bytes, over the limit of {} bytes of one "
+                    "request ({} obstacles, {} robots)",
+                    bytes, msg::MAX_GOAL_BYTES, problem.workspace.obstacles.size(), problem.robots.size()));
+    r.plan.status = PlanStatus::InvalidRequest;
+    r.plan.reason = r.message;
+    p->promise.set_value(std::move(r));
+    return handle;
+  }
 
   std::unique_lock<std::mutex> lock(impl_->mutex);
   const Impl::Server* server = nullptr;
@@ -579,6 +744,7 @@ GoalHandle Client::sendGoal(const Problem& problem, const PlanRequest& request, 
   }
   p->serverId = server->info.id;
   p->serverPrefix = server->prefix;
+  p->tried.insert(p->serverId);
   handle.serverId_ = p->serverId;
   goal.server_id(p->serverId);
   p->deadline = p->sent + options.responseTimeout;
@@ -591,7 +757,9 @@ GoalHandle Client::sendGoal(const Problem& problem, const PlanRequest& request, 
 
 bool GoalHandle::cancel(Millis timeout) const {
   if (client_ == nullptr || serverId_.empty()) return false;
-  return client_->cancel(goalId_, serverId_, timeout) == CancelOutcome::Accepted;
+  std::string server = client_->impl_->serverOf(goalId_);  // after a resubmission: the new one
+  if (server.empty()) server = serverId_;
+  return client_->cancel(goalId_, server, timeout) == CancelOutcome::Accepted;
 }
 
 CancelOutcome Client::cancel(const std::string& goalIdText, const std::string& serverId, Millis timeout) {
@@ -610,15 +778,17 @@ CancelOutcome Client::cancel(const std::string& goalIdText, const std::string& s
   CancelOutcome outcome = CancelOutcome::NoAnswer;
   const auto answered = [&] {
     std::size_t unknown = 0;
+    bool notOwner = false;
     for (const auto& r : impl_->cancelReplies[*id]) {
       if (r.code() == msg::CANCEL_ACCEPTED || r.code() == msg::CANCEL_ALREADY_DONE) {
         outcome = r.code() == msg::CANCEL_ACCEPTED ? CancelOutcome::Accepted : CancelOutcome::AlreadyDone;
         return true;
       }
+      notOwner = notOwner || r.code() == msg::CANCEL_NOT_OWNER;
       ++unknown;
     }
     if (unknown < targets.size()) return false;
-    outcome = CancelOutcome::UnknownGoal;
+    outcome = notOwner ? CancelOutcome::NotOwner : CancelOutcome::UnknownGoal;
     return true;
   };
   impl_->cancelReplies[*id].clear();
@@ -643,11 +813,18 @@ std::optional<GoalResult> Client::fetchResult(const std::string& goalIdText, con
   fetched.reset();
   msg::ResultRequest request;
   request.server_id(serverId);
-  impl_->ask(lock, Clock::now() + timeout, impl_->resultRequestWriter, request, *id, found,
+  const auto foundAndNoted = [&] {
+    if (!found()) return false;
+    impl_->fetchFrom[*id] = impl_->servers.at(serverId).prefix;  // parts accepted from it only
+    return true;
+  };
+  impl_->ask(lock, Clock::now() + timeout, impl_->resultRequestWriter, request, *id, foundAndNoted,
              [&] { return fetched.has_value(); });
   std::optional<GoalResult> out;
   if (fetched) out = fromResult(std::move(*fetched));
   impl_->fetches.erase(*id);
+  impl_->fetchFrom.erase(*id);
+  impl_->receiver.drop(*id);
   return out;
 }
 

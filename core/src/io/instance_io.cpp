@@ -30,10 +30,34 @@ Eigen::VectorXd readState(const YAML::Node& node, const char* field, int robot, 
   return yamlutil::toVector(list, field, robot, full);
 }
 
+// Refuses a key of mapping `node` that is not in `known` (a misspelt or unsupported field must not
+// be ignored silently): InvalidValue naming `prefix` + the key and the robot.
+void refuseUnknownKeys(const YAML::Node& node, std::initializer_list<const char*> known,
+                       const std::string& prefix, int robot) {
+  if (!node.IsMap()) return;
+  for (const auto& entry : node) {
+    const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : std::string("<non-scalar key>");
+    bool ok = false;
+    for (const char* k : known) ok = ok || key == k;
+    if (ok) continue;
+    std::string expected;
+    for (const char* k : known) expected += (expected.empty() ? "" : ", ") + std::string(k);
+    throw InputError(InputErrorCode::InvalidValue, prefix + key, robot,
+                     fmt::format("unknown key '{}' (expected: {})", key, expected));
+  }
+}
+
 Problem parseRoot(const YAML::Node& root, const ProblemLimits& limits) {
   using namespace yamlutil;
   Problem problem;
+  if (root.IsMap() && root["robot_types"]) {
+    throw InputError(
+        InputErrorCode::InvalidValue, "robot_types", -1,
+        "custom robot types (robot_types) are not supported by this version; use a built-in type");
+  }
+  refuseUnknownKeys(root, {"environment", "robots"}, "", -1);
   YAML::Node env = require(root, "environment", "environment", -1);
+  refuseUnknownKeys(env, {"min", "max", "obstacles"}, "environment.", -1);
   problem.workspace.min = toVector(require(env, "min", "environment.min", -1), "environment.min", -1, 2);
   problem.workspace.max = toVector(require(env, "max", "environment.max", -1), "environment.max", -1, 2);
   YAML::Node obstacles = require(env, "obstacles", "environment.obstacles", -1);
@@ -44,6 +68,7 @@ Problem parseRoot(const YAML::Node& root, const ProblemLimits& limits) {
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     const std::string field = fmt::format("environment.obstacles[{}]", i);
     const YAML::Node ob = obstacles[i];
+    refuseUnknownKeys(ob, {"type", "center", "size"}, field + ".", -1);
     const std::string type = toString(require(ob, "type", field + ".type", -1), field + ".type", -1);
     if (type != "box") {
       throw InputError(InputErrorCode::InvalidObstacle, field + ".type", -1,
@@ -61,6 +86,7 @@ Problem parseRoot(const YAML::Node& root, const ProblemLimits& limits) {
     const int idx = static_cast<int>(i);
     const YAML::Node node = robots[i];
     if (!node.IsMap()) throw InputError(InputErrorCode::InvalidValue, "robots", idx, "expected a mapping");
+    refuseUnknownKeys(node, {"type", "start", "goal"}, "", idx);
     Robot robot;
     const std::string typeName = toString(require(node, "type", "type", idx), "type", idx);
     robot.type = findRobotType(typeName);

@@ -44,6 +44,8 @@ const char* toString(InputErrorCode code) {
       return "unknown_planner";
     case InputErrorCode::InvalidOption:
       return "invalid_option";
+    case InputErrorCode::LimitExceeded:
+      return "limit_exceeded";
   }
   return "unknown";
 }

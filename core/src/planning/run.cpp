@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "cipher/kinodynamic/steering.hpp"
+#include "cipher/planning/admission.hpp"
 #include "cipher/planning/registry.hpp"
 #include "cipher/validate/validate.hpp"
 
@@ -35,48 +36,20 @@ Plan runPlanner(const Problem& problem, const PlanRequest& request, ProgressObse
 Plan runPlanner(const Problem& problem, const PlanRequest& request, const PlannerRegistry& registry,
                 ProgressObserver* observer, CancelToken cancel) {
   const auto started = std::chrono::steady_clock::now();
-  checkProblem(problem);
-  if (!(request.goalTolerance > 0.0) || !std::isfinite(request.goalTolerance)) {
-    throw InputError(
-        InputErrorCode::InvalidValue, "goal_tolerance", -1,
-        fmt::format("goal tolerance must be a positive distance, got {}", request.goalTolerance));
-  }
-  if (std::isnan(request.yawTolerance) || std::isinf(request.yawTolerance)) {
-    throw InputError(
-        InputErrorCode::InvalidValue, "yaw_tolerance", -1,
-        fmt::format("yaw tolerance must be a number (negative: free), got {}", request.yawTolerance));
-  }
-  if (!(request.timeLimitS > 0.0) || !std::isfinite(request.timeLimitS)) {
-    throw InputError(
-        InputErrorCode::InvalidValue, "time_limit", -1,
-        fmt::format("time limit must be a positive number of seconds, got {}", request.timeLimitS));
-  }
-  const std::string plannerName = plannerFor(problem, request.planner, registry, request.yawTolerance >= 0.0);
+  Admission admission = admitRequest(problem, request, registry);
+  const std::string& plannerName = admission.plannerName;
   if (plannerName != request.planner) {
     spdlog::info(
         "kinodynamic request (robot types with dynamics only, or a goal heading to reach): planning "
         "with {} instead of {}",
         plannerName, request.planner);
   }
-  std::unique_ptr<Planner> planner = registry.create(plannerName);
-  planner->params().setAll(request.options);
-  if (request.yawTolerance >= 0.0 && planner->params().has("goal_yaw"))
-    planner->params().set("goal_yaw", "true");
-  // Planners that stop near the goal aim within the tolerance the plan is validated with.
-  if (planner->params().has("goal_tolerance") && request.options.count("goal_tolerance") == 0) {
-    planner->params().set("goal_tolerance", fmt::format("{}", request.goalTolerance));
-  }
-  for (std::size_t i = 0; i < problem.robots.size(); ++i) {
-    if (!planner->supports(*problem.robots[i].type)) {
-      throw InputError(InputErrorCode::UnsupportedRobotType, "type", static_cast<int>(i),
-                       fmt::format("unsupported robot type '{}' for planner {}", problem.robots[i].type->name,
-                                   plannerName));
-    }
-  }
-
+  Planner* planner = admission.planner.get();
+  // A deadline beyond any plan (1e10 s would overflow the clock): saturated at 10^7 s.
+  constexpr double kMaxSeconds = 1e7;
   PlanningContext context{
       StopCondition(started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                  std::chrono::duration<double>(request.timeLimitS)),
+                                  std::chrono::duration<double>(std::min(request.timeLimitS, kMaxSeconds))),
                     cancel),
       request.seed, observer};
 

@@ -27,6 +27,8 @@ enum class InputErrorCode {
   GoalsOverlap,
   UnknownPlanner,
   InvalidOption,
+  /// An admission limit (obstacles, workspace cells, time limit, string length, request size).
+  LimitExceeded,
 };
 
 /// Stable lower-case name of a code, e.g. "start_in_obstacle".

@@ -88,15 +88,22 @@ dds::TypeSupport makeType() {
   return dds::TypeSupport(std::make_unique<PubSubType>().release());
 }
 
-/// Creates (or finds) a topic of the registered type `typeName`. Throws on failure.
+/// The participant's topic `name` (created on first use) of the registered type `typeName`.
+/// Throws on failure.
 dds::Topic* makeTopic(dds::DomainParticipant* participant, const std::string& name,
                       const std::string& typeName);
 
-/// A topic filtered to samples whose routing field (first string member) equals `route` or "*".
-/// Evaluated on the writer side (the writer's participant registers the same factory), so no
-/// other client's (or server's) samples ever reach this process.
+/// Which routes a routed topic lets through besides its own.
+enum class Broadcast { Refused, Accepted };
+
+/// A topic filtered to samples whose routing field (first string member) equals `route` (or "*"
+/// with Broadcast::Accepted: requests to every server; replies are never broadcast). Evaluated on
+/// the writer side (the writer's participant registers the same factory), so no other client's
+/// (or server's) samples ever reach this process from a Cipher writer; readers still check the
+/// route and the sender of every sample (a foreign writer need not filter).
 dds::ContentFilteredTopic* makeRoutedTopic(dds::DomainParticipant* participant, dds::Topic* topic,
-                                           const std::string& route);
+                                           const std::string& route,
+                                           Broadcast broadcast = Broadcast::Refused);
 
 /// Reader listener forwarding to callbacks (data available, matched) so owners need no subclass.
 class ReaderListener : public dds::DataReaderListener {

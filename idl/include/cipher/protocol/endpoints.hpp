@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cipher/protocol/dds.hpp"
+#include "cipher/protocol/guarded.hpp"
 
 namespace cipher::protocol {
 
@@ -18,11 +19,16 @@ class Endpoints {
   Endpoints(const TransportOptions& options, const std::string& name);
 
   dds::DomainParticipant* participant() const { return participant_.get(); }
+  dds::Subscriber* subscriber() const { return subscriber_; }
 
   /// The topic `name` (one of `topics::`) with its protocol type. Throws on failure.
   dds::Topic* topic(const char* name);
   /// `name` filtered to samples routed to `route` (makeRoutedTopic).
-  dds::ContentFilteredTopic* routedTopic(const char* name, const std::string& route);
+  dds::ContentFilteredTopic* routedTopic(const char* name, const std::string& route,
+                                         Broadcast broadcast = Broadcast::Refused);
+
+  /// Malformed samples this process dropped (every reader takes through takeNext with this).
+  MalformedSamples& malformed() { return malformed_; }
 
   /// A writer on topic `name` with the QoS of `role`, reporting every status to `listener`.
   dds::DataWriter* writer(const char* name, Role role, dds::DataWriterListener* listener = nullptr);
@@ -34,6 +40,7 @@ class Endpoints {
   void reset() { participant_.reset(); }
 
  private:
+  MalformedSamples malformed_;
   std::map<std::string, dds::TypeSupport> types_;  // by topic name; outlive the participant
   ParticipantPtr participant_;
   dds::Publisher* publisher_ = nullptr;

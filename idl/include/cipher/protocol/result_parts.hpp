@@ -126,19 +126,29 @@ struct ReceivedResult {
 /// copy of the trajectories is ever made. Not thread-safe.
 class ResultReceiver {
  public:
+  /// Memory a receiver may hold for results not yet complete.
+  struct Limits {
+    std::size_t maxResultBytes = std::size_t{1} << 30;    ///< one result's encoding
+    std::size_t maxBufferedBytes = std::size_t{2} << 30;  ///< every partial result together
+  };
   ResultReceiver();
+  explicit ResultReceiver(Limits limits);
   ~ResultReceiver();
   ResultReceiver(const ResultReceiver&) = delete;
   ResultReceiver& operator=(const ResultReceiver&) = delete;
 
   /// Adds one part. Returns the result when this was its last part; throws std::runtime_error
-  /// (and drops the goal's parts) when the parts do not fit together or do not decode.
+  /// (and drops the goal's parts) when the parts do not fit together, do not decode, or a first
+  /// part announces more than the limits allow (nothing is reserved then).
   std::optional<ReceivedResult> add(const msg::ResultPart& part);
   void drop(const GoalIdBytes& goal);
   std::size_t partial() const { return partial_.size(); }
+  /// Bytes announced by the partial results (what they may grow to).
+  std::size_t bufferedBytes() const;
 
  private:
   struct Partial;
+  Limits limits_;
   std::map<GoalIdBytes, std::unique_ptr<Partial>> partial_;
   std::vector<std::uint8_t> spare_;
 };

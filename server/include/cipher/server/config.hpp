@@ -4,6 +4,8 @@
 #include <map>
 #include <string>
 
+#include "cipher/planning/admission.hpp"
+
 namespace cipher {
 class PlannerRegistry;
 }
@@ -17,6 +19,9 @@ struct ServerConfig {
   unsigned workers = 0;         ///< planning threads; 0: one per core
   std::size_t queueSize = 64;   ///< goals waiting for a worker; beyond it: REJECTED QUEUE_FULL
   std::size_t maxRobots = 256;  ///< larger problems: REJECTED TOO_MANY_ROBOTS
+  /// Obstacles, workspace cells, string lengths (max_obstacles, max_workspace_cells); robots:
+  /// maxRobots above. Beyond them: REJECTED LIMIT_EXCEEDED naming the field.
+  AdmissionLimits limits;
   std::string defaultPlanner = "cipher";
   double defaultTimeLimitS = 30.0;                    ///< when a goal says 0
   double maxTimeLimitS = 600.0;                       ///< longer goals are clamped to it
@@ -29,6 +34,9 @@ struct ServerConfig {
   std::size_t resultCacheSize = 256;  ///< finished results kept for ResultRequest / cancel replies
   std::size_t resultCacheBytes = std::size_t{256} << 20;  ///< ... holding at most this much memory
   double clientMatchTimeoutS = 2.0;  ///< how long a reply waits for the client's readers to match
+  /// At start, how long to listen for another live server with the same id (then: refuse to
+  /// start); 0: no check.
+  double uniqueIdWaitS = 1.0;
   /// Planners served (not in the file); nullptr: PlannerRegistry::builtin(). Must outlive the server.
   const PlannerRegistry* registry = nullptr;
 };

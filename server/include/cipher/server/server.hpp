@@ -32,8 +32,9 @@ class Server {
     std::size_t active = 0;
     unsigned long long completed = 0;
     unsigned long long rejected = 0;
-    std::size_t cachedResults = 0;  ///< finished results kept for ResultRequest
-    std::size_t cachedBytes = 0;    ///< their memory (OutgoingResult::memoryBytes)
+    std::size_t cachedResults = 0;     ///< finished results kept for ResultRequest
+    std::size_t cachedBytes = 0;       ///< their memory (OutgoingResult::memoryBytes)
+    unsigned long long malformed = 0;  ///< samples dropped because they did not decode
   };
   Counters counters() const;
 

@@ -15,6 +15,7 @@
 #include "cipher/planning/progress.hpp"
 #include "cipher/planning/run.hpp"
 #include "cipher/protocol/dds.hpp"
+#include "cipher/protocol/result_parts.hpp"
 
 namespace cipher::client {
 
@@ -22,8 +23,10 @@ using Millis = std::chrono::milliseconds;
 
 struct ClientOptions {
   protocol::TransportOptions transport;
-  /// Routes every reply to this process; empty: "<hostname>-<pid>-<random>".
+  /// Routes every reply to this process; empty: "<hostname>-<pid>-<random>". Not "*".
   std::string clientId;
+  /// Memory for results still arriving (parts of this client's own goals only).
+  protocol::ResultReceiver::Limits resultLimits;
 };
 
 /// One server as its ServerStatus describes it.
@@ -68,7 +71,13 @@ struct GoalResult {
   unsigned long long feedbackSent = 0;      ///< as the server reports
   unsigned long long feedbackReceived = 0;  ///< progress events delivered to the callback
   double roundTripS = 0.0;                  ///< goal written -> result received
+  /// Servers this goal was resubmitted away from (lost, or never answered), in order.
+  std::vector<std::string> resubmittedFrom;
 };
+
+/// Told (from the client's housekeeping thread) that a goal moved from server `from` to `to`.
+using ResubmitCallback =
+    std::function<void(const std::string& from, const std::string& to, const std::string& why)>;
 
 /// Called from a DDS thread for each progress event, in order (sequence 1, 2, ...).
 using ProgressCallback =
@@ -79,6 +88,10 @@ struct GoalOptions {
   Millis serverTimeout{5000};    ///< to find a server and match its endpoints
   Millis responseTimeout{5000};  ///< goal written -> GoalResponse
   Millis resultMargin{10000};    ///< result expected by time limit + this after acceptance
+  /// When the server disappears (or gives no GoalResponse within responseTimeout), send the goal
+  /// to another accepting server, each server at most once; false: fail with TransportError.
+  bool resubmit = true;
+  ResubmitCallback onResubmit;
 };
 
 class Client;
@@ -100,7 +113,8 @@ class GoalHandle {
   Client* client_ = nullptr;
 };
 
-enum class CancelOutcome { Accepted, AlreadyDone, UnknownGoal, NoServer, NoAnswer };
+/// NotOwner: the goal belongs to another participant (only its sender may cancel it).
+enum class CancelOutcome { Accepted, AlreadyDone, UnknownGoal, NotOwner, NoServer, NoAnswer };
 const char* toString(CancelOutcome outcome);
 
 /// The Cipher DDS client: discovers servers (ServerStatus), sends goals with a progress callback,
@@ -124,21 +138,29 @@ class Client {
   GoalHandle sendGoal(const Problem& problem, const PlanRequest& request, ProgressCallback progress = {},
                       const GoalOptions& options = {});
 
-  /// Cancels a goal by id (from any client): to `serverId`, or to every server when empty.
+  /// Cancels a goal by id: to `serverId`, or to every server when empty. Servers cancel only
+  /// goals this client's participant sent (others: NotOwner).
   CancelOutcome cancel(const std::string& goalId, const std::string& serverId = {},
                        Millis timeout = Millis(2000));
 
-  /// Asks `serverId` for the result of a finished goal again (kept for a while by the server).
+  /// Asks `serverId` for the result of a finished goal again (kept for a while by the server);
+  /// only this client's own goals (errorCode "not_owner" otherwise).
   std::optional<GoalResult> fetchResult(const std::string& goalId, const std::string& serverId,
                                         Millis timeout = Millis(2000));
 
   /// Reply samples that reached this process but were addressed to another client (0 when the
   /// routing filter works; for diagnostics and tests).
   unsigned long long foreignSamples() const;
+  /// Replies addressed to this client that were dropped: not from the server the goal (or the
+  /// fetch or cancel) went to, result parts nobody asked for, implausible server statuses.
+  unsigned long long unexpectedSamples() const;
+  /// Samples that did not decode (dropped, see protocol/guarded.hpp).
+  unsigned long long malformedSamples() const;
 
   struct Impl;
 
  private:
+  friend class GoalHandle;  // asks which server a resubmitted goal is with now
   std::unique_ptr<Impl> impl_;
 };
 
