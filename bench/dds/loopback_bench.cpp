@@ -1,8 +1,10 @@
 // cipher-dds-bench: the DDS service on loopback, against cipher-server child processes.
 //  1. Overhead: round trip (goal written -> result received) minus the server's planning time,
-//     median and p99, for 2-, 16- and 32-robot plans.
+//     median, p90 and p99, for 2-, 16- and 32-robot plans.
 //  2. Burst: 200 goals from 4 clients at once against 1 and 2 servers: all answered, none lost,
 //     throughput.
+// --security DIR (made by `scripts/security/make-identities.sh DIR bench server-2`) runs both
+// with DDS-Security: servers DIR/server and DIR/server-2, clients DIR/bench.
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -40,12 +42,24 @@ double percentile(std::vector<double> v, double p) {
 }
 
 cipher::client::ClientOptions clientOptions(int domain, const std::string& profiles,
-                                            const std::string& profile) {
+                                            const std::string& profile, const std::string& securityDir) {
   cipher::client::ClientOptions options;
   options.transport.domain = domain;
   options.transport.profilesFile = profiles;
   options.transport.participantProfile = profile;
+  options.transport.securityDir = securityDir;
   return options;
+}
+
+// Extra cipher-server arguments: the config file, and the identity `name` under `security`.
+std::vector<std::string> serverExtra(const std::string& config, const std::string& security,
+                                     const std::string& name) {
+  std::vector<std::string> extra = {"--config", config};
+  if (!security.empty()) {
+    extra.push_back("--security");
+    extra.push_back(security + "/" + name);
+  }
+  return extra;
 }
 
 }  // namespace
@@ -59,6 +73,7 @@ int main(int argc, char** argv) {
   int rounds = 50;
   int burst = 200;
   int clients = 4;
+  std::string security;
   app.add_option("--server-exe", serverExe, "cipher-server executable")->capture_default_str();
   app.add_option("--profiles", profiles, "Fast DDS XML profiles")->capture_default_str();
   app.add_option("--participant-profile", participantProfile,
@@ -68,6 +83,9 @@ int main(int argc, char** argv) {
   app.add_option("--rounds", rounds, "goals per robot count for the overhead numbers")->capture_default_str();
   app.add_option("--burst", burst, "goals in the burst")->capture_default_str();
   app.add_option("--clients", clients, "clients sending the burst")->capture_default_str();
+  app.add_option("--security", security,
+                 "DDS-Security: folder of `make-identities.sh DIR bench server-2` (servers server, server-2; "
+                 "clients bench)");
   CLI11_PARSE(app, argc, argv);
   spdlog::set_level(spdlog::level::warn);
 
@@ -79,19 +97,22 @@ int main(int argc, char** argv) {
     out << "workers: 1\nqueue_size: 1000\nstatus_period_s: 0.5\nlog_level: warn\n";
   }
 
-  fmt::print("# Cipher DDS loopback benchmark ({} transport)\n\n", participantProfile);
+  const std::string clientIdentity = security.empty() ? "" : security + "/bench";
+  fmt::print("# Cipher DDS loopback benchmark ({} transport, security {})\n\n", participantProfile,
+             security.empty() ? "off" : "on");
   // 1. Overhead.
   {
     ChildServer server(serverExe, cipher::testing::serverArgs(domain, "bench-0", profiles, participantProfile,
-                                                              {"--config", config}));
-    Client client(clientOptions(domain, profiles, participantProfile));
+                                                              serverExtra(config, security, "server")));
+    Client client(clientOptions(domain, profiles, participantProfile, clientIdentity));
     if (!client.waitForServers(Millis(15000))) {
       fmt::print(stderr, "no server\n");
       return 3;
     }
     fmt::print(
-        "| robots | goals | round trip median (ms) | overhead median (ms) | overhead p99 (ms) | "
-        "planning median (ms) |\n|---|---|---|---|---|---|\n");
+        "| robots | goals | round trip median (ms) | round trip p90 (ms) | overhead median (ms) | "
+        "overhead p90 (ms) | overhead p99 (ms) | planning median (ms) "
+        "|\n|---|---|---|---|---|---|---|---|\n");
     for (int robots : {2, 16, 32}) {
       const cipher::Problem problem = lanes(robots);
       cipher::PlanRequest request;
@@ -114,9 +135,9 @@ int main(int argc, char** argv) {
         planning.push_back(result.plan.planningTimeS * 1e3);
         overhead.push_back((result.roundTripS - result.plan.planningTimeS) * 1e3);
       }
-      fmt::print("| {} | {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} |\n", robots, rounds,
-                 percentile(roundTrip, 0.5), percentile(overhead, 0.5), percentile(overhead, 0.99),
-                 percentile(planning, 0.5));
+      fmt::print("| {} | {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.2f} |\n", robots, rounds,
+                 percentile(roundTrip, 0.5), percentile(roundTrip, 0.9), percentile(overhead, 0.5),
+                 percentile(overhead, 0.9), percentile(overhead, 0.99), percentile(planning, 0.5));
     }
   }
 
@@ -129,12 +150,13 @@ int main(int argc, char** argv) {
     std::vector<std::unique_ptr<ChildServer>> procs;
     for (int s = 0; s < servers; ++s) {
       procs.push_back(std::make_unique<ChildServer>(
-          serverExe, cipher::testing::serverArgs(d, fmt::format("burst-{}", s), profiles, participantProfile,
-                                                 {"--config", config})));
+          serverExe,
+          cipher::testing::serverArgs(d, fmt::format("burst-{}", s), profiles, participantProfile,
+                                      serverExtra(config, security, s == 0 ? "server" : "server-2"))));
     }
     std::vector<std::unique_ptr<Client>> cs;
     for (int c = 0; c < clients; ++c) {
-      cs.push_back(std::make_unique<Client>(clientOptions(d, profiles, participantProfile)));
+      cs.push_back(std::make_unique<Client>(clientOptions(d, profiles, participantProfile, clientIdentity)));
       if (!cs.back()->waitForServers(Millis(15000), static_cast<std::size_t>(servers))) {
         fmt::print(stderr, "servers not found\n");
         return 3;

@@ -160,8 +160,11 @@ struct PlanArgs {
   bool udp = false;            // UDP only (no shared memory)
 };
 
+// --security of plan, status and cancel (one value: only one subcommand runs).
+std::string securityDir;
+
 // DDS settings shared by plan, status and cancel. CIPHER_DDS_PROFILES names a profiles file
-// when --profiles is not given.
+// when --profiles is not given, CIPHER_DDS_SECURITY an identity folder when --security is not.
 cipher::client::ClientOptions clientOptions(int domain, const std::string& profiles, bool udp) {
   cipher::client::ClientOptions options;
   options.transport.domain = domain;
@@ -171,6 +174,10 @@ cipher::client::ClientOptions clientOptions(int domain, const std::string& profi
   }
   options.transport.udpOnly = udp;
   if (udp) options.transport.participantProfile = "cipher_participant_udp";
+  options.transport.securityDir = securityDir;
+  if (options.transport.securityDir.empty()) {
+    if (const char* env = std::getenv("CIPHER_DDS_SECURITY")) options.transport.securityDir = env;
+  }
   return options;
 }
 
@@ -438,6 +445,8 @@ int main(int argc, char** argv) {
   plan->add_option("--profiles", planArgs.profiles,
                    "Fast DDS XML profiles file (default: $CIPHER_DDS_PROFILES)");
   plan->add_flag("--udp", planArgs.udp, "UDP only, no shared memory (containers)");
+  plan->add_option("--security", securityDir,
+                   "DDS-Security identity folder (docs/SECURITY.md; default: $CIPHER_DDS_SECURITY)");
   plan->add_flag("-q,--quiet", planArgs.quiet, "no progress lines");
   plan->footer(
       "Exit codes: 0 solved (valid plan written), 1 not solved (plan file with status and reason),\n"
@@ -482,6 +491,7 @@ int main(int argc, char** argv) {
   status->add_option("--wait", ddsWait, "seconds to wait for servers")->capture_default_str();
   status->add_option("--profiles", ddsProfiles, "Fast DDS XML profiles file");
   status->add_flag("--udp", ddsUdp, "UDP only, no shared memory");
+  status->add_option("--security", securityDir, "DDS-Security identity folder (docs/SECURITY.md)");
   status->footer("Exit codes: 0 servers listed, 3 no server.");
 
   std::string cancelGoal;
@@ -493,6 +503,7 @@ int main(int argc, char** argv) {
   cancel->add_option("--wait", ddsWait, "seconds to wait for an answer")->capture_default_str();
   cancel->add_option("--profiles", ddsProfiles, "Fast DDS XML profiles file");
   cancel->add_flag("--udp", ddsUdp, "UDP only, no shared memory");
+  cancel->add_option("--security", securityDir, "DDS-Security identity folder (docs/SECURITY.md)");
   cancel->footer(
       "Exit codes: 0 cancelling, 1 unknown or already finished goal, 2 malformed id, 3 no server.");
 

@@ -1,5 +1,7 @@
 #include "cipher/protocol/dds.hpp"
 
+#include "cipher/protocol/security.hpp"
+
 #include <fastcdr/Cdr.h>
 #include <fastcdr/FastBuffer.h>
 #include <fastdds/rtps/common/InstanceHandle.h>
@@ -83,11 +85,14 @@ ParticipantPtr createParticipant(const TransportOptions& options, const std::str
     qos.transport().user_transports.push_back(udp);
   }
   qos.name(name);
+  if (!options.securityDir.empty()) applySecurity(qos, options.securityDir);
   ParticipantPtr participant(
       factory->create_participant(static_cast<dds::DomainId_t>(options.domain), qos, listener,
                                   listener != nullptr ? dds::StatusMask::none() : dds::StatusMask::all()));
   if (!participant) {
-    throw std::runtime_error(fmt::format("cannot create a DDS participant on domain {}", options.domain));
+    throw std::runtime_error(
+        fmt::format("cannot create a DDS participant on domain {}{}", options.domain,
+                    options.securityDir.empty() ? "" : " with the security folder " + options.securityDir));
   }
   if (participant->register_content_filter_factory(kRouteFilterClass, &RouteFilterFactory::instance()) !=
       ReturnCode_t::RETCODE_OK) {

@@ -54,7 +54,8 @@ ServerConfig loadServerConfig(const std::string& path) {
                                       "status_period_s",
                                       "result_cache_size",
                                       "result_cache_mb",
-                                      "client_match_timeout_s"};
+                                      "client_match_timeout_s",
+                                      "security"};
   for (const auto& entry : root) {
     const std::string key = entry.first.as<std::string>();
     bool ok = false;
@@ -85,6 +86,7 @@ ServerConfig loadServerConfig(const std::string& path) {
   }
   config.resultCacheBytes = static_cast<std::size_t>(cacheMb * double(1 << 20));
   read(root, "client_match_timeout_s", config.clientMatchTimeoutS, path);
+  read(root, "security", config.securityDir, path);
   if (config.domain < 0 || config.domain > 232) {
     throw InputError(InputErrorCode::InvalidValue, "domain", -1, "domain id must be in [0, 232]", path);
   }
@@ -94,6 +96,10 @@ ServerConfig loadServerConfig(const std::string& path) {
   if (!config.profilesFile.empty() && std::filesystem::path(config.profilesFile).is_relative()) {
     config.profilesFile =
         (std::filesystem::path(path).parent_path() / config.profilesFile).lexically_normal().string();
+  }
+  if (!config.securityDir.empty() && std::filesystem::path(config.securityDir).is_relative()) {
+    config.securityDir =
+        (std::filesystem::path(path).parent_path() / config.securityDir).lexically_normal().string();
   }
   return config;
 }

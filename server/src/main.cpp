@@ -85,6 +85,7 @@ int main(int argc, char** argv) {
   std::string logLevel;
   std::string profiles;
   std::string participantProfile;
+  std::string security;
   app.add_option("--config", configPath, "server configuration (config/server.yaml)");
   app.add_option("--domain", domain, "DDS domain id (overrides the config)");
   app.add_option("--workers", workers, "planning threads, 0 = one per core (overrides the config)");
@@ -92,6 +93,8 @@ int main(int argc, char** argv) {
   app.add_option("--profiles", profiles, "Fast DDS XML profiles file (overrides the config)");
   app.add_option("--participant-profile", participantProfile,
                  "participant profile: cipher_participant (SHM+UDP) or cipher_participant_udp");
+  app.add_option("--security", security,
+                 "DDS-Security identity folder (scripts/security/make-identities.sh; overrides the config)");
   app.add_option("--log-level", logLevel, "trace, debug, info, warn, error (overrides the config)");
   app.footer(
       "Stops gracefully on SIGINT/SIGTERM (exit 0). Exit 2 on a bad configuration, 3 on a DDS error, 4 when "
@@ -112,6 +115,7 @@ int main(int argc, char** argv) {
   if (!logLevel.empty()) config.logLevel = logLevel;
   if (!profiles.empty()) config.profilesFile = profiles;
   if (!participantProfile.empty()) config.participantProfile = participantProfile;
+  if (!security.empty()) config.securityDir = security;
   spdlog::set_level(spdlog::level::from_str(config.logLevel));
 
   // Signals are taken synchronously by this thread; every other thread inherits the mask.

@@ -178,6 +178,7 @@ struct Server::Impl {
     transport.profilesFile = config.profilesFile;
     transport.participantProfile = config.participantProfile;
     transport.udpOnly = config.participantProfile == "cipher_participant_udp";
+    transport.securityDir = config.securityDir;
     endpoints = std::make_unique<protocol::Endpoints>(transport, "cipher-server/" + id);
 
     requestListener.onData = [this](dds::DataReader*) { notifyRequests(); };

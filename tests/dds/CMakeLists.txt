@@ -15,3 +15,14 @@ if(CIPHER_SANITIZE)
 endif()
 gtest_discover_tests(cipher_dds_tests TEST_PREFIX "dds." DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 120 LABELS dds ENVIRONMENT "${CIPHER_DDS_TEST_ENV}")
+
+# DDS-Security: identities made by scripts/security/make-identities.sh in a temp folder per test
+# process; domains 200-219.
+add_executable(cipher_security_tests test_security.cpp)
+target_link_libraries(cipher_security_tests PRIVATE cipher_server cipher_client GTest::gtest GTest::gtest_main)
+target_compile_definitions(cipher_security_tests PRIVATE
+                           CIPHER_PROFILES_FILE="${PROJECT_SOURCE_DIR}/config/dds/profiles.xml"
+                           CIPHER_MAKE_IDENTITIES="${PROJECT_SOURCE_DIR}/scripts/security/make-identities.sh")
+cipher_warnings(cipher_security_tests)
+gtest_discover_tests(cipher_security_tests TEST_PREFIX "dds." DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 120 LABELS dds ENVIRONMENT "${CIPHER_DDS_TEST_ENV}")

@@ -61,6 +61,9 @@ struct TransportOptions {
   std::string participantProfile = "cipher_participant";
   /// Built-in defaults when no file is given: UDP only instead of shared memory + UDP.
   bool udpOnly = false;
+  /// DDS-Security identity folder (scripts/security/make-identities.sh, docs/SECURITY.md);
+  /// empty: security off.
+  std::string securityDir;
 };
 
 /// Loads an XML profiles file once per process (later calls with the same path are no-ops).

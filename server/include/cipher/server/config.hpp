@@ -29,11 +29,14 @@ struct ServerConfig {
   std::size_t resultCacheSize = 256;  ///< finished results kept for ResultRequest / cancel replies
   std::size_t resultCacheBytes = std::size_t{256} << 20;  ///< ... holding at most this much memory
   double clientMatchTimeoutS = 2.0;  ///< how long a reply waits for the client's readers to match
+  /// DDS-Security identity folder (docs/SECURITY.md); empty: security off.
+  std::string securityDir;
   /// Planners served (not in the file); nullptr: PlannerRegistry::builtin(). Must outlive the server.
   const PlannerRegistry* registry = nullptr;
 };
 
-/// Reads a server.yaml. Relative `profiles` paths are resolved against the file's folder.
+/// Reads a server.yaml. Relative `profiles` and `security` paths are resolved against the file's
+/// folder.
 /// Throws cipher::InputError naming the file and key.
 ServerConfig loadServerConfig(const std::string& path);
 
