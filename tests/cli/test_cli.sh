@@ -189,5 +189,28 @@ if [ -x "$server" ]; then
   else echo "FAIL server_stops_cleanly: exit $src"; failed=$((failed + 1)); fi
 fi
 
+# DDS-Security (docs/SECURITY.md): identities from scripts/security/make-identities.sh, a secure
+# server on domain 209; a client with an identity plans, one without sees no server.
+make_identities=$(cd "$(dirname "$0")/../.." && pwd)/scripts/security/make-identities.sh
+if [ -x "$server" ] && bash "$make_identities" "$work/ids" alice >/dev/null 2>&1; then
+  "$server" --domain 209 --workers 1 --id cli-secure --participant-profile cipher_participant_udp \
+      --security "$work/ids/server" --log-level warn &
+  spid=$!
+  check secure_status_lists_server 0 "cli-secure .* yes" -- timeout 20 "$cipher" status --domain 209 --udp \
+      --wait 10 --security "$work/ids/alice"
+  check secure_plan_solves 0 "^status: solved" -- timeout 60 "$cipher" plan "$ex4" --domain 209 --udp -q \
+      --security "$work/ids/alice" -o "$work/s4.yaml"
+  check secure_plan_valid 0 "^valid: 4 robots" -- "$cipher" validate "$ex4" "$work/s4.yaml"
+  check insecure_client_sees_no_server 3 "no Cipher server" -- timeout 20 "$cipher" status --domain 209 --udp \
+      --wait 2
+  check security_missing_file 3 "missing cert.pem" -- timeout 20 "$cipher" status --domain 209 --udp \
+      --security "$work/ids/ca"
+  kill -TERM "$spid"
+  wait "$spid"
+  src=$?
+  if [ "$src" -eq 0 ]; then echo "ok   secure_server_stops_cleanly"; passed=$((passed + 1));
+  else echo "FAIL secure_server_stops_cleanly: exit $src"; failed=$((failed + 1)); fi
+fi
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

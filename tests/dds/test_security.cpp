@@ -225,9 +225,9 @@ TEST_F(Security, SecureClientPlansThroughSecureServer) {
 }
 
 TEST_F(Security, SecondServerIdentityServesToo) {
-  cipher::server::Server first(serverConfig(201, "first", identity(trusted(), "server")));
-  cipher::server::Server second(serverConfig(201, "second", identity(trusted(), "server-2")));
-  Client client(clientOptions(201, identity(trusted(), "client-a")));
+  cipher::server::Server first(serverConfig(206, "first", identity(trusted(), "server")));
+  cipher::server::Server second(serverConfig(206, "second", identity(trusted(), "server-2")));
+  Client client(clientOptions(206, identity(trusted(), "client-a")));
   ASSERT_TRUE(client.waitForServers(Millis(15000), 2));
   const cipher::Problem problem = cipher::testing::lanes(2, 10.0);
   for (int i = 0; i < 4; ++i) expectSolved(problem, planThrough(client, problem));
@@ -235,18 +235,18 @@ TEST_F(Security, SecondServerIdentityServesToo) {
 }
 
 TEST_F(Security, UnauthenticatedParticipantSeesNoServerAndNoData) {
-  cipher::server::Server server(serverConfig(202, "guarded", identity(trusted(), "server")));
+  cipher::server::Server server(serverConfig(207, "guarded", identity(trusted(), "server")));
   // Positive control: a trusted client finds the server in this domain.
-  Client trustedClient(clientOptions(202, identity(trusted(), "client-a")));
+  Client trustedClient(clientOptions(207, identity(trusted(), "client-a")));
   ASSERT_TRUE(trustedClient.waitForServers(Millis(15000)));
 
-  Client plain(clientOptions(202, ""));
+  Client plain(clientOptions(207, ""));
   EXPECT_FALSE(plain.waitForServers(Millis(3000)));
   EXPECT_TRUE(plain.servers().empty());
 
   // Raw plain endpoints: the TRANSIENT_LOCAL status reader gets nothing, the goal writer matches
   // no reader.
-  protocol::Endpoints endpoints(transport(202, ""), "plain-probe");
+  protocol::Endpoints endpoints(transport(207, ""), "plain-probe");
   StatusCounter listener;
   endpoints.reader(endpoints.topic(topics::kServerStatus), Role::Status, &listener);
   dds::DataWriter* goals = endpoints.writer(topics::kGoal, Role::Request);
@@ -308,7 +308,7 @@ class Probe {
 };
 
 TEST_F(Security, ClientIdentityCannotWriteRepliesNorReadRequests) {
-  Probe client(transport(203, identity(trusted(), "client-a")), "client-probe");
+  Probe client(transport(208, identity(trusted(), "client-a")), "client-probe");
   // What a client may do: ask, and read replies (filtered to its route) and the status.
   EXPECT_TRUE(client.canWrite(topics::kGoal, Role::Request));
   EXPECT_TRUE(client.canWrite(topics::kCancelRequest, Role::Request));
@@ -326,7 +326,7 @@ TEST_F(Security, ClientIdentityCannotWriteRepliesNorReadRequests) {
   EXPECT_FALSE(client.canRead(topics::kCancelRequest, Role::Request));
 
   // The server identity the other way round.
-  Probe server(transport(203, identity(trusted(), "server")), "server-probe");
+  Probe server(transport(208, identity(trusted(), "server")), "server-probe");
   EXPECT_TRUE(server.canWrite(topics::kServerStatus, Role::Status));
   EXPECT_TRUE(server.canWrite(topics::kResult, Role::Result));
   EXPECT_TRUE(server.canRead(topics::kGoal, Role::Request));
