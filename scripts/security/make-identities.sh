@@ -16,7 +16,10 @@
 # Usage: scripts/security/make-identities.sh OUT_DIR NAME...
 # Refuses (exit 2) when OUT_DIR exists and is not empty, so existing keys are never overwritten.
 # Environment: CIPHER_SECURITY_DAYS (validity, default 3650), CIPHER_SECURITY_ORG (O= of every
-# subject, default Cipher).
+# subject, default Cipher), CIPHER_SECURITY_PROTECTION: `full` (default: discovery, liveliness,
+# whole RTPS messages, submessages and payloads encrypted) or `payload` (discovery, liveliness and
+# payloads encrypted, RTPS messages and submessages not protected: cheaper for large results, but
+# heartbeats and acknowledgements travel unauthenticated; docs/SECURITY.md).
 set -euo pipefail
 
 usage() {
@@ -31,6 +34,12 @@ shift
 names=("$@")
 days="${CIPHER_SECURITY_DAYS:-3650}"
 org="${CIPHER_SECURITY_ORG:-Cipher}"
+protection="${CIPHER_SECURITY_PROTECTION:-full}"
+case "$protection" in
+  full) rtps_kind=ENCRYPT; metadata_kind=ENCRYPT ;;
+  payload) rtps_kind=NONE; metadata_kind=NONE ;;
+  *) echo "$0: CIPHER_SECURITY_PROTECTION must be full or payload, not '$protection'" >&2; exit 2 ;;
+esac
 
 command -v openssl >/dev/null || { echo "$0: openssl not found (apt-get install openssl)" >&2; exit 2; }
 if [[ -e "$out" && ! -d "$out" ]]; then
@@ -137,7 +146,7 @@ make_identity server
 for name in "${names[@]}"; do make_identity "$name"; done
 
 # --- governance: every cipher/* topic encrypted, nobody joins without a valid identity --------
-cat >"$out/governance.xml" <<'EOF'
+cat >"$out/governance.xml" <<EOF
 <?xml version="1.0" encoding="UTF-8"?>
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
      xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-Security/20170801/omg_shared_ca_governance.xsd">
@@ -150,7 +159,7 @@ cat >"$out/governance.xml" <<'EOF'
       <enable_join_access_control>true</enable_join_access_control>
       <discovery_protection_kind>ENCRYPT</discovery_protection_kind>
       <liveliness_protection_kind>ENCRYPT</liveliness_protection_kind>
-      <rtps_protection_kind>ENCRYPT</rtps_protection_kind>
+      <rtps_protection_kind>$rtps_kind</rtps_protection_kind>
       <topic_access_rules>
         <topic_rule>
           <topic_expression>cipher/*</topic_expression>
@@ -158,7 +167,7 @@ cat >"$out/governance.xml" <<'EOF'
           <enable_liveliness_protection>true</enable_liveliness_protection>
           <enable_read_access_control>true</enable_read_access_control>
           <enable_write_access_control>true</enable_write_access_control>
-          <metadata_protection_kind>ENCRYPT</metadata_protection_kind>
+          <metadata_protection_kind>$metadata_kind</metadata_protection_kind>
           <data_protection_kind>ENCRYPT</data_protection_kind>
         </topic_rule>
       </topic_access_rules>
