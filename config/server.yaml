@@ -1,5 +1,6 @@
 # cipher-server configuration. Every key is optional; the values below are the defaults.
-# Flags override: --domain, --workers, --id, --profiles, --participant-profile, --log-level.
+# Flags override: --domain, --workers, --id, --profiles, --participant-profile, --log-level,
+# --security.
 
 # DDS domain id (0..232). Clients use the same one (`cipher plan --domain`).
 domain: 0
@@ -36,3 +37,8 @@ result_cache_size: 256
 result_cache_mb: 256
 # How long a reply waits for the client's readers to be matched (discovery race).
 client_match_timeout_s: 2
+# DDS-Security identity folder (relative to this file), made by
+# scripts/security/make-identities.sh OUT_DIR ... (use OUT_DIR/server, or OUT_DIR/server-2 for a
+# second server): authentication, access control and encryption (docs/SECURITY.md). Empty: off.
+# Flag: --security DIR.
+security: ""
