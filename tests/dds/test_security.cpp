@@ -295,6 +295,21 @@ class Probe {
     return true;
   }
 
+  /// Whether a writer or a reader can be created on a topic `name` of the type of protocol topic
+  /// `like` (false also when the topic itself cannot be created).
+  bool canUseOtherTopic(const std::string& name, const char* like) {
+    const std::string type = topic(like)->get_type_name();
+    dds::Topic* other = endpoints_.participant()->create_topic(name, type, dds::TOPIC_QOS_DEFAULT);
+    if (other == nullptr) return false;
+    dds::DataWriter* writer = publisher_->create_datawriter(other, dds::DATAWRITER_QOS_DEFAULT);
+    dds::DataReader* reader = subscriber_->create_datareader(other, dds::DATAREADER_QOS_DEFAULT);
+    const bool any = writer != nullptr || reader != nullptr;
+    if (writer != nullptr) publisher_->delete_datawriter(writer);
+    if (reader != nullptr) subscriber_->delete_datareader(reader);
+    endpoints_.participant()->delete_topic(other);
+    return any;
+  }
+
  private:
   dds::Topic* topic(const char* name) {
     if (auto* found = endpoints_.participant()->lookup_topicdescription(name))
@@ -324,6 +339,10 @@ TEST_F(Security, ClientIdentityCannotWriteRepliesNorReadRequests) {
   EXPECT_FALSE(client.canRead(topics::kGoal, Role::Request));
   EXPECT_FALSE(client.canRead(topics::kGoal, Role::Request, "probe"));
   EXPECT_FALSE(client.canRead(topics::kCancelRequest, Role::Request));
+
+  // Nothing outside cipher/* (no governance rule, no grant). Fast DDS 2.9 creates the topic
+  // itself, but no writer or reader on it.
+  EXPECT_FALSE(client.canUseOtherTopic("other/goal", topics::kGoal));
 
   // The server identity the other way round.
   Probe server(transport(208, identity(trusted(), "server")), "server-probe");
