@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <set>
 #include <string>
 #include <thread>
 
@@ -362,12 +363,15 @@ TEST_F(Security, CertificateFromAnotherCaIsRefused) {
   Client intruder(clientOptions(204, identity(foreign(), "intruder")));
   EXPECT_FALSE(intruder.waitForServers(Millis(3000)));
   EXPECT_TRUE(intruder.servers().empty());
-  // A foreign server is not offered to a trusted client either.
+  // A foreign server is not offered to a trusted client either, while a trusted one started at
+  // the same time is.
   cipher::server::Server rogue(serverConfig(204, "rogue", identity(foreign(), "server")));
-  std::this_thread::sleep_for(Millis(2000));
-  const auto servers = trustedClient.servers();
-  ASSERT_EQ(servers.size(), 1u);
-  EXPECT_EQ(servers[0].id, "guarded");
+  cipher::server::Server second(serverConfig(204, "second", identity(trusted(), "server-2")));
+  ASSERT_TRUE(trustedClient.waitForServers(Millis(15000), 2));
+  std::this_thread::sleep_for(Millis(1500));
+  std::set<std::string> ids;
+  for (const auto& info : trustedClient.servers()) ids.insert(info.id);
+  EXPECT_EQ(ids, (std::set<std::string>{"guarded", "second"}));
 }
 
 TEST_F(Security, PeerIdentitiesNameOnlyAuthenticatedPeers) {
