@@ -29,6 +29,16 @@
 #include "cipher/validate/validate.hpp"
 #include "dds_support.hpp"
 
+// LeakSanitizer (ASan build): Debian's libfastrtps 2.9 PKI-DH plugin leaks the OpenSSL objects of
+// a remote certificate it loaded in a handshake that then fails or is repeated
+// (PKIDH::begin_handshake_reply; seen with a peer from another CA and with peers that leave).
+// Cipher never calls OpenSSL itself, so leaks allocated inside libcrypto are the library's; every
+// other leak is still reported. LSan calls this hook; other builds ignore it.
+extern "C" const char* __lsan_default_suppressions();
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libcrypto.so\n";
+}
+
 namespace {
 
 namespace fs = std::filesystem;
