@@ -1,5 +1,6 @@
 # cipher-server configuration. Every key is optional; the values below are the defaults.
-# Flags override: --domain, --workers, --id, --profiles, --participant-profile, --log-level.
+# Flags override: --domain, --workers, --id, --profiles, --participant-profile, --log-level,
+# --security.
 
 # DDS domain id (0..232). Clients use the same one (`cipher plan --domain`).
 domain: 0
@@ -45,3 +46,12 @@ client_match_timeout_s: 2
 # At start, how long to listen for another live server with the same id in the domain; if one
 # is found the server refuses to start (exit 3, naming its host and pid). 0: no check.
 unique_id_wait_s: 1
+# DDS-Security identity folder (relative to this file), made by
+# scripts/security/make-identities.sh OUT_DIR ... (use OUT_DIR/server, or OUT_DIR/server-2 for a
+# second server): authentication, access control and encryption (docs/SECURITY.md). Empty: off.
+# Flag: --security DIR.
+security: ""
+# With security: identities (certificate CN, e.g. "ops") that may cancel or re-fetch any goal.
+# Everyone else acts only on their own goals (the same identity from any process; without
+# security, the same participant). Example: admins: [ops]
+admins: []

@@ -22,8 +22,9 @@ dds::TypeSupport makeGuarded(std::size_t maxBytes = kMaxSampleBytes) {
 
 }  // namespace
 
-Endpoints::Endpoints(const TransportOptions& options, const std::string& name)
-    : participant_(createParticipant(options, name)) {  // types_ first: declared before it
+Endpoints::Endpoints(const TransportOptions& options, const std::string& name,
+                     dds::DomainParticipantListener* listener)
+    : participant_(createParticipant(options, name, listener)) {  // types_ first: declared before it
   // The type of every topic: the one table of topic -> message type.
   // Every type guarded: a malformed sample is dropped, never thrown (guarded.hpp).
   types_.emplace(topics::kGoal, makeGuarded<msg::GoalPubSubType>(msg::MAX_GOAL_BYTES));

@@ -57,7 +57,9 @@ ServerConfig loadServerConfig(const std::string& path) {
                                       "result_cache_size",
                                       "result_cache_mb",
                                       "client_match_timeout_s",
-                                      "unique_id_wait_s"};
+                                      "unique_id_wait_s",
+                                      "security",
+                                      "admins"};
   for (const auto& entry : root) {
     const std::string key = entry.first.as<std::string>();
     bool ok = false;
@@ -91,6 +93,10 @@ ServerConfig loadServerConfig(const std::string& path) {
   config.resultCacheBytes = static_cast<std::size_t>(cacheMb * double(1 << 20));
   read(root, "client_match_timeout_s", config.clientMatchTimeoutS, path);
   read(root, "unique_id_wait_s", config.uniqueIdWaitS, path);
+  read(root, "security", config.securityDir, path);
+  std::vector<std::string> admins;
+  read(root, "admins", admins, path);
+  config.admins.insert(admins.begin(), admins.end());
   if (config.domain < 0 || config.domain > 232) {
     throw InputError(InputErrorCode::InvalidValue, "domain", -1, "domain id must be in [0, 232]", path);
   }
@@ -100,6 +106,10 @@ ServerConfig loadServerConfig(const std::string& path) {
   if (!config.profilesFile.empty() && std::filesystem::path(config.profilesFile).is_relative()) {
     config.profilesFile =
         (std::filesystem::path(path).parent_path() / config.profilesFile).lexically_normal().string();
+  }
+  if (!config.securityDir.empty() && std::filesystem::path(config.securityDir).is_relative()) {
+    config.securityDir =
+        (std::filesystem::path(path).parent_path() / config.securityDir).lexically_normal().string();
   }
   return config;
 }

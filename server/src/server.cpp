@@ -24,6 +24,7 @@
 #include "cipher/protocol/dds.hpp"
 #include "cipher/protocol/endpoints.hpp"
 #include "cipher/protocol/result_parts.hpp"
+#include "cipher/protocol/security.hpp"
 
 namespace cipher::server {
 
@@ -65,11 +66,19 @@ Rejection rejectionOf(const InputError& e) {
 }  // namespace
 
 struct Server::Impl {
+  // Who a goal belongs to: the sending participant, and with DDS-Security its authenticated
+  // certificate subject (so the same identity may act on it from another process).
+  struct Owner {
+    GuidPrefix_t participant;
+    std::string subject;
+  };
+
   struct Goal {
     GoalIdBytes id{};
     std::string idText;
     std::string clientId;
     GuidPrefix_t clientPrefix;
+    Owner owner;
     Problem problem;
     PlanRequest request;
     CancelToken cancel;
@@ -111,6 +120,7 @@ struct Server::Impl {
   Clock::time_point startedAt = Clock::now();
 
   // Listeners before the entities: the participant (and its readers) is destroyed first.
+  protocol::PeerIdentities identities;  // authenticated subjects (DDS-Security only)
   protocol::ReaderListener requestListener;
   protocol::ReaderListener goalListener;
   protocol::WriterListener replyListener;
@@ -154,7 +164,7 @@ struct Server::Impl {
   // result_cache_mb.
   struct Finished {
     std::shared_ptr<const protocol::OutgoingResult> result;
-    GuidPrefix_t owner;  // the participant that sent the goal
+    Owner owner;
   };
   std::map<GoalIdBytes, Finished> finished;
   std::deque<std::pair<GoalIdBytes, std::size_t>> finishedOrder;  // with each one's bytes
@@ -200,7 +210,9 @@ struct Server::Impl {
     transport.profilesFile = config.profilesFile;
     transport.participantProfile = config.participantProfile;
     transport.udpOnly = config.participantProfile == "cipher_participant_udp";
-    endpoints = std::make_unique<protocol::Endpoints>(transport, "cipher-server/" + id);
+    transport.securityDir = config.securityDir;
+    endpoints = std::make_unique<protocol::Endpoints>(transport, "cipher-server/" + id,
+                                                      config.securityDir.empty() ? nullptr : &identities);
 
     requestListener.onData = [this](dds::DataReader*) { notifyRequests(); };
     goalListener.onData = requestListener.onData;
@@ -232,6 +244,22 @@ struct Server::Impl {
                             Role::Request, &requestListener);
     resultRequestReader =
         e.reader(e.routedTopic(topics::kResultRequest, id), Role::Request, &requestListener);
+  }
+
+  Owner ownerOf(const GuidPrefix_t& participant) const {
+    Owner owner{participant, {}};
+    if (auto subject = identities.subjectOf(participant)) owner.subject = *subject;
+    return owner;
+  }
+
+  // The goal's own participant, the same authenticated identity, or an admin identity (CN in
+  // `admins`, DDS-Security only) may cancel a goal or fetch its result.
+  bool mayControl(const Owner& owner, const GuidPrefix_t& requester) const {
+    if (owner.participant == requester) return true;
+    const Owner asking = ownerOf(requester);
+    if (asking.subject.empty()) return false;
+    if (asking.subject == owner.subject) return true;
+    return config.admins.count(protocol::commonName(asking.subject)) != 0;
   }
 
   void notifyRequests() {
@@ -415,6 +443,7 @@ struct Server::Impl {
     goal->idText = protocol::toString(goal->id);
     goal->clientId = wire.client_id();
     goal->clientPrefix = prefix;
+    goal->owner = ownerOf(prefix);
     goal->problem = protocol::fromWire(wire.problem());
     goal->request = protocol::requestOf(wire);  // throws for a bad goal or yaw tolerance
     // The protocol's defaults ("0 / empty = the server's"): planner and time limit only.
@@ -555,7 +584,7 @@ struct Server::Impl {
       // Book-keeping first: once the result is out, the goal counts as completed everywhere.
       std::lock_guard<std::mutex> lock(mutex);
       goals.erase(goal->id);
-      finished[goal->id] = {result, goal->clientPrefix};
+      finished[goal->id] = {result, goal->owner};
       finishedOrder.emplace_back(goal->id, bytes);
       finishedBytes += bytes;
       while (!finishedOrder.empty() &&
@@ -593,7 +622,7 @@ struct Server::Impl {
       std::lock_guard<std::mutex> lock(mutex);
       auto it = goals.find(goalId);
       auto done = finished.find(goalId);
-      if (it != goals.end() && it->second->clientPrefix != prefix) {
+      if (it != goals.end() && !mayControl(it->second->owner, prefix)) {
         code = msg::CANCEL_NOT_OWNER;
       } else if (it != goals.end()) {
         code = msg::CANCEL_ACCEPTED;
@@ -603,7 +632,7 @@ struct Server::Impl {
           queue.erase(std::remove(queue.begin(), queue.end(), dequeued), queue.end());
         }
       } else if (done != finished.end()) {
-        code = done->second.owner == prefix ? msg::CANCEL_ALREADY_DONE : msg::CANCEL_NOT_OWNER;
+        code = mayControl(done->second.owner, prefix) ? msg::CANCEL_ALREADY_DONE : msg::CANCEL_NOT_OWNER;
       }
     }
     const char* what = code == msg::CANCEL_ACCEPTED       ? "canceling"
@@ -636,13 +665,13 @@ struct Server::Impl {
     {
       std::lock_guard<std::mutex> lock(mutex);
       auto running = goals.find(goalId);
-      if (running != goals.end() && running->second->clientPrefix == prefix) {
+      if (running != goals.end() && mayControl(running->second->owner, prefix)) {
         return;  // still planning: the result follows when done
       }
       owner = running == goals.end();
       auto it = finished.find(goalId);
       if (it != finished.end()) {
-        owner = it->second.owner == prefix;
+        owner = mayControl(it->second.owner, prefix);
         if (owner) result = it->second.result;
       }
     }

@@ -65,6 +65,7 @@ class ChildServer {
   ChildServer& operator=(const ChildServer&) = delete;
 
   bool started() const { return pid_ != 0; }
+  pid_t pid() const { return pid_; }
   void signal(int sig) const {
     if (pid_ != 0) kill(pid_, sig);
   }

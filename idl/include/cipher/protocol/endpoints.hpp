@@ -16,7 +16,9 @@ class Endpoints {
  public:
   /// Creates the participant `name` (createParticipant), registers the type of every topic and
   /// creates the publisher and subscriber. Throws std::runtime_error on failure.
-  Endpoints(const TransportOptions& options, const std::string& name);
+  /// `listener` (e.g. PeerIdentities) hears the participant's discovery from the start.
+  Endpoints(const TransportOptions& options, const std::string& name,
+            dds::DomainParticipantListener* listener = nullptr);
 
   dds::DomainParticipant* participant() const { return participant_.get(); }
   dds::Subscriber* subscriber() const { return subscriber_; }

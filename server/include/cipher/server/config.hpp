@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <map>
+#include <set>
 #include <string>
 
 #include "cipher/planning/admission.hpp"
@@ -37,11 +38,16 @@ struct ServerConfig {
   /// At start, how long to listen for another live server with the same id (then: refuse to
   /// start); 0: no check.
   double uniqueIdWaitS = 1.0;
+  /// DDS-Security identity folder (docs/SECURITY.md); empty: security off.
+  std::string securityDir;
+  /// Identities (certificate CN, DDS-Security only) that may cancel or re-fetch anyone's goals.
+  std::set<std::string> admins;
   /// Planners served (not in the file); nullptr: PlannerRegistry::builtin(). Must outlive the server.
   const PlannerRegistry* registry = nullptr;
 };
 
-/// Reads a server.yaml. Relative `profiles` paths are resolved against the file's folder.
+/// Reads a server.yaml. Relative `profiles` and `security` paths are resolved against the file's
+/// folder.
 /// Throws cipher::InputError naming the file and key.
 ServerConfig loadServerConfig(const std::string& path);
 
