@@ -59,7 +59,7 @@ for fault in KILL STOP; do
   start_server "$d" b 2 >/dev/null
   "$cipher" status --domain "$d" --wait 10 >/dev/null 2>&1
   sleep 1
-  "$cipher" plan "$work/sealed.yaml" --domain "$d" --server a --planner pp-rg-rrt --time-limit 15 -q \
+  "$cipher" plan "$work/sealed.yaml" --domain "$d" --server a --planner decoupled-rrt --time-limit 15 -q \
     -o "$work/blocker.yaml" >"$work/blocker.out" 2>&1 &
   blocker=$!
   sleep 0.5
@@ -75,7 +75,7 @@ for fault in KILL STOP; do
   wait "$planner"
   rc=$?
   took=$(echo "$(date +%s.%N) - $started" | bc)
-  moved=$(grep -c "resubmitted to server b" "$work/plan-$fault.out")
+  moved=$(grep -q "^resubmitted_from: \[a\]" "$work/plan-$fault.out" && echo "yes, a -> b" || echo no)
   valid=$("$cipher" validate "$small" "$work/plan-$fault.yaml" >/dev/null 2>&1 && echo yes || echo no)
   printf '| SIG%s of the server holding the goal | exit %s | resubmitted: %s | plan valid: %s | %.1f s after the fault |\n' \
     "$fault" "$rc" "$moved" "$valid" "$took"
@@ -87,7 +87,7 @@ done
 # 3: a client is killed while its goal runs; the server cancels the goal.
 start_server 83 c 1 >/dev/null
 "$cipher" status --domain 83 --wait 10 >/dev/null 2>&1
-"$cipher" plan "$work/sealed.yaml" --domain 83 --planner pp-rg-rrt --time-limit 30 -q -o "$work/x.yaml" \
+"$cipher" plan "$work/sealed.yaml" --domain 83 --planner decoupled-rrt --time-limit 30 -q -o "$work/x.yaml" \
   >/dev/null 2>&1 &
 client=$!
 sleep 1.5
@@ -104,35 +104,39 @@ done
 printf '| kill -9 of a client with a running goal | worker freed: %s | %.1f s after the kill |\n' \
   "$freed" "$(echo "$(date +%s.%N) - $killed" | bc)"
 
-# 4: N clients at once against one server.
-start_server 84 d 2 >/dev/null
-"$cipher" status --domain 84 --wait 10 >/dev/null 2>&1
-started=$(date +%s.%N)
-cpids=()
-for i in $(seq 1 "$concurrent"); do
-  "$cipher" plan "$small" --domain 84 --seed "$i" --server-timeout 30 -q -o "$work/c$i.yaml" \
-    >"$work/c$i.out" 2>&1 &
-  cpids+=($!)
-done
-solved=0
-queue_full=0
-unanswered=0
-other=0
-for i in $(seq 1 "$concurrent"); do
-  wait "${cpids[$((i - 1))]}"
-  rc=$?
-  if [ "$rc" = 0 ] && "$cipher" validate "$small" "$work/c$i.yaml" >/dev/null 2>&1; then
-    solved=$((solved + 1))
-  elif grep -q "queue_full" "$work/c$i.out"; then
-    queue_full=$((queue_full + 1))
-  elif grep -qE "no Cipher server|no response|lost the connection" "$work/c$i.out"; then
-    unanswered=$((unanswered + 1))
-  else
-    other=$((other + 1))
-  fi
-done
-printf '| %s concurrent cipher plan processes, 1 server | solved+valid %s | queue_full %s | unanswered %s | other %s | %.1f s |\n' \
-  "$concurrent" "$solved" "$queue_full" "$unanswered" "$other" "$(echo "$(date +%s.%N) - $started" | bc)"
+# 4: N clients at once against one server, with the default transports (shared memory + UDP) and
+# with UDP only (--udp).
+concurrent_clients() {  # domain transport-flag...
+  local domain=$1
+  shift
+  start_server "$domain" "d$domain" 2 >/dev/null
+  "$cipher" status --domain "$domain" --wait 10 >/dev/null 2>&1
+  local started cpids=() solved=0 queue_full=0 unanswered=0 other=0 i rc
+  started=$(date +%s.%N)
+  for i in $(seq 1 "$concurrent"); do
+    "$cipher" plan "$small" --domain "$domain" --seed "$i" --server-timeout 30 -q -o "$work/c$domain-$i.yaml" "$@" \
+      >"$work/c$domain-$i.out" 2>&1 &
+    cpids+=($!)
+  done
+  for i in $(seq 1 "$concurrent"); do
+    wait "${cpids[$((i - 1))]}"
+    rc=$?
+    if [ "$rc" = 0 ] && "$cipher" validate "$small" "$work/c$domain-$i.yaml" >/dev/null 2>&1; then
+      solved=$((solved + 1))
+    elif grep -q "queue_full" "$work/c$domain-$i.out"; then
+      queue_full=$((queue_full + 1))
+    elif grep -qE "no Cipher server|no response|lost the connection" "$work/c$domain-$i.out"; then
+      unanswered=$((unanswered + 1))
+    else
+      other=$((other + 1))
+    fi
+  done
+  printf '| %s concurrent cipher plan %s, 1 server | solved+valid %s | queue_full %s | unanswered %s | other %s | %.1f s |\n' \
+    "$concurrent" "${1:-(shared memory + UDP)}" "$solved" "$queue_full" "$unanswered" "$other" \
+    "$(echo "$(date +%s.%N) - $started" | bc)"
+}
+concurrent_clients 84
+concurrent_clients 86 --udp
 
 # 5: a 1000-goal burst.
 echo
