@@ -193,6 +193,32 @@ TEST(PlanIoRoundTrip, PlanningTimeIsBitExact) {
   }
 }
 
+TEST(PlanIoRoundTrip, NonFiniteNumbersReadBack) {
+  // Found by tests/fuzz/plan.cpp: parsePlan reads `.nan` and `.inf`, but formatPlan wrote them
+  // as fmt's `nan` / `inf`, which parsePlan refuses ("'nan' is not a number"), so a plan with a
+  // non-finite number (a planner bug the validator is there to report) could not be read back.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  Plan plan;
+  plan.status = PlanStatus::Solved;
+  plan.dt = nan;
+  plan.planningTimeS = inf;
+  plan.result = {Trajectory{{row({inf, -inf, nan})}, {row({nan, 1})}}};
+  const std::string text = formatPlan(plan);
+  Plan back;
+  ASSERT_NO_THROW(back = parsePlan(text, kSource)) << text;
+  EXPECT_TRUE(std::isnan(back.dt));
+  EXPECT_EQ(back.planningTimeS, inf);
+  ASSERT_EQ(back.result.size(), 1u);
+  ASSERT_EQ(back.result[0].states.size(), 1u);
+  EXPECT_EQ(back.result[0].states[0][0], inf);
+  EXPECT_EQ(back.result[0].states[0][1], -inf);
+  EXPECT_TRUE(std::isnan(back.result[0].states[0][2]));
+  ASSERT_EQ(back.result[0].actions.size(), 1u);
+  EXPECT_TRUE(std::isnan(back.result[0].actions[0][0]));
+  EXPECT_EQ(formatPlan(back), text);
+}
+
 TEST(PlanIoRoundTrip, ActionsArePresentOnlyWhenGiven) {
   const Plan plan = awkwardPlan();
   const std::string text = formatPlan(plan);

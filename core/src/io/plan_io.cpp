@@ -54,8 +54,8 @@ std::string formatPlan(const Plan& plan) {
   std::string out;
   out += fmt::format("status: {}\n", toString(plan.status));
   out += fmt::format("planner: {}\n", scalar(plan.planner.empty() ? "unknown" : plan.planner));
-  out += fmt::format("planning_time_s: {}\n", plan.planningTimeS);
-  out += fmt::format("dt: {}\n", plan.dt);
+  out += fmt::format("planning_time_s: {}\n", yamlutil::number(plan.planningTimeS));
+  out += fmt::format("dt: {}\n", yamlutil::number(plan.dt));
   if (!plan.reason.empty()) out += fmt::format("reason: {}\n", scalar(plan.reason));
   if (plan.result.empty()) {
     out += "result: []\n";

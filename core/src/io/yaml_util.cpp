@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -72,9 +73,15 @@ Eigen::VectorXd toVector(const YAML::Node& node, const std::string& field, int r
   return v;
 }
 
+std::string number(double value) {
+  if (std::isnan(value)) return ".nan";
+  if (std::isinf(value)) return value > 0 ? ".inf" : "-.inf";
+  return fmt::format("{}", value);
+}
+
 std::string flowVector(const Eigen::VectorXd& v) {
   std::string out = "[";
-  for (Eigen::Index i = 0; i < v.size(); ++i) out += fmt::format("{}{}", i == 0 ? "" : ", ", v[i]);
+  for (Eigen::Index i = 0; i < v.size(); ++i) out += (i == 0 ? "" : ", ") + number(v[i]);
   return out + "]";
 }
 

@@ -24,6 +24,10 @@ std::string toString(const YAML::Node& node, const std::string& field, int robot
 /// A flow sequence of numbers, e.g. [1.0, 2.0]. `expected` < 0 accepts any length >= 1.
 Eigen::VectorXd toVector(const YAML::Node& node, const std::string& field, int robot, int expected);
 
+/// A number in shortest round-trip form; NaN and infinities in YAML's spelling (`.nan`, `.inf`,
+/// `-.inf`), which toDouble reads back (fmt's `nan` / `inf` it does not).
+std::string number(double value);
+
 /// `[1.5, 2, 0.1]`: a flow list in shortest round-trip form, so values read back exactly.
 std::string flowVector(const Eigen::VectorXd& v);
 
