@@ -16,6 +16,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 option(CIPHER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CIPHER_BUILD_TESTS "Build the unit tests" ON)
+option(CIPHER_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang only; see tests/fuzz/README.md)" OFF)
 set(CIPHER_INSTANCES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/instances"
     CACHE PATH "Benchmark instances used by tests")
 
@@ -24,6 +25,23 @@ include(GNUInstallDirs)
 
 if(CIPHER_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(CIPHER_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "CIPHER_FUZZ needs clang (libFuzzer), but the C++ compiler is "
+                        "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER}: configure a fresh build directory "
+                        "with CC=clang CXX=clang++ (scripts/fuzz.sh does)")
+  endif()
+  if(CIPHER_SANITIZE)
+    message(FATAL_ERROR "CIPHER_FUZZ already builds with AddressSanitizer and UndefinedBehaviorSanitizer: "
+                        "leave CIPHER_SANITIZE off")
+  endif()
+  # Every project library gets libFuzzer's coverage instrumentation and the sanitizers; only the
+  # harnesses link libFuzzer itself (tests/fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -49,6 +67,10 @@ endif()
 
 add_subdirectory(bench)
 add_subdirectory(bench/dds)
+
+if(CIPHER_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 # ---- install / export: find_package(cipher) gives cipher::cipher_core, cipher::cipher_client
 # (and cipher::cipher_protocol, cipher::cipher_idl, cipher::cipher_server). Static libraries, so

@@ -11,6 +11,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev googletest
   libfastrtps-dev libfastcdr-dev fastddsgen libssl-dev
   librsvg2-bin clang-format
+  clang libclang-rt-14-dev  # the fuzz build (scripts/fuzz.sh): clang-14 only recommends libFuzzer
 )
 
 missing=()
