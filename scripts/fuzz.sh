@@ -6,7 +6,8 @@
 #
 # SECONDS_PER_HARNESS (default 300) bounds each run (-max_total_time); HARNESS names (e.g.
 # `instance goal`; default: every tests/fuzz/*.cpp) pick the harnesses. --runs N stops each after
-# N executions instead (what CI does, scripts/test.sh; SECONDS_PER_HARNESS still bounds it).
+# N executions instead, starting from the committed seeds only (what CI does, scripts/test.sh;
+# SECONDS_PER_HARNESS still bounds each).
 # New corpus entries go to build-fuzz/corpus-new/HARNESS, not to the committed seeds in
 # tests/fuzz/corpus/HARNESS, unless --keep is given: then what adds coverage is merged into the
 # committed corpus at the end (libFuzzer -merge=1). Crash, leak, timeout and out-of-memory inputs
@@ -30,7 +31,7 @@ while [ $# -gt 0 ]; do
       shift
       ;;
     -h | --help)
-      sed -n '2,16p' "$0"
+      sed -n '2,17p' "$0"
       exit 0
       ;;
     *)
@@ -75,6 +76,8 @@ total_runs=0
 for h in "${harnesses[@]}"; do
   seeds="tests/fuzz/corpus/$h"
   scratch="$build/corpus-new/$h"
+  # A fixed number of runs (CI) starts from the committed seeds alone, every time.
+  if [ -n "$runs" ]; then rm -rf "$scratch"; fi
   mkdir -p "$scratch" "$seeds"
   log="$build/logs/$h.log"
   args=(-max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 -print_final_stats=1

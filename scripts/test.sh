@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs what Cipher needs, builds it twice (Release, and with AddressSanitizer +
-# UndefinedBehaviorSanitizer) and runs every test in both builds. Fails on any test failure or
-# sanitizer report.
+# UndefinedBehaviorSanitizer) and runs every test in both builds, then builds the libFuzzer
+# harnesses (clang) and runs each for a fixed number of executions. Fails on any test failure,
+# sanitizer report or fuzzer finding.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -27,3 +28,10 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCIPHER_SANITIZE=ON >/dev/null
 cmake --build build-asan -j"$jobs"
 ctest --test-dir build-asan --output-on-failure -j"$jobs"
+
+echo "== libFuzzer harnesses (clang, ASan + UBSan; tests/fuzz/README.md)"
+# build-fuzz builds only the harnesses and the libraries they use; each harness runs a fixed
+# number of executions on its committed seed corpus (new entries go to build-fuzz/corpus-new),
+# bounded in time. Any crash, leak, timeout or sanitizer report fails CI (inputs in
+# build-fuzz/artifacts).
+bash scripts/fuzz.sh --runs 15000 120
