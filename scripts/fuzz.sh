@@ -48,7 +48,7 @@ if [ ${#harnesses[@]} -eq 0 ]; then
   for f in tests/fuzz/*.cpp; do harnesses+=("$(basename "$f" .cpp)"); done
 fi
 
-build=build-fuzz
+build="${CIPHER_FUZZ_BUILD:-build-fuzz}"  # the build directory (default build-fuzz)
 targets=()
 for h in "${harnesses[@]}"; do
   if [ ! -f "tests/fuzz/$h.cpp" ]; then

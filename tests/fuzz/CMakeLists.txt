@@ -15,3 +15,14 @@ endfunction()
 # The file parsers (cipher_core only).
 cipher_fuzzer(instance cipher_core)
 cipher_fuzzer(plan cipher_core)
+
+# The wire decoders (protocol::decodeSample, as the readers decode) and what the receiving
+# process does with a sample: admission for goals, event mapping for feedback, result reassembly.
+foreach(name goal goal_response feedback server_status cancel_request cancel_response result_request result_parts)
+  cipher_fuzzer(${name} cipher_protocol)
+endforeach()
+
+# cipher_fuzz_seeds OUTDIR: writes the wire harnesses' seed corpora (committed in corpus/).
+add_executable(cipher_fuzz_seeds seeds/make_seeds.cpp)
+target_link_libraries(cipher_fuzz_seeds PRIVATE cipher_protocol)
+cipher_warnings(cipher_fuzz_seeds)
