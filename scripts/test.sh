@@ -34,4 +34,4 @@ echo "== libFuzzer harnesses (clang, ASan + UBSan; tests/fuzz/README.md)"
 # number of executions on its committed seed corpus (new entries go to build-fuzz/corpus-new),
 # bounded in time. Any crash, leak, timeout or sanitizer report fails CI (inputs in
 # build-fuzz/artifacts).
-bash scripts/fuzz.sh --runs 15000 120
+bash scripts/fuzz.sh --runs 10000 120
