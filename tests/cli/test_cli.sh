@@ -140,6 +140,16 @@ check validate_yaw_negative 2 "field '--yaw-tolerance'" -- "$cipher" validate "$
 # Checked before any server is looked for (no server on domain 203).
 check dds_goal_tolerance_negative 2 "field '--goal-tolerance'" -- timeout 20 "$cipher" plan "$open2" \
     --domain 203 --server-timeout 1 --udp --goal-tolerance -1 -o "$work/x.yaml"
+# An empty planner and a time limit of 0 are refused in server mode as they are locally (the
+# server would take them as "its default").
+check dds_planner_empty 2 "field '--planner'" -- timeout 20 "$cipher" plan "$open2" --domain 203 \
+    --server-timeout 1 --udp --planner '' -o "$work/x.yaml"
+check dds_time_limit_zero 2 "field '--time-limit'" -- timeout 20 "$cipher" plan "$open2" --domain 203 \
+    --server-timeout 1 --udp --time-limit 0 -o "$work/x.yaml"
+# An unknown key is named, not ignored.
+sed 's/^\( *\)\(start: .*\)$/\1\2\n\1radius: -1/' "$open2" >"$work/radius.yaml"
+check unknown_key_named 2 "field 'radius': unknown key" -- "$cipher" plan "$work/radius.yaml" --local \
+    -o "$work/x.yaml"
 
 # Over DDS: start a server, plan through it, status, cancel, stop it (SIGTERM -> exit 0).
 server=$(dirname "$cipher")/cipher-server
