@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <fstream>
 #include <memory>
 #include <string>
 #include <thread>
@@ -187,6 +188,20 @@ struct ChildServerPair {
   cipher::testing::ChildServer a;
   cipher::testing::ChildServer b;
 };
+
+// Whether process `pid` is stopped (state T in /proc/PID/stat) within 2 s: a signal's stop is
+// asynchronous.
+bool stopped(pid_t pid) {
+  return eventually(
+      [&] {
+        std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+        std::string line;
+        std::getline(stat, line);
+        const auto close = line.rfind(')');
+        return close != std::string::npos && close + 2 < line.size() && line[close + 2] == 'T';
+      },
+      Millis(2000));
+}
 
 void expectPlans(Client& client) {
   ASSERT_TRUE(client.waitForServers(Millis(5000)));
@@ -459,6 +474,7 @@ TEST(Hardening, AGoalMovesToAnotherServerWhenItsServerHangs) {
   Client client(clientOptions(172));
   ASSERT_TRUE(client.waitForServers(Millis(8000), 2));
   servers.a.signal(SIGSTOP);
+  ASSERT_TRUE(stopped(servers.a.pid())) << "server a did not stop";
   GoalOptions options;
   options.serverId = "a";
   options.responseTimeout = Millis(1500);
