@@ -176,6 +176,8 @@ struct Client::Impl {
   protocol::ReaderListener resultListener;
   protocol::ReaderListener cancelResponseListener;
   protocol::WriterListener writerListener;
+  // Outlives the participant: its readers' callbacks may still run while it is being deleted.
+  protocol::MalformedSamples malformed;
   std::unique_ptr<protocol::Endpoints> endpoints;
 
   dds::DataWriter* goalWriter = nullptr;
@@ -346,7 +348,7 @@ struct Client::Impl {
     dds::SampleInfo info;
     std::lock_guard<std::mutex> lock(mutex);
     for (;;) {
-      const protocol::Taken taken = protocol::takeNext(reader, status, info, endpoints->malformed());
+      const protocol::Taken taken = protocol::takeNext(reader, status, info, malformed);
       if (taken == protocol::Taken::None) break;
       if (taken == protocol::Taken::Malformed) continue;
       if (!info.valid_data) {
@@ -448,7 +450,7 @@ struct Client::Impl {
   void takeReplies(dds::DataReader* reader, Sample& sample, Handle handle) {
     dds::SampleInfo info;
     for (;;) {
-      const protocol::Taken taken = protocol::takeNext(reader, sample, info, endpoints->malformed());
+      const protocol::Taken taken = protocol::takeNext(reader, sample, info, malformed);
       if (taken == protocol::Taken::None) break;
       if (taken == protocol::Taken::Malformed || !info.valid_data) continue;
       if (sample.client_id() != id) {
@@ -662,7 +664,7 @@ unsigned long long Client::unexpectedSamples() const {
 }
 
 unsigned long long Client::malformedSamples() const {
-  return impl_->endpoints->malformed().total();
+  return impl_->malformed.total();
 }
 
 const std::string& Client::id() const {
