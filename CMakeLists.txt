@@ -16,6 +16,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 option(CIPHER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CIPHER_BUILD_TESTS "Build the unit tests" ON)
+option(CIPHER_BUILD_BENCH "Build the benchmarks (bench/, bench/dds/) and their smoke test" ON)
 option(CIPHER_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang only; see tests/fuzz/README.md)" OFF)
 set(CIPHER_INSTANCES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/instances"
     CACHE PATH "Benchmark instances used by tests")
@@ -34,15 +35,15 @@ if(CIPHER_FUZZ)
                         "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER}: configure a fresh build directory "
                         "with CC=clang CXX=clang++ (scripts/fuzz.sh does)")
   endif()
-  if(CIPHER_SANITIZE)
-    message(FATAL_ERROR "CIPHER_FUZZ already builds with AddressSanitizer and UndefinedBehaviorSanitizer: "
-                        "leave CIPHER_SANITIZE off")
-  endif()
   # Every project library gets libFuzzer's coverage instrumentation and the sanitizers; only the
-  # harnesses link libFuzzer itself (tests/fuzz/CMakeLists.txt).
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # harnesses link libFuzzer itself (tests/fuzz/CMakeLists.txt). With CIPHER_SANITIZE too (what
+  # CI does, scripts/test.sh) one build serves both the sanitizer test run and the harnesses: the
+  # tests link the coverage hooks' defaults from the sanitizer runtime.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  if(NOT CIPHER_SANITIZE)
+    add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=address,undefined)
+  endif()
 endif()
 
 find_package(ompl REQUIRED)
@@ -65,8 +66,10 @@ if(CIPHER_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-add_subdirectory(bench)
-add_subdirectory(bench/dds)
+if(CIPHER_BUILD_BENCH)
+  add_subdirectory(bench)
+  add_subdirectory(bench/dds)
+endif()
 
 if(CIPHER_FUZZ)
   add_subdirectory(tests/fuzz)

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Installs what Cipher needs, builds it twice (Release, and with AddressSanitizer +
-# UndefinedBehaviorSanitizer) and runs every test in both builds, then builds the libFuzzer
-# harnesses (clang) and runs each for a fixed number of executions. Fails on any test failure,
-# sanitizer report or fuzzer finding.
+# Installs what Cipher needs, builds it twice and runs every test in both builds: Release (the
+# default compiler, g++), then clang with AddressSanitizer + UndefinedBehaviorSanitizer, which
+# also builds the libFuzzer harnesses; each harness then runs a fixed number of executions.
+# Fails on any test failure, sanitizer report or fuzzer finding. About 30 minutes on 2 cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -17,7 +17,7 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs"
 
-echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
+echo "== AddressSanitizer + UndefinedBehaviorSanitizer build (clang, with the fuzz harnesses) and tests"
 # new_delete_type_mismatch=0: ASan reports a new-delete type mismatch inside Debian's
 # libfastrtps 2.9 itself (in RTPSReader::~RTPSReader) whenever a DDS reader is deleted, a defect of
 # the library, not of Cipher code. The DDS tests set the same option themselves
@@ -25,13 +25,18 @@ echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
 # cipher-server, which need it too. Every other check stays on.
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:halt_on_error=1:new_delete_type_mismatch=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCIPHER_SANITIZE=ON >/dev/null
+# One clang build serves the sanitizer tests and the fuzz harnesses (CIPHER_FUZZ adds libFuzzer's
+# coverage hooks): -O1 with line tables only compiles in about 13 minutes, against 28 for g++
+# RelWithDebInfo plus 7 for a separate fuzz build. The benchmarks are built (and smoke-tested)
+# in the Release build only.
+CC=clang CXX=clang++ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only" -DCIPHER_SANITIZE=ON -DCIPHER_FUZZ=ON \
+  -DCIPHER_BUILD_BENCH=OFF >/dev/null
 cmake --build build-asan -j"$jobs"
 ctest --test-dir build-asan --output-on-failure -j"$jobs"
 
-echo "== libFuzzer harnesses (clang, ASan + UBSan; tests/fuzz/README.md)"
-# build-fuzz builds only the harnesses and the libraries they use; each harness runs a fixed
-# number of executions on its committed seed corpus (new entries go to build-fuzz/corpus-new),
-# bounded in time. Any crash, leak, timeout or sanitizer report fails CI (inputs in
-# build-fuzz/artifacts).
-bash scripts/fuzz.sh --runs 10000 120
+echo "== libFuzzer harnesses (tests/fuzz/README.md)"
+# Each harness runs a fixed number of executions on its committed seed corpus (new entries go to
+# build-asan/corpus-new), bounded in time. Any crash, leak, timeout or sanitizer report fails CI
+# (inputs in build-asan/artifacts).
+CIPHER_FUZZ_BUILD=build-asan bash scripts/fuzz.sh --runs 10000 120

@@ -154,7 +154,11 @@ std::vector<Trajectory> randomWalks(unsigned seed, int robots, double size, int 
   std::normal_distribution<double> turn(0.0, 0.3);
   std::vector<Trajectory> out;
   for (int i = 0; i < robots; ++i) {
-    Vector2d p(size * unit(rng), size * unit(rng));
+    // Drawn in a fixed order (arguments are evaluated in an unspecified one: g++ and clang++
+    // differ), y first as g++ did when the expected counts below were chosen.
+    const double y = size * unit(rng);
+    const double x = size * unit(rng);
+    Vector2d p(x, y);
     double heading = 6.283185307179586 * unit(rng);
     const int length = unit(rng) < 0.1 ? 0 : static_cast<int>(unit(rng) * steps) + 1;
     Trajectory t;

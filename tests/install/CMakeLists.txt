@@ -8,7 +8,8 @@ endif()
 add_test(NAME install.find_package_consumer
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh ${PROJECT_BINARY_DIR}
                  ${CMAKE_CURRENT_SOURCE_DIR}/consumer ${CMAKE_CURRENT_BINARY_DIR}/work
-                 ${CIPHER_INSTANCES_DIR}/examples/simple_4_robots.yaml "${CIPHER_CONSUMER_FLAGS}")
+                 ${CIPHER_INSTANCES_DIR}/examples/simple_4_robots.yaml "${CIPHER_CONSUMER_FLAGS}"
+                 ${CMAKE_CXX_COMPILER})
 set(CIPHER_INSTALL_TEST_ENV "")
 if(CIPHER_SANITIZE)
   # The consumer creates a Fast DDS participant: Fast DDS's own new-delete mismatch (see
