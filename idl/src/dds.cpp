@@ -5,8 +5,10 @@
 #include <fastcdr/Cdr.h>
 #include <fastcdr/FastBuffer.h>
 #include <fastdds/rtps/common/InstanceHandle.h>
+#include <fastdds/rtps/common/Locator.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -56,6 +58,26 @@ namespace {
 // them and must be repaired). UDP socket buffers: the kernel caps them at net.core.[rw]mem_max.
 constexpr std::uint32_t kShmSegmentBytes = 16U * 1024U * 1024U;
 constexpr std::uint32_t kUdpBufferBytes = 4U * 1024U * 1024U;
+
+// TransportOptions::announceToServersOnly: metatraffic unicast only (every interface, the
+// participant's well-known unicast port: port 0 and address "any" are filled in by Fast DDS), no
+// metatraffic multicast listening, and the domain's SPDP multicast group as the one initial peer.
+void announceToServersOnly(dds::DomainParticipantQos& qos, int domain) {
+  auto& builtin = qos.wire_protocol().builtin;
+  if (!builtin.metatrafficUnicastLocatorList.empty() || !builtin.metatrafficMulticastLocatorList.empty() ||
+      !builtin.initialPeersList.empty()) {
+    return;  // the profile decides
+  }
+  eprosima::fastrtps::rtps::Locator_t unicast;  // UDPv4, 0.0.0.0, port 0
+  unicast.kind = LOCATOR_KIND_UDPv4;
+  builtin.metatrafficUnicastLocatorList.push_back(unicast);
+  eprosima::fastrtps::rtps::Locator_t group;
+  group.kind = LOCATOR_KIND_UDPv4;
+  eprosima::fastrtps::rtps::IPLocator::setIPv4(group, 239, 255, 0, 1);
+  group.port = qos.wire_protocol().port.getMulticastPort(static_cast<std::uint32_t>(domain));
+  builtin.initialPeersList.push_back(group);
+}
+
 }  // namespace
 
 ParticipantPtr createParticipant(const TransportOptions& options, const std::string& name,
@@ -90,6 +112,7 @@ ParticipantPtr createParticipant(const TransportOptions& options, const std::str
     udp->receiveBufferSize = kUdpBufferBytes;
     qos.transport().user_transports.push_back(udp);
   }
+  if (options.announceToServersOnly) announceToServersOnly(qos, options.domain);
   qos.name(name);
   if (!options.securityDir.empty()) applySecurity(qos, options.securityDir);
   ParticipantPtr participant(

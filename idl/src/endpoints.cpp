@@ -11,10 +11,6 @@ using eprosima::fastrtps::types::ReturnCode_t;
 
 namespace {
 
-// Samples are never fragmented (idl/cipher_planning.idl, RESULT_PART_BYTES): anything larger than
-// one RTPS message is not ours.
-constexpr std::size_t kMaxSampleBytes = 65536;
-
 template <typename PubSubType>
 dds::TypeSupport makeGuarded(std::size_t maxBytes = kMaxSampleBytes) {
   return dds::TypeSupport(std::make_unique<Guarded<PubSubType>>(maxBytes).release());

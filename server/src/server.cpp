@@ -49,8 +49,7 @@ std::string hostName() {
   return host;
 }
 
-// Longest id a client or server may use (routing strings).
-constexpr std::size_t kMaxIdLength = 256;
+using protocol::kMaxIdLength;
 
 struct Rejection {
   msg::ErrorCode code = msg::ERROR_NONE;

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # End-to-end checks of the `cipher` executable: exit codes, files written, error messages.
-# Usage: test_cli.sh PATH/TO/cipher PATH/TO/instances
+# Usage: test_cli.sh PATH/TO/cipher PATH/TO/instances PATH/TO/tests/data
 set -uo pipefail
 cipher=$1
 instances=$2
+test_data=$3
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 passed=0
@@ -75,18 +76,7 @@ check validate_rejects 1 "start_mismatch: robot 0" -- "$cipher" validate "$ex4" 
 check validate_unreadable 2 "missing.yaml" -- "$cipher" validate "$ex4" "$work/missing.yaml"
 check render_scene 0 "^svg: " -- "$cipher" render "$ex4" -o "$work/scene.svg"
 check render_plan 0 "^svg: " -- "$cipher" render "$ex4" "$work/p4.yaml" -o "$work/plan.svg"
-cat > "$work/sealed.yaml" <<'YAML'
-environment:
-  min: [0, 0]
-  max: [20, 20]
-  obstacles:
-    - {type: box, center: [15, 12.5], size: [10, 1]}
-    - {type: box, center: [15, 7.5], size: [10, 1]}
-    - {type: box, center: [10.5, 10], size: [1, 6]}
-    - {type: box, center: [19.5, 10], size: [1, 6]}
-robots:
-  - {type: unicycle_first_order_0_sphere, start: [2, 2, 0], goal: [15, 10, 0]}
-YAML
+cp "$test_data/sealed_room.yaml" "$work/sealed.yaml"  # a goal no planner reaches
 interrupted() {
   "$cipher" plan "$work/sealed.yaml" --local -q --time-limit 60 -o "$work/int.yaml" &
   local pid=$!

@@ -79,13 +79,10 @@ inline Problem openProblem(double size) {
 }
 
 /// A 20 x 20 m workspace whose box [11, 19] x [8, 12] is sealed off by four walls: a goal inside
-/// it can never be reached.
+/// it can never be reached (tests/data/sealed_room.yaml, without its robot).
 inline Problem sealedGoalWorkspace() {
-  Problem problem = openProblem(20.0);
-  problem.workspace.obstacles = {{Eigen::Vector2d(15.0, 12.5), Eigen::Vector2d(10.0, 1.0)},
-                                 {Eigen::Vector2d(15.0, 7.5), Eigen::Vector2d(10.0, 1.0)},
-                                 {Eigen::Vector2d(10.5, 10.0), Eigen::Vector2d(1.0, 6.0)},
-                                 {Eigen::Vector2d(19.5, 10.0), Eigen::Vector2d(1.0, 6.0)}};
+  Problem problem = loadInstance(CIPHER_TEST_DATA_DIR "/sealed_room.yaml");
+  problem.robots.clear();
   return problem;
 }
 

@@ -2,6 +2,7 @@
 add_executable(cipher_dds_tests test_dds.cpp test_hardening.cpp)
 target_link_libraries(cipher_dds_tests PRIVATE cipher_server cipher_client GTest::gtest GTest::gtest_main)
 target_compile_definitions(cipher_dds_tests PRIVATE CIPHER_INSTANCES_DIR="${CIPHER_INSTANCES_DIR}"
+                           CIPHER_TEST_DATA_DIR="${CIPHER_TEST_DATA_DIR}"
                            CIPHER_PROFILES_FILE="${PROJECT_SOURCE_DIR}/config/dds/profiles.xml"
                            CIPHER_SERVER_YAML="${PROJECT_SOURCE_DIR}/config/server.yaml"
                            CIPHER_SERVER_EXE="$<TARGET_FILE:cipher-server>")
@@ -22,6 +23,7 @@ add_executable(cipher_security_tests test_security.cpp)
 target_link_libraries(cipher_security_tests PRIVATE cipher_server cipher_client GTest::gtest GTest::gtest_main)
 target_compile_definitions(cipher_security_tests PRIVATE
                            CIPHER_INSTANCES_DIR="${CIPHER_INSTANCES_DIR}"
+                           CIPHER_TEST_DATA_DIR="${CIPHER_TEST_DATA_DIR}"
                            CIPHER_PROFILES_FILE="${PROJECT_SOURCE_DIR}/config/dds/profiles.xml"
                            CIPHER_MAKE_IDENTITIES="${PROJECT_SOURCE_DIR}/scripts/security/make-identities.sh")
 cipher_warnings(cipher_security_tests)

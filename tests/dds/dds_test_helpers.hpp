@@ -23,22 +23,10 @@ inline std::string instance(const std::string& relative) {
   return std::string(CIPHER_INSTANCES_DIR) + "/" + relative;
 }
 
-// A robot sealed in a closed room: no planner can reach the goal, so planning runs until the
-// deadline or a cancel.
+// A robot sealed in a closed room (tests/data/sealed_room.yaml): no planner can reach the goal,
+// so planning runs until the deadline or a cancel.
 inline cipher::Problem sealedProblem() {
-  return cipher::parseInstance(R"(
-environment:
-  min: [0, 0]
-  max: [20, 20]
-  obstacles:
-    - {type: box, center: [15, 12.5], size: [10, 1]}
-    - {type: box, center: [15, 7.5], size: [10, 1]}
-    - {type: box, center: [10.5, 10], size: [1, 6]}
-    - {type: box, center: [19.5, 10], size: [1, 6]}
-robots:
-  - {type: unicycle_first_order_0_sphere, start: [2, 2, 0], goal: [15, 10, 0]}
-)",
-                               "sealed");
+  return cipher::loadInstance(CIPHER_TEST_DATA_DIR "/sealed_room.yaml");
 }
 
 inline cipher::server::ServerConfig serverConfig(int domain, const std::string& id, unsigned workers = 2) {

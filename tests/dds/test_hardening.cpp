@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <fastdds/rtps/participant/ParticipantDiscoveryInfo.h>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/topic/TopicDataType.hpp>
 
 #include <algorithm>
@@ -12,6 +14,8 @@
 #include <cstring>
 #include <fstream>
 #include <memory>
+#include <mutex>
+#include <set>
 #include <string>
 #include <thread>
 #include <vector>
@@ -68,6 +72,20 @@ long differingByte(const Bytes& a, const Bytes& b) {
   return at;
 }
 
+// The encoding of `sample` with the byte of one bool (set through `setFlag`) made 2: the value
+// that makes Fast CDR throw BadParamException, which the generated types do not catch.
+template <typename PubSub, typename SetFlag>
+Bytes withBadBool(typename PubSub::type sample, SetFlag setFlag) {
+  setFlag(sample, false);
+  const Bytes off = encode<PubSub>(sample);
+  setFlag(sample, true);
+  Bytes bad = encode<PubSub>(sample);
+  const long at = differingByte(off, bad);
+  EXPECT_GE(at, 0) << "the flag is not one byte of the encoding";
+  if (at >= 0) bad[static_cast<std::size_t>(at)] = 2;
+  return bad;
+}
+
 // A topic type that writes whatever bytes it is given: how a hostile participant sends samples
 // no generated type would produce. Registered under a protocol type's name.
 #pragma GCC diagnostic push
@@ -103,11 +121,19 @@ class RawType final : public dds::TopicDataType {
 };
 #pragma GCC diagnostic pop
 
+// A hostile participant's transport: standard simple discovery (listening on the multicast
+// group), so it finds clients as well as servers.
+protocol::TransportOptions hostileTransport(int domain) {
+  protocol::TransportOptions options = clientOptions(domain).transport;
+  options.announceToServersOnly = false;
+  return options;
+}
+
 // A participant that writes raw bytes on protocol topics.
 class RawWriter {
  public:
   explicit RawWriter(int domain) {
-    protocol::TransportOptions options = clientOptions(domain).transport;
+    protocol::TransportOptions options = hostileTransport(domain);
     participant_ = protocol::createParticipant(options, "hostile");
     publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   }
@@ -138,7 +164,7 @@ class RawWriter {
 // A participant with the real protocol types that forges well-formed samples.
 class Forger {
  public:
-  explicit Forger(int domain) : endpoints_(clientOptions(domain).transport, "forger") {}
+  explicit Forger(int domain) : endpoints_(hostileTransport(domain), "forger") {}
   template <typename Sample>
   void write(const char* topic, protocol::Role role, Sample sample, std::size_t readers = 1) {
     dds::DataWriter* writer = endpoints_.writer(topic, role);
@@ -174,6 +200,10 @@ msg::Goal wireGoal(const std::string& serverId, const std::string& clientId) {
   protocol::fillGoal(goal, request(5.0));
   goal.problem(protocol::toWire(lanes(1, 5.0)));
   return goal;
+}
+
+void setYawTolerance(msg::Goal& goal, bool on) {
+  goal.has_yaw_tolerance(on);
 }
 
 // Servers "a" and "b" as child processes (so one can be stopped or killed).
@@ -213,13 +243,9 @@ TEST(Hardening, MalformedDecodeIsRefusedNotThrown) {
   // A bool byte of 2 makes Fast CDR throw BadParamException, which the generated type does not
   // catch; an enum beyond its last value decodes silently. Both are refused by the guarded type.
   msg::Goal goal = wireGoal("s", "c");
+  const Bytes bad = withBadBool<msg::GoalPubSubType>(goal, setYawTolerance);
   goal.has_yaw_tolerance(false);
   const Bytes off = encode<msg::GoalPubSubType>(goal);
-  goal.has_yaw_tolerance(true);
-  Bytes bad = encode<msg::GoalPubSubType>(goal);
-  const long at = differingByte(off, bad);
-  ASSERT_GE(at, 0);
-  bad[static_cast<std::size_t>(at)] = 2;
   msg::Goal out;
   std::string why;
   EXPECT_FALSE(protocol::decodeSample<msg::GoalPubSubType>(bad.data(), bad.size(), out, &why));
@@ -241,14 +267,7 @@ TEST(Hardening, MalformedDecodeIsRefusedNotThrown) {
 
 TEST(Hardening, MalformedGoalIsDroppedAndTheServerKeepsServing) {
   cipher::server::Server server(serverConfig(160, "malformed-goal"));
-  msg::Goal goal = wireGoal("malformed-goal", "victim");
-  goal.has_yaw_tolerance(false);
-  const Bytes off = encode<msg::GoalPubSubType>(goal);
-  goal.has_yaw_tolerance(true);
-  Bytes bad = encode<msg::GoalPubSubType>(goal);
-  const long at = differingByte(off, bad);
-  ASSERT_GE(at, 0);
-  bad[static_cast<std::size_t>(at)] = 2;
+  const Bytes bad = withBadBool<msg::GoalPubSubType>(wireGoal("malformed-goal", "victim"), setYawTolerance);
   RawWriter hostile(160);
   hostile.write(protocol::topics::kGoal, "cipher::msg::Goal", protocol::Role::Request, bad);
   EXPECT_TRUE(eventually([&] { return server.counters().malformed >= 1; }));
@@ -261,13 +280,8 @@ TEST(Hardening, MalformedStatusOnOfferDoesNotBlindClients) {
   msg::ServerStatus status;
   status.server_id("fake");
   status.workers(1000);
-  status.accepting(false);
-  const Bytes off = encode<msg::ServerStatusPubSubType>(status);
-  status.accepting(true);
-  Bytes bad = encode<msg::ServerStatusPubSubType>(status);
-  const long at = differingByte(off, bad);
-  ASSERT_GE(at, 0);
-  bad[static_cast<std::size_t>(at)] = 2;
+  const Bytes bad = withBadBool<msg::ServerStatusPubSubType>(
+      status, [](msg::ServerStatus& s, bool on) { s.accepting(on); });
   RawWriter hostile(161);
   hostile.write(protocol::topics::kServerStatus, "cipher::msg::ServerStatus", protocol::Role::Status, bad,
                 true);
@@ -285,13 +299,8 @@ TEST(Hardening, MalformedReplyDoesNotKillTheClient) {
   msg::GoalResponse response;
   response.client_id(client.id());
   response.server_id("reply");
-  response.accepted(false);
-  const Bytes off = encode<msg::GoalResponsePubSubType>(response);
-  response.accepted(true);
-  Bytes bad = encode<msg::GoalResponsePubSubType>(response);
-  const long at = differingByte(off, bad);
-  ASSERT_GE(at, 0);
-  bad[static_cast<std::size_t>(at)] = 2;
+  const Bytes bad = withBadBool<msg::GoalResponsePubSubType>(
+      response, [](msg::GoalResponse& r, bool on) { r.accepted(on); });
   RawWriter hostile(162);
   hostile.write(protocol::topics::kGoalResponse, "cipher::msg::GoalResponse", protocol::Role::Reply, bad);
   EXPECT_TRUE(eventually([&] { return client.malformedSamples() >= 1; }));
@@ -517,6 +526,45 @@ TEST(Hardening, AGoalMovesToAnotherServerWhenItsServerIsKilled) {
   ASSERT_EQ(result.resubmittedFrom.size(), 1u);
   const GoalResult lost = await(blocker, Millis(20000));
   EXPECT_EQ(lost.outcome, Outcome::TransportError) << "resubmit = false: reported lost";
+}
+
+// Counts the remote participants a participant has discovered, by name.
+class DiscoveredNames : public dds::DomainParticipantListener {
+ public:
+  void on_participant_discovery(dds::DomainParticipant* /*participant*/,
+                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    if (info.status != eprosima::fastrtps::rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    names_.insert(info.info.m_participantName.to_string());
+  }
+  bool has(const std::string& name) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return names_.count(name) != 0;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::set<std::string> names_;
+};
+
+TEST(Hardening, ClientsDiscoverServersButNotOneAnother) {
+  // N clients starting together cost N discoveries, not N^2: a client announces itself to the
+  // multicast group where servers listen but does not listen there itself.
+  constexpr int kDomain = 174;
+  protocol::TransportOptions serverSide = hostileTransport(kDomain);  // standard simple discovery
+  protocol::TransportOptions clientSide = clientOptions(kDomain).transport;
+  ASSERT_TRUE(clientSide.announceToServersOnly) << "clients announce to servers only by default";
+  DiscoveredNames atServer, atFirst, atSecond;
+  const auto server = protocol::createParticipant(serverSide, "server-side", &atServer);
+  const auto first = protocol::createParticipant(clientSide, "client-1", &atFirst);
+  const auto second = protocol::createParticipant(clientSide, "client-2", &atSecond);
+  EXPECT_TRUE(
+      eventually([&] { return atFirst.has("server-side") && atSecond.has("server-side"); }, Millis(5000)));
+  EXPECT_TRUE(eventually([&] { return atServer.has("client-1") && atServer.has("client-2"); }, Millis(5000)));
+  // Several announcement periods (1 s) later the clients still do not know each other.
+  std::this_thread::sleep_for(std::chrono::milliseconds(2500));
+  EXPECT_FALSE(atFirst.has("client-2"));
+  EXPECT_FALSE(atSecond.has("client-1"));
 }
 
 }  // namespace

@@ -12,13 +12,13 @@
 #include <cstring>
 #include <string>
 
+#include "cipher/protocol/dds.hpp"
 #include "cipher/protocol/guarded.hpp"
 
 namespace cipher::fuzzing {
 
-/// The payload limit of every topic's reader but the goal's (kMaxSampleBytes in
-/// idl/src/endpoints.cpp); the goal reader's is msg::MAX_GOAL_BYTES.
-inline constexpr std::size_t kMaxSampleBytes = 65536;
+/// The payload limit of every topic's reader but the goal's; the goal reader's is msg::MAX_GOAL_BYTES.
+using protocol::kMaxSampleBytes;
 
 /// Serializes `sample` as a DataWriter does (encapsulation + CDR).
 template <typename PubSub>

@@ -66,8 +66,9 @@ const char* toString(CancelOutcome outcome) {
 
 namespace {
 
+using protocol::kMaxIdLength;
+
 // Bounds of what a server's status may claim (beyond them it is not believed).
-constexpr std::size_t kMaxIdLength = 256;
 constexpr unsigned kMaxWorkers = 4096;
 
 // Seconds as a steady-clock duration, saturated (a time limit of 1e10 s must not overflow).
@@ -152,6 +153,7 @@ struct Client::Impl {
     bool resubmit = true;
     ResubmitCallback onResubmit;
     Millis responseTimeout{0};
+    Millis deliveryGrace{0};  // GoalOptions::serverTimeout: more waiting while unacknowledged
     ProgressCallback progress;
     std::promise<GoalResult> promise;
     Clock::time_point sent;
@@ -614,6 +616,19 @@ struct Client::Impl {
     std::unique_lock<std::mutex> lock(mutex);
     while (!stopping) {
       changed.wait_for(lock, Millis(20));
+      // Goals some server's reader has not acknowledged yet (asked outside the lock: DDS takes its
+      // own locks); only needed when a goal is past its response deadline.
+      bool undelivered = false;
+      const bool overdue = std::any_of(pending.begin(), pending.end(), [](const auto& entry) {
+        return !entry.second->done && !entry.second->accepted && Clock::now() > entry.second->deadline;
+      });
+      if (overdue) {
+        lock.unlock();
+        undelivered = goalWriter->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 0)) !=
+                      ReturnCode_t::RETCODE_OK;
+        lock.lock();
+        if (stopping) break;
+      }
       const auto now = Clock::now();
       std::vector<std::shared_ptr<Pending>> snapshot;
       for (auto& [goalId, p] : pending) snapshot.push_back(p);
@@ -626,6 +641,8 @@ struct Client::Impl {
           finish(p, fromResult(std::move(*p->parked)));
         } else if (!has(resultReader, p->serverPrefix) || !has(responseReader, p->serverPrefix)) {
           notices.push_back(lost(p, fmt::format("lost the connection to server {}", p->serverId)));
+        } else if (now > p->deadline && !p->accepted && undelivered && now < p->deadline + p->deliveryGrace) {
+          continue;  // the server may not have matched us yet: its reader has not acknowledged
         } else if (now > p->deadline && !p->accepted) {
           // A server that never answers (hung, or not a real server) is treated like a lost one.
           notices.push_back(lost(p, fmt::format("no response from server {}", p->serverId)));
@@ -701,6 +718,7 @@ GoalHandle Client::sendGoal(const Problem& problem, const PlanRequest& request, 
   p->resubmit = options.resubmit;
   p->onResubmit = options.onResubmit;
   p->responseTimeout = options.responseTimeout;
+  p->deliveryGrace = options.serverTimeout;
   msg::Goal& goal = p->wire;
   goal.client_id(impl_->id);
   goal.goal_id().uuid(p->id);

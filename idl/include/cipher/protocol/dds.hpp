@@ -16,6 +16,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <cstddef>
 #include <functional>
 #include <map>
 #include <memory>
@@ -42,6 +43,12 @@ inline constexpr const char* kServerStatus = "cipher/server_status";
 inline constexpr const char* kRouteFilterClass = "CIPHER_ROUTE";
 /// A request addressed to every server.
 inline constexpr const char* kBroadcast = "*";
+/// The longest client or server id either side accepts (a route is an id).
+inline constexpr std::size_t kMaxIdLength = 256;
+/// Readers drop unread any sample larger than this (the goal reader: msg::MAX_GOAL_BYTES).
+/// Samples are never fragmented (idl/cipher_planning.idl, RESULT_PART_BYTES): anything larger than
+/// one RTPS message is not ours.
+inline constexpr std::size_t kMaxSampleBytes = 65536;
 
 /// Deletes a participant and everything it contains (topics, publishers, writers, ...): the one
 /// place where Fast DDS factory objects are released. Owners declare their listeners before the
@@ -64,6 +71,20 @@ struct TransportOptions {
   /// DDS-Security identity folder (scripts/security/make-identities.sh, docs/SECURITY.md);
   /// empty: security off.
   std::string securityDir;
+  /// Discovery of a client: announce this participant to the SPDP multicast group of the domain
+  /// (where servers listen) but do not listen on it, so clients never discover one another and
+  /// N clients starting together cost N discoveries instead of N^2 (each pair of participants
+  /// exchanges every endpoint). Servers answer a client's announcement unicast. Applied unless the
+  /// participant profile sets its own metatraffic locators or initial peers. Servers keep the
+  /// standard simple discovery (they must find each other: unique ids).
+  bool announceToServersOnly = false;
+
+  /// The options of a client: announceToServersOnly on.
+  static TransportOptions forClient() {
+    TransportOptions options;
+    options.announceToServersOnly = true;
+    return options;
+  }
 };
 
 /// Loads an XML profiles file once per process (later calls with the same path are no-ops).

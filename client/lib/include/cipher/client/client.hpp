@@ -22,7 +22,8 @@ namespace cipher::client {
 using Millis = std::chrono::milliseconds;
 
 struct ClientOptions {
-  protocol::TransportOptions transport;
+  /// Clients announce themselves to servers only (TransportOptions::announceToServersOnly).
+  protocol::TransportOptions transport = protocol::TransportOptions::forClient();
   /// Routes every reply to this process; empty: "<hostname>-<pid>-<random>". Not "*".
   std::string clientId;
   /// Memory for results still arriving (parts of this client's own goals only).
@@ -84,10 +85,13 @@ using ProgressCallback =
     std::function<void(const ProgressEvent& event, unsigned long long sequence, double elapsedS)>;
 
 struct GoalOptions {
-  std::string serverId;          ///< empty: the least loaded accepting server
-  Millis serverTimeout{5000};    ///< to find a server and match its endpoints
-  Millis responseTimeout{5000};  ///< goal written -> GoalResponse
-  Millis resultMargin{10000};    ///< result expected by time limit + this after acceptance
+  std::string serverId;        ///< empty: the least loaded accepting server
+  Millis serverTimeout{5000};  ///< to find a server and match its endpoints
+  /// Goal written -> GoalResponse. While the goal is not yet acknowledged by the server's reader
+  /// (a server busy discovering many new clients may not know ours yet: DDS matching is one-sided)
+  /// the wait goes on, at most serverTimeout longer.
+  Millis responseTimeout{5000};
+  Millis resultMargin{10000};  ///< result expected by time limit + this after acceptance
   /// When the server disappears (or gives no GoalResponse within responseTimeout), send the goal
   /// to another accepting server, each server at most once; false: fail with TransportError.
   bool resubmit = true;
