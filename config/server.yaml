@@ -41,8 +41,13 @@ status_period_s: 1
 # A result larger than the whole bound is sent but not kept (re-fetching it says unknown_goal).
 result_cache_size: 256
 result_cache_mb: 256
-# How long a reply waits for the client's readers to be matched (discovery race).
-client_match_timeout_s: 2
+# How long a reply waits for the client's readers to be matched (discovery race: a server
+# discovering 100 new clients at once matched some of them seconds after their goals arrived).
+# Keep it below the clients' response timeout (10 s).
+client_match_timeout_s: 8
+# Nice increment (0..19) of the planning threads: planning yields the CPU to the DDS threads, so
+# discovery and replies stay prompt while every worker plans. 0: same priority as the server.
+worker_niceness: 10
 # At start, how long to listen for another live server with the same id in the domain; if one
 # is found the server refuses to start (exit 3, naming its host and pid). 0: no check.
 unique_id_wait_s: 1

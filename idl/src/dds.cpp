@@ -59,11 +59,14 @@ namespace {
 constexpr std::uint32_t kShmSegmentBytes = 16U * 1024U * 1024U;
 constexpr std::uint32_t kUdpBufferBytes = 4U * 1024U * 1024U;
 
-// TransportOptions::announceToServersOnly: metatraffic unicast only (every interface, the
-// participant's well-known unicast port: port 0 and address "any" are filled in by Fast DDS), no
-// metatraffic multicast listening, and the domain's SPDP multicast group as the one initial peer.
-void announceToServersOnly(dds::DomainParticipantQos& qos, int domain) {
+// TransportOptions::clientDiscovery: the client lease; metatraffic unicast only (every interface,
+// the participant's well-known unicast port: port 0 and address "any" are filled in by Fast DDS),
+// no metatraffic multicast listening, and the domain's SPDP multicast group as the one initial peer.
+void applyClientDiscovery(dds::DomainParticipantQos& qos, int domain) {
   auto& builtin = qos.wire_protocol().builtin;
+  builtin.discovery_config.leaseDuration = eprosima::fastrtps::Duration_t(TransportOptions::kClientLeaseS, 0);
+  builtin.discovery_config.leaseDuration_announcementperiod =
+      eprosima::fastrtps::Duration_t(TransportOptions::kClientAnnouncementS, 0);
   if (!builtin.metatrafficUnicastLocatorList.empty() || !builtin.metatrafficMulticastLocatorList.empty() ||
       !builtin.initialPeersList.empty()) {
     return;  // the profile decides
@@ -112,7 +115,7 @@ ParticipantPtr createParticipant(const TransportOptions& options, const std::str
     udp->receiveBufferSize = kUdpBufferBytes;
     qos.transport().user_transports.push_back(udp);
   }
-  if (options.announceToServersOnly) announceToServersOnly(qos, options.domain);
+  if (options.clientDiscovery) applyClientDiscovery(qos, options.domain);
   qos.name(name);
   if (!options.securityDir.empty()) applySecurity(qos, options.securityDir);
   ParticipantPtr participant(

@@ -57,6 +57,7 @@ ServerConfig loadServerConfig(const std::string& path) {
                                       "result_cache_size",
                                       "result_cache_mb",
                                       "client_match_timeout_s",
+                                      "worker_niceness",
                                       "unique_id_wait_s",
                                       "security",
                                       "admins"};
@@ -93,6 +94,11 @@ ServerConfig loadServerConfig(const std::string& path) {
   config.resultCacheBytes = static_cast<std::size_t>(cacheMb * double(1 << 20));
   read(root, "client_match_timeout_s", config.clientMatchTimeoutS, path);
   read(root, "unique_id_wait_s", config.uniqueIdWaitS, path);
+  read(root, "worker_niceness", config.workerNiceness, path);
+  if (config.workerNiceness < 0 || config.workerNiceness > 19) {
+    throw InputError(InputErrorCode::InvalidValue, "worker_niceness", -1,
+                     fmt::format("worker_niceness must be 0..19, got {}", config.workerNiceness), path);
+  }
   read(root, "security", config.securityDir, path);
   std::vector<std::string> admins;
   read(root, "admins", admins, path);

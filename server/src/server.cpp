@@ -2,15 +2,18 @@
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
+#include <sys/resource.h>
 #include <unistd.h>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/topic/ContentFilteredTopic.hpp>
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <cstring>
 #include <deque>
 #include <map>
 #include <mutex>
@@ -752,6 +755,13 @@ struct Server::Impl {
   // ---- planning (worker threads) ----
 
   void workerLoop() {
+    if (config.workerNiceness > 0) {
+      // Linux: a thread's nice value is its own (setpriority on its thread id).
+      errno = 0;
+      if (setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), config.workerNiceness) != 0) {
+        spdlog::warn("server={} cannot lower the planning threads' priority: {}", id, std::strerror(errno));
+      }
+    }
     for (;;) {
       std::shared_ptr<Goal> goal;
       {

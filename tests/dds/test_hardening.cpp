@@ -125,7 +125,7 @@ class RawType final : public dds::TopicDataType {
 // group), so it finds clients as well as servers.
 protocol::TransportOptions hostileTransport(int domain) {
   protocol::TransportOptions options = clientOptions(domain).transport;
-  options.announceToServersOnly = false;
+  options.clientDiscovery = false;
   return options;
 }
 
@@ -553,7 +553,7 @@ TEST(Hardening, ClientsDiscoverServersButNotOneAnother) {
   constexpr int kDomain = 174;
   protocol::TransportOptions serverSide = hostileTransport(kDomain);  // standard simple discovery
   protocol::TransportOptions clientSide = clientOptions(kDomain).transport;
-  ASSERT_TRUE(clientSide.announceToServersOnly) << "clients announce to servers only by default";
+  ASSERT_TRUE(clientSide.clientDiscovery) << "clients announce to servers only by default";
   DiscoveredNames atServer, atFirst, atSecond;
   const auto server = protocol::createParticipant(serverSide, "server-side", &atServer);
   const auto first = protocol::createParticipant(clientSide, "client-1", &atFirst);

@@ -107,7 +107,7 @@ class Security : public ::testing::Test {
   static ClientOptions clientOptions(int domain, const std::string& securityDir) {
     ClientOptions options;
     options.transport = transport(domain, securityDir);
-    options.transport.announceToServersOnly = true;
+    options.transport.clientDiscovery = true;
     return options;
   }
 

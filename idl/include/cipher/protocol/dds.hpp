@@ -71,18 +71,29 @@ struct TransportOptions {
   /// DDS-Security identity folder (scripts/security/make-identities.sh, docs/SECURITY.md);
   /// empty: security off.
   std::string securityDir;
-  /// Discovery of a client: announce this participant to the SPDP multicast group of the domain
-  /// (where servers listen) but do not listen on it, so clients never discover one another and
-  /// N clients starting together cost N discoveries instead of N^2 (each pair of participants
-  /// exchanges every endpoint). Servers answer a client's announcement unicast. Applied unless the
-  /// participant profile sets its own metatraffic locators or initial peers. Servers keep the
-  /// standard simple discovery (they must find each other: unique ids).
-  bool announceToServersOnly = false;
+  /// Discovery as a client (servers keep standard simple discovery: they must find each other,
+  /// for unique ids):
+  /// - announce this participant to the SPDP multicast group of the domain (where servers listen)
+  ///   but do not listen on it, so clients never discover one another and N clients starting
+  ///   together cost N discoveries instead of N^2 (each pair exchanges every endpoint); servers
+  ///   answer a client's announcement unicast. Not applied when the participant profile sets its
+  ///   own metatraffic locators or initial peers.
+  /// - announce a lease of kClientLeaseS (servers keep 3 s, so clients notice a dead server fast):
+  ///   a server drops a silent (killed) client after 30 s. Fast DDS 2.9 can abort a server when
+  ///   a remote participant's lease timer fires while that participant is being removed
+  ///   (assertion in PDP::check_remote_participant_liveliness); with many short-lived clients the
+  ///   server's lease timers for them fire ten times less often (server/README.md, "Load").
+  bool clientDiscovery = false;
 
-  /// The options of a client: announceToServersOnly on.
+  /// The lease a client announces, and how often it re-announces itself: a client does not hear
+  /// servers' multicast announcements, so a server started after it finds it at its next one.
+  static constexpr int kClientLeaseS = 30;
+  static constexpr int kClientAnnouncementS = 1;
+
+  /// The options of a client: clientDiscovery on.
   static TransportOptions forClient() {
     TransportOptions options;
-    options.announceToServersOnly = true;
+    options.clientDiscovery = true;
     return options;
   }
 };

@@ -34,7 +34,13 @@ struct ServerConfig {
   double statusPeriodS = 1.0;         ///< ServerStatus heartbeat
   std::size_t resultCacheSize = 256;  ///< finished results kept for ResultRequest / cancel replies
   std::size_t resultCacheBytes = std::size_t{256} << 20;  ///< ... holding at most this much memory
-  double clientMatchTimeoutS = 2.0;  ///< how long a reply waits for the client's readers to match
+  /// How long a reply waits for the client's readers to match (a server discovering many new
+  /// clients at once may match a client's readers seconds after receiving its goal); below the
+  /// clients' response timeout (10 s) so the reply still reaches a waiting client.
+  double clientMatchTimeoutS = 8.0;
+  /// Nice increment of the planning threads (Linux): planning yields the CPU to the transport
+  /// threads, so discovery and replies stay prompt while every worker plans. 0: same priority.
+  int workerNiceness = 10;
   /// At start, how long to listen for another live server with the same id (then: refuse to
   /// start); 0: no check.
   double uniqueIdWaitS = 1.0;

@@ -22,7 +22,7 @@ namespace cipher::client {
 using Millis = std::chrono::milliseconds;
 
 struct ClientOptions {
-  /// Clients announce themselves to servers only (TransportOptions::announceToServersOnly).
+  /// Clients announce themselves to servers only (TransportOptions::clientDiscovery).
   protocol::TransportOptions transport = protocol::TransportOptions::forClient();
   /// Routes every reply to this process; empty: "<hostname>-<pid>-<random>". Not "*".
   std::string clientId;
@@ -90,7 +90,7 @@ struct GoalOptions {
   /// Goal written -> GoalResponse. While the goal is not yet acknowledged by the server's reader
   /// (a server busy discovering many new clients may not know ours yet: DDS matching is one-sided)
   /// the wait goes on, at most serverTimeout longer.
-  Millis responseTimeout{5000};
+  Millis responseTimeout{10000};
   Millis resultMargin{10000};  ///< result expected by time limit + this after acceptance
   /// When the server disappears (or gives no GoalResponse within responseTimeout), send the goal
   /// to another accepting server, each server at most once; false: fail with TransportError.
