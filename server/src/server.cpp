@@ -451,11 +451,6 @@ struct Server::Impl {
     // The protocol's defaults ("0 / empty = the server's"): planner and time limit only.
     if (goal->request.planner.empty()) goal->request.planner = config.defaultPlanner;
     if (goal->request.timeLimitS == 0.0) goal->request.timeLimitS = config.defaultTimeLimitS;
-    if (!(goal->request.timeLimitS > 0.0) || !std::isfinite(goal->request.timeLimitS)) {
-      throw InputError(
-          InputErrorCode::InvalidValue, "time_limit_s", -1,
-          fmt::format("time limit must be a positive number of seconds, got {}", wire.time_limit_s()));
-    }
     if (wire.options().empty() && goal->request.planner == config.defaultPlanner) {
       goal->request.options = config.defaultOptions;
     }
@@ -463,6 +458,7 @@ struct Server::Impl {
     // clamped to max_time_limit_s (documented in config/server.yaml).
     AdmissionLimits limits = config.limits;
     limits.maxRobots = config.maxRobots;
+    limits.timeLimitField = "time_limit_s";  // the wire's field
     Admission admission = admitRequest(goal->problem, goal->request, registry, limits);
     goal->request.planner = admission.plannerName;
     goal->request.timeLimitS = std::min(goal->request.timeLimitS, config.maxTimeLimitS);
