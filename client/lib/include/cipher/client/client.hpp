@@ -87,9 +87,10 @@ using ProgressCallback =
 struct GoalOptions {
   std::string serverId;        ///< empty: the least loaded accepting server
   Millis serverTimeout{5000};  ///< to find a server and match its endpoints
-  /// Goal written -> GoalResponse. While the goal is not yet acknowledged by the server's reader
-  /// (a server busy discovering many new clients may not know ours yet: DDS matching is one-sided)
-  /// the wait goes on, at most serverTimeout longer.
+  /// Goal written -> GoalResponse. While the client's goal writer has samples some server's
+  /// reader has not acknowledged (a server busy discovering many new clients may not know ours
+  /// yet: DDS matching is one-sided; the check is per writer, not per goal) the wait goes on, at
+  /// most serverTimeout longer.
   Millis responseTimeout{10000};
   Millis resultMargin{10000};  ///< result expected by time limit + this after acceptance
   /// When the server disappears (or gives no GoalResponse within responseTimeout), send the goal
