@@ -199,9 +199,17 @@ void applyWriterTimes(dds::DataWriterQos& qos) {
 dds::DataWriterQos writerQos(dds::Publisher* publisher, Role role) {
   dds::DataWriterQos qos = publisher->get_default_datawriter_qos();
   const std::string profile = fmt::format("cipher_{}_writer", roleName(role));
-  if (publisher->get_datawriter_qos_from_profile(profile, qos) == ReturnCode_t::RETCODE_OK) return qos;
-  applyCommon(qos, role);
-  applyWriterTimes(qos);
+  if (publisher->get_datawriter_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
+    applyCommon(qos, role);
+    applyWriterTimes(qos);
+  }
+  // Readers filter routed topics themselves (always: XML profiles cannot set this). Fast DDS 2.9
+  // evaluates writer-side filters on a map that discovery changes without the writer's lock:
+  // a server writing feedback while clients come and go crashed in
+  // ReaderFilterCollection::update_filter_info (server/README.md, "Load"). The cost: every
+  // matched client receives every reply and drops those not routed to it.
+  qos.writer_resource_limits().reader_filters_allocation.initial = 0;
+  qos.writer_resource_limits().reader_filters_allocation.maximum = 0;
   // Every writer is SYNCHRONOUS (the default): results go out in parts that never need
   // fragmenting, so no asynchronous writer (and none of its 2.9 deadlocks) is needed.
   return qos;

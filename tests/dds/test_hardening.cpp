@@ -567,4 +567,21 @@ TEST(Hardening, ClientsDiscoverServersButNotOneAnother) {
   EXPECT_FALSE(atSecond.has("client-1"));
 }
 
+TEST(Hardening, WritersLeaveRouteFilteringToTheReaders) {
+  // Fast DDS 2.9 evaluates writer-side filters on a map that discovery changes without the
+  // writer's lock: a server writing feedback while 100 clients came and went crashed in
+  // ReaderFilterCollection::update_filter_info. Every writer of every role, from the profiles
+  // file (which cannot express this setting) as from the built-in defaults, filters nothing.
+  const auto participant = protocol::createParticipant(clientOptions(175).transport, "qos");
+  dds::Publisher* publisher = participant->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+  ASSERT_NE(publisher, nullptr);
+  for (protocol::Role role : {protocol::Role::Request, protocol::Role::Reply, protocol::Role::Feedback,
+                              protocol::Role::Result, protocol::Role::Status}) {
+    const dds::DataWriterQos qos = protocol::writerQos(publisher, role);
+    EXPECT_EQ(qos.writer_resource_limits().reader_filters_allocation.maximum, 0U)
+        << "role " << static_cast<int>(role);
+  }
+  participant->delete_publisher(publisher);
+}
+
 }  // namespace

@@ -294,6 +294,37 @@ struct Client::Impl {
     return true;
   }
 
+  // Why no server is ready (for the "no Cipher server" error): the servers whose status arrived
+  // and our endpoints not matched with them yet (called with the lock).
+  std::string notReady() const {
+    const std::pair<const char*, const void*> ourEndpoints[] = {
+        {"goal writer", goalWriter},
+        {"cancel writer", cancelWriter},
+        {"result request writer", resultRequestWriter},
+        {"response reader", responseReader},
+        {"feedback reader", feedbackReader},
+        {"result reader", resultReader},
+        {"cancel response reader", cancelResponseReader}};
+    std::vector<std::string> parts;
+    for (const auto& [sid, server] : servers) {
+      if (!server.alive) {
+        parts.push_back(fmt::format("server {} has gone", sid));
+        continue;
+      }
+      std::vector<std::string> missing;
+      for (const auto& [name, endpoint] : ourEndpoints) {
+        if (!has(endpoint, server.prefix)) missing.emplace_back(name);
+      }
+      if (!missing.empty()) {
+        parts.push_back(fmt::format("server {} seen, not matched: {}", sid, fmt::join(missing, ", ")));
+      } else if (!server.info.accepting) {
+        parts.push_back(fmt::format("server {} is not accepting goals", sid));
+      }
+    }
+    if (parts.empty()) return "no server status received";
+    return fmt::format("{}", fmt::join(parts, "; "));
+  }
+
   std::vector<ServerInfo> readyServers() const {
     std::vector<ServerInfo> out;
     for (const auto& [sid, server] : servers) {
@@ -754,11 +785,12 @@ GoalHandle Client::sendGoal(const Problem& problem, const PlanRequest& request, 
     r.goalId = p->idText;
     r.serverId = options.serverId;
     r.errorCode = "transport_error";
-    r.message = options.serverId.empty()
-                    ? fmt::format("no Cipher server on DDS domain {} within {} ms",
-                                  impl_->options.transport.domain, options.serverTimeout.count())
-                    : fmt::format("server {} not found on DDS domain {} within {} ms", options.serverId,
-                                  impl_->options.transport.domain, options.serverTimeout.count());
+    r.message =
+        options.serverId.empty()
+            ? fmt::format("no Cipher server on DDS domain {} within {} ms ({})",
+                          impl_->options.transport.domain, options.serverTimeout.count(), impl_->notReady())
+            : fmt::format("server {} not found on DDS domain {} within {} ms ({})", options.serverId,
+                          impl_->options.transport.domain, options.serverTimeout.count(), impl_->notReady());
     p->promise.set_value(std::move(r));
     return handle;
   }
