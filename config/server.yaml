@@ -27,9 +27,10 @@ max_time_limit_s: 600
 # trace, debug, info, warn, error, off. Every line about a goal carries goal=<uuid>.
 log_level: info
 # Fast DDS QoS and transports (relative to this file). participant_profile picks the transport:
-# cipher_participant (shared memory + UDP) or cipher_participant_udp (UDP only, containers).
+# cipher_participant_udp (UDP only) or cipher_participant (shared memory + UDP; under a storm of
+# clients Fast DDS 2.9 can leave the server's shared-memory input dead, see server/README.md).
 profiles: dds/profiles.xml
-participant_profile: cipher_participant
+participant_profile: cipher_participant_udp
 # On SIGINT/SIGTERM: no new goals, queued goals answered CANCELED, running goals get this long
 # to finish and are then cancelled; every goal is answered before exit (code 0).
 shutdown_grace_s: 2

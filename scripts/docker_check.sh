@@ -1318,13 +1318,12 @@ def image_defaults(root, cfg):
         check("image defaults: the server is PID 1 in its PID namespace", nspid == "1", f"NSpid {nspid}")
         segs = sorted(os.listdir(shm))
         used = sum(os.path.getsize(os.path.join(shm, f)) for f in segs)
-        check("image defaults: the server maps its shared-memory segment in a 64 MB /dev/shm",
-              any(f.startswith("fastrtps_") and os.path.getsize(os.path.join(shm, f)) >= 16 << 20 for f in segs),
-              f"{len(segs)} files, {used >> 20} MB")
+        check("image defaults: the server talks UDP only (no shared-memory segment in /dev/shm)",
+              not any(f.startswith("fastrtps_") for f in segs), f"{len(segs)} files, {used >> 20} MB")
         plan = "/tmp/docker-check-plan.yaml"
         rc, out = run_in(root, cfg, ["cipher", "plan", "/usr/share/cipher/demo_instance.yaml", "--server-timeout",
                                      "30", "-q", "-o", plan], hostname="client", timeout=120, shm=shm)
-        check("image defaults: `cipher plan` without --udp through it (shared /dev/shm) is solved",
+        check("image defaults: `cipher plan` without transport flags through it is solved",
               rc == 0 and re.search(r"^status: solved$", out, re.M) is not None, f"exit {rc}")
         try:
             os.remove(in_root(root, plan))

@@ -104,13 +104,15 @@ done
 printf '| kill -9 of a client with a running goal | worker freed: %s | %.1f s after the kill |\n' \
   "$freed" "$(echo "$(date +%s.%N) - $killed" | bc)"
 
-# 4: N clients at once against one server, with the default transports (shared memory + UDP) and
-# with UDP only (--udp).
+# 4: N clients at once against one server, with the default transport (UDP) and with shared
+# memory + UDP (--shm).
 concurrent_clients() {  # domain transport-flag...
   local domain=$1
   shift
-  start_server "$domain" "d$domain" 2 >/dev/null
-  "$cipher" status --domain "$domain" --wait 10 >/dev/null 2>&1
+  local server_transport=()
+  [ "${1:-}" = --shm ] && server_transport=(--participant-profile cipher_participant)
+  start_server "$domain" "d$domain" 2 "${server_transport[@]}" >/dev/null
+  "$cipher" status --domain "$domain" --wait 10 "$@" >/dev/null 2>&1
   local started cpids=() solved=0 queue_full=0 unanswered=0 other=0 i rc
   started=$(date +%s.%N)
   for i in $(seq 1 "$concurrent"); do
@@ -132,11 +134,11 @@ concurrent_clients() {  # domain transport-flag...
     fi
   done
   printf '| %s concurrent cipher plan %s, 1 server | solved+valid %s | queue_full %s | unanswered %s | other %s | %.1f s |\n' \
-    "$concurrent" "${1:-(shared memory + UDP)}" "$solved" "$queue_full" "$unanswered" "$other" \
+    "$concurrent" "${1:-(UDP)}" "$solved" "$queue_full" "$unanswered" "$other" \
     "$(echo "$(date +%s.%N) - $started" | bc)"
 }
 concurrent_clients 84
-concurrent_clients 86 --udp
+concurrent_clients 86 --shm
 
 # 5: a 1000-goal burst.
 echo

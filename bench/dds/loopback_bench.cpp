@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
   CLI::App app{"cipher-dds-bench: DDS service overhead and burst throughput on loopback"};
   std::string serverExe = CIPHER_SERVER_EXE;
   std::string profiles = CIPHER_PROFILES_FILE;
-  std::string participantProfile = "cipher_participant";
+  std::string participantProfile = "cipher_participant_udp";
   int domain = 90;
   int rounds = 50;
   int burst = 200;
@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
   app.add_option("--server-exe", serverExe, "cipher-server executable")->capture_default_str();
   app.add_option("--profiles", profiles, "Fast DDS XML profiles")->capture_default_str();
   app.add_option("--participant-profile", participantProfile,
-                 "cipher_participant (SHM+UDP) or cipher_participant_udp")
+                 "cipher_participant_udp (UDP, default) or cipher_participant (SHM+UDP)")
       ->capture_default_str();
   app.add_option("--domain", domain, "first DDS domain id used")->capture_default_str();
   app.add_option("--rounds", rounds, "goals per robot count for the overhead numbers")->capture_default_str();

@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
   CLI::App app{"cipher-dds-soak: server memory over many goals on loopback"};
   std::string serverExe = CIPHER_SERVER_EXE;
   std::string profiles = CIPHER_PROFILES_FILE;
-  std::string participantProfile = "cipher_participant";
+  std::string participantProfile = "cipher_participant_udp";
   int domain = 95;
   int goals = 10000;
   int window = 8;
@@ -48,7 +48,8 @@ int main(int argc, char** argv) {
   int robots = 4;
   app.add_option("--server-exe", serverExe, "cipher-server executable")->capture_default_str();
   app.add_option("--profiles", profiles, "Fast DDS XML profiles")->capture_default_str();
-  app.add_option("--participant-profile", participantProfile, "cipher_participant or cipher_participant_udp")
+  app.add_option("--participant-profile", participantProfile,
+                 "cipher_participant_udp (UDP, default) or cipher_participant (SHM+UDP)")
       ->capture_default_str();
   app.add_option("--domain", domain, "DDS domain id")->capture_default_str();
   app.add_option("--goals", goals, "goals to send")->capture_default_str()->check(CLI::PositiveNumber);

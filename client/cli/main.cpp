@@ -158,7 +158,7 @@ struct PlanArgs {
   std::string server;          // server id; empty: the least loaded
   double serverTimeout = 5.0;  // seconds to find a server
   std::string profiles;        // Fast DDS XML profiles
-  bool udp = false;            // UDP only (no shared memory)
+  bool shm = false;            // shared memory + UDP instead of UDP only
 };
 
 // --security of plan, status and cancel (one value: only one subcommand runs).
@@ -166,15 +166,15 @@ std::string securityDir;
 
 // DDS settings shared by plan, status and cancel. CIPHER_DDS_PROFILES names a profiles file
 // when --profiles is not given, CIPHER_DDS_SECURITY an identity folder when --security is not.
-cipher::client::ClientOptions clientOptions(int domain, const std::string& profiles, bool udp) {
+cipher::client::ClientOptions clientOptions(int domain, const std::string& profiles, bool shm) {
   cipher::client::ClientOptions options;
   options.transport.domain = domain;
   options.transport.profilesFile = profiles;
   if (options.transport.profilesFile.empty()) {
     if (const char* env = std::getenv("CIPHER_DDS_PROFILES")) options.transport.profilesFile = env;
   }
-  options.transport.udpOnly = udp;
-  if (udp) options.transport.participantProfile = "cipher_participant_udp";
+  options.transport.udpOnly = !shm;
+  if (shm) options.transport.participantProfile = "cipher_participant";
   options.transport.securityDir = securityDir;
   if (options.transport.securityDir.empty()) {
     if (const char* env = std::getenv("CIPHER_DDS_SECURITY")) options.transport.securityDir = env;
@@ -214,7 +214,7 @@ void printSummary(const cipher::Problem& problem, const cipher::Plan& plan, cons
 int runRemotePlan(const cipher::Problem& problem, const cipher::PlanRequest& request, const PlanArgs& args) {
   std::signal(SIGINT, onInterrupt);
   std::signal(SIGTERM, onInterrupt);
-  const auto client = connect(clientOptions(args.domain, args.profiles, args.udp));
+  const auto client = connect(clientOptions(args.domain, args.profiles, args.shm));
   if (!client) return kTransport;
   ProgressDisplay observer(isatty(fileno(stderr)) != 0);
   cipher::client::GoalOptions options;
@@ -286,8 +286,8 @@ int runRemotePlan(const cipher::Problem& problem, const cipher::PlanRequest& req
   return plan.status == cipher::PlanStatus::Solved ? kSolved : kNotSolved;
 }
 
-int runStatus(int domain, double wait, const std::string& profiles, bool udp) {
-  const auto client = connect(clientOptions(domain, profiles, udp));
+int runStatus(int domain, double wait, const std::string& profiles, bool shm) {
+  const auto client = connect(clientOptions(domain, profiles, shm));
   if (!client) return kTransport;
   client->waitForServers(std::chrono::milliseconds(static_cast<long long>(wait * 1000.0)));
   // Give servers that appear together a moment to be seen together.
@@ -308,8 +308,8 @@ int runStatus(int domain, double wait, const std::string& profiles, bool udp) {
 }
 
 int runCancel(const std::string& goalId, const std::string& server, int domain, double wait,
-              const std::string& profiles, bool udp) {
-  const auto client = connect(clientOptions(domain, profiles, udp));
+              const std::string& profiles, bool shm) {
+  const auto client = connect(clientOptions(domain, profiles, shm));
   if (!client) return kTransport;
   const auto outcome =
       client->cancel(goalId, server, std::chrono::milliseconds(static_cast<long long>(wait * 1000.0)));
@@ -466,7 +466,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   plan->add_option("--profiles", planArgs.profiles,
                    "Fast DDS XML profiles file (default: $CIPHER_DDS_PROFILES)");
-  plan->add_flag("--udp", planArgs.udp, "UDP only, no shared memory (containers)");
+  plan->add_flag("--shm", planArgs.shm,
+                 "shared memory + UDP instead of UDP only (server/README.md, \"Load\")");
+  plan->add_flag("--udp", "UDP only: the default (kept for scripts)");
   plan->add_option("--security", securityDir,
                    "DDS-Security identity folder (docs/SECURITY.md; default: $CIPHER_DDS_SECURITY)");
   plan->add_flag("-q,--quiet", planArgs.quiet, "no progress lines");
@@ -507,12 +509,13 @@ int main(int argc, char** argv) {
   int ddsDomain = 0;
   double ddsWait = 2.0;
   std::string ddsProfiles;
-  bool ddsUdp = false;
+  bool ddsShm = false;
   CLI::App* status = app.add_subcommand("status", "List the DDS planning servers and their load");
   status->add_option("--domain", ddsDomain, "DDS domain id")->capture_default_str();
   status->add_option("--wait", ddsWait, "seconds to wait for servers")->capture_default_str();
   status->add_option("--profiles", ddsProfiles, "Fast DDS XML profiles file");
-  status->add_flag("--udp", ddsUdp, "UDP only, no shared memory");
+  status->add_flag("--shm", ddsShm, "shared memory + UDP instead of UDP only");
+  status->add_flag("--udp", "UDP only: the default (kept for scripts)");
   status->add_option("--security", securityDir, "DDS-Security identity folder (docs/SECURITY.md)");
   status->footer("Exit codes: 0 servers listed, 3 no server.");
 
@@ -524,7 +527,8 @@ int main(int argc, char** argv) {
   cancel->add_option("--domain", ddsDomain, "DDS domain id")->capture_default_str();
   cancel->add_option("--wait", ddsWait, "seconds to wait for an answer")->capture_default_str();
   cancel->add_option("--profiles", ddsProfiles, "Fast DDS XML profiles file");
-  cancel->add_flag("--udp", ddsUdp, "UDP only, no shared memory");
+  cancel->add_flag("--shm", ddsShm, "shared memory + UDP instead of UDP only");
+  cancel->add_flag("--udp", "UDP only: the default (kept for scripts)");
   cancel->add_option("--security", securityDir, "DDS-Security identity folder (docs/SECURITY.md)");
   cancel->footer(
       "Exit codes: 0 cancelling, 1 unknown or already finished goal, 2 malformed id, 3 no server.");
@@ -546,13 +550,13 @@ int main(int argc, char** argv) {
                          valYaw->count() > 0 ? std::optional<double>(valYawTolerance) : std::nullopt);
     }
     if (*render) return runRender(renInstance, renPlan, renOutput);
-    if (*status) return runStatus(ddsDomain, ddsWait, ddsProfiles, ddsUdp);
+    if (*status) return runStatus(ddsDomain, ddsWait, ddsProfiles, ddsShm);
     if (*cancel) {
       if (!cipher::protocol::parseGoalId(cancelGoal)) {
         spdlog::error("'{}' is not a goal id (32 hex digits, dashes optional)", cancelGoal);
         return kBadInput;
       }
-      return runCancel(cancelGoal, cancelServer, ddsDomain, ddsWait, ddsProfiles, ddsUdp);
+      return runCancel(cancelGoal, cancelServer, ddsDomain, ddsWait, ddsProfiles, ddsShm);
     }
     if (*planners) {
       fmt::print("{}", plannerList());

@@ -91,8 +91,9 @@ int main(int argc, char** argv) {
   app.add_option("--workers", workers, "planning threads, 0 = one per core (overrides the config)");
   app.add_option("--id", serverId, "server id, unique in the domain (default: host-pid-n)");
   app.add_option("--profiles", profiles, "Fast DDS XML profiles file (overrides the config)");
-  app.add_option("--participant-profile", participantProfile,
-                 "participant profile: cipher_participant (SHM+UDP) or cipher_participant_udp");
+  app.add_option(
+      "--participant-profile", participantProfile,
+      "participant profile: cipher_participant_udp (UDP, default) or cipher_participant (SHM+UDP)");
   app.add_option("--security", security,
                  "DDS-Security identity folder (scripts/security/make-identities.sh; overrides the config)");
   app.add_option("--log-level", logLevel, "trace, debug, info, warn, error (overrides the config)");

@@ -149,6 +149,10 @@ if [ -x "$server" ]; then
   check status_lists_server 0 "cli-test .* yes" -- timeout 20 "$cipher" status --domain 202 --udp --wait 10
   check dds_plan_solves 0 "^status: solved" -- timeout 60 "$cipher" plan "$ex4" --domain 202 --udp -q \
       -o "$work/d4.yaml" --svg "$work/d4.svg"
+  # UDP is the default; --shm adds shared memory (the server still answers it over UDP).
+  check dds_plan_default_transport 0 "^status: solved" -- timeout 60 "$cipher" plan "$ex4" --domain 202 -q \
+      -o "$work/d4-default.yaml"
+  check dds_status_shm 0 "cli-test .* yes" -- timeout 20 "$cipher" status --domain 202 --shm --wait 10
   check dds_plan_valid 0 "^valid: 4 robots" -- "$cipher" validate "$ex4" "$work/d4.yaml"
   # A kinodynamic request (second-order unicycles) goes to kino-cipher and comes back with actions.
   check dds_kinodynamic_solves 0 "^planner: kino-cipher" -- timeout 60 "$cipher" plan \

@@ -454,7 +454,7 @@ TEST(DdsConfig, ShippedServerYamlGivesTheDocumentedDefaults) {
   EXPECT_EQ(config.limits.maxWorkspaceCells, 250000u);
   EXPECT_EQ(config.uniqueIdWaitS, 1.0);
   EXPECT_EQ(config.defaultPlanner, "cipher");
-  EXPECT_EQ(config.participantProfile, "cipher_participant");
+  EXPECT_EQ(config.participantProfile, "cipher_participant_udp");
   EXPECT_EQ(config.resultCacheSize, 256u);
   EXPECT_EQ(config.resultCacheBytes, std::size_t{256} << 20);
   // Relative to the yaml file, and loadable by Fast DDS.

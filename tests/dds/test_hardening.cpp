@@ -567,6 +567,16 @@ TEST(Hardening, ClientsDiscoverServersButNotOneAnother) {
   EXPECT_FALSE(atSecond.has("client-1"));
 }
 
+TEST(Hardening, ClientsAndServersDefaultToUdp) {
+  // Shared memory is opt-in: a storm of shared-memory clients left Fast DDS 2.9 servers with a
+  // dead shared-memory input (server/README.md, "Load").
+  const cipher::client::ClientOptions client;
+  EXPECT_TRUE(client.transport.udpOnly);
+  EXPECT_EQ(client.transport.participantProfile, "cipher_participant_udp");
+  const cipher::server::ServerConfig server;
+  EXPECT_EQ(server.participantProfile, "cipher_participant_udp");
+}
+
 TEST(Hardening, WritersLeaveRouteFilteringToTheReaders) {
   // Fast DDS 2.9 evaluates writer-side filters on a map that discovery changes without the
   // writer's lock: a server writing feedback while 100 clients came and went crashed in

@@ -63,11 +63,16 @@ struct TransportOptions {
   int domain = 0;
   /// Fast DDS XML profiles file (config/dds/profiles.xml); empty: the built-in defaults below.
   std::string profilesFile;
-  /// Participant profile in that file: "cipher_participant" (shared memory + UDP) or
-  /// "cipher_participant_udp" (UDP only, for containers without a shared /dev/shm).
-  std::string participantProfile = "cipher_participant";
-  /// Built-in defaults when no file is given: UDP only instead of shared memory + UDP.
-  bool udpOnly = false;
+  /// Participant profile in that file: "cipher_participant_udp" (UDP only, the default) or
+  /// "cipher_participant" (shared memory + UDP).
+  std::string participantProfile = "cipher_participant_udp";
+  /// Built-in defaults when no file is given: UDP only (the default) or shared memory + UDP.
+  /// UDP is the default because Fast DDS 2.9's shared-memory transport can leave a server's
+  /// input port dead for every later shared-memory peer after a storm of clients (100 starting
+  /// together: 15-75 of 100 answered, and after it no shared-memory goal reached the server,
+  /// while UDP clients still did); over loopback UDP costs at most ~0.06 ms more per goal
+  /// (server/README.md, "Load").
+  bool udpOnly = true;
   /// DDS-Security identity folder (scripts/security/make-identities.sh, docs/SECURITY.md);
   /// empty: security off.
   std::string securityDir;

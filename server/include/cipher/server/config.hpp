@@ -29,7 +29,7 @@ struct ServerConfig {
   std::map<std::string, std::string> defaultOptions;  ///< for the default planner when a goal has none
   std::string logLevel = "info";
   std::string profilesFile;  ///< Fast DDS XML profiles; empty: built-in QoS (same values)
-  std::string participantProfile = "cipher_participant";
+  std::string participantProfile = "cipher_participant_udp";  ///< UDP only (TransportOptions::udpOnly)
   double shutdownGraceS = 2.0;        ///< on SIGINT/SIGTERM running goals get this long, then are cancelled
   double statusPeriodS = 1.0;         ///< ServerStatus heartbeat
   std::size_t resultCacheSize = 256;  ///< finished results kept for ResultRequest / cancel replies
