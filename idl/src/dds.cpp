@@ -57,6 +57,7 @@ namespace {
 // (the 512 KB default holds eight 60 KB result parts; more are recycled before the reader took
 // them and must be repaired). UDP socket buffers: the kernel caps them at net.core.[rw]mem_max.
 constexpr std::uint32_t kShmSegmentBytes = 16U * 1024U * 1024U;
+constexpr std::uint32_t kPortMutationTries = 1000;
 constexpr std::uint32_t kUdpBufferBytes = 4U * 1024U * 1024U;
 
 // TransportOptions::clientDiscovery: the client lease; metatraffic unicast only (every interface,
@@ -114,6 +115,13 @@ ParticipantPtr createParticipant(const TransportOptions& options, const std::str
     udp->sendBufferSize = kUdpBufferBytes;
     udp->receiveBufferSize = kUdpBufferBytes;
     qos.transport().user_transports.push_back(udp);
+  }
+  // Every participant on a host starts probing ports at participant id 0 and moves up one id
+  // (two ports) per port in use, 100 times by default: with 100 clients and a server on one
+  // host the last client found no free metatraffic port in range and never heard a server
+  // ("no Cipher server", 0 participants discovered, about one client in 200).
+  if (qos.wire_protocol().builtin.mutation_tries < kPortMutationTries) {
+    qos.wire_protocol().builtin.mutation_tries = kPortMutationTries;
   }
   if (options.clientDiscovery) applyClientDiscovery(qos, options.domain);
   qos.name(name);

@@ -256,7 +256,7 @@ TEST(DdsService, TwoClientsEachReceiveOnlyTheirOwnResults) {
   for (const auto& h : hb) expectValidPlan(four, await(h));
   EXPECT_GT(progressA.load(), 0);
   EXPECT_GT(progressB.load(), 0);
-  // Nothing addressed to the other client ever reached either one (writer-side filtering).
+  // Nothing addressed to the other client was ever taken by either one (route filtering).
   EXPECT_EQ(a.foreignSamples(), 0u);
   EXPECT_EQ(b.foreignSamples(), 0u);
 }
@@ -313,7 +313,7 @@ TEST(DdsService, KilledServerMakesTheClientFailWithinItsTimeout) {
 
 // Multi-MB results across processes, several at once, with both transport profiles: the results
 // of Fast DDS 2.9 once stalled here ("Buffer too small" with fragmented samples on the
-// writer-side filtered result topic).
+// writer-side filtered result topic; writers no longer filter).
 void largeResultsAcrossProcesses(int domain, const std::string& participantProfile) {
   ChildServer server(CIPHER_SERVER_EXE, serverArgs(domain, "large", CIPHER_PROFILES_FILE, participantProfile,
                                                    {"--workers", "2"}));

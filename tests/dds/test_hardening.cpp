@@ -577,6 +577,13 @@ TEST(Hardening, ClientsAndServersDefaultToUdp) {
   EXPECT_EQ(server.participantProfile, "cipher_participant_udp");
 }
 
+TEST(Hardening, ParticipantsFindAFreePortAmongMoreThanAHundredOnAHost) {
+  // 100 clients and a server on one host: Fast DDS's default 100 port mutations left the last
+  // client without a metatraffic port in range, and it never heard of any server.
+  const auto participant = protocol::createParticipant(clientOptions(176).transport, "ports");
+  EXPECT_GE(participant->get_qos().wire_protocol().builtin.mutation_tries, 1000U);
+}
+
 TEST(Hardening, WritersLeaveRouteFilteringToTheReaders) {
   // Fast DDS 2.9 evaluates writer-side filters on a map that discovery changes without the
   // writer's lock: a server writing feedback while 100 clients came and went crashed in

@@ -321,7 +321,17 @@ struct Client::Impl {
         parts.push_back(fmt::format("server {} is not accepting goals", sid));
       }
     }
-    if (parts.empty()) return "no server status received";
+    if (parts.empty()) {
+      // Which discovery step is missing: the participant (PDP), or the status writer (EDP), or
+      // the status sample itself.
+      std::vector<dds::InstanceHandle_t> participants;
+      if (endpoints) endpoints->participant()->get_discovered_participants(participants);
+      dds::SubscriptionMatchedStatus matchedStatus;
+      if (statusReader != nullptr) statusReader->get_subscription_matched_status(matchedStatus);
+      return fmt::format(
+          "no server status received; {} participant(s) discovered, {} status writer(s) matched",
+          participants.size(), matchedStatus.current_count);
+    }
     return fmt::format("{}", fmt::join(parts, "; "));
   }
 

@@ -117,8 +117,9 @@ ParticipantPtr createParticipant(const TransportOptions& options, const std::str
 enum class Role { Request, Reply, Feedback, Result, Status };
 
 /// QoS of a writer (reader) for `role`: from the XML profile when loaded, else built in code with
-/// the same values (RELIABLE everywhere, dynamic memory for unbounded types, asynchronous
-/// publication for large results, TRANSIENT_LOCAL for the status).
+/// the same values (RELIABLE everywhere, dynamic memory for unbounded types, synchronous writers
+/// (results travel in parts), TRANSIENT_LOCAL for the status). Writers never evaluate content
+/// filters, with or without the XML (which cannot say so): readers do.
 dds::DataWriterQos writerQos(dds::Publisher* publisher, Role role);
 dds::DataReaderQos readerQos(dds::Subscriber* subscriber, Role role);
 
@@ -137,10 +138,10 @@ dds::Topic* makeTopic(dds::DomainParticipant* participant, const std::string& na
 enum class Broadcast { Refused, Accepted };
 
 /// A topic filtered to samples whose routing field (first string member) equals `route` (or "*"
-/// with Broadcast::Accepted: requests to every server; replies are never broadcast). Evaluated on
-/// the writer side (the writer's participant registers the same factory), so no other client's
-/// (or server's) samples ever reach this process from a Cipher writer; readers still check the
-/// route and the sender of every sample (a foreign writer need not filter).
+/// with Broadcast::Accepted: requests to every server; replies are never broadcast). Evaluated by
+/// the reader on every sample it receives (writers do not filter, see writerQos), so no other
+/// client's (or server's) sample is ever taken here; readers still check the route and the
+/// sender of every sample they take.
 dds::ContentFilteredTopic* makeRoutedTopic(dds::DomainParticipant* participant, dds::Topic* topic,
                                            const std::string& route,
                                            Broadcast broadcast = Broadcast::Refused);
