@@ -4,9 +4,10 @@
 # run counts as solved only with a valid plan. Scenarios:
 #   1. kill -9 of the server holding a goal, a second server up: the goal is resubmitted.
 #   2. SIGSTOP of the server holding a goal (a hung server), a second server up: the same.
-#   3. kill -9 of a client whose goal is running: the server cancels it (lease: 3 s).
-#   4. N concurrent `cipher plan` processes against one server: every one answered
-#      (solved, or a typed QUEUE_FULL rejection), none "no server" / "no response".
+#   3. kill -9 of a client whose goal is running: the server cancels it (client lease: 30 s).
+#   4. N concurrent `cipher plan` processes against one server (UDP, the default; then shared
+#      memory + UDP) and against two servers: every one answered (solved, or a typed QUEUE_FULL
+#      rejection), none "no server" / "no response".
 #   5. A 1000-goal burst from 4 clients against 1 and 2 servers (cipher-dds-bench).
 # Usage: bench/dds/fault_injection.sh [BUILD_DIR] [CONCURRENT_CLIENTS]
 set -uo pipefail
@@ -105,13 +106,16 @@ printf '| kill -9 of a client with a running goal | worker freed: %s | %.1f s af
   "$freed" "$(echo "$(date +%s.%N) - $killed" | bc)"
 
 # 4: N clients at once against one server, with the default transport (UDP) and with shared
-# memory + UDP (--shm).
-concurrent_clients() {  # domain transport-flag...
-  local domain=$1
-  shift
+# memory + UDP (--shm), then against two servers.
+concurrent_clients() {  # domain servers transport-flag...
+  local domain=$1 servers=$2 s
+  shift 2
   local server_transport=()
   [ "${1:-}" = --shm ] && server_transport=(--participant-profile cipher_participant)
-  start_server "$domain" "d$domain" 2 "${server_transport[@]}" >/dev/null
+  local spids=()
+  for s in $(seq 1 "$servers"); do
+    spids+=("$(start_server "$domain" "d$domain-$s" 2 "${server_transport[@]}")")
+  done
   "$cipher" status --domain "$domain" --wait 10 "$@" >/dev/null 2>&1
   local started cpids=() solved=0 queue_full=0 unanswered=0 other=0 i rc
   started=$(date +%s.%N)
@@ -133,13 +137,15 @@ concurrent_clients() {  # domain transport-flag...
       other=$((other + 1))
     fi
   done
-  printf '| %s concurrent cipher plan %s, 1 server | solved+valid %s | queue_full %s | unanswered %s | other %s | %.1f s |\n' \
-    "$concurrent" "${1:-(UDP)}" "$solved" "$queue_full" "$unanswered" "$other" \
+  printf '| %s concurrent cipher plan %s, %s server(s) | solved+valid %s | queue_full %s | unanswered %s | other %s | %.1f s |\n' \
+    "$concurrent" "${1:-(UDP)}" "$servers" "$solved" "$queue_full" "$unanswered" "$other" \
     "$(echo "$(date +%s.%N) - $started" | bc)"
+  kill -TERM "${spids[@]}" 2>/dev/null  # no server left on the domains the burst uses
 }
-concurrent_clients 84
-concurrent_clients 86 --shm
+concurrent_clients 84 1
+concurrent_clients 86 1 --shm
+concurrent_clients 87 2
 
 # 5: a 1000-goal burst.
 echo
-"$build/bin/cipher-dds-bench" --rounds 5 --burst 1000 --domain 85 | sed -n '/| servers/,$p'
+"$build/bin/cipher-dds-bench" --rounds 5 --burst 1000 --domain 90 | sed -n '/| servers/,$p'
