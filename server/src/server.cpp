@@ -471,9 +471,20 @@ struct Server::Impl {
     Rejection rejection;
     std::shared_ptr<Goal> goal;
     std::size_t position = 0;
+    std::shared_ptr<const protocol::OutgoingResult> repeatedResult;  // a repeated, finished goal's
+    bool repeated = false;
     {
       std::lock_guard<std::mutex> lock(mutex);
-      if (!accepting) {
+      if (auto known = goals.find(goalId); known != goals.end() && mayControl(known->second->owner, prefix)) {
+        repeated = true;  // its owner sends it again: the response was lost
+      } else if (auto done = finished.find(goalId);
+                 done != finished.end() && mayControl(done->second.owner, prefix)) {
+        repeated = true;
+        repeatedResult = done->second.result;
+      }
+      if (repeated) {
+        // fall through to the answer below, nothing else is checked
+      } else if (!accepting) {
         rejection = {msg::ERROR_SERVER_SHUTTING_DOWN, "", -1, "the server is shutting down"};
       } else if (wire.protocol_version() != msg::PROTOCOL_VERSION) {
         rejection = {
@@ -487,6 +498,10 @@ struct Server::Impl {
                                  queue.size() + awaitingResponse, active)};
       }
       position = queue.size() + awaitingResponse;
+    }
+    if (repeated) {
+      answerRepeatedGoal(wire, prefix, repeatedResult);
+      return;
     }
     if (rejection.code == msg::ERROR_NONE) {
       try {
@@ -559,6 +574,32 @@ struct Server::Impl {
             }
             if (shuttingDown) cancelQueued(goal, "the server is shutting down");
           });
+  }
+
+  // A client that got no GoalResponse in time sends its goal once more (same id); the owner gets
+  // the acceptance again, and the result when the goal has finished meanwhile. Idempotent: the
+  // goal is not queued twice.
+  void answerRepeatedGoal(const msg::Goal& wire, const GuidPrefix_t& prefix,
+                          std::shared_ptr<const protocol::OutgoingResult> result) {
+    const std::string idText = protocol::toString(wire.goal_id().uuid());
+    msg::GoalResponse response;
+    response.client_id(wire.client_id());
+    response.goal_id(wire.goal_id());
+    response.server_id(id);
+    response.accepted(true);
+    response.error_code(msg::ERROR_NONE);
+    response.error_robot(-1);
+    response.message("accepted (the goal was sent again)");
+    response.stamp_ns(protocol::nowNs());
+    spdlog::info("goal={} client={} sent again; acceptance repeated{}", idText, wire.client_id(),
+                 result ? " with its result" : "");
+    std::vector<dds::DataWriter*> writers{goalResponseWriter};
+    if (result) writers.push_back(resultWriter);
+    const std::string clientId = wire.client_id();
+    defer(prefix, std::move(writers), [this, response, result, clientId, idText](bool /*matched*/) mutable {
+      goalResponseWriter->write(&response);
+      if (result) writeResult(*result, clientId, idText);
+    });
   }
 
   std::shared_ptr<protocol::OutgoingResult> resultFor(const Goal& goal) const {

@@ -437,6 +437,56 @@ TEST(Hardening, GoalsFromAParticipantWithoutReadersDoNotBlockOthers) {
   EXPECT_LT(seconds, 4.0);
 }
 
+TEST(Hardening, AGoalSentAgainIsAnsweredAgainAndPlannedOnce) {
+  // A client whose GoalResponse was lost (sent before the server had matched its readers) sends
+  // the goal once more: its owner gets the acceptance again, and the goal is planned once.
+  cipher::server::ServerConfig config = serverConfig(177, "again");
+  config.clientMatchTimeoutS = 0.2;  // to a sender without readers the response goes out, lost
+  cipher::server::Server server(config);
+  protocol::Endpoints sender(clientOptions(177).transport, "sender");
+  dds::DataWriter* goals = sender.writer(protocol::topics::kGoal, protocol::Role::Request);
+  ASSERT_TRUE(eventually([&] {
+    dds::PublicationMatchedStatus status;
+    goals->get_publication_matched_status(status);
+    return status.current_count > 0;
+  }));
+  msg::Goal goal = wireGoal("again", "sender-1");
+  ASSERT_TRUE(goals->write(&goal));
+  ASSERT_TRUE(eventually([&] { return server.counters().completed == 1; }, Millis(10000)));
+
+  dds::DataReader* responses = sender.reader(sender.routedTopic(protocol::topics::kGoalResponse, "sender-1"),
+                                             protocol::Role::Reply, nullptr);
+  ASSERT_TRUE(eventually([&] {
+    dds::SubscriptionMatchedStatus status;
+    responses->get_subscription_matched_status(status);
+    return status.current_count > 0;
+  }));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the server matches us too
+  ASSERT_TRUE(goals->write(&goal));                             // the same goal id again
+  protocol::MalformedSamples malformed;
+  msg::GoalResponse response;
+  dds::SampleInfo info;
+  bool answered = false;
+  ASSERT_TRUE(eventually(
+      [&] {
+        while (protocol::takeNext(responses, response, info, malformed) == protocol::Taken::Sample) {
+          if (info.valid_data && response.goal_id().uuid() == goal.goal_id().uuid()) answered = true;
+        }
+        return answered;
+      },
+      Millis(5000)));
+  EXPECT_TRUE(response.accepted()) << response.message();
+  EXPECT_EQ(response.error_code(), msg::ERROR_NONE);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  EXPECT_EQ(server.counters().completed, 1u) << "the repeated goal was planned again";
+  EXPECT_EQ(server.counters().rejected, 0u);
+  // Another participant with the same goal id is still refused (DUPLICATE_GOAL_ID).
+  Forger other(177);
+  other.write(protocol::topics::kGoal, protocol::Role::Request, goal);
+  EXPECT_TRUE(eventually([&] { return server.counters().rejected == 1; }));
+  EXPECT_EQ(server.counters().completed, 1u);
+}
+
 TEST(Hardening, OversizedGoalsAreRefusedWithATypedError) {
   cipher::server::Server server(serverConfig(169, "big"));
   Client client(clientOptions(169));

@@ -154,6 +154,7 @@ struct Client::Impl {
     ResubmitCallback onResubmit;
     Millis responseTimeout{0};
     Millis deliveryGrace{0};  // GoalOptions::serverTimeout: more waiting while unacknowledged
+    bool sentAgain = false;   // the goal went to its server a second time (no response at first)
     ProgressCallback progress;
     std::promise<GoalResult> promise;
     Clock::time_point sent;
@@ -461,6 +462,7 @@ struct Client::Impl {
     p->tried.insert(p->serverId);
     p->resubmittedFrom.push_back(from);
     p->accepted = false;
+    p->sentAgain = false;
     p->nextSequence = 1;
     p->feedbackReceived = 0;
     p->parked.reset();
@@ -684,6 +686,17 @@ struct Client::Impl {
           notices.push_back(lost(p, fmt::format("lost the connection to server {}", p->serverId)));
         } else if (now > p->deadline && !p->accepted && undelivered && now < p->deadline + p->deliveryGrace) {
           continue;  // the server may not have matched us yet: its reader has not acknowledged
+        } else if (now > p->deadline && !p->accepted && !p->sentAgain) {
+          // The server has the goal but its response may be lost (sent before the server had
+          // matched our reply readers): send the goal once more; the server answers it again.
+          p->sentAgain = true;
+          p->deadline = now + p->responseTimeout;
+          spdlog::info("goal={} no response from server {} within {} ms; sending the goal again", p->idText,
+                       p->serverId, p->responseTimeout.count());
+          if (!goalWriter->write(&p->wire)) {
+            notices.push_back(
+                lost(p, fmt::format("the goal could not be sent again to server {}", p->serverId)));
+          }
         } else if (now > p->deadline && !p->accepted) {
           // A server that never answers (hung, or not a real server) is treated like a lost one.
           notices.push_back(lost(p, fmt::format("no response from server {}", p->serverId)));

@@ -90,7 +90,10 @@ struct GoalOptions {
   /// Goal written -> GoalResponse. While the client's goal writer has samples some server's
   /// reader has not acknowledged (a server busy discovering many new clients may not know ours
   /// yet: DDS matching is one-sided; the check is per writer, not per goal) the wait goes on, at
-  /// most serverTimeout longer.
+  /// most serverTimeout longer. Then the goal is sent to the same server once more (its
+  /// response may have gone out before the server had matched our readers; the server answers
+  /// a repeated goal of its owner again, without queueing it twice), and only when that gets no
+  /// response within another responseTimeout does the server count as lost.
   Millis responseTimeout{10000};
   Millis resultMargin{10000};  ///< result expected by time limit + this after acceptance
   /// When the server disappears (or gives no GoalResponse within responseTimeout), send the goal
