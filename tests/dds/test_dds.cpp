@@ -441,6 +441,9 @@ TEST(DdsService, NoServerFailsWithinTheWaitTimeout) {
   const GoalResult result = await(client.sendGoal(sealedProblem(), request(), {}, options), Millis(5000));
   EXPECT_EQ(result.outcome, Outcome::TransportError);
   EXPECT_NE(result.message.find("no Cipher server"), std::string::npos) << result.message;
+  // It says which discovery step is missing (here: every one).
+  EXPECT_NE(result.message.find("0 participant(s) discovered, 0 status writer(s) matched"), std::string::npos)
+      << result.message;
   EXPECT_LT(std::chrono::duration<double>(Clock::now() - start).count(), 2.0);
 }
 
