@@ -481,9 +481,6 @@ struct Server::Impl {
                  done != finished.end() && mayControl(done->second.owner, prefix)) {
         repeated = true;
         repeatedResult = done->second.result;
-      }
-      if (repeated) {
-        // fall through to the answer below, nothing else is checked
       } else if (!accepting) {
         rejection = {msg::ERROR_SERVER_SHUTTING_DOWN, "", -1, "the server is shutting down"};
       } else if (wire.protocol_version() != msg::PROTOCOL_VERSION) {

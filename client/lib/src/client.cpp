@@ -7,6 +7,7 @@
 #include <fastdds/dds/topic/ContentFilteredTopic.hpp>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <condition_variable>
@@ -282,15 +283,22 @@ struct Client::Impl {
 
   bool has(const void* endpoint, const GuidPrefix_t& prefix) const { return matched.has(endpoint, prefix); }
 
+  // The endpoints that must match a server's before goals go to it, with their names for errors.
+  std::array<std::pair<const char*, const void*>, 7> serverFacingEndpoints() const {
+    return {{{"goal writer", goalWriter},
+             {"cancel writer", cancelWriter},
+             {"result request writer", resultRequestWriter},
+             {"response reader", responseReader},
+             {"feedback reader", feedbackReader},
+             {"result reader", resultReader},
+             {"cancel response reader", cancelResponseReader}}};
+  }
+
   // Every endpoint pair with this server matched in both directions (called with the lock).
   bool ready(const Server& server) const {
     if (!server.alive) return false;
-    for (const void* e :
-         {static_cast<const void*>(goalWriter), static_cast<const void*>(cancelWriter),
-          static_cast<const void*>(resultRequestWriter), static_cast<const void*>(responseReader),
-          static_cast<const void*>(feedbackReader), static_cast<const void*>(resultReader),
-          static_cast<const void*>(cancelResponseReader)}) {
-      if (!has(e, server.prefix)) return false;
+    for (const auto& named : serverFacingEndpoints()) {
+      if (!has(named.second, server.prefix)) return false;
     }
     return true;
   }
@@ -298,14 +306,6 @@ struct Client::Impl {
   // Why no server is ready (for the "no Cipher server" error): the servers whose status arrived
   // and our endpoints not matched with them yet (called with the lock).
   std::string notReady() const {
-    const std::pair<const char*, const void*> ourEndpoints[] = {
-        {"goal writer", goalWriter},
-        {"cancel writer", cancelWriter},
-        {"result request writer", resultRequestWriter},
-        {"response reader", responseReader},
-        {"feedback reader", feedbackReader},
-        {"result reader", resultReader},
-        {"cancel response reader", cancelResponseReader}};
     std::vector<std::string> parts;
     for (const auto& [sid, server] : servers) {
       if (!server.alive) {
@@ -313,7 +313,7 @@ struct Client::Impl {
         continue;
       }
       std::vector<std::string> missing;
-      for (const auto& [name, endpoint] : ourEndpoints) {
+      for (const auto& [name, endpoint] : serverFacingEndpoints()) {
         if (!has(endpoint, server.prefix)) missing.emplace_back(name);
       }
       if (!missing.empty()) {
