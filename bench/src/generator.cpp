@@ -247,7 +247,7 @@ std::string generateInstance(const GeneratorOptions& options) {
     throw std::invalid_argument(
         fmt::format("--robots must be in [1, {}], got {}", limits.maxRobots, options.robots));
   }
-  const cipher::RobotType* type = cipher::findRobotType(kRobotType);
+  const cipher::RobotTypePtr type = cipher::findRobotType(kRobotType);
   if (type == nullptr) throw std::runtime_error(fmt::format("robot type {} is not known", kRobotType));
   const double radius = type->footprint.boundingRadius();
   const double size = options.size;

@@ -544,7 +544,7 @@ void fillResult(msg::Result& result, const Problem& problem, const Plan& plan) {
   result.trajectories().reserve(plan.result.size());
   for (std::size_t i = 0; i < plan.result.size(); ++i) {
     const Trajectory& trajectory = plan.result[i];
-    const RobotType* type = i < problem.robots.size() ? problem.robots[i].type : nullptr;
+    const RobotType* type = i < problem.robots.size() ? problem.robots[i].type.get() : nullptr;
     const TrajectoryShape shape = shapeOf(i, trajectory, type);
     msg::RobotTrajectory out;
     out.robot_type(type != nullptr ? type->name : std::string());
@@ -568,7 +568,7 @@ void checkTrajectory(int robot, const std::string& typeName, std::size_t stateDi
                      std::size_t stateNumbers, std::size_t controlDim, std::size_t controlNumbers) {
   // A type this build knows fixes the state size; a type it does not know (a newer peer's) is
   // taken as the wire describes it: position first, at least x and y.
-  const RobotType* type = findRobotType(typeName);
+  const RobotType* type = findRobotType(typeName).get();
   if (type != nullptr ? stateDim != static_cast<std::size_t>(type->stateDim) : stateDim < 2) {
     throw InputError(InputErrorCode::InvalidValue, "states", robot,
                      type != nullptr

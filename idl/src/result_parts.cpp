@@ -43,7 +43,7 @@ std::size_t boundOf(const OutgoingResult& result, const std::string& clientId) {
                       stringBound(h.error_field()) + stringBound(h.message()) + stringBound(h.planner());
   for (const msg::Statistic& stat : h.stats()) bound += stringBound(stat.name()) + 16;
   for (std::size_t i = 0; i < result.trajectories.size(); ++i) {
-    const RobotType* type = i < result.types.size() ? result.types[i] : nullptr;
+    const RobotType* type = i < result.types.size() ? result.types[i].get() : nullptr;
     const Trajectory& t = result.trajectories[i];
     bound += 64 + (type != nullptr ? stringBound(type->name) : stringBound({}));
     bound += 8 * t.states.size();
@@ -90,8 +90,7 @@ std::size_t OutgoingResult::memoryBytes() const {
     return total;
   };
   std::size_t total = sizeof(*this) + header.message().capacity() + header.error_field().capacity() +
-                      types.capacity() * sizeof(const RobotType*) +
-                      trajectories.capacity() * sizeof(Trajectory);
+                      types.capacity() * sizeof(RobotTypePtr) + trajectories.capacity() * sizeof(Trajectory);
   for (const Trajectory& t : trajectories) total += rows(t.states) + rows(t.actions);
   return total;
 }
@@ -120,7 +119,7 @@ std::size_t encodeResult(const OutgoingResult& result, const std::string& client
   double time = 0.0;
   for (std::size_t i = 0; i < result.trajectories.size(); ++i) {
     const Trajectory& trajectory = result.trajectories[i];
-    const RobotType* type = i < result.types.size() ? result.types[i] : nullptr;
+    const RobotType* type = i < result.types.size() ? result.types[i].get() : nullptr;
     const TrajectoryShape shape = shapeOf(i, trajectory, type);
     out << (type != nullptr ? type->name.c_str() : "");
     out << shape.stateDim;

@@ -827,8 +827,8 @@ struct Server::Impl {
       if (plan.status == PlanStatus::Solved) {
         // Moved, not copied: encoded straight from here, and kept for re-delivery.
         for (std::size_t i = 0; i < plan.result.size(); ++i) {
-          const RobotType* type = i < goal->problem.robots.size() ? goal->problem.robots[i].type : nullptr;
-          protocol::shapeOf(i, plan.result[i], type);  // throws for mixed state sizes
+          const RobotTypePtr type = i < goal->problem.robots.size() ? goal->problem.robots[i].type : nullptr;
+          protocol::shapeOf(i, plan.result[i], type.get());  // throws for mixed state sizes
           sent->types.push_back(type);
         }
         sent->trajectories = std::move(plan.result);

@@ -30,7 +30,7 @@ void expectState(const VectorXd& actual, std::initializer_list<double> expected,
 }
 
 const RobotType& type(const char* name) {
-  const RobotType* t = findRobotType(name);
+  const RobotTypePtr t = findRobotType(name);
   EXPECT_NE(t, nullptr) << name;
   return *t;
 }
@@ -78,6 +78,65 @@ TEST(Propagators, DoubleIntegratorMatchesHandIntegration) {
   expectState(s3, {1.16, 1.87, 0.4, -0.25}, "step 3");
 }
 
+TEST(Propagators, SingleIntegratorMatchesHandIntegration) {
+  const RobotType& t = type("single_integrator_0");
+  ASSERT_EQ(t.stateDim, 2);
+  ASSERT_EQ(t.yawIndex, -1);
+  expectState(t.propagate(vec({1.0, 2.0}), vec({0.5, -0.25}), 0.1), {1.05, 1.975}, "step");
+  EXPECT_TRUE(t.geometricSupported);
+  EXPECT_DOUBLE_EQ(t.maxSpeed, 0.5);
+}
+
+TEST(Propagators, BoxUnicycleIsTheFirstOrderUnicycleWithABoxFootprint) {
+  const RobotType& t = type("unicycle_first_order_0");
+  EXPECT_EQ(t.footprint.shape, FootprintShape::Box);
+  EXPECT_DOUBLE_EQ(t.footprint.length, 0.5);
+  EXPECT_DOUBLE_EQ(t.footprint.width, 0.25);
+  expectState(t.propagate(vec({1.0, 2.0, 0.0}), vec({0.5, 0.5}), 0.1), {1.05, 2.0, 0.05}, "step");
+  // Its yaw decides where the box is: only kinodynamic planners plan it.
+  EXPECT_TRUE(t.kinodynamicOnly());
+}
+
+TEST(Propagators, CarMatchesHandIntegration) {
+  const RobotType& t = type("car_first_order_0");
+  ASSERT_TRUE(t.hasDynamics());
+  // (1, 2, 0), v = 0.5, steering pi/4 (tan = 1), wheelbase 0.25: x += 0.05, yaw += 0.5 / 0.25 * 0.1.
+  const VectorXd s1 = t.propagate(vec({1.0, 2.0, 0.0}), vec({0.5, std::atan(1.0)}), 0.1);
+  expectState(s1, {1.05, 2.0, 0.2}, "step 1");
+  // Reversing at 0.1 m/s with steering -pi/4 at yaw 0.2: x -= 0.01 cos(0.2) = 0.0098006658,
+  // y -= 0.01 sin(0.2) = 0.0019866933, yaw += (-0.1)(-1) / 0.25 * 0.1 = 0.04.
+  const VectorXd s2 = t.propagate(s1, vec({-0.1, -std::atan(1.0)}), 0.1);
+  expectState(s2, {1.0401993342, 1.9980133067, 0.24}, "step 2");
+  EXPECT_DOUBLE_EQ(t.actionLower[0], -0.1);
+  EXPECT_DOUBLE_EQ(t.actionUpper[1], std::acos(-1.0) / 3.0);
+}
+
+TEST(Propagators, CarWithTrailerMatchesHandIntegration) {
+  const RobotType& t = type("car_first_order_with_1_trailers_0");
+  ASSERT_EQ(t.stateDim, 4);
+  ASSERT_TRUE(t.footprint.trailer.has_value());
+  EXPECT_DOUBLE_EQ(t.footprint.trailer->hitchLength, 0.5);
+  EXPECT_DOUBLE_EQ(t.footprint.trailer->length, 0.3);
+  EXPECT_DOUBLE_EQ(t.hitchAngleMax, std::acos(-1.0) / 4.0);
+  // (0, 0, yaw 0.5, trailer 0), straight at 0.5 m/s: x += 0.05 cos 0.5 = 0.0438791281,
+  // y += 0.05 sin 0.5 = 0.0239712769, trailer_yaw += 0.5 sin(0.5) / 0.5 * 0.1 = 0.0479425539.
+  const VectorXd s1 = t.propagate(vec({0.0, 0.0, 0.5, 0.0}), vec({0.5, 0.0}), 0.1);
+  expectState(s1, {0.0438791281, 0.0239712769, 0.5, 0.0479425539}, "step 1");
+  // The trailer reaches 0.5 + hitch 0.5 + half its length 0.15 (at half its width 0.125).
+  EXPECT_NEAR(t.footprint.boundingRadius(), std::hypot(0.65, 0.125), 1e-12);
+}
+
+TEST(RobotTypes, AliasesNameTheirBuiltInRow) {
+  EXPECT_EQ(findRobotType("unicycle_first_order"), findRobotType("unicycle_first_order_0"));
+  EXPECT_EQ(findRobotType("single_integrator"), findRobotType("single_integrator_0"));
+  EXPECT_EQ(findRobotType("no_such_type"), nullptr);
+  for (const RobotTypePtr& t : robotTypes()) {
+    EXPECT_TRUE(t->hasDynamics()) << t->name;
+    EXPECT_EQ(t->stateNames.size(), static_cast<std::size_t>(t->stateDim)) << t->name;
+    EXPECT_EQ(t->actionNames.size(), t->actionLower.size()) << t->name;
+  }
+}
+
 TEST(Propagators, TableBoundsMatchTheContract) {
   const RobotType& second = type("unicycle_second_order_0");
   EXPECT_EQ(second.footprint.shape, FootprintShape::Box);
@@ -96,7 +155,7 @@ TEST(Propagators, TableBoundsMatchTheContract) {
   EXPECT_EQ(di.actionUpper[1], 1.0);
   EXPECT_TRUE(di.kinodynamicOnly());
   EXPECT_FALSE(type("unicycle_first_order_0_sphere").kinodynamicOnly());
-  EXPECT_FALSE(type("car_first_order_0").hasDynamics());
+  EXPECT_TRUE(type("car_first_order_0").kinodynamicOnly());
 }
 
 }  // namespace

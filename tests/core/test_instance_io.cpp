@@ -239,7 +239,7 @@ TEST(InstanceLoad, EverySharedInstanceLoadsUnlessTheFormatRefusesIt) {
     }
 
     const std::string typeName = family == "examples" ? "unicycle_first_order_0_sphere" : familyType(family);
-    const RobotType* type = findRobotType(typeName);
+    const RobotTypePtr type = findRobotType(typeName);
     ASSERT_NE(type, nullptr) << typeName;
     // The second-order files give [x, y, yaw, v]; the turn rate w is then zero.
     const int dim = typeName == "unicycle_second_order_0" ? 5 : typeName == "double_integrator_0" ? 4 : 3;
@@ -537,7 +537,8 @@ TEST(InstanceErrors, UnknownKeysAreRefusedNotIgnored) {
   expectRefused(base("  max: [10, 10]\n", "  max: [10, 10]\n  resolution: 0.1\n"),
                 InputErrorCode::InvalidValue, -1, "environment.resolution");
   expectRefused(std::string(kBase) + "name: extra\n", InputErrorCode::InvalidValue, -1, "name");
-  expectRefused(std::string(kBase) + "robot_types: []\n", InputErrorCode::InvalidValue, -1, "robot_types");
+  expectRefused(std::string(kBase) + "robot_type: []\n", InputErrorCode::InvalidValue, -1, "robot_type");
+  EXPECT_NO_THROW(parseInstance(std::string(kBase) + "robot_types: []\n", kSource));
 }
 
 TEST(InstanceErrors, TooManyRobots) {
@@ -607,9 +608,9 @@ TEST(InstanceErrors, GoalsOverlapNamesTheSecondRobot) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Types the geometric planners do not support.
+// Types only the kinodynamic planners plan.
 
-TEST(InstanceGeometricSupport, SecondOrderRobotLoadsButIsRefusedByGeometricPlanners) {
+TEST(InstanceKinodynamicTypes, SecondOrderRobotLoadsAsAKinodynamicOnlyType) {
   const std::string yaml =
       base(kRobot1Type + std::string("    goal: [1, 9, 0]\n"),
            "  - type: unicycle_second_order_0\n    start: [9, 1, 0, 0]\n    goal: [1, 9, 0, 0]\n");
@@ -621,12 +622,7 @@ TEST(InstanceGeometricSupport, SecondOrderRobotLoadsButIsRefusedByGeometricPlann
   EXPECT_EQ(p.robots[1].goal.size(), 5);
   EXPECT_EQ(p.robots[1].start[4], 0.0);
 
-  const auto e = thrown([&] { requireGeometricSupport(p); });
-  expectError(e, InputErrorCode::UnsupportedRobotType, 1, "type", "");
-  ASSERT_TRUE(e.has_value());
-  EXPECT_TRUE(contains(e->what(), "unicycle_second_order_0")) << e->what();
-
-  EXPECT_NO_THROW(requireGeometricSupport(parseInstance(kBase, kSource)));
+  EXPECT_TRUE(p.robots[1].type->kinodynamicOnly());
 }
 
 TEST(InstanceErrors, SecondOrderStateOfWrongLengthNamesTheAcceptedLengths) {
@@ -639,10 +635,172 @@ TEST(InstanceErrors, SecondOrderStateOfWrongLengthNamesTheAcceptedLengths) {
   EXPECT_TRUE(contains(e->what(), "expected 4 to 5 numbers")) << e->what();
 }
 
-TEST(InstanceGeometricSupport, SharedSecondOrderSeedIsRefusedNamingRobotZero) {
-  const Problem p = loadInstance(instancesDir() + "/open_70x70_second/seeds/2/1.yaml");
-  expectError(thrown([&] { requireGeometricSupport(p); }), InputErrorCode::UnsupportedRobotType, 0, "type",
-              "");
+// ---------------------------------------------------------------------------------------------
+// Custom robot types (robot_types).
+
+// kBase with a robot_types list in front and robot 0 of type `type`.
+std::string withTypes(const std::string& rows, const std::string& type = "amr_large") {
+  return "robot_types:\n" + rows +
+         replaced(kBase, "  - type: unicycle_first_order_0_sphere\n    start: [1, 1, 0]\n",
+                  "  - type: " + type + "\n    start: [1, 1, 0]\n");
+}
+
+const char* const kAmrRow =
+    "  - name: amr_large\n"
+    "    like: unicycle_first_order_0_sphere\n"
+    "    radius: 0.5\n"
+    "    v_max: 1.2\n";
+
+TEST(RobotTypeRows, ARowOverridesFootprintAndBoundsOfItsBuiltInType) {
+  const Problem p = parseInstance(withTypes(kAmrRow), kSource);
+  ASSERT_EQ(p.robotTypes.size(), 1u);
+  const RobotType& t = *p.robots[0].type;
+  EXPECT_EQ(t.name, "amr_large");
+  EXPECT_EQ(t.like, "unicycle_first_order_0_sphere");
+  EXPECT_DOUBLE_EQ(t.footprint.radius, 0.5);
+  EXPECT_DOUBLE_EQ(t.maxSpeed, 1.2);
+  EXPECT_DOUBLE_EQ(t.actionUpper[0], 1.2);
+  EXPECT_DOUBLE_EQ(t.actionLower[0], -1.2);
+  EXPECT_DOUBLE_EQ(t.actionUpper[1], 0.5);  // w_max not given: the built-in value
+  EXPECT_TRUE(t.geometricSupported);
+  EXPECT_EQ(p.robots[1].type, findRobotType("unicycle_first_order_0_sphere"));
+}
+
+TEST(RobotTypeRows, ABoxRowOfTheBoxUnicycleAndEveryFamilysKeys) {
+  const std::string rows =
+      "  - name: tugger\n    like: unicycle_first_order_0\n    size: [1.2, 0.7]\n    w_max: 0.8\n"
+      "  - name: fast_di\n    like: double_integrator_0\n    radius: 0.3\n    v_max: 2\n    a_max: 1.5\n"
+      "  - name: truck\n    like: car_first_order_with_1_trailers_0\n    size: [1.0, 0.5]\n"
+      "    trailer_size: [1.5, 0.6]\n    hitch_length: 1.2\n    wheelbase: 0.8\n"
+      "    steering_max: 0.6\n    v_reverse_max: 0\n    hitch_angle_max: 1.0\n"
+      "  - name: slow_second\n    like: unicycle_second_order_0\n    a_max: 0.1\n    w_dot_max: 0.2\n";
+  const Problem p = parseInstance(withTypes(rows, "tugger"), kSource);
+  const RobotType& tugger = *p.robots[0].type;
+  EXPECT_EQ(tugger.footprint.shape, FootprintShape::Box);
+  EXPECT_DOUBLE_EQ(tugger.footprint.length, 1.2);
+  EXPECT_DOUBLE_EQ(tugger.footprint.width, 0.7);
+  EXPECT_DOUBLE_EQ(tugger.actionUpper[1], 0.8);
+  EXPECT_TRUE(tugger.kinodynamicOnly());
+  const std::vector<RobotTypePtr> types = makeRobotTypes(p.robotTypes);
+  ASSERT_EQ(types.size(), 4u);
+  EXPECT_DOUBLE_EQ(types[1]->stateUpper[2], 2.0);
+  EXPECT_DOUBLE_EQ(types[1]->actionLower[1], -1.5);
+  const RobotType& truck = *types[2];
+  ASSERT_TRUE(truck.footprint.trailer.has_value());
+  EXPECT_DOUBLE_EQ(truck.footprint.trailer->hitchLength, 1.2);
+  EXPECT_DOUBLE_EQ(truck.footprint.trailer->width, 0.6);
+  EXPECT_DOUBLE_EQ(truck.wheelbase, 0.8);
+  EXPECT_DOUBLE_EQ(truck.actionLower[0], 0.0);
+  EXPECT_DOUBLE_EQ(truck.actionUpper[1], 0.6);
+  EXPECT_DOUBLE_EQ(truck.hitchAngleMax, 1.0);
+  // The propagator uses the row's own wheelbase and hitch: yaw += v tan(s) / 0.8 dt.
+  const Eigen::VectorXd next = truck.propagate(Eigen::Vector4d(0, 0, 0, 0), Eigen::Vector2d(0.5, 0.5), 0.1);
+  EXPECT_NEAR(next[2], 0.5 * std::tan(0.5) / 0.8 * 0.1, 1e-15);
+  EXPECT_DOUBLE_EQ(types[3]->actionUpper[0], 0.1);
+  EXPECT_DOUBLE_EQ(types[3]->actionLower[1], -0.2);
+}
+
+TEST(RobotTypeRows, BadRowsNameTheRowAndTheField) {
+  struct Case {
+    std::string rows;
+    std::string field;
+    std::string says;
+  };
+  const std::vector<Case> cases = {
+      {"  - name: a\n    like: no_such_type\n", "robot_types[0].like", "unknown built-in type"},
+      {"  - name: a\n    like: unicycle_first_order_0_sphere\n    radius: -0.4\n", "robot_types[0].radius",
+       "out of range"},
+      {"  - name: a\n    like: unicycle_first_order_0_sphere\n    radius: 0\n", "robot_types[0].radius",
+       "out of range"},
+      {"  - name: a\n    like: unicycle_first_order_0_sphere\n    v_max: 0\n", "robot_types[0].v_max",
+       "out of range"},
+      {"  - name: a\n    like: unicycle_first_order_0\n    size: [1, -2]\n", "robot_types[0].size",
+       "out of range"},
+      {"  - name: a\n    like: unicycle_first_order_0\n    size: 1\n", "robot_types[0].size",
+       "expected 2 numbers"},
+      {"  - name: a\n    like: unicycle_first_order_0_sphere\n    max_speed: 1\n", "robot_types[0].max_speed",
+       "unknown key"},
+      {"  - name: a\n    like: double_integrator_0\n    size: [1, 1]\n", "robot_types[0].size",
+       "unknown key"},  // no heading: no box
+      {"  - name: a\n    like: unicycle_first_order_0\n    hitch_length: 1\n", "robot_types[0].hitch_length",
+       "unknown key"},
+      {"  - name: a\n    like: unicycle_first_order_0\n    radius: 0.3\n    size: [1, 1]\n",
+       "robot_types[0].size", "not both"},
+      {"  - name: a\n    like: unicycle_first_order_0\n    radius: .nan\n", "robot_types[0].radius",
+       "not a finite number"},
+      {"  - name: unicycle_first_order_0\n    like: unicycle_first_order_0\n", "robot_types[0].name",
+       "built-in"},
+      {"  - name: single_integrator\n    like: unicycle_first_order_0\n", "robot_types[0].name", "built-in"},
+      {"  - name: a\n    like: unicycle_first_order_0\n  - name: a\n    like: double_integrator_0\n",
+       "robot_types[1].name", "already taken"},
+      {"  - name: 'a b'\n    like: unicycle_first_order_0\n", "robot_types[0].name", "at most 64"},
+      {"  - like: unicycle_first_order_0\n", "robot_types[0].name", ""},
+      {"  - name: a\n", "robot_types[0].like", ""},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.rows);
+    const auto e =
+        thrown([&] { parseInstance(withTypes(c.rows, "unicycle_first_order_0_sphere"), kSource); });
+    ASSERT_TRUE(e.has_value());
+    EXPECT_EQ(e->field(), c.field) << e->what();
+    EXPECT_EQ(e->robot(), -1);
+    EXPECT_NE(std::string(e->what()).find(c.says), std::string::npos) << e->what();
+    EXPECT_NE(std::string(e->what()).find(kSource), std::string::npos) << e->what();
+  }
+  // A robot naming a type no row defines.
+  expectRefused(withTypes(kAmrRow, "amr_small"), InputErrorCode::UnknownRobotType, 0, "type");
+  // The row's footprint counts at admission: a 0.5 m robot 0.45 m from the box is inside it.
+  expectRefused(replaced(withTypes(kAmrRow), "    start: [1, 1, 0]\n", "    start: [3.55, 5, 0]\n"),
+                InputErrorCode::StartInObstacle, 0, "start");
+}
+
+TEST(RobotTypeRows, RowsRoundTripThroughFormatInstance) {
+  const Problem p =
+      parseInstance(withTypes(std::string(kAmrRow) +
+                              "  - name: tugger\n    like: unicycle_first_order\n    size: [1.2, 0.7]\n"),
+                    kSource);
+  const std::string text = formatInstance(p);
+  EXPECT_TRUE(contains(text, "robot_types:")) << text;
+  const Problem back = parseInstance(text, kSource);
+  EXPECT_EQ(formatInstance(back), text);
+  EXPECT_EQ(back.robots[0].type->name, "amr_large");
+  EXPECT_DOUBLE_EQ(back.robots[0].type->footprint.radius, 0.5);
+}
+
+TEST(InstanceAdmission, BoxFootprintsAreCheckedExactlyNotByTheirBoundingDisk) {
+  // A 0.5 x 0.25 box unicycle heading along x, 0.2 m from the box's side: its half length is 0.25
+  // but its half width only 0.125, so parallel to the wall it is clear; across it, it touches.
+  const std::string along =
+      replaced(replaced(kBase, "  - type: unicycle_first_order_0_sphere\n    start: [1, 1, 0]\n",
+                        "  - type: unicycle_first_order_0\n    start: [5, 3.8, 0]\n"),
+               kRobot0Goal, "    goal: [9, 9, 0]\n");
+  EXPECT_NO_THROW(parseInstance(along, kSource));
+  expectRefused(replaced(along, "    start: [5, 3.8, 0]\n", "    start: [5, 3.8, 1.5707963]\n"),
+                InputErrorCode::StartInObstacle, 0, "start");
+  // Two boxes side by side 0.3 m apart (bounding disks 0.28 overlap): fine; 0.2 m apart: overlap.
+  const std::string pair =
+      replaced(along, kRobot1Type, "  - type: unicycle_first_order_0\n    start: [5, 3.5, 0]\n");
+  EXPECT_NO_THROW(parseInstance(pair, kSource));
+  expectRefused(replaced(pair, "    start: [5, 3.5, 0]\n", "    start: [5, 3.6, 0]\n"),
+                InputErrorCode::StartsOverlap, 1, "start");
+}
+
+TEST(InstanceAdmission, ATrailerMustNotStartJackKnifedOrOutsideTheWorkspace) {
+  const std::string car =
+      replaced(replaced(kBase, "  - type: unicycle_first_order_0_sphere\n    start: [1, 1, 0]\n",
+                        "  - type: car_first_order_with_1_trailers_0\n    start: [2, 1, 0, 0]\n"),
+               kRobot0Goal, "    goal: [8, 8, 0, 0.5]\n");
+  EXPECT_NO_THROW(parseInstance(car, kSource));
+  expectRefused(replaced(car, "    start: [2, 1, 0, 0]\n", "    start: [2, 1, 0, 1.0]\n"),
+                InputErrorCode::InvalidValue, 0, "start");
+  expectRefused(replaced(car, "    goal: [8, 8, 0, 0.5]\n", "    goal: [8, 8, 0, 3.1]\n"),
+                InputErrorCode::InvalidValue, 0, "goal");
+  // The trailer's centre 0.5 m behind the hitch at x = 0.3: outside x >= 0.
+  expectRefused(replaced(car, "    start: [2, 1, 0, 0]\n", "    start: [0.3, 1, 0, 0]\n"),
+                InputErrorCode::StartOutsideWorkspace, 0, "start");
+  // The trailer box reaching into the obstacle ([4, 6] x [4, 6]) while the car is clear of it.
+  expectRefused(replaced(car, "    start: [2, 1, 0, 0]\n", "    start: [6.4, 5, 0, 0]\n"),
+                InputErrorCode::StartInObstacle, 0, "start");
 }
 
 // ---------------------------------------------------------------------------------------------

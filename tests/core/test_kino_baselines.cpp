@@ -335,7 +335,7 @@ TEST(KinoControlPlanner, ANewTableRowOfAKnownFamilyNeedsNoPlannerChange) {
     for (double& b : row.actionUpper) b *= 0.5;
     EXPECT_TRUE(kino::canPlan(row));
     Problem p = oneBoxProblem(base);
-    p.robots.front().type = &row;
+    p.robots.front().type = std::make_shared<const RobotType>(row);
     const auto result = planOne(p);
     ASSERT_TRUE(result.solved) << result.message;
     expectValidKinoPlan(p, result.trajectories);

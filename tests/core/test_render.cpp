@@ -29,8 +29,8 @@ Box box(double cx, double cy, double w, double h) {
   return b;
 }
 
-const RobotType* diskType() {
-  const RobotType* type = findRobotType("unicycle_first_order_0_sphere");
+RobotTypePtr diskType() {
+  const RobotTypePtr type = findRobotType("unicycle_first_order_0_sphere");
   EXPECT_NE(type, nullptr);
   return type;
 }
@@ -41,7 +41,7 @@ Problem fourRobotProblem() {
   p.workspace.min = Eigen::Vector2d(0.0, 0.0);
   p.workspace.max = Eigen::Vector2d(20.0, 10.0);
   p.workspace.obstacles = {box(10, 5, 2, 4), box(4, 8, 1, 1), box(16, 2, 3, 1)};
-  const RobotType* type = diskType();
+  const RobotTypePtr type = diskType();
   const double starts[4][2] = {{1, 1}, {1, 9}, {19, 1}, {19, 9}};
   const double goals[4][2] = {{18, 8}, {18, 2}, {2, 8}, {2, 2}};
   for (int i = 0; i < 4; ++i) {
@@ -414,7 +414,7 @@ TEST(RenderSvg, AnimationCanBeTurnedOff) {
 TEST(RenderSvg, RobotsHaveDistinctColours) {
   Problem problem;
   problem.workspace.max = Eigen::Vector2d(50.0, 50.0);
-  const RobotType* type = diskType();
+  const RobotTypePtr type = diskType();
   for (int i = 0; i < 40; ++i) {
     Robot r;
     r.type = type;
@@ -439,7 +439,7 @@ TEST(RenderSvg, RobotsHaveDistinctColours) {
 }
 
 TEST(RenderSvg, BoxFootprintsAreRotatedRects) {
-  const RobotType* type = findRobotType("unicycle_second_order_0");
+  const RobotTypePtr type = findRobotType("unicycle_second_order_0");
   ASSERT_NE(type, nullptr);
   Problem problem;
   problem.workspace.max = Eigen::Vector2d(10.0, 10.0);

@@ -14,7 +14,7 @@ namespace cipher {
 namespace {
 
 const RobotType& type(const char* name) {
-  const RobotType* t = findRobotType(name);
+  const RobotTypePtr t = findRobotType(name);
   EXPECT_NE(t, nullptr) << name;
   return *t;
 }

@@ -132,7 +132,7 @@ class ValidatorTest : public ::testing::Test {
     plan = solvedPlan({a, b});
   }
 
-  const RobotType* type_ = nullptr;
+  RobotTypePtr type_;
 };
 
 // A path along direction (1, -1) past the corner (6, 6) of the box [4, 6] x [4, 6], whose closest
@@ -295,26 +295,27 @@ TEST_F(ValidatorTest, RejectsRobotTypesItCannotCheck) {
   // A box footprint without a yaw in its state.
   RobotType boxShaped = *type_;
   boxShaped.name = "box_shaped";
-  boxShaped.footprint = {FootprintShape::Box, 0.0, 0.5, 0.25};
+  boxShaped.footprint = {FootprintShape::Box, 0.0, 0.5, 0.25, std::nullopt};
   boxShaped.yawIndex = -1;
 
   Problem problem;
   Plan plan;
   twoRobotPlan(problem, plan);
-  problem.robots[1].type = &unsupported;
+  problem.robots[1].type = std::make_shared<const RobotType>(unsupported);
   auto report = validatePlan(problem, plan);
   ASSERT_TRUE(onlyKind(report, ViolationKind::UnsupportedType));
   EXPECT_EQ(report.violations[0].robot, 1);
   EXPECT_NE(report.violations[0].message.find("not_geometric"), std::string::npos);
 
   problem.robots[1].type = type_;
-  problem.robots[0].type = &boxShaped;
+  problem.robots[0].type = std::make_shared<const RobotType>(boxShaped);
   report = validatePlan(problem, plan);
   ASSERT_TRUE(onlyKind(report, ViolationKind::UnsupportedType));
   EXPECT_EQ(report.violations[0].robot, 0);
 
   // With its yaw, a box footprint is checked like any other.
   boxShaped.yawIndex = 2;
+  problem.robots[0].type = std::make_shared<const RobotType>(boxShaped);
   report = validatePlan(problem, plan);
   EXPECT_TRUE(report.valid()) << describe(report);
 }
@@ -833,13 +834,13 @@ std::vector<VectorXd> concat(std::initializer_list<std::vector<VectorXd>> parts)
   return all;
 }
 
-const RobotType* typeNamed(const std::string& name) {
-  const RobotType* t = findRobotType(name);
+RobotTypePtr typeNamed(const std::string& name) {
+  const RobotTypePtr t = findRobotType(name);
   EXPECT_NE(t, nullptr) << name;
   return t;
 }
 
-Robot robotOf(const RobotType* type, const Trajectory& t) {
+Robot robotOf(const RobotTypePtr& type, const Trajectory& t) {
   Robot r;
   r.type = type;
   r.start = t.states.front();
@@ -848,7 +849,7 @@ Robot robotOf(const RobotType* type, const Trajectory& t) {
 }
 
 /// A robot of `type` resting at (x, y) for the whole plan (a single state, zero velocities).
-Trajectory parkedAt(const RobotType* type, double x, double y, double yaw = 0.0) {
+Trajectory parkedAt(const RobotTypePtr& type, double x, double y, double yaw = 0.0) {
   VectorXd s = VectorXd::Zero(type->stateDim);
   s[0] = x;
   s[1] = y;
@@ -890,7 +891,7 @@ class DynamicTypesTest : public ValidatorTest {
   /// The problem and plan of `scenario` (robot 1 driving, robot 0 parked), its states
   /// integrated by hand from its actions.
   static void build(const Scenario& scenario, Problem& problem, Plan& plan) {
-    const RobotType* type = typeNamed(scenario.type);
+    const RobotTypePtr type = typeNamed(scenario.type);
     ASSERT_NE(type, nullptr);
     const Trajectory parked = parkedAt(type, 8.0, 8.0);
     const Trajectory moving = handIntegrate(scenario.type, scenario.start, scenario.actions);
@@ -1149,11 +1150,14 @@ TEST_F(DynamicTypesTest, KinodynamicStepsAreBoundByTheDynamicsNotByTheGeometricS
 }
 
 TEST_F(DynamicTypesTest, TypesWithoutAPropagatorAreUnsupported) {
-  const RobotType* car = typeNamed("car_first_order_0");
+  RobotType row = *typeNamed("car_first_order_0");
+  row.name = "car_without_dynamics";
+  row.propagate = {};
+  const RobotTypePtr car = std::make_shared<const RobotType>(row);
   const Trajectory t = parkedAt(car, 5.0, 5.0);
   const auto report = validatePlan(problemWith({robotOf(car, t)}), solvedPlan({t}));
   ASSERT_TRUE(onlyKind(report, ViolationKind::UnsupportedType));
-  EXPECT_NE(report.violations[0].message.find("car_first_order_0"), std::string::npos);
+  EXPECT_NE(report.violations[0].message.find("car_without_dynamics"), std::string::npos);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1223,7 +1227,7 @@ class BoxFootprintTest : public ValidatorTest {
     return parkedAt(box_, centre.x(), centre.y(), angle + kPi / 2);
   }
 
-  const RobotType* box_ = nullptr;
+  RobotTypePtr box_;
 };
 
 TEST_F(BoxFootprintTest, AcceptsBoxesWhoseBoundingDisksOverlapButBoxesDoNot) {
@@ -1359,7 +1363,7 @@ TEST_F(BoxFootprintTest, BoxAlongAWallOneCentimetreAwayPassesAndTouchingItFails)
 
 TEST_F(BoxFootprintTest, MixedBoxAndDiskPairs) {
   // A double integrator (disk r = 0.1) parked beside the box's lane: 1 cm clear, then 1 cm inside.
-  const RobotType* disk = typeNamed("double_integrator_0");
+  const RobotTypePtr disk = typeNamed("double_integrator_0");
   const Trajectory mover = driveAlongX(5.0, 20);
   for (double offset : {0.01, -0.01}) {
     const Trajectory parked = parkedAt(disk, 2.5, 5.125 + 0.1 + offset);
@@ -1379,7 +1383,7 @@ TEST_F(BoxFootprintTest, MixedBoxAndDiskPairs) {
 /// turns up to 0.25 rad.
 Trajectory randomSecondOrder(std::mt19937& rng, const Vector2d& start, int steps, double dt) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const RobotType* type = typeNamed("unicycle_second_order_0");
+  const RobotTypePtr type = typeNamed("unicycle_second_order_0");
   Trajectory t;
   t.states.push_back(vec({start.x(), start.y(), 2.0 * kPi * unit(rng), 0.0, 0.0}));
   auto push = [&](double a, double wdot) {
@@ -1516,7 +1520,7 @@ TEST_F(ValidatorTest, ValidatesThirtyTwoRobotsWithTwoThousandSteps) {
 TEST_F(ValidatorTest, ValidatesThirtyTwoBoxRobotsWithTwoThousandSteps) {
   // 32 second-order unicycles in a column 0.4 m apart, all driving +x the same way: the bounding
   // disks of neighbours overlap (0.4 < 0.56) for the whole plan, the boxes stay 0.15 m apart.
-  const RobotType* box = typeNamed("unicycle_second_order_0");
+  const RobotTypePtr box = typeNamed("unicycle_second_order_0");
   auto drive = [&](double y, bool laneChange) {
     std::vector<VectorXd> actions =
         concat({repeat(0.25, 0.0, 20), repeat(0.0, 0.0, 1960), repeat(-0.25, 0.0, 20)});

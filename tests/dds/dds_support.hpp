@@ -27,7 +27,7 @@ inline Problem lanes(int robots, double length = 50.0) {
   Problem problem;
   problem.workspace.min = Eigen::Vector2d(0, 0);
   problem.workspace.max = Eigen::Vector2d(length + 10.0, 3.0 + 1.6 * robots);
-  const RobotType* type = findRobotType("unicycle_first_order_0_sphere");
+  const RobotTypePtr type = findRobotType("unicycle_first_order_0_sphere");
   for (int i = 0; i < robots; ++i) {
     Robot r;
     r.type = type;

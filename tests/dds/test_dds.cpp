@@ -511,26 +511,25 @@ TEST(DdsService, ShutdownAnswersRunningGoals) {
 
 // A robot type with 5 numbers per state, as the coming kinodynamic types have (e.g. x, y, yaw,
 // v, steering); not in the table, so the receiving side takes its size from the wire.
-const cipher::RobotType& fiveNumberType() {
-  static const cipher::RobotType type = [] {
+const cipher::RobotTypePtr& fiveNumberType() {
+  static const cipher::RobotTypePtr type = [] {
     cipher::RobotType t;
     t.name = "test_five_number_type";
     t.stateDim = 5;
     t.stateNames = {"x", "y", "yaw", "v", "phi"};
-    return t;
+    return std::make_shared<const cipher::RobotType>(t);
   }();
   return type;
 }
 
 // A plan whose robots have 3-, 4- and 5-number states, most with actions (2 numbers per row,
 // len(states) - 1 rows), with values that round-trip only if every bit does.
-cipher::Plan mixedPlan(std::vector<const cipher::RobotType*>& types, std::uint32_t seed, int robots,
-                       int states) {
+cipher::Plan mixedPlan(std::vector<cipher::RobotTypePtr>& types, std::uint32_t seed, int robots, int states) {
   std::mt19937_64 random(seed);
   std::uniform_real_distribution<double> value(-1e3, 1e3);
-  const std::vector<const cipher::RobotType*> pool = {cipher::findRobotType("unicycle_first_order_0_sphere"),
-                                                      cipher::findRobotType("double_integrator_0"),
-                                                      &fiveNumberType()};
+  const std::vector<cipher::RobotTypePtr> pool = {cipher::findRobotType("unicycle_first_order_0_sphere"),
+                                                  cipher::findRobotType("double_integrator_0"),
+                                                  fiveNumberType()};
   cipher::Plan plan;
   plan.status = cipher::PlanStatus::Solved;
   plan.planner = "hand-made";
@@ -583,7 +582,7 @@ void expectSamePlan(const cipher::Plan& sent, const cipher::Plan& got) {
 }
 
 cipher::protocol::OutgoingResult outgoing(const cipher::Plan& plan,
-                                          const std::vector<const cipher::RobotType*>& types) {
+                                          const std::vector<cipher::RobotTypePtr>& types) {
   cipher::protocol::OutgoingResult out;
   out.header.client_id("me");
   out.header.server_id("srv");
@@ -618,7 +617,7 @@ TEST(ResultParts, ProblemStatesCrossWithEveryNumber) {
     EXPECT_EQ(back.robots[i].goal, problem.robots[i].goal);
   }
   cipher::msg::Problem unknown = cipher::protocol::toWire(problem);
-  unknown.robots()[2].type(fiveNumberType().name);
+  unknown.robots()[2].type(fiveNumberType()->name);
   try {
     cipher::protocol::fromWire(unknown);
     ADD_FAILURE() << "an unknown robot type was accepted";
@@ -652,13 +651,13 @@ std::optional<cipher::protocol::ReceivedResult> receiveAll(const cipher::protoco
 TEST(ResultParts, DirectCodecMatchesTheGeneratedOneBitForBit) {
   for (std::uint32_t seed = 1; seed <= 40; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
-    std::vector<const cipher::RobotType*> types;
+    std::vector<cipher::RobotTypePtr> types;
     cipher::Plan plan = mixedPlan(types, seed, 1 + static_cast<int>(seed % 7), static_cast<int>(seed % 9));
     plan.reason = std::string(seed % 5, 'm');  // with the client id: every alignment of what follows
     cipher::protocol::OutgoingResult out = outgoing(plan, types);
     out.header.client_id(std::string(seed % 11, 'c'));
     cipher::Problem problem;
-    for (const auto* type : types) {
+    for (const auto& type : types) {
       cipher::Robot robot;
       robot.type = type;
       problem.robots.push_back(robot);
@@ -723,7 +722,7 @@ TEST(ResultParts, DirectCodecMatchesTheGeneratedOneBitForBit) {
 // are not len(states) - 1 rows) is refused with a message naming the robot; the parts that follow
 // still decode, and a part out of order is refused.
 TEST(ResultParts, ReceiverRefusesInconsistentTrajectories) {
-  std::vector<const cipher::RobotType*> types;
+  std::vector<cipher::RobotTypePtr> types;
   cipher::Plan plan = mixedPlan(types, 3, 3, 6);
   auto out = outgoing(plan, types);
   out.types[1] = cipher::findRobotType("unicycle_first_order_0_sphere");  // 3 numbers, but 4 sent
@@ -768,7 +767,7 @@ TEST(DdsService, FiveNumberStatesAndActionsCrossDdsBitForBit) {
   }
   ASSERT_EQ(matched.current_count, 1);
 
-  std::vector<const cipher::RobotType*> types;
+  std::vector<cipher::RobotTypePtr> types;
   const cipher::Plan plan = mixedPlan(types, 126, 6, 4000);  // about 1 MB: 20 parts
   const auto out = outgoing(plan, types);
   cipher::protocol::ResultSplitter splitter;

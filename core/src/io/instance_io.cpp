@@ -47,15 +47,46 @@ void refuseUnknownKeys(const YAML::Node& node, std::initializer_list<const char*
   }
 }
 
+// The optional `robot_types` list (docs/FORMATS.md, "Custom robot types"): each row's keys as
+// given; makeRobotTypes() checks names, `like`, keys and ranges.
+std::vector<RobotTypeRow> readTypeRows(const YAML::Node& root) {
+  using namespace yamlutil;
+  std::vector<RobotTypeRow> rows;
+  if (!root.IsMap() || !root["robot_types"]) return rows;
+  const YAML::Node list = root["robot_types"];
+  if (!list.IsSequence())
+    throw InputError(InputErrorCode::InvalidValue, "robot_types", -1, "expected a list");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string field = fmt::format("robot_types[{}]", i);
+    const YAML::Node node = list[i];
+    if (!node.IsMap()) throw InputError(InputErrorCode::InvalidValue, field, -1, "expected a mapping");
+    RobotTypeRow row;
+    row.name = toString(require(node, "name", field + ".name", -1), field + ".name", -1);
+    row.like = toString(require(node, "like", field + ".like", -1), field + ".like", -1);
+    for (const auto& entry : node) {
+      const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : std::string("<non-scalar key>");
+      if (key == "name" || key == "like") continue;
+      const std::string keyField = field + "." + key;
+      std::vector<double> values;
+      if (entry.second.IsSequence()) {
+        const Eigen::VectorXd v = toVector(entry.second, keyField, -1, -1);
+        values.assign(v.data(), v.data() + v.size());
+      } else {
+        values.push_back(toDouble(entry.second, keyField, -1));
+      }
+      row.values.emplace_back(key, std::move(values));
+    }
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
 Problem parseRoot(const YAML::Node& root, const ProblemLimits& limits) {
   using namespace yamlutil;
   Problem problem;
-  if (root.IsMap() && root["robot_types"]) {
-    throw InputError(
-        InputErrorCode::InvalidValue, "robot_types", -1,
-        "custom robot types (robot_types) are not supported by this version; use a built-in type");
-  }
-  refuseUnknownKeys(root, {"environment", "robots"}, "", -1);
+  refuseUnknownKeys(root, {"environment", "robots", "robot_types"}, "", -1);
+  problem.robotTypes = readTypeRows(root);
+  const std::vector<RobotTypePtr> custom = makeRobotTypes(problem.robotTypes);
   YAML::Node env = require(root, "environment", "environment", -1);
   refuseUnknownKeys(env, {"min", "max", "obstacles"}, "environment.", -1);
   problem.workspace.min = toVector(require(env, "min", "environment.min", -1), "environment.min", -1, 2);
@@ -89,10 +120,11 @@ Problem parseRoot(const YAML::Node& root, const ProblemLimits& limits) {
     refuseUnknownKeys(node, {"type", "start", "goal"}, "", idx);
     Robot robot;
     const std::string typeName = toString(require(node, "type", "type", idx), "type", idx);
-    robot.type = findRobotType(typeName);
+    robot.type = resolveRobotType(typeName, custom);
     if (robot.type == nullptr) {
-      throw InputError(InputErrorCode::UnknownRobotType, "type", idx,
-                       fmt::format("unknown robot type '{}'", typeName));
+      throw InputError(
+          InputErrorCode::UnknownRobotType, "type", idx,
+          fmt::format("unknown robot type '{}' (neither built-in nor in robot_types)", typeName));
     }
     robot.start = readState(node, "start", idx, *robot.type);
     robot.goal = readState(node, "goal", idx, *robot.type);
@@ -114,7 +146,20 @@ Problem loadInstance(const std::string& path, const ProblemLimits& limits) {
 
 std::string formatInstance(const Problem& problem) {
   const Workspace& ws = problem.workspace;
-  std::string out = "environment:\n";
+  std::string out;
+  if (!problem.robotTypes.empty()) {
+    out += "robot_types:\n";
+    for (const RobotTypeRow& row : problem.robotTypes) {
+      out += fmt::format("  - name: {}\n    like: {}\n", row.name, row.like);
+      for (const auto& [key, values] : row.values) {
+        const Eigen::VectorXd v =
+            Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+        out += fmt::format("    {}: {}\n", key,
+                           values.size() == 1 ? yamlutil::number(values[0]) : yamlutil::flowVector(v));
+      }
+    }
+  }
+  out += "environment:\n";
   out += fmt::format("  min: {}\n  max: {}\n", yamlutil::flowVector(ws.min), yamlutil::flowVector(ws.max));
   if (ws.obstacles.empty()) {
     out += "  obstacles: []\n";

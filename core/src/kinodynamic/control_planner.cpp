@@ -141,7 +141,7 @@ class Model {
     for (const Robot& r : robots) {
       RobotModel m;
       m.robot = &r;
-      m.type = r.type;
+      m.type = r.type.get();
       m.radius = r.radius();
       m.posSub = sub++;
       if (r.type->yawIndex >= 0) m.yawSub = static_cast<int>(sub++);
@@ -767,7 +767,7 @@ std::string validateInputs(const std::vector<Robot>& robots, const ControlPlanni
     return fmt::format("control duration [{}, {}] steps is not a valid range", o.minSteps, o.maxSteps);
   }
   for (std::size_t i = 0; i < robots.size(); ++i) {
-    const RobotType* t = robots[i].type;
+    const RobotType* t = robots[i].type.get();
     if (t == nullptr) return fmt::format("robot {} has no type", i);
     if (!canPlan(*t))
       return fmt::format("robot {}: type '{}' has no propagator or steering manoeuvre", i, t->name);

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "cipher/geometry/geometry.hpp"
+#include "cipher/geometry/footprint.hpp"
 
 namespace cipher {
 
@@ -23,12 +23,42 @@ void requireFinite(const Eigen::VectorXd& v, const std::string& field, int robot
   }
 }
 
-// Index of the first obstacle the footprint touches, or -1.
-int touchedObstacle(const Eigen::Vector2d& p, double radius, const Workspace& ws) {
-  for (std::size_t i = 0; i < ws.obstacles.size(); ++i) {
-    if (geometry::pointBoxDistance(p, ws.obstacles[i]) < radius) return static_cast<int>(i);
+// Index of the obstacle the footprint overlaps most, or -1. Touching is allowed (the
+// validator's rule: a contact is an overlap deeper than 1e-9 m).
+int touchedObstacle(const std::vector<geometry::Body>& footprint, const Workspace& ws) {
+  const geometry::ObstacleClearance c = geometry::obstacleClearance(footprint, ws);
+  return c.distance < -1e-9 ? c.obstacle : -1;
+}
+
+// A car's trailer at more than its hitch angle has jack-knifed: no valid plan can start or end
+// there.
+void requireHitchAngle(const Robot& r, const Eigen::VectorXd& state, const char* field, int idx) {
+  const RobotType& t = *r.type;
+  if (!t.footprint.trailer || t.hitchAngleMax <= 0.0) return;
+  const double angle = std::remainder(state[t.yawIndex] - state[t.footprint.trailer->yawIndex], 2.0 * M_PI);
+  if (std::abs(angle) > t.hitchAngleMax + 1e-12) {
+    throw InputError(
+        InputErrorCode::InvalidValue, field, idx,
+        fmt::format("the trailer is jack-knifed: yaw - trailer_yaw = {:.4f} rad exceeds the hitch "
+                    "angle limit {:.4f} rad of type '{}'",
+                    angle, t.hitchAngleMax, t.name));
   }
-  return -1;
+}
+
+// Every body's centre stays inside the workspace (docs/FORMATS.md); the main body's is checked
+// above with its own error code.
+void requireTrailerInside(const Robot& r, const Eigen::VectorXd& state, const Workspace& ws,
+                          const char* field, int idx) {
+  const std::vector<geometry::Body> bodies = geometry::footprintAt(*r.type, state);
+  for (std::size_t b = 1; b < bodies.size(); ++b) {
+    if (!ws.contains(bodies[b].centre)) {
+      throw InputError(
+          field[0] == 's' ? InputErrorCode::StartOutsideWorkspace : InputErrorCode::GoalOutsideWorkspace,
+          field, idx,
+          fmt::format("the trailer's centre ({:.3f}, {:.3f}) is outside the workspace", bodies[b].centre.x(),
+                      bodies[b].centre.y()));
+    }
+  }
 }
 
 }  // namespace
@@ -75,7 +105,6 @@ void checkProblem(const Problem& problem, const ProblemLimits& limits) {
       }
       requireFinite(*state, field, idx);
     }
-    const double radius = r.radius();
     if (!ws.contains(r.startPosition())) {
       throw InputError(InputErrorCode::StartOutsideWorkspace, "start", idx,
                        fmt::format("start ({}, {}) is outside the workspace", r.start[0], r.start[1]));
@@ -84,41 +113,49 @@ void checkProblem(const Problem& problem, const ProblemLimits& limits) {
       throw InputError(InputErrorCode::GoalOutsideWorkspace, "goal", idx,
                        fmt::format("goal ({}, {}) is outside the workspace", r.goal[0], r.goal[1]));
     }
-    if (int o = touchedObstacle(r.startPosition(), radius, ws); o >= 0) {
+    requireHitchAngle(r, r.start, "start", idx);
+    requireHitchAngle(r, r.goal, "goal", idx);
+    requireTrailerInside(r, r.start, ws, "start", idx);
+    requireTrailerInside(r, r.goal, ws, "goal", idx);
+    if (int o = touchedObstacle(geometry::footprintAt(*r.type, r.start), ws); o >= 0) {
       throw InputError(InputErrorCode::StartInObstacle, "start", idx,
                        fmt::format("start ({}, {}) touches obstacle {}", r.start[0], r.start[1], o));
     }
-    if (int o = touchedObstacle(r.goalPosition(), radius, ws); o >= 0) {
+    if (int o = touchedObstacle(geometry::footprintAt(*r.type, r.goal), ws); o >= 0) {
       throw InputError(InputErrorCode::GoalInObstacle, "goal", idx,
                        fmt::format("goal ({}, {}) touches obstacle {}", r.goal[0], r.goal[1], o));
     }
   }
 
+  // Footprints at the starts (and at the goals) must not overlap: exact bodies, after a cheap
+  // bounding-disk rejection (quadratic in the robots, but only pairs within reach are exact).
+  std::vector<std::vector<geometry::Body>> starts;
+  std::vector<std::vector<geometry::Body>> goals;
+  for (const Robot& r : problem.robots) {
+    starts.push_back(geometry::footprintAt(*r.type, r.start));
+    goals.push_back(geometry::footprintAt(*r.type, r.goal));
+  }
   for (std::size_t i = 0; i < problem.robots.size(); ++i) {
     for (std::size_t j = i + 1; j < problem.robots.size(); ++j) {
       const Robot& a = problem.robots[i];
       const Robot& b = problem.robots[j];
-      const double minDist = a.radius() + b.radius();
-      if ((a.startPosition() - b.startPosition()).norm() < minDist) {
-        throw InputError(InputErrorCode::StartsOverlap, "start", static_cast<int>(j),
-                         fmt::format("start overlaps the start of robot {} (distance {:.3f} < {:.3f})", i,
-                                     (a.startPosition() - b.startPosition()).norm(), minDist));
+      const double reach = a.radius() + b.radius();
+      if ((a.startPosition() - b.startPosition()).norm() < reach) {
+        const double d = geometry::footprintDistance(starts[i], starts[j]);
+        if (d < -1e-9) {
+          throw InputError(
+              InputErrorCode::StartsOverlap, "start", static_cast<int>(j),
+              fmt::format("start overlaps the start of robot {} (footprints overlap by {:.3f} m)", i, -d));
+        }
       }
-      if ((a.goalPosition() - b.goalPosition()).norm() < minDist) {
-        throw InputError(InputErrorCode::GoalsOverlap, "goal", static_cast<int>(j),
-                         fmt::format("goal overlaps the goal of robot {} (distance {:.3f} < {:.3f})", i,
-                                     (a.goalPosition() - b.goalPosition()).norm(), minDist));
+      if ((a.goalPosition() - b.goalPosition()).norm() < reach) {
+        const double d = geometry::footprintDistance(goals[i], goals[j]);
+        if (d < -1e-9) {
+          throw InputError(
+              InputErrorCode::GoalsOverlap, "goal", static_cast<int>(j),
+              fmt::format("goal overlaps the goal of robot {} (footprints overlap by {:.3f} m)", i, -d));
+        }
       }
-    }
-  }
-}
-
-void requireGeometricSupport(const Problem& problem) {
-  for (std::size_t i = 0; i < problem.robots.size(); ++i) {
-    const RobotType* t = problem.robots[i].type;
-    if (t != nullptr && !t->geometricSupported) {
-      throw InputError(InputErrorCode::UnsupportedRobotType, "type", static_cast<int>(i),
-                       fmt::format("unsupported robot type '{}' (known, not plannable yet)", t->name));
     }
   }
 }

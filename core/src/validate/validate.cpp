@@ -353,7 +353,7 @@ class Validator {
 
   /// Type, sizes and finiteness. Returns false if the robot's motion cannot be checked further.
   bool checkStructure(int robot, const Robot& spec, const Trajectory& trajectory) {
-    const RobotType* type = spec.type;
+    const RobotType* type = spec.type.get();
     if (type == nullptr) {
       add(ViolationKind::UnsupportedType, robot, -1, 0.0, Eigen::Vector2d::Zero(),
           fmt::format("robot {} has no robot type; the validator cannot check it", robot));
@@ -363,7 +363,9 @@ class Validator {
     // against its dynamics. A box footprint needs a yaw.
     const bool footprintOk = type->footprint.shape == FootprintShape::Disk ||
                              (type->yawIndex >= 2 && type->yawIndex < type->stateDim);
-    if (!(type->geometricSupported || type->hasDynamics()) || !footprintOk || type->stateDim < 2) {
+    // A trailer is a second body this validator does not sweep yet: refused rather than passed.
+    if (!(type->geometricSupported || type->hasDynamics()) || !footprintOk || type->stateDim < 2 ||
+        type->footprint.trailer) {
       add(ViolationKind::UnsupportedType, robot, -1, 0.0, Eigen::Vector2d::Zero(),
           fmt::format("robot {} has type '{}', which the validator cannot check yet (no dynamics)", robot,
                       type->name));

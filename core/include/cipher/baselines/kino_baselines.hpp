@@ -41,7 +41,7 @@ class KinoDecoupledRrtPlanner : public Planner {
  public:
   KinoDecoupledRrtPlanner();
   std::string name() const override { return "kino-decoupled-rrt"; }
-  bool supports(const RobotType& type) const override { return type.hasDynamics(); }
+  bool supports(const RobotType& type) const override { return kino::canPlan(type); }
   bool kinodynamic() const override { return true; }
   PlannerOutput solve(const Problem& problem, const PlanningContext& context) override;
 
@@ -59,7 +59,7 @@ class KinoCoupledRrtPlanner : public Planner {
  public:
   KinoCoupledRrtPlanner();
   std::string name() const override { return "kino-coupled-rrt"; }
-  bool supports(const RobotType& type) const override { return type.hasDynamics(); }
+  bool supports(const RobotType& type) const override { return kino::canPlan(type); }
   bool kinodynamic() const override { return true; }
   PlannerOutput solve(const Problem& problem, const PlanningContext& context) override;
 

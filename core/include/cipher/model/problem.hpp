@@ -28,7 +28,7 @@ struct Workspace {
 };
 
 struct Robot {
-  const RobotType* type = nullptr;
+  RobotTypePtr type;      ///< a built-in type or one of the problem's robot_types rows
   Eigen::VectorXd start;  ///< full state in the type's order; position first
   Eigen::VectorXd goal;
 
@@ -41,6 +41,9 @@ struct Robot {
 struct Problem {
   Workspace workspace;
   std::vector<Robot> robots;
+  /// The request's own robot types (`robot_types`), as given; robots of these types share the
+  /// RobotType made from their row.
+  std::vector<RobotTypeRow> robotTypes;
 };
 
 struct ProblemLimits {
@@ -51,9 +54,5 @@ struct ProblemLimits {
 /// starts and goals inside the workspace and clear of obstacles, no two starts (or goals)
 /// overlapping. Throws InputError naming the robot and field of the first problem found.
 void checkProblem(const Problem& problem, const ProblemLimits& limits = {});
-
-/// Throws UnsupportedRobotType for the first robot whose type the geometric planners cannot
-/// handle yet.
-void requireGeometricSupport(const Problem& problem);
 
 }  // namespace cipher

@@ -34,7 +34,7 @@ msg::Result decodeResult(std::vector<std::uint8_t>& bytes);
 struct OutgoingResult {
   msg::Result header;
   std::vector<Trajectory> trajectories;  ///< empty unless the plan is solved
-  std::vector<const RobotType*> types;   ///< robot type of each trajectory (nullptr: unnamed)
+  std::vector<RobotTypePtr> types;       ///< robot type of each trajectory (nullptr: unnamed)
 
   /// Heap memory the result holds (each state and action with its allocation), an estimate for
   /// bounding caches of results.
