@@ -1554,5 +1554,130 @@ TEST_F(ValidatorTest, ValidatesThirtyTwoBoxRobotsWithTwoThousandSteps) {
   EXPECT_GT(bad.violations[0].time, 100.0);
 }
 
+// ---------------------------------------------------------------------------------------------
+// Cars and cars with a trailer: one wrong plan per rule.
+
+/// The test's own car step (docs/FORMATS.md): yaw += v tan(steering) / wheelbase dt; a trailer
+/// hitched at (x, y): trailer_yaw += v sin(yaw - trailer_yaw) / hitch dt. Old values throughout.
+Trajectory carIntegrate(const RobotType& type, const VectorXd& start, const std::vector<VectorXd>& actions) {
+  Trajectory t;
+  t.states.push_back(start);
+  for (const VectorXd& u : actions) {
+    const VectorXd& s = t.states.back();
+    VectorXd n = s;
+    n[0] += u[0] * std::cos(s[2]) * kDt;
+    n[1] += u[0] * std::sin(s[2]) * kDt;
+    n[2] += u[0] * std::tan(u[1]) / type.wheelbase * kDt;
+    if (type.footprint.trailer)
+      n[3] += u[0] * std::sin(s[2] - s[3]) / type.footprint.trailer->hitchLength * kDt;
+    t.states.push_back(n);
+    t.actions.push_back(u);
+  }
+  return t;
+}
+
+class CarTest : public ValidatorTest {
+ protected:
+  void SetUp() override {
+    ValidatorTest::SetUp();
+    car_ = typeNamed("car_first_order_0");
+    truck_ = typeNamed("car_first_order_with_1_trailers_0");
+  }
+  static Plan plan(const Trajectory& t) { return solvedPlan({t}); }
+  RobotTypePtr car_;
+  RobotTypePtr truck_;
+};
+
+TEST_F(CarTest, ACarArcAndATrailerFollowingItAreValid) {
+  // Forward arc at half steering, then straight: the trailer swings in behind.
+  const auto actions = concat({repeat(0.5, 0.4, 20), repeat(0.5, 0.0, 20)});
+  const Trajectory car = carIntegrate(*car_, vec({2.0, 2.0, 0.0}), actions);
+  EXPECT_TRUE(validatePlan(problemWith({robotOf(car_, car)}), plan(car)).valid());
+  const Trajectory truck = carIntegrate(*truck_, vec({2.0, 5.0, 0.0, 0.0}), actions);
+  const auto report = validatePlan(problemWith({robotOf(truck_, truck)}), plan(truck));
+  EXPECT_TRUE(report.valid()) << describe(report);
+  // A slow reverse within the limit (0.1 m/s) is fine too.
+  const Trajectory back = carIntegrate(*car_, vec({5.0, 5.0, 0.0}), repeat(-0.1, 0.3, 10));
+  EXPECT_TRUE(validatePlan(problemWith({robotOf(car_, back)}), plan(back)).valid());
+}
+
+TEST_F(CarTest, ReversingFasterThanTheLimitIsNamed) {
+  const Trajectory t = carIntegrate(*car_, vec({5.0, 5.0, 0.0}), repeat(-0.3, 0.0, 5));
+  const auto report = validatePlan(problemWith({robotOf(car_, t)}), plan(t));
+  ASSERT_TRUE(onlyKind(report, ViolationKind::ActionOutOfBounds)) << describe(report);
+  EXPECT_EQ(report.violations[0].robot, 0);
+  EXPECT_NE(report.violations[0].message.find("reverses at 0.3 m/s"), std::string::npos)
+      << report.violations[0].message;
+  // Steering beyond pi/3.
+  const Trajectory sharp = carIntegrate(*car_, vec({5.0, 5.0, 0.0}), repeat(0.5, 1.2, 2));
+  const auto steer = validatePlan(problemWith({robotOf(car_, sharp)}), plan(sharp));
+  ASSERT_TRUE(onlyKind(steer, ViolationKind::ActionOutOfBounds)) << describe(steer);
+  EXPECT_NE(steer.violations[0].message.find("steering"), std::string::npos) << steer.violations[0].message;
+}
+
+TEST_F(CarTest, ATrailerThatJackKnifesIsNamedWithItsTime) {
+  // Full steering: the car turns on a 0.14 m radius, far inside the 0.5 m hitch, and the trailer
+  // angle grows past pi/4.
+  const Trajectory t = carIntegrate(*truck_, vec({5.0, 5.0, 0.0, 0.0}), repeat(0.5, kPi / 3.0, 6));
+  const auto report = validatePlan(problemWith({robotOf(truck_, t)}), plan(t));
+  ASSERT_FALSE(report.valid());
+  ASSERT_EQ(report.violations[0].kind, ViolationKind::HitchAngleExceeded) << describe(report);
+  EXPECT_EQ(report.violations[0].robot, 0);
+  EXPECT_GT(report.violations[0].time, 0.0);
+  EXPECT_NE(report.violations[0].message.find("jack-knifes"), std::string::npos);
+  // Exactly one violation for the one episode.
+  int episodes = 0;
+  for (const Violation& v : report.violations)
+    episodes += v.kind == ViolationKind::HitchAngleExceeded ? 1 : 0;
+  EXPECT_EQ(episodes, 1);
+}
+
+TEST_F(CarTest, TheTrailerTouchingAnObstacleIsACollisionEvenWhenTheCarIsClear) {
+  // A wide trailer (0.6 m) behind a 0.25 m wide car driving along y = 1; the obstacle's lower side
+  // at y = 1.2: 7.5 cm above the car, 10 cm inside the trailer.
+  RobotTypeRow row{"wide_trailer", "car_first_order_with_1_trailers_0", {{"trailer_size", {0.3, 0.6}}}};
+  const RobotTypePtr wide = makeRobotType(row, 0, {});
+  const Trajectory t = carIntegrate(*wide, vec({2.0, 1.0, 0.0, 0.0}), repeat(0.5, 0.0, 40));
+  const Box wall = makeBox(3.0, 1.6, 1.0, 0.8);  // x in [2.5, 3.5], y in [1.2, 2.0]
+  const auto report = validatePlan(problemWith({robotOf(wide, t)}, {wall}), plan(t));
+  ASSERT_TRUE(onlyKind(report, ViolationKind::ObstacleCollision)) << describe(report);
+  // The trailer's front (hitch - 0.35) reaches x = 2.5 when the hitch is at 2.85: t = 1.7 s.
+  EXPECT_NEAR(report.violations[0].time, 1.7, 0.01);
+  // The same plan for the narrow built-in trailer is clear.
+  EXPECT_TRUE(validatePlan(problemWith({robotOf(truck_, t)}, {wall}), plan(t)).valid());
+}
+
+TEST_F(CarTest, TheTrailerLeavingTheWorkspaceAndHittingARobotAreNamed) {
+  // Reversing 0.1 m towards x = 0 with the trailer's centre starting 0.05 m inside.
+  const Trajectory back = carIntegrate(*truck_, vec({0.55, 5.0, 0.0, 0.0}), repeat(-0.1, 0.0, 10));
+  const auto out = validatePlan(problemWith({robotOf(truck_, back)}), plan(back));
+  ASSERT_TRUE(onlyKind(out, ViolationKind::OutOfWorkspace)) << describe(out);
+  EXPECT_NE(out.violations[0].message.find("trailer"), std::string::npos);
+  // A disk robot parked where the trailer passes (0.5 m behind the hitch): a robot collision.
+  const Trajectory drive = carIntegrate(*truck_, vec({2.0, 5.0, 0.0, 0.0}), repeat(0.5, 0.0, 20));
+  const RobotTypePtr disk = typeNamed("double_integrator_0");
+  const Trajectory parked = parkedAt(disk, 2.2, 5.0);
+  const auto hit =
+      validatePlan(problemWith({robotOf(truck_, drive), robotOf(disk, parked)}), solvedPlan({drive, parked}));
+  ASSERT_TRUE(onlyKind(hit, ViolationKind::RobotCollision)) << describe(hit);
+}
+
+TEST_F(CarTest, ATrailerYawThatDoesNotFollowTheHitchIsADynamicsMismatch) {
+  Trajectory t = carIntegrate(*truck_, vec({2.0, 5.0, 0.5, 0.0}), repeat(0.5, 0.0, 10));
+  t.states[5][3] += 0.01;
+  for (std::size_t k = 6; k < t.states.size(); ++k) t.states[k][3] += 0.01;
+  const auto report = validatePlan(problemWith({robotOf(truck_, t)}), plan(t));
+  ASSERT_FALSE(report.valid());
+  EXPECT_EQ(report.violations[0].kind, ViolationKind::DynamicsMismatch) << describe(report);
+  EXPECT_NE(report.violations[0].message.find("trailer_yaw"), std::string::npos)
+      << report.violations[0].message;
+  // Wrapping the trailer's yaw by 2 pi is not a mismatch.
+  Trajectory wrapped = carIntegrate(*truck_, vec({2.0, 5.0, 0.5, 0.0}), repeat(0.5, 0.0, 10));
+  for (VectorXd& s : wrapped.states) s[3] += 2.0 * kPi;
+  wrapped.states[0][3] -= 2.0 * kPi;
+  const auto ok = validatePlan(problemWith({robotOf(truck_, wrapped)}), plan(wrapped));
+  EXPECT_TRUE(ok.valid()) << describe(ok);
+}
+
 }  // namespace
 }  // namespace cipher

@@ -9,6 +9,7 @@
 #include <optional>
 #include <utility>
 
+#include "cipher/geometry/footprint.hpp"
 #include "cipher/geometry/geometry.hpp"
 
 namespace cipher {
@@ -55,6 +56,8 @@ const char* toString(ViolationKind kind) {
       return "final_velocity_nonzero";
     case ViolationKind::GoalYawMissed:
       return "goal_yaw_missed";
+    case ViolationKind::HitchAngleExceeded:
+      return "hitch_angle_exceeded";
   }
   return "unknown";
 }
@@ -93,6 +96,12 @@ bool allFinite(const Eigen::VectorXd& v) {
   return true;
 }
 
+/// Whether state component `c` of `type` is an angle (compared modulo 2 pi): the yaw, and a
+/// trailer's yaw.
+bool isAngle(const RobotType& type, Eigen::Index c) {
+  return c == type.yawIndex || (type.footprint.trailer && c == type.footprint.trailer->yawIndex);
+}
+
 /// Name of state component `index` of `type`, for messages.
 std::string componentName(const RobotType& type, Eigen::Index index) {
   const auto i = static_cast<std::size_t>(index);
@@ -128,10 +137,13 @@ struct Track {
   bool box = false;     ///< box footprint: its yaw matters
   double length = 0.0;  ///< box footprint only
   double width = 0.0;
-  double maxTravel = 0.0;  ///< largest distance any body point moves in one step
+  double bodyRadius = 0.0;         ///< bounding radius of the main body alone
+  std::optional<Trailer> trailer;  ///< a trailer box behind the main (box) body
+  double maxTravel = 0.0;          ///< largest distance any body point moves in one step
   std::vector<Eigen::Vector2d> positions;
-  std::vector<double> yaws;    ///< box footprints only
-  std::vector<Bounds> chunks;  ///< bounds of the positions of each chunk of intervals
+  std::vector<double> yaws;         ///< box footprints only
+  std::vector<double> trailerYaws;  ///< with a trailer only
+  std::vector<Bounds> chunks;       ///< bounds of the positions of each chunk of intervals
   Bounds all;
 
   /// Position at sample k, resting at the last state afterwards.
@@ -139,6 +151,9 @@ struct Track {
   /// Yaw at sample k (box footprints), resting at the last state afterwards.
   double yawAt(std::size_t k) const { return yaws[std::min(k, yaws.size() - 1)]; }
   double yawOr0(std::size_t k) const { return box ? yawAt(k) : 0.0; }
+  double trailerYawAt(std::size_t k) const {
+    return trailer ? trailerYaws[std::min(k, trailerYaws.size() - 1)] : 0.0;
+  }
   /// Number of straight intervals before the robot rests.
   std::size_t intervals() const { return positions.size() - 1; }
 };
@@ -150,9 +165,12 @@ struct StepMotion {
   Eigen::Vector2d dc = Eigen::Vector2d::Zero();
   double yaw0 = 0.0;
   double dyaw = 0.0;
+  double trailerYaw0 = 0.0;  ///< the trailer's yaw turns linearly too, by the shortest difference
+  double trailerDyaw = 0.0;
 
   Eigen::Vector2d centre(double s) const { return c0 + s * dc; }
   double yaw(double s) const { return yaw0 + s * dyaw; }
+  double trailerYaw(double s) const { return trailerYaw0 + s * trailerDyaw; }
 };
 
 StepMotion stepOf(const Track& track, std::size_t k) {
@@ -163,13 +181,19 @@ StepMotion stepOf(const Track& track, std::size_t k) {
     m.yaw0 = track.yawAt(k);
     m.dyaw = angleDelta(m.yaw0, track.yawAt(k + 1));
   }
+  if (track.trailer) {
+    m.trailerYaw0 = track.trailerYawAt(k);
+    m.trailerDyaw = angleDelta(m.trailerYaw0, track.trailerYawAt(k + 1));
+  }
   return m;
 }
 
 /// How far rotation moves a body point relative to the centre over the step: at most the
-/// bounding radius times the angle turned (an arc of that radius is at most that long).
+/// bounding radius times the angle turned (an arc of that radius is at most that long); a trailer
+/// point turns about the hitch (the centre) by the trailer's angle, at most its reach away.
 double rotationTravel(const Track& track, const StepMotion& m) {
-  return track.box ? track.radius * std::abs(m.dyaw) : 0.0;
+  const double body = track.box ? track.bodyRadius * std::abs(m.dyaw) : 0.0;
+  return track.trailer ? std::max(body, track.trailer->reach() * std::abs(m.trailerDyaw)) : body;
 }
 
 /// The sub-samples of one step for a swept footprint test: `count` equal sub-steps over which
@@ -199,8 +223,11 @@ struct Contact {
   Eigen::Vector2d where = Eigen::Vector2d::Zero();  ///< centre of the (first) robot
   Eigen::Vector2d other = Eigen::Vector2d::Zero();  ///< centre of the other robot, if any
   double yaw = 0.0;                                 ///< yaw of the (first) robot's footprint
-  double distance = 0.0;                            ///< exact signed distance there
-  double margin = 0.0;                              ///< the sub-step margin it was tested with
+  double trailerYaw = 0.0;                          ///< its trailer's yaw, if it has one
+  double otherYaw = 0.0;                            ///< yaw of the other robot's footprint, if any
+  double otherTrailerYaw = 0.0;
+  double distance = 0.0;  ///< exact signed distance there
+  double margin = 0.0;    ///< the sub-step margin it was tested with
 };
 
 /// A run of consecutive flagged sub-samples: one violation, at its first sub-sample where the
@@ -236,13 +263,38 @@ geometry::OrientedBox footprintBox(const Track& track, const Eigen::Vector2d& ce
   return geometry::OrientedBox::fromPose(centre, yaw, track.length, track.width);
 }
 
-/// Signed distance between the footprints of `a` (at centre pa, yaw ya) and `b`: exact whenever
-/// it is below `needed`, otherwise some value at least `needed` (a cheaper lower bound).
-double footprintDistance(const Track& a, const Eigen::Vector2d& pa, double ya, const Track& b,
-                         const Eigen::Vector2d& pb, double yb, double needed) {
+/// The bodies of a track's footprint at a pose (main body, then the trailer).
+std::vector<geometry::Body> bodiesOf(const Track& track, const Eigen::Vector2d& centre, double yaw,
+                                     double trailerYaw) {
+  std::vector<geometry::Body> bodies(1);
+  bodies[0].centre = centre;
+  bodies[0].radius = track.bodyRadius;
+  if (track.box) {
+    bodies[0].isBox = true;
+    bodies[0].box = footprintBox(track, centre, yaw);
+  }
+  if (track.trailer) {
+    const Trailer& t = *track.trailer;
+    geometry::Body body;
+    body.isBox = true;
+    body.centre = centre - t.hitchLength * Eigen::Vector2d(std::cos(trailerYaw), std::sin(trailerYaw));
+    body.radius = 0.5 * std::hypot(t.length, t.width);
+    body.box = geometry::OrientedBox::fromPose(body.centre, trailerYaw, t.length, t.width);
+    bodies.push_back(body);
+  }
+  return bodies;
+}
+
+/// Signed distance between the footprints of `a` (at centre pa, yaw ya, trailer yaw ta) and `b`:
+/// exact whenever it is below `needed`, otherwise some value at least `needed` (a cheaper lower
+/// bound).
+double footprintDistance(const Track& a, const Eigen::Vector2d& pa, double ya, double ta, const Track& b,
+                         const Eigen::Vector2d& pb, double yb, double tb, double needed) {
   const double centres = (pa - pb).norm();
   const double bound = centres - a.radius - b.radius;  // bounding disks
   if (bound >= needed || (!a.box && !b.box)) return bound;
+  if (a.trailer || b.trailer)
+    return geometry::footprintDistance(bodiesOf(a, pa, ya, ta), bodiesOf(b, pb, yb, tb));
   if (a.box && b.box) {
     const geometry::OrientedBox boxA = footprintBox(a, pa, ya);
     const geometry::OrientedBox boxB = footprintBox(b, pb, yb);
@@ -256,10 +308,17 @@ double footprintDistance(const Track& a, const Eigen::Vector2d& pa, double ya, c
 
 /// Signed distance between a box footprint at (centre, yaw) and an obstacle, exact whenever it is
 /// below `needed`, otherwise some value at least `needed`.
-double boxObstacleDistance(const Track& track, const Eigen::Vector2d& centre, double yaw, const Box& obstacle,
-                           const geometry::OrientedBox& obstacleBox, double needed) {
+double boxObstacleDistance(const Track& track, const Eigen::Vector2d& centre, double yaw, double trailerYaw,
+                           const Box& obstacle, const geometry::OrientedBox& obstacleBox, double needed) {
   const double bound = geometry::pointBoxDistance(centre, obstacle) - track.radius;
   if (bound >= needed) return bound;
+  if (track.trailer) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const geometry::Body& body : bodiesOf(track, centre, yaw, trailerYaw)) {
+      best = std::min(best, geometry::bodyObstacleDistance(body, obstacle));
+    }
+    return best;
+  }
   const geometry::OrientedBox body = footprintBox(track, centre, yaw);
   const double separation = geometry::boxSeparationBound(body, obstacleBox);
   if (separation >= needed) return separation;
@@ -303,6 +362,10 @@ class Validator {
       if (!type.kinodynamicOnly()) checkSteps(robot, type, trajectory);
       checkWorkspace(robot, trajectory);
       Track track = makeTrack(robot, type, trajectory);
+      if (track.trailer) {
+        checkHitchAngle(robot, type, trajectory);
+        checkTrailerWorkspace(track);
+      }
       if (track.box) {
         checkBoxObstacles(track);
       } else {
@@ -363,9 +426,10 @@ class Validator {
     // against its dynamics. A box footprint needs a yaw.
     const bool footprintOk = type->footprint.shape == FootprintShape::Disk ||
                              (type->yawIndex >= 2 && type->yawIndex < type->stateDim);
-    // A trailer is a second body this validator does not sweep yet: refused rather than passed.
-    if (!(type->geometricSupported || type->hasDynamics()) || !footprintOk || type->stateDim < 2 ||
-        type->footprint.trailer) {
+    const bool trailerOk = !type->footprint.trailer || (type->footprint.trailer->yawIndex < type->stateDim &&
+                                                        type->footprint.shape == FootprintShape::Box);
+    if (!(type->geometricSupported || type->hasDynamics()) || !footprintOk || !trailerOk ||
+        type->stateDim < 2) {
       add(ViolationKind::UnsupportedType, robot, -1, 0.0, Eigen::Vector2d::Zero(),
           fmt::format("robot {} has type '{}', which the validator cannot check yet (no dynamics)", robot,
                       type->name));
@@ -413,7 +477,7 @@ class Validator {
     const Eigen::Index n = std::min(first.size(), spec.start.size());
     for (Eigen::Index c = 0; c < n; ++c) {
       const double diff =
-          c == type.yawIndex ? angleDistance(first[c], spec.start[c]) : std::abs(first[c] - spec.start[c]);
+          isAngle(type, c) ? angleDistance(first[c], spec.start[c]) : std::abs(first[c] - spec.start[c]);
       if (!(diff <= options_.startTolerance)) {
         const Eigen::Vector2d where = first.head<2>();
         add(ViolationKind::StartMismatch, robot, -1, 0.0, where,
@@ -572,6 +636,63 @@ class Validator {
     }
   }
 
+  /// A trailer jack-knifes when |yaw - trailer_yaw| exceeds the type's hitch angle limit. Both
+  /// yaws turn linearly over a step, so their difference does too and its extremes are at the
+  /// samples. One violation per run of consecutive samples beyond the limit.
+  void checkHitchAngle(int robot, const RobotType& type, const Trajectory& trajectory) {
+    if (!type.footprint.trailer || !(type.hitchAngleMax > 0.0)) return;
+    const int trailerIndex = type.footprint.trailer->yawIndex;
+    bool previous = false;
+    for (std::size_t k = 0; k < trajectory.states.size() && !full(); ++k) {
+      const Eigen::VectorXd& state = trajectory.states[k];
+      const double angle = angleDelta(state[trailerIndex], state[type.yawIndex]);
+      const bool beyond = std::abs(angle) > type.hitchAngleMax + options_.epsilon;
+      if (beyond && !previous) {
+        add(ViolationKind::HitchAngleExceeded, robot, -1, timeOf(k), state.head<2>(),
+            fmt::format(
+                "robot {} jack-knifes at {}, position {}: yaw - trailer_yaw = {:.4f} rad is beyond the "
+                "hitch angle limit {:.4f} rad of type '{}'",
+                robot, seconds(timeOf(k)), point(state.head<2>()), angle, type.hitchAngleMax, type.name));
+      }
+      previous = beyond;
+    }
+  }
+
+  /// The trailer's centre stays inside the workspace too. Over a step it moves on the hitch's
+  /// straight segment minus a rotating offset of length hitch_length: at most hitch_length (1 -
+  /// cos(dyaw / 2)) from the chord between its sample positions, so both samples inside the
+  /// workspace shrunk by that much keep the whole step inside (the workspace is convex).
+  void checkTrailerWorkspace(const Track& track) {
+    const Trailer& t = *track.trailer;
+    auto centreAt = [&](std::size_t k) {
+      const double yaw = track.trailerYawAt(k);
+      return Eigen::Vector2d(track.at(k) - t.hitchLength * Eigen::Vector2d(std::cos(yaw), std::sin(yaw)));
+    };
+    const Workspace& ws = problem_.workspace;
+    auto inside = [&](const Eigen::Vector2d& p, double shrink) {
+      const double e = options_.epsilon - shrink;
+      return p.x() >= ws.min.x() - e && p.x() <= ws.max.x() + e && p.y() >= ws.min.y() - e &&
+             p.y() <= ws.max.y() + e;
+    };
+    bool previousOut = false;
+    for (std::size_t k = 0; k <= track.intervals() && !full(); ++k) {
+      double sagitta = 0.0;
+      if (k < track.intervals())
+        sagitta = t.hitchLength * (1.0 - std::cos(0.5 * stepOf(track, k).trailerDyaw));
+      if (k > 0)
+        sagitta = std::max(sagitta, t.hitchLength * (1.0 - std::cos(0.5 * stepOf(track, k - 1).trailerDyaw)));
+      const Eigen::Vector2d p = centreAt(k);
+      const bool out = !inside(p, sagitta);
+      if (out && !previousOut) {
+        add(ViolationKind::OutOfWorkspace, track.robot, -1, timeOf(k), p,
+            fmt::format(
+                "robot {}'s trailer leaves the workspace [{}, {}] x [{}, {}] at {}: its centre is at {}",
+                track.robot, ws.min.x(), ws.max.x(), ws.min.y(), ws.max.y(), seconds(timeOf(k)), point(p)));
+      }
+      previousOut = out;
+    }
+  }
+
   /// s in [0, 1] where a point moving from a to b is closest to the box (the distance is convex
   /// in s). Only a fallback for floating-point ties in the exact first-contact computation.
   static double closestOnSegment(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Box& box) {
@@ -687,8 +808,10 @@ class Validator {
       Contact c;
       c.where = track.at(0);
       c.yaw = track.yawAt(0);
+      c.trailerYaw = track.trailerYawAt(0);
       for (std::size_t o = 0; o < obstacles.size() && !full(); ++o) {
-        c.distance = boxObstacleDistance(track, c.where, c.yaw, obstacles[o], obstacleBoxes_[o], -eps);
+        c.distance =
+            boxObstacleDistance(track, c.where, c.yaw, c.trailerYaw, obstacles[o], obstacleBoxes_[o], -eps);
         if (c.distance < -eps) reportBoxObstacle(track, o, c);
       }
       return;
@@ -719,8 +842,10 @@ class Validator {
           c.time = (static_cast<double>(k) + s) * plan_.dt;
           c.where = m.centre(s);
           c.yaw = m.yaw(s);
+          c.trailerYaw = m.trailerYaw(s);
           c.margin = grid.margin;
-          c.distance = boxObstacleDistance(track, c.where, c.yaw, box, obstacleBoxes_[o], needed);
+          c.distance =
+              boxObstacleDistance(track, c.where, c.yaw, c.trailerYaw, box, obstacleBoxes_[o], needed);
           sample(episodes[o], c.distance < needed, c, report);
         }
       }
@@ -775,10 +900,17 @@ class Validator {
             const double lo = type.actionLower[ci];
             const double hi = type.actionUpper[ci];
             if (action[c] < lo - options_.epsilon || action[c] > hi + options_.epsilon) {
+              const std::string name =
+                  ci < type.actionNames.size() ? type.actionNames[ci] : fmt::format("component {}", c);
+              // A car's speed below its lower bound: it reverses faster than it may (or at all).
+              const std::string why =
+                  type.isCar() && c == 0 && action[c] < lo
+                      ? fmt::format(" (reverses at {:.4g} m/s; it may reverse at most at {:.4g} m/s)",
+                                    -action[c], -lo)
+                      : std::string();
               add(ViolationKind::ActionOutOfBounds, robot, -1, t, where,
-                  fmt::format(
-                      "robot {} action {} at {}, position {}: component {} = {:.6g} is outside [{}, {}]",
-                      robot, k, seconds(t), point(where), c, action[c], lo, hi));
+                  fmt::format("robot {} action {} at {}, position {}: {} = {:.6g} is outside [{}, {}]{}",
+                              robot, k, seconds(t), point(where), name, action[c], lo, hi, why));
               break;
             }
           }
@@ -796,7 +928,7 @@ class Validator {
       }
       for (Eigen::Index c = 0; c < next.size(); ++c) {
         const double diff =
-            c == type.yawIndex ? angleDistance(predicted[c], next[c]) : std::abs(predicted[c] - next[c]);
+            isAngle(type, c) ? angleDistance(predicted[c], next[c]) : std::abs(predicted[c] - next[c]);
         if (!(diff <= options_.dynamicsTolerance)) {
           add(ViolationKind::DynamicsMismatch, robot, -1, t, where,
               fmt::format(
@@ -814,7 +946,10 @@ class Validator {
     Track track;
     track.robot = robot;
     track.radius = type.footprint.boundingRadius();
-    track.box = type.footprint.shape == FootprintShape::Box;
+    track.bodyRadius = type.footprint.bodyRadius();
+    track.trailer = type.footprint.trailer;
+    // A trailer makes the footprint two bodies: swept with the sub-sample tests of boxes.
+    track.box = type.footprint.shape == FootprintShape::Box || track.trailer.has_value();
     track.length = type.footprint.length;
     track.width = type.footprint.width;
     track.positions.reserve(trajectory.states.size());
@@ -822,6 +957,11 @@ class Validator {
     if (track.box) {
       track.yaws.reserve(trajectory.states.size());
       for (const Eigen::VectorXd& state : trajectory.states) track.yaws.push_back(state[type.yawIndex]);
+    }
+    if (track.trailer) {
+      track.trailerYaws.reserve(trajectory.states.size());
+      for (const Eigen::VectorXd& state : trajectory.states)
+        track.trailerYaws.push_back(state[track.trailer->yawIndex]);
     }
     for (std::size_t k = 0; k < track.intervals(); ++k) {
       const StepMotion m = stepOf(track, k);
@@ -915,7 +1055,8 @@ class Validator {
       Contact c;
       c.where = a.at(0);
       c.other = b.at(0);
-      c.distance = footprintDistance(a, a.at(0), a.yawOr0(0), b, b.at(0), b.yawOr0(0), -eps);
+      c.distance = footprintDistance(a, a.at(0), a.yawOr0(0), a.trailerYawAt(0), b, b.at(0), b.yawOr0(0),
+                                     b.trailerYawAt(0), -eps);
       if (c.distance < -eps) report(c);
       return;
     }
@@ -953,7 +1094,8 @@ class Validator {
           c.other = mb.centre(s);
           c.yaw = ma.yaw(s);
           c.margin = grid.margin;
-          c.distance = footprintDistance(a, c.where, c.yaw, b, c.other, mb.yaw(s), needed);
+          c.distance = footprintDistance(a, c.where, c.yaw, ma.trailerYaw(s), b, c.other, mb.yaw(s),
+                                         mb.trailerYaw(s), needed);
           sample(episode, c.distance < needed, c, report);
         }
         if (last < grid.count) close(episode, report);

@@ -32,6 +32,7 @@ enum class ViolationKind {
   StateOutOfBounds,      ///< a state component outside [stateLower, stateUpper] (e.g. a velocity)
   FinalVelocityNonZero,  ///< the last state of a type with velocity states is not at rest
   GoalYawMissed,         ///< the last yaw is farther than the yaw tolerance from the goal's
+  HitchAngleExceeded,    ///< a trailer jack-knifes: |yaw - trailer_yaw| beyond the type's limit
 };
 
 const char* toString(ViolationKind kind);
