@@ -66,8 +66,11 @@ sed 's/start: \[28.0, 2.0, 0.0\]/start: [10.0, 10.0, 0.0]/' "$ex4" > "$work/occu
 check start_in_obstacle 2 "robot 1: field 'start'.*start_in_obstacle" -- "$cipher" plan "$work/occupied.yaml" --local
 check unknown_planner 2 "unknown planner 'nope'" -- "$cipher" plan "$ex4" --local --planner nope
 check bad_option 2 "field 'clearance'.*invalid_option" -- "$cipher" plan "$ex4" --local --option clearance=-3
-check unsupported_type 2 "robot 0: field 'type'.*unsupported robot type" -- \
-    "$cipher" plan "$instances/open_70x70_car/seeds/2/1.yaml" --local
+sed 's/type: car_first_order_0/type: car_first_order_with_1_trailers_0/; /start:\|goal:/s/\]$/, 0.0]/' \
+    "$instances/open_70x70_car/seeds/2/1.yaml" > "$work/trailers.yaml"
+check unsupported_type 2 "robot 0: field 'type'.*unsupported robot type" -- "$cipher" plan "$work/trailers.yaml" --local
+check car_family_plans 0 "^validated: yes" -- "$cipher" plan "$instances/open_70x70_car/seeds/2/1.yaml" --local \
+    -o "$work/car.yaml"
 check timeout_reported 1 "^status: timeout" -- "$cipher" plan "$instances/examples/simple_16_robots.yaml" --local -q \
     --planner coupled-rrt --time-limit 0.2 -o "$work/t.yaml"
 check timeout_plan_file 0 "^status: timeout" -- cat "$work/t.yaml"

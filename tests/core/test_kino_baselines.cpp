@@ -344,7 +344,10 @@ TEST(KinoControlPlanner, ANewTableRowOfAKnownFamilyNeedsNoPlannerChange) {
 
 TEST(KinoControlPlanner, OnlyTypesWithASteeringManoeuvre) {
   for (const std::string& type : kTypes) EXPECT_TRUE(kino::canPlan(*findRobotType(type))) << type;
-  EXPECT_FALSE(kino::canPlan(*findRobotType("car_first_order_0")));
+  EXPECT_TRUE(kino::canPlan(*findRobotType("car_first_order_0")));
+  EXPECT_TRUE(kino::canPlan(*findRobotType("single_integrator_0")));
+  // A trailer cannot shuffle on the spot (it would jack-knife): no steering manoeuvre yet.
+  EXPECT_FALSE(kino::canPlan(*findRobotType("car_first_order_with_1_trailers_0")));
 }
 
 // --- the baselines --------------------------------------------------------------------------
@@ -450,7 +453,8 @@ TEST_P(KinoBaselines, DeclareParametersAndTypes) {
   auto planner = PlannerRegistry::builtin().create(GetParam());
   EXPECT_TRUE(planner->kinodynamic());
   for (const std::string& type : kTypes) EXPECT_TRUE(planner->supports(*findRobotType(type))) << type;
-  EXPECT_FALSE(planner->supports(*findRobotType("car_first_order_0")));
+  EXPECT_TRUE(planner->supports(*findRobotType("car_first_order_0")));
+  EXPECT_FALSE(planner->supports(*findRobotType("car_first_order_with_1_trailers_0")));
   planner->params().set("planner", "rrt");
   planner->params().set("max_steps", "30");
   planner->params().set("goal_bias", "0.2");

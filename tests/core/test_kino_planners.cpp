@@ -189,10 +189,13 @@ TEST(KinoSelection, GeometricPlannersRefuseVelocityStateTypesWhenAskedDirectly) 
   std::unique_ptr<Planner> kino = PlannerRegistry::builtin().create("kino-cipher");
   const RobotType& second = *findRobotType("unicycle_second_order_0");
   const RobotType& car = *findRobotType("car_first_order_0");
+  const RobotType& trailer = *findRobotType("car_first_order_with_1_trailers_0");
   EXPECT_FALSE(cipher->supports(second));
   EXPECT_TRUE(kino->supports(second));
   EXPECT_TRUE(kino->kinodynamic());
-  EXPECT_FALSE(kino->supports(car));  // no propagator yet
+  EXPECT_FALSE(cipher->supports(car));
+  EXPECT_TRUE(kino->supports(car));
+  EXPECT_FALSE(kino->supports(trailer));  // no steering manoeuvre for trailers yet
 }
 
 }  // namespace

@@ -208,10 +208,13 @@ TEST(CoupledRrt, CancelStopsPlanningPromptly) {
 }
 
 TEST(Planners, RejectUnsupportedRobotTypesBeforePlanning) {
-  // Known, but no planner has its dynamics yet (the double integrator and second-order unicycle
-  // go to the kino- planners, see test_kino_planners.cpp).
-  const Problem problem = test::loadShared("open_70x70_car/seeds/2/1.yaml");
-  for (const char* planner : {"decoupled-rrt", "coupled-rrt", "cipher", "kino-cipher"}) {
+  // Known, but no planner steers it yet: a car with a trailer cannot shuffle on the spot.
+  Problem problem = test::loadShared("open_70x70_car/seeds/2/1.yaml");
+  problem.robots[0] =
+      test::restingRobot("car_first_order_with_1_trailers_0", problem.robots[0].start[0],
+                         problem.robots[0].start[1], problem.robots[0].goal[0], problem.robots[0].goal[1]);
+  for (const char* planner :
+       {"decoupled-rrt", "coupled-rrt", "cipher", "kino-cipher", "kino-decoupled-rrt"}) {
     try {
       plan(problem, planner);
       FAIL() << "expected UnsupportedRobotType";
@@ -220,6 +223,17 @@ TEST(Planners, RejectUnsupportedRobotTypesBeforePlanning) {
       EXPECT_EQ(e.robot(), 0);
       EXPECT_EQ(e.field(), "type");
     }
+  }
+}
+
+TEST(Planners, ThePapersCarFamilyIsPlannedByTheKinodynamicPlanners) {
+  // open_70x70_car: refused until the car had a propagator and a steering manoeuvre.
+  const Problem problem = test::loadShared("open_70x70_car/seeds/2/1.yaml");
+  for (const char* planner : {"cipher", "kino-pp-rg-rrt", "kino-decoupled-rrt"}) {
+    SCOPED_TRACE(planner);
+    const Plan result = plan(problem, planner);
+    expectSolvedAndValid(problem, result);
+    EXPECT_EQ(result.planner.rfind("kino-", 0), 0u) << result.planner;
   }
 }
 

@@ -209,8 +209,53 @@ TEST(Primitives, NoFinalTurnWhenTheHeadingIsWithinTheGoalYawTolerance) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Types, PrimitivesPerType,
-                         ::testing::Values("unicycle_first_order_0_sphere", "unicycle_second_order_0",
-                                           "double_integrator_0"));
+                         ::testing::Values("unicycle_first_order_0_sphere", "unicycle_first_order_0",
+                                           "unicycle_second_order_0", "double_integrator_0",
+                                           "single_integrator_0"));
+
+// A car cannot turn on the spot: it shuffles (forwards and backwards, steering opposite ways), so
+// its states leave the polyline by at most about one reverse step (0.1 m/s x 0.1 s), and it ends
+// exactly on every vertex it drives to.
+TEST(Primitives, CarShufflesOnTheSpotAndDrivesTheSegmentsExactly) {
+  const RobotType& t = type("car_first_order_0");
+  ASSERT_TRUE(kino::hasPrimitives(t));
+  const std::vector<Eigen::Vector2d> polyline = {{1.0, 1.0}, {4.0, 1.5}, {4.5, 6.0}, {1.2, 3.0}, {1.25, 3.0}};
+  kino::SteeringOptions options;
+  options.goalYaw = 2.0;
+  const kino::PrimitiveTrack track = kino::followPolyline(t, restState(t, 1.0, 1.0, -2.5), polyline, options);
+  expectExactMotion(t, track.states, track.actions, 0.1);
+  // The final turn to the goal's heading shuffles on the last vertex: its drift stays.
+  EXPECT_LT((Eigen::Vector2d(track.states.back().head<2>()) - polyline.back()).norm(), 2e-3);
+  EXPECT_NEAR(std::remainder(track.states.back()[2] - 2.0, 2.0 * std::acos(-1.0)), 0.0, 1e-9);
+  double drift = 0.0;
+  for (const Eigen::VectorXd& s : track.states)
+    drift = std::max(drift, distanceToPolyline(s.head<2>(), polyline));
+  EXPECT_LE(drift, 0.1 * 0.1 * 1.2);
+  EXPECT_GT(drift, 0.0);  // it does shuffle
+  EXPECT_FALSE(track.reversible);
+  for (char r : track.restable) EXPECT_EQ(r, 1);
+  // Every vertex is reached within a tenth of a millimetre by the straight drive into it.
+  for (std::size_t v = 1; v + 1 < polyline.size(); ++v) {
+    double best = 1e9;
+    for (const Eigen::VectorXd& s : track.states)
+      best = std::min(best, (Eigen::Vector2d(s.head<2>()) - polyline[v]).norm());
+    EXPECT_LT(best, 1e-4) << "vertex " << v;
+  }
+  // A car that may not reverse has no primitives.
+  RobotType forwardOnly = t;
+  forwardOnly.actionLower[0] = 0.0;
+  EXPECT_FALSE(kino::hasPrimitives(forwardOnly));
+  EXPECT_FALSE(kino::hasPrimitives(type("car_first_order_with_1_trailers_0")));
+}
+
+TEST(Primitives, CarReversesAShortWayRatherThanShufflingRound) {
+  const RobotType& t = type("car_first_order_0");
+  // Facing +x, target 0.3 m behind: 3 s backwards beats turning round (pi at 0.69 rad/s = 4.5 s).
+  const kino::PrimitiveTrack track =
+      kino::followPolyline(t, restState(t, 5.0, 1.0, 0.0), {{5.0, 1.0}, {4.7, 1.0}}, {});
+  ASSERT_EQ(track.actions.size(), 30u);
+  for (const Eigen::VectorXd& a : track.actions) EXPECT_NEAR(a[0], -0.1, 1e-12);
+}
 
 TEST(Primitives, RefuseAStartThatIsNotAtRest) {
   const RobotType& t = type("unicycle_second_order_0");

@@ -189,8 +189,10 @@ TEST(DdsService, BadInputIsRejectedWithFieldAndServerKeepsServing) {
        cipher::InputErrorCode::InvalidValue, "time_limit_s", -1},
       {"unsupported type",
        [](cipher::Problem& p, cipher::PlanRequest&) {
-         // Known, but no planner has its dynamics (car_first_order_0 has no propagator yet).
-         p.robots[0].type = cipher::findRobotType("car_first_order_0");
+         // Known, but no planner steers it yet (a car with a trailer).
+         p.robots[0].type = cipher::findRobotType("car_first_order_with_1_trailers_0");
+         p.robots[0].start = Eigen::Vector4d(p.robots[0].start[0], p.robots[0].start[1], 0.0, 0.0);
+         p.robots[0].goal = Eigen::Vector4d(p.robots[0].goal[0], p.robots[0].goal[1], 0.0, 0.0);
        },
        cipher::InputErrorCode::UnsupportedRobotType, "type", 0},
   };

@@ -18,12 +18,21 @@ using detail::kPi;
 using detail::symmetricBound;
 using detail::wrapAngle;
 
+// The speed of a car's shuffle on the spot: the slower of its forward and reverse limits.
+double carShuffleSpeed(const RobotType& type) {
+  return std::min(type.actionUpper[0], -type.actionLower[0]);
+}
+
 class Builder {
  public:
   Builder(const RobotType& type, const Eigen::VectorXd& start, double dt) : type_(type), dt_(dt) {
     track_.states.push_back(start);
     track_.restable.push_back(1);
-    track_.reversible = type.dynamics == Dynamics::UnicycleFirstOrder;
+    // Undoing a step by the opposite action returns exactly for the first-order unicycle (turning
+    // on the spot or driving straight) and the single integrator; a car's steps do not undo (its
+    // heading changes while it moves, and it reverses slower than it drives).
+    track_.reversible =
+        type.dynamics == Dynamics::UnicycleFirstOrder || type.dynamics == Dynamics::SingleIntegrator;
     track_.actionDim = static_cast<int>(type.actionLower.size());
   }
 
@@ -76,8 +85,104 @@ class Builder {
                       symmetricBound(type_.actionLower, type_.actionUpper, c), unit);
     }
   }
-  void drive(double distance) { move(0, distance); }
-  void turn(double angle) { move(1, angle); }
+  void drive(double distance) {
+    if (type_.isCar()) {
+      carDrive(distance);
+    } else {
+      move(0, distance);
+    }
+  }
+  void turn(double angle) {
+    if (type_.isCar()) {
+      carTurn(angle);
+    } else {
+      move(1, angle);
+    }
+  }
+
+  // A car drives straight (steering 0) forwards at up to v_max or backwards at up to its reverse
+  // speed, in equal steps that end exactly `distance` along its heading.
+  void carDrive(double distance) {
+    if (std::abs(distance) < 1e-12) return;
+    const double bound = distance > 0.0 ? type_.actionUpper[0] : -type_.actionLower[0];
+    const int n = static_cast<int>(std::ceil(std::abs(distance) / (bound * dt_) - 1e-9));
+    Eigen::VectorXd action = Eigen::VectorXd::Zero(track_.actionDim);
+    action[0] = distance / (n * dt_);
+    for (int j = 0; j < n; ++j) step(action, true);
+  }
+
+  // A car turns on the spot by shuffling: pairs of one step forwards and one backwards at the
+  // same speed (the slower of its two speed limits), steering opposite ways, so that both turn it
+  // the same way while the position comes back to within about one step (speed x dt) of where it
+  // started. Each step turns by the same angle, at most what full steering gives.
+  void carTurn(double angle) {
+    if (std::abs(angle) < 1e-12) return;
+    const double speed = carShuffleSpeed(type_);
+    const double perStep = speed * std::tan(type_.actionUpper[1]) / type_.wheelbase * dt_;
+    const int pairs = static_cast<int>(std::ceil(std::abs(angle) / (2.0 * perStep) - 1e-9));
+    const double delta = angle / (2.0 * pairs);
+    const double steering = std::atan(std::abs(delta) * type_.wheelbase / (speed * dt_));
+    const double sign = delta < 0.0 ? -1.0 : 1.0;
+    Eigen::VectorXd forward = Eigen::VectorXd::Zero(track_.actionDim);
+    forward[0] = speed;
+    forward[1] = sign * steering;
+    Eigen::VectorXd backward = Eigen::VectorXd::Zero(track_.actionDim);
+    backward[0] = -speed;
+    backward[1] = -sign * steering;
+    // Alternating the order of the pairs (forwards first, then backwards first) cancels the
+    // first-order drift of one pair by the next.
+    for (int j = 0; j < pairs; ++j) {
+      step(j % 2 == 0 ? forward : backward, true);
+      step(j % 2 == 0 ? backward : forward, true);
+    }
+  }
+
+  // A car's segment: shuffle round to face the target (or away from it, driving backwards, when
+  // that is faster), shuffle again by the small heading error the first shuffle's drift made,
+  // then drive straight by the target's distance along the heading. The drift shrinks with every
+  // pass; what is left after the last (far below a millimetre) is the miss at the vertex.
+  void carSegment(const Eigen::Vector2d& to) {
+    const double forwardSpeed = type_.actionUpper[0];
+    const double reverseSpeed = -type_.actionLower[0];
+    const double turnRate = carShuffleSpeed(type_) * std::tan(type_.actionUpper[1]) / type_.wheelbase;
+    bool reverse = false;
+    for (int pass = 0; pass < 4; ++pass) {
+      const Eigen::Vector2d d = to - Eigen::Vector2d(state().head<2>());
+      const double length = d.norm();
+      if (length < 1e-12) return;
+      const double yaw = state()[type_.yawIndex];
+      const double heading = std::atan2(d.y(), d.x());
+      const double forward = wrapAngle(heading - yaw);
+      const double backward = wrapAngle(heading + kPi - yaw);
+      if (pass == 0) {
+        const double forwardTime = std::abs(forward) / turnRate + length / forwardSpeed;
+        reverse = std::abs(backward) / turnRate + length / reverseSpeed < forwardTime;
+      }
+      const double needed = reverse ? backward : forward;
+      if (std::abs(needed) * length < 1e-9) break;
+      carTurn(needed);
+    }
+    const double yaw = state()[type_.yawIndex];
+    carDrive((to - Eigen::Vector2d(state().head<2>())).dot(Eigen::Vector2d(std::cos(yaw), std::sin(yaw))));
+  }
+
+  // Single integrator: straight at the largest speed along the segment within the per-axis bounds.
+  void singleIntegratorSegment(const Eigen::Vector2d& to) {
+    const Eigen::Vector2d d = to - Eigen::Vector2d(state().head<2>());
+    const double length = d.norm();
+    if (length < 1e-12) return;
+    double speed = std::numeric_limits<double>::infinity();
+    for (int c = 0; c < 2; ++c) {
+      if (std::abs(d[c]) > 1e-12 * length) {
+        speed = std::min(speed,
+                         symmetricBound(type_.actionLower, type_.actionUpper, static_cast<std::size_t>(c)) *
+                             length / std::abs(d[c]));
+      }
+    }
+    const int n = static_cast<int>(std::ceil(length / (speed * dt_) - 1e-9));
+    const Eigen::VectorXd action = d / (n * dt_);
+    for (int j = 0; j < n; ++j) step(action, true);
+  }
 
   void unicycleSegment(const Eigen::Vector2d& to) {
     const Eigen::Vector2d d = to - Eigen::Vector2d(state().head<2>());
@@ -130,9 +235,21 @@ std::vector<Eigen::Vector2d> PrimitiveTrack::positions() const {
 }
 
 bool hasPrimitives(const RobotType& type) {
-  return type.hasDynamics() &&
-         (type.dynamics == Dynamics::UnicycleFirstOrder || type.dynamics == Dynamics::UnicycleSecondOrder ||
-          type.dynamics == Dynamics::DoubleIntegrator);
+  if (!type.hasDynamics()) return false;
+  switch (type.dynamics) {
+    case Dynamics::UnicycleFirstOrder:
+    case Dynamics::UnicycleSecondOrder:
+    case Dynamics::DoubleIntegrator:
+    case Dynamics::SingleIntegrator:
+      return true;
+    case Dynamics::Car:
+      // Turning on the spot needs both directions.
+      return carShuffleSpeed(type) > 0.0 && type.actionUpper[1] > 0.0 && type.wheelbase > 0.0;
+    case Dynamics::CarWithTrailer:  // shuffling would jack-knife the trailer
+    case Dynamics::None:
+      return false;
+  }
+  return false;
 }
 
 RestToRestProfile restToRest(double distance, double vmax, double amax, double dt) {
@@ -182,6 +299,10 @@ PrimitiveTrack followPolyline(const RobotType& type, const Eigen::VectorXd& star
   for (std::size_t i = 1; i < polyline.size(); ++i) {
     if (type.dynamics == Dynamics::DoubleIntegrator) {
       b.integratorSegment(polyline[i]);
+    } else if (type.dynamics == Dynamics::SingleIntegrator) {
+      b.singleIntegratorSegment(polyline[i]);
+    } else if (type.isCar()) {
+      b.carSegment(polyline[i]);
     } else {
       b.unicycleSegment(polyline[i]);
     }

@@ -358,8 +358,12 @@ class Validator {
       checkStateBounds(robot, type, trajectory);
       checkRest(robot, type, trajectory);
       if (!dtOk_) continue;
-      // Kinodynamic-only types: the dynamics rules below bound every step instead.
-      if (!type.kinodynamicOnly()) checkSteps(robot, type, trajectory);
+      // Kinodynamic-only types, and any plan that carries actions of a type with dynamics: the
+      // dynamics rules below bound every step instead (the single integrator's per-axis speed
+      // limits allow diagonal steps longer than v_max dt).
+      if (!type.kinodynamicOnly() && (trajectory.actions.empty() || !type.hasDynamics())) {
+        checkSteps(robot, type, trajectory);
+      }
       checkWorkspace(robot, trajectory);
       Track track = makeTrack(robot, type, trajectory);
       if (track.trailer) {

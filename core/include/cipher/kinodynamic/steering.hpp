@@ -17,6 +17,12 @@ namespace cipher::kino {
 /// cruise, brake for second-order types and the double integrator) and comes to rest at its end.
 /// Every state is the type's propagator applied to the one before and its action, so the motion
 /// satisfies the dynamics exactly; turning in place stays inside the footprint's bounding disk.
+/// A car cannot turn in place: it shuffles (one step forwards, one backwards at its reverse
+/// speed, steering opposite ways, both turning it the same way), which keeps its position within
+/// about one step at that speed (reverse speed x dt: 1 cm for car_first_order_0) of the vertex,
+/// then drives straight to the next vertex (exactly: it shuffles again by the small heading error
+/// its drift made). The single integrator drives each segment at the fastest speed its per-axis bounds
+/// allow in that direction.
 struct PrimitiveTrack {
   std::vector<Eigen::VectorXd> states;   ///< states[0] is the start
   std::vector<Eigen::VectorXd> actions;  ///< actions[i] takes states[i] to states[i + 1]
