@@ -22,6 +22,7 @@
 #include "cipher/client/client.hpp"
 #include "cipher/io/instance_io.hpp"
 #include "cipher/io/plan_io.hpp"
+#include "cipher/model/robot_types.hpp"
 #include "cipher/planning/registry.hpp"
 #include "cipher/planning/run.hpp"
 #include "cipher/protocol/convert.hpp"
@@ -424,6 +425,23 @@ std::string plannerList() {
       text += fmt::format("      {}={} {} {}\n", p.name, p.defaultValue, p.range, p.description);
     }
   }
+  text += "robot types (instance files may add their own: robot_types, docs/FORMATS.md):\n";
+  for (const cipher::RobotTypePtr& t : cipher::robotTypes()) {
+    text += fmt::format("  {}\n", t->name);
+    for (const std::string& line : cipher::describeRobotType(*t)) text += fmt::format("      {}\n", line);
+    std::string planners;
+    for (const auto& e : cipher::PlannerRegistry::builtin().entries()) {
+      if (e.factory()->supports(*t)) planners += (planners.empty() ? "" : ", ") + e.name;
+    }
+    text +=
+        fmt::format("      planned by: {}\n", planners.empty() ? std::string("no planner yet") : planners);
+    std::string keys;
+    for (const cipher::RobotTypeKey& k : cipher::robotTypeKeys(*t))
+      keys += (keys.empty() ? "" : ", ") + k.key;
+    text += fmt::format("      robot_types keys: {}\n", keys);
+  }
+  for (const auto& [alias, target] : cipher::robotTypeAliases())
+    text += fmt::format("  {} = {}\n", alias, target);
   return text;
 }
 

@@ -465,6 +465,56 @@ RobotTypePtr makeRobotType(const RobotTypeRow& row, int index, const std::vector
   return std::make_shared<const RobotType>(std::move(t));
 }
 
+namespace {
+
+std::string listOf(const std::vector<std::string>& names) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < names.size(); ++i) out += (i == 0 ? "" : ", ") + names[i];
+  return out + "]";
+}
+
+std::string bound(double lo, double hi) {
+  if (std::isinf(lo) && std::isinf(hi)) return "free";
+  if (lo == -hi) return fmt::format("|.| <= {:.4g}", hi);
+  return fmt::format("[{:.4g}, {:.4g}]", lo, hi);
+}
+
+}  // namespace
+
+std::vector<std::string> describeRobotType(const RobotType& t) {
+  std::vector<std::string> lines;
+  const Footprint& f = t.footprint;
+  std::string footprint =
+      f.shape == FootprintShape::Disk
+          ? fmt::format("disk r = {:.4g} m", f.radius)
+          : fmt::format("box {:.4g} x {:.4g} m (length along the heading)", f.length, f.width);
+  if (f.trailer) {
+    footprint += fmt::format(" + trailer box {:.4g} x {:.4g} m, centre {:.4g} m behind the hitch (x, y)",
+                             f.trailer->length, f.trailer->width, f.trailer->hitchLength);
+  }
+  lines.push_back("footprint: " + footprint);
+  lines.push_back("state: " + listOf(t.stateNames));
+  lines.push_back("action: " + listOf(t.actionNames));
+  std::string bounds;
+  for (std::size_t i = 0; i < t.actionNames.size() && i < t.actionLower.size(); ++i) {
+    bounds += fmt::format("{}{} {}", bounds.empty() ? "" : ", ", t.actionNames[i],
+                          bound(t.actionLower[i], t.actionUpper[i]));
+  }
+  for (std::size_t i = 0; i < t.stateNames.size() && i < t.stateLower.size(); ++i) {
+    if (std::isinf(t.stateLower[i]) && std::isinf(t.stateUpper[i])) continue;
+    bounds += fmt::format(", {} {}", t.stateNames[i], bound(t.stateLower[i], t.stateUpper[i]));
+  }
+  if (t.wheelbase > 0.0) bounds += fmt::format(", wheelbase {:.4g} m", t.wheelbase);
+  if (t.hitchAngleMax > 0.0) bounds += fmt::format(", |yaw - trailer_yaw| <= {:.4g} rad", t.hitchAngleMax);
+  lines.push_back("bounds: " + bounds);
+  lines.push_back(fmt::format(
+      "dynamics: {}; {}", toString(t.dynamics),
+      t.geometricSupported
+          ? fmt::format("geometric planners move it at will at up to v_max {:.4g} m/s", t.maxSpeed)
+          : std::string("kinodynamic only")));
+  return lines;
+}
+
 std::vector<RobotTypePtr> makeRobotTypes(const std::vector<RobotTypeRow>& rows) {
   std::vector<RobotTypePtr> out;
   out.reserve(rows.size());

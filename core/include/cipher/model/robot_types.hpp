@@ -142,6 +142,10 @@ RobotTypePtr makeRobotType(const RobotTypeRow& row, int index, const std::vector
 /// Every row of a `robot_types` list in order (later rows may not reuse earlier names).
 std::vector<RobotTypePtr> makeRobotTypes(const std::vector<RobotTypeRow>& rows);
 
+/// One line per aspect of a type, for `cipher planners` and docs: footprint, state, action,
+/// bounds, the dynamics family and what plans it.
+std::vector<std::string> describeRobotType(const RobotType& type);
+
 /// Resolves a type name against the custom types of a request, then the built-in table.
 RobotTypePtr resolveRobotType(std::string_view name, const std::vector<RobotTypePtr>& custom);
 
