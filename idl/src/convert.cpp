@@ -219,11 +219,69 @@ msg::Problem toWire(const Problem& problem) {
     r.goal(values(robot.goal));
     out.robots().push_back(std::move(r));
   }
+  for (const RobotTypeRow& row : problem.robotTypes) {
+    msg::RobotTypeRow r;
+    r.name(row.name);
+    r.like(row.like);
+    for (const auto& [key, numbers] : row.values) {
+      msg::RobotTypeValue value;
+      value.key(key);
+      value.values(numbers);
+      r.values().push_back(std::move(value));
+    }
+    out.robot_types().push_back(std::move(r));
+  }
   return out;
 }
 
-Problem fromWire(const msg::Problem& problem) {
+namespace {
+
+void requireShort(const std::string& value, const std::string& field, int robot, std::size_t limit) {
+  if (value.size() <= limit) return;
+  throw InputError(InputErrorCode::LimitExceeded, field, robot,
+                   fmt::format("{} is {} characters long, over the limit of {}", field, value.size(), limit));
+}
+
+// The rows of a wire problem, within the limits (checked before makeRobotTypes reads any).
+std::vector<RobotTypeRow> rowsOf(const msg::Problem& problem, const ProblemWireLimits& limits) {
+  const auto& wire = problem.robot_types();
+  if (wire.size() > limits.maxRobotTypes) {
+    throw InputError(InputErrorCode::LimitExceeded, "robot_types", -1,
+                     fmt::format("{} robot types, over the limit of {}", wire.size(), limits.maxRobotTypes));
+  }
+  std::vector<RobotTypeRow> rows;
+  rows.reserve(wire.size());
+  for (std::size_t i = 0; i < wire.size(); ++i) {
+    const msg::RobotTypeRow& in = wire[i];
+    const std::string field = fmt::format("robot_types[{}]", i);
+    requireShort(in.name(), field + ".name", -1, limits.maxStringLength);
+    requireShort(in.like(), field + ".like", -1, limits.maxStringLength);
+    if (in.values().size() > limits.maxRobotTypeValues) {
+      throw InputError(InputErrorCode::LimitExceeded, field, -1,
+                       fmt::format("{}: {} values, over the limit of {}", field, in.values().size(),
+                                   limits.maxRobotTypeValues));
+    }
+    RobotTypeRow row;
+    row.name = in.name();
+    row.like = in.like();
+    for (std::size_t j = 0; j < in.values().size(); ++j) {
+      const msg::RobotTypeValue& value = in.values()[j];
+      // Named by its place on the wire: the key is what is too long.
+      requireShort(value.key(), fmt::format("{}.values[{}].key", field, j), -1, limits.maxStringLength);
+      row.values.emplace_back(value.key(), value.values());
+    }
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+}  // namespace
+
+Problem fromWire(const msg::Problem& problem, const ProblemWireLimits& limits) {
   Problem out;
+  // The rows first, as an instance file reads them: a robot may name any of them.
+  out.robotTypes = rowsOf(problem, limits);
+  const std::vector<RobotTypePtr> custom = makeRobotTypes(out.robotTypes);
   out.workspace.min = vec(problem.workspace().min());
   out.workspace.max = vec(problem.workspace().max());
   for (const msg::Box& b : problem.workspace().obstacles()) {
@@ -235,10 +293,12 @@ Problem fromWire(const msg::Problem& problem) {
   for (std::size_t i = 0; i < problem.robots().size(); ++i) {
     const msg::Robot& r = problem.robots()[i];
     Robot robot;
-    robot.type = findRobotType(r.type());
+    requireShort(r.type(), "type", static_cast<int>(i), limits.maxStringLength);
+    robot.type = resolveRobotType(r.type(), custom);
     if (robot.type == nullptr) {
-      throw InputError(InputErrorCode::UnknownRobotType, "type", static_cast<int>(i),
-                       fmt::format("unknown robot type '{}'", r.type()));
+      throw InputError(
+          InputErrorCode::UnknownRobotType, "type", static_cast<int>(i),
+          fmt::format("unknown robot type '{}' (neither built-in nor in robot_types)", r.type()));
     }
     robot.start = values(r.start());
     robot.goal = values(r.goal());
@@ -566,8 +626,10 @@ void fillResult(msg::Result& result, const Problem& problem, const Plan& plan) {
 
 void checkTrajectory(int robot, const std::string& typeName, std::size_t stateDim, std::size_t states,
                      std::size_t stateNumbers, std::size_t controlDim, std::size_t controlNumbers) {
-  // A type this build knows fixes the state size; a type it does not know (a newer peer's) is
-  // taken as the wire describes it: position first, at least x and y.
+  // A built-in type fixes the state size; any other name (one of the request's robot_types
+  // rows, which the receiver of a result does not see here, or a newer peer's type) is taken as
+  // the wire describes it: position first, at least x and y. The client then checks the plan
+  // against the request's own types (checkAgainstRequest).
   const RobotType* type = findRobotType(typeName).get();
   if (type != nullptr ? stateDim != static_cast<std::size_t>(type->stateDim) : stateDim < 2) {
     throw InputError(InputErrorCode::InvalidValue, "states", robot,

@@ -1,7 +1,11 @@
 #include "cipher/protocol/guarded.hpp"
 
+#include <fastcdr/Cdr.h>
+#include <fastcdr/FastBuffer.h>
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
+
+#include <array>
 #include <sstream>
 
 namespace cipher::protocol {
@@ -60,6 +64,30 @@ std::string malformation(const msg::Result& sample) {
   std::string why = outOfRange("status", sample.status(), kLastGoalStatus);
   if (why.empty()) why = outOfRange("error_code", sample.error_code(), kLastErrorCode);
   return why;
+}
+
+bool salvageOtherVersion(const eprosima::fastrtps::rtps::SerializedPayload_t& payload, msg::Goal& sample) {
+  try {
+    // Goal's leading members, as the generated Goal::deserialize reads them.
+    namespace cdr = eprosima::fastcdr;
+    cdr::FastBuffer buffer(reinterpret_cast<char*>(payload.data), payload.length);
+    cdr::Cdr in(buffer, cdr::Cdr::DEFAULT_ENDIAN, cdr::Cdr::DDS_CDR);
+    in.read_encapsulation();
+    std::string serverId;
+    std::string clientId;
+    std::array<std::uint8_t, 16> uuid{};
+    std::uint32_t version = 0;
+    in >> serverId >> clientId >> uuid >> version;
+    if (version == msg::PROTOCOL_VERSION) return false;  // this version's layout: truly malformed
+    sample = msg::Goal();
+    sample.server_id(std::move(serverId));
+    sample.client_id(std::move(clientId));
+    sample.goal_id().uuid(uuid);
+    sample.protocol_version(version);
+    return true;
+  } catch (...) {
+    return false;
+  }
 }
 
 DecodeMark& lastDecode() {

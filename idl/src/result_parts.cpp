@@ -426,6 +426,7 @@ void ResultReceiver::Partial::trajectory(cdr::Cdr& in, Extent& extent) {
   } catch (const InputError& e) {
     out.error = e.what();
     out.plan.result.clear();
+    out.robotTypes.clear();
     in.setState(*extent.end);
     return;
   }
@@ -439,6 +440,7 @@ void ResultReceiver::Partial::trajectory(cdr::Cdr& in, Extent& extent) {
   in >> value;
   readRows(in, body(), swap, trajectory.actions, extent.controlDim);
   out.plan.result.push_back(std::move(trajectory));
+  out.robotTypes.push_back(typeName);
 }
 
 void ResultReceiver::Partial::trailer(cdr::Cdr& in) {
@@ -504,7 +506,10 @@ std::optional<ReceivedResult> ResultReceiver::add(const msg::ResultPart& part) {
   }
   ReceivedResult out = std::move(p.out);
   fillPlanHeader(out.plan, out.header);
-  if (!out.error.empty()) out.plan.result.clear();
+  if (!out.error.empty()) {
+    out.plan.result.clear();
+    out.robotTypes.clear();
+  }
   spare_ = std::move(p.bytes);
   partial_.erase(it);
   return out;
@@ -512,6 +517,29 @@ std::optional<ReceivedResult> ResultReceiver::add(const msg::ResultPart& part) {
 
 void ResultReceiver::drop(const GoalIdBytes& goal) {
   partial_.erase(goal);
+}
+
+std::string checkAgainstRequest(const ReceivedResult& result, const std::vector<RobotTypePtr>& types) {
+  const std::vector<Trajectory>& trajectories = result.plan.result;
+  if (result.plan.status == PlanStatus::Solved && trajectories.size() != types.size()) {
+    return fmt::format("the result has {} trajectories for {} robots", trajectories.size(), types.size());
+  }
+  for (std::size_t i = 0; i < trajectories.size() && i < types.size(); ++i) {
+    const RobotType* type = types[i].get();
+    if (type == nullptr) continue;
+    const std::string& named = i < result.robotTypes.size() ? result.robotTypes[i] : std::string();
+    if (named != type->name) {
+      return fmt::format("robot {}: the result trajectory is of type '{}', the robot of type '{}'", i, named,
+                         type->name);
+    }
+    for (std::size_t k = 0; k < trajectories[i].states.size(); ++k) {
+      if (trajectories[i].states[k].size() != type->stateDim) {
+        return fmt::format("robot {}: result state {} has {} numbers ({} has {})", i, k,
+                           trajectories[i].states[k].size(), type->name, type->stateDim);
+      }
+    }
+  }
+  return {};
 }
 
 }  // namespace cipher::protocol

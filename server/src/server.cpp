@@ -446,7 +446,9 @@ struct Server::Impl {
     goal->clientId = wire.client_id();
     goal->clientPrefix = prefix;
     goal->owner = ownerOf(prefix);
-    goal->problem = protocol::fromWire(wire.problem());
+    protocol::ProblemWireLimits wireLimits;  // robot_types rows: the protocol's bounds, our string limit
+    wireLimits.maxStringLength = config.limits.maxStringLength;
+    goal->problem = protocol::fromWire(wire.problem(), wireLimits);
     goal->request = protocol::requestOf(wire);  // throws for a bad goal or yaw tolerance
     // The protocol's defaults ("0 / empty = the server's"): planner and time limit only.
     if (goal->request.planner.empty()) goal->request.planner = config.defaultPlanner;
@@ -486,7 +488,9 @@ struct Server::Impl {
       } else if (wire.protocol_version() != msg::PROTOCOL_VERSION) {
         rejection = {
             msg::ERROR_PROTOCOL_MISMATCH, "protocol_version", -1,
-            fmt::format("protocol version {} is not {}", wire.protocol_version(), msg::PROTOCOL_VERSION)};
+            fmt::format("protocol version {} is not this server's {}: client and server must speak the same "
+                        "protocol (idl/cipher_planning.idl)",
+                        wire.protocol_version(), msg::PROTOCOL_VERSION)};
       } else if (goals.count(goalId) != 0 || finished.count(goalId) != 0) {
         rejection = {msg::ERROR_DUPLICATE_GOAL_ID, "goal_id", -1, "a goal with this id was already received"};
       } else if (queue.size() + awaitingResponse >= config.queueSize) {

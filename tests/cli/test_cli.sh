@@ -157,6 +157,38 @@ if [ -x "$server" ]; then
       -o "$work/d4-default.yaml"
   check dds_status_shm 0 "cli-test .* yes" -- timeout 20 "$cipher" status --domain 202 --shm --wait 10
   check dds_plan_valid 0 "^valid: 4 robots" -- "$cipher" validate "$ex4" "$work/d4.yaml"
+  # The instance's own robot types (robot_types, protocol 5) travel with the goal; the plan
+  # file validates against them.
+  cat >"$work/custom.yaml" <<'EOF'
+environment:
+  min: [0, 0]
+  max: [18, 8]
+  obstacles: []
+robot_types:
+  - name: amr_large
+    like: unicycle_first_order_0_sphere
+    radius: 0.5
+    v_max: 1.2
+  - name: tugger
+    like: unicycle_first_order_0
+    size: [1.2, 0.7]
+robots:
+  - type: amr_large
+    start: [3, 2, 0]
+    goal: [15, 2, 0]
+  - type: tugger
+    start: [3, 4.5, 0]
+    goal: [15, 4.5, 0]
+  - type: amr_large
+    start: [15, 6.5, 3.14159]
+    goal: [3, 6.5, 3.14159]
+EOF
+  check dds_custom_types_solve 0 "^status: solved" -- timeout 90 "$cipher" plan "$work/custom.yaml" --domain 202 \
+      --udp -q -o "$work/custom-plan.yaml"
+  check dds_custom_types_valid 0 "^valid: 3 robots" -- "$cipher" validate "$work/custom.yaml" "$work/custom-plan.yaml"
+  sed 's/radius: 0.5/radius: -1/' "$work/custom.yaml" >"$work/custom-bad.yaml"
+  check dds_custom_type_bad_row 2 "robot_types\[0\]\.radius" -- timeout 30 "$cipher" plan "$work/custom-bad.yaml" \
+      --domain 202 --udp -o "$work/x.yaml"
   # A kinodynamic request (second-order unicycles) goes to kino-cipher and comes back with actions.
   check dds_kinodynamic_solves 0 "^planner: kino-cipher" -- timeout 60 "$cipher" plan \
       "$instances/rooms_70x70_second/seeds/4/1.yaml" --domain 202 --udp -q -o "$work/k4.yaml"

@@ -114,18 +114,23 @@ void setError(GoalResult& out, msg::ErrorCode code, const std::string& field, in
   out.message = message;
 }
 
-GoalResult fromResult(protocol::ReceivedResult&& received) {
+// `types`: the robot types of the request (empty for a result fetched without it); a result
+// whose trajectories are not of those types and their state sizes is not taken.
+GoalResult fromResult(protocol::ReceivedResult&& received, const std::vector<RobotTypePtr>& types = {}) {
   const msg::Result& result = received.header;
   GoalResult out;
   out.goalId = protocol::toString(result.goal_id().uuid());
   out.serverId = result.server_id();
   out.outcome = outcomeOf(result.status());
   setError(out, result.error_code(), result.error_field(), result.error_robot(), result.message());
-  if (received.error.empty()) {
+  std::string error = received.error;
+  if (error.empty() && !types.empty()) error = protocol::checkAgainstRequest(received, types);
+  if (error.empty()) {
     out.plan = std::move(received.plan);
+    out.robotTypes = std::move(received.robotTypes);
   } else {
     out.outcome = Outcome::Aborted;
-    out.message = received.error;
+    out.message = error;
   }
   out.makespanS = result.makespan_s();
   out.sumOfCosts = result.sum_of_costs();
@@ -148,8 +153,9 @@ struct Client::Impl {
     std::string idText;
     std::string serverId;
     GuidPrefix_t serverPrefix;
-    msg::Goal wire;               // kept for a resubmission to another server
-    std::set<std::string> tried;  // servers this goal was sent to
+    msg::Goal wire;                   // kept for a resubmission to another server
+    std::vector<RobotTypePtr> types;  // each robot's type, to check the result's trajectories
+    std::set<std::string> tried;      // servers this goal was sent to
     std::vector<std::string> resubmittedFrom;
     bool resubmit = true;
     ResubmitCallback onResubmit;
@@ -537,6 +543,10 @@ struct Client::Impl {
       rejected.outcome = Outcome::Rejected;
       rejected.serverId = r.server_id();
       setError(rejected, r.error_code(), r.error_field(), r.error_robot(), r.message());
+      if (r.error_code() == msg::ERROR_PROTOCOL_MISMATCH) {
+        // The server may be older than this client and not say what it expects.
+        rejected.message += fmt::format(" (this client speaks protocol {})", msg::PROTOCOL_VERSION);
+      }
       rejected.plan.status = PlanStatus::InvalidRequest;
       rejected.plan.reason = r.message();
       finish(p, std::move(rejected));
@@ -566,7 +576,7 @@ struct Client::Impl {
       if (it != pending.end() && it->second->parked &&
           it->second->feedbackReceived >= it->second->parked->header.feedback_count()) {
         const std::shared_ptr<Pending> p = it->second;
-        finish(p, fromResult(std::move(*p->parked)));
+        finish(p, fromResult(std::move(*p->parked), p->types));
       }
     });
   }
@@ -616,7 +626,7 @@ struct Client::Impl {
       p->parked = std::move(result);
       p->parkedAt = Clock::now();
     } else {
-      finish(p, fromResult(std::move(result)));
+      finish(p, fromResult(std::move(result), p->types));
     }
   }
 
@@ -681,7 +691,7 @@ struct Client::Impl {
         if (p->parked && now - p->parkedAt > Millis(500)) {
           spdlog::warn("goal={} result arrived with {} of {} progress events", p->idText, p->feedbackReceived,
                        p->parked->header.feedback_count());
-          finish(p, fromResult(std::move(*p->parked)));
+          finish(p, fromResult(std::move(*p->parked), p->types));
         } else if (!has(resultReader, p->serverPrefix) || !has(responseReader, p->serverPrefix)) {
           notices.push_back(lost(p, fmt::format("lost the connection to server {}", p->serverId)));
         } else if (now > p->deadline && !p->accepted && undelivered && now < p->deadline + p->deliveryGrace) {
@@ -779,6 +789,7 @@ GoalHandle Client::sendGoal(const Problem& problem, const PlanRequest& request, 
   goal.protocol_version(msg::PROTOCOL_VERSION);
   protocol::fillGoal(goal, request);
   goal.problem(protocol::toWire(problem));
+  for (const Robot& robot : problem.robots) p->types.push_back(robot.type);
   // A goal travels as one sample (idl/cipher_planning.idl, MAX_GOAL_BYTES): refused here, typed.
   const std::size_t bytes = 4 + msg::Goal::getCdrSerializedSize(goal);
   if (bytes > msg::MAX_GOAL_BYTES) {

@@ -6,6 +6,7 @@
 #include <cipher/msg/cipher_planning.h>
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -43,10 +44,23 @@ bool isInputError(msg::ErrorCode code);
 msg::GoalStatus toWire(PlanStatus status);
 PlanStatus planStatusFor(msg::GoalStatus status);
 
-/// Problem <-> wire. fromWire throws InputError (unknown robot type, robot index named), and
-/// does not run checkProblem (the server does, with its limits).
+/// What fromWire takes of a problem's robot types (beyond it: InputError LimitExceeded naming the
+/// field, before any row is built; robot -1, or the robot whose type name is too long).
+struct ProblemWireLimits {
+  std::size_t maxRobotTypes = msg::MAX_ROBOT_TYPES;             ///< rows of robot_types
+  std::size_t maxRobotTypeValues = msg::MAX_ROBOT_TYPE_VALUES;  ///< values of one row
+  /// Characters of a row's name, like and keys and of a robot's type name (the server passes its
+  /// admission limit, AdmissionLimits::maxStringLength).
+  std::size_t maxStringLength = 256;
+};
+
+/// Problem <-> wire, robot_types rows included (as given: toWire sends `problem.robotTypes`, so a
+/// robot of a custom type needs its row there). fromWire builds the rows' types (makeRobotTypes:
+/// a bad row throws InputError InvalidValue naming `robot_types[i].<key>`, robot -1) and resolves
+/// each robot's type against them, then the built-in table (unknown: UnknownRobotType, field
+/// `type`, robot named). It does not run checkProblem (the server does, with its limits).
 msg::Problem toWire(const Problem& problem);
-Problem fromWire(const msg::Problem& problem);
+Problem fromWire(const msg::Problem& problem, const ProblemWireLimits& limits = {});
 
 /// Goal request fields <-> PlanRequest (planner, time limit, seed, goal and yaw tolerances,
 /// options). A negative yaw tolerance (free) travels as has_yaw_tolerance = false. requestOf takes
@@ -75,8 +89,10 @@ struct TrajectoryShape {
 TrajectoryShape shapeOf(std::size_t robot, const Trajectory& trajectory, const RobotType* type);
 
 /// Checks a received trajectory: `stateNumbers` = `states` * `stateDim`, the state size of its
-/// robot type when this build knows the type (any size of at least 2, position first, when it
-/// does not: a newer peer's type), and controls in rows of `controlDim`, one fewer than states.
+/// robot type when it is a built-in type (any size of at least 2, position first, when it is
+/// not: a request's robot_types row or a newer peer's type; result_parts.hpp's
+/// checkAgainstRequest checks those against the request), and controls in rows of `controlDim`,
+/// one fewer than states.
 /// Throws InputError naming the robot.
 void checkTrajectory(int robot, const std::string& typeName, std::size_t stateDim, std::size_t states,
                      std::size_t stateNumbers, std::size_t controlDim, std::size_t controlNumbers);

@@ -37,6 +37,18 @@ std::string malformation(const msg::CancelResponse& sample);
 std::string malformation(const msg::ServerStatus& sample);
 std::string malformation(const msg::Result& sample);
 
+/// A sample of another protocol version that does not decode as this one (a goal of an older
+/// client: protocol 4 ends before Problem.robot_types) but whose leading fields do: they are kept
+/// so that the receiver can answer it (a Goal: server_id, client_id, goal_id and
+/// protocol_version; the server replies PROTOCOL_MISMATCH). False when the sample is of this
+/// version or its leading fields do not decode either: it stays malformed.
+bool salvageOtherVersion(const eprosima::fastrtps::rtps::SerializedPayload_t& payload, msg::Goal& sample);
+template <typename Sample>
+bool salvageOtherVersion(const eprosima::fastrtps::rtps::SerializedPayload_t& /*payload*/,
+                         Sample& /*sample*/) {
+  return false;  // only goals carry a protocol version a reply can name
+}
+
 /// The outcome of the last Guarded deserialize on this thread (take_next_sample deserializes on
 /// the calling thread). takeNext() clears it before each take.
 struct DecodeMark {
@@ -57,8 +69,9 @@ class Guarded final : public PubSub {
   bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t* payload, void* data) override {
     auto* sample = static_cast<Sample*>(data);
     std::string why;
+    const bool tooLarge = maxBytes_ != 0 && payload->length > maxBytes_;
     try {
-      if (maxBytes_ != 0 && payload->length > maxBytes_) {
+      if (tooLarge) {
         why = "payload of " + std::to_string(payload->length) + " bytes exceeds the limit of " +
               std::to_string(maxBytes_);
       } else if (!PubSub::deserialize(payload, data)) {
@@ -74,6 +87,8 @@ class Guarded final : public PubSub {
     }
     if (why.empty()) return true;
     *sample = Sample();
+    // Another version's sample (within the size limit) may still be answered.
+    if (!tooLarge && salvageOtherVersion(*payload, *sample)) return true;
     DecodeMark& mark = lastDecode();
     mark.malformed = true;
     mark.why = std::move(why);

@@ -119,7 +119,17 @@ struct ReceivedResult {
   Plan plan;           ///< what planOf gives for the whole result
   std::string error;   ///< non-empty: the trajectories did not check out (checkTrajectory) and
                        ///< `plan` has none
+  /// robot_type of each trajectory in `plan`, as the sender named it (a built-in type, or one of
+  /// the request's robot_types rows).
+  std::vector<std::string> robotTypes;
 };
+
+/// Whether a result's trajectories answer the request they were asked for: when solved, one per
+/// robot, each of the robot's type (`types[i]`, as the request resolved it: built-in or one of
+/// its robot_types rows) with states of that type's size. The decoder alone cannot know a custom
+/// type's size (it takes it from the wire); this is the check against the request's own types.
+/// Empty when they fit, otherwise why not (robot named). A null type is not checked.
+std::string checkAgainstRequest(const ReceivedResult& result, const std::vector<RobotTypePtr>& types);
 
 /// Collects the parts of results like ResultAssembler, but decodes each trajectory into the plan
 /// as soon as its bytes are in, so decoding overlaps the transfer of the later parts and no wire

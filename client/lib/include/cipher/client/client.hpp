@@ -67,6 +67,9 @@ struct GoalResult {
   int errorRobot = -1;
   std::string message;
   Plan plan;  ///< status, timing, dt and (when succeeded) the validated trajectories
+  /// The robot type the server named for each trajectory of `plan` (built-in, or one of the
+  /// problem's robot_types rows); the client checked them against the request's types.
+  std::vector<std::string> robotTypes;
   double makespanS = 0.0;
   double sumOfCosts = 0.0;
   unsigned long long feedbackSent = 0;      ///< as the server reports
