@@ -66,6 +66,15 @@ const char* const kKinodynamic =
     "  - {type: unicycle_second_order_0, start: [2, 2, 0, 0], goal: [18, 18, 0, 0]}\n"
     "  - {type: double_integrator_0, start: [2, 18, 0, 0], goal: [18, 2, 0, 0]}\n";
 
+const char* const kCustomTypes =
+    "environment:\n  min: [0, 0]\n  max: [20, 10]\n  obstacles: []\n"
+    "robot_types:\n"
+    "  - {name: amr_large, like: unicycle_first_order_0_sphere, radius: 0.5, v_max: 1.2}\n"
+    "  - {name: tugger, like: unicycle_first_order_0, size: [1.2, 0.7]}\n"
+    "robots:\n"
+    "  - {type: amr_large, start: [2, 2, 0], goal: [18, 2, 0]}\n"
+    "  - {type: tugger, start: [2, 7, 0], goal: [18, 7, 0]}\n";
+
 msg::Goal goal(const char* instance, const PlanRequest& request) {
   msg::Goal g;
   g.server_id("cipher-server-1");
@@ -99,6 +108,11 @@ void goals() {
   bad.planner("");
   bad.problem().robots()[1].type("hovercraft");
   write("goal", "unknown_robot_type", serialized<PS>(bad));
+  // The request's own robot types (protocol 5): planned, then a row refused at admission.
+  write("goal", "custom_types", serialized<PS>(goal(kCustomTypes, PlanRequest{})));
+  bad = goal(kCustomTypes, PlanRequest{});
+  bad.problem().robot_types()[0].values()[0].values({-1.0});
+  write("goal", "custom_type_bad_row", serialized<PS>(bad));
 }
 
 void goalResponses() {
