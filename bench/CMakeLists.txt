@@ -1,14 +1,19 @@
 # cipher-bench: runs planners over instance sets in isolated child processes, validates every
 # plan, writes results.csv, summary.md and SVG plots; also generates seeded instance sets.
+# The instance generator is a library of its own so that its tests can link it.
+add_library(cipher_bench_generator STATIC src/generator.cpp)
+target_link_libraries(cipher_bench_generator PUBLIC cipher_core)
+target_include_directories(cipher_bench_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+cipher_warnings(cipher_bench_generator)
+
 add_executable(cipher-bench
   src/main.cpp
-  src/generator.cpp
   src/instances.cpp
   src/plot.cpp
   src/report.cpp
   src/runner.cpp
   src/temp_dir.cpp)
-target_link_libraries(cipher-bench PRIVATE cipher_core CLI11::CLI11)
+target_link_libraries(cipher-bench PRIVATE cipher_bench_generator cipher_core CLI11::CLI11)
 target_include_directories(cipher-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 cipher_warnings(cipher-bench)
 
@@ -18,4 +23,17 @@ if(CIPHER_BUILD_TESTS)
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/bench/smoke_test.sh $<TARGET_FILE:cipher-bench>
                    ${CIPHER_INSTANCES_DIR})
   set_tests_properties(bench.smoke PROPERTIES TIMEOUT 300)
+
+  # The generator's fleets: unit tests (gtest) and the command line (generate, generate-set).
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_executable(cipher_bench_tests ${PROJECT_SOURCE_DIR}/tests/bench/test_generator_fleets.cpp)
+  target_link_libraries(cipher_bench_tests PRIVATE cipher_bench_generator GTest::gtest GTest::gtest_main)
+  target_compile_definitions(cipher_bench_tests
+                             PRIVATE CIPHER_BENCH_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/bench/data")
+  cipher_warnings(cipher_bench_tests)
+  gtest_discover_tests(cipher_bench_tests TEST_PREFIX "bench." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+  add_test(NAME bench.fleets_cli
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/bench/fleets_test.sh $<TARGET_FILE:cipher-bench>)
+  set_tests_properties(bench.fleets_cli PROPERTIES TIMEOUT 120)
 endif()

@@ -16,7 +16,6 @@ namespace bench {
 
 namespace {
 
-constexpr const char* kRobotType = "unicycle_first_order_0_sphere";
 constexpr double kMargin = 0.1;          ///< extra clearance to obstacles, borders and other robots (m)
 constexpr double kBoxGap = 2.0;          ///< minimum gap between two clutter boxes (m)
 constexpr int kTriesPerBox = 2000;       ///< placements tried per clutter box
@@ -238,6 +237,137 @@ bool parseInstanceKind(const std::string& text, InstanceKind& out) {
   return false;
 }
 
+const char* toString(Fleet fleet) {
+  switch (fleet) {
+    case Fleet::Sphere:
+      return "sphere";
+    case Fleet::BoxUnicycle:
+      return "box_unicycle";
+    case Fleet::Car:
+      return "car";
+    case Fleet::SecondOrder:
+      return "second_order";
+    case Fleet::DoubleIntegrator:
+      return "double_integrator";
+    case Fleet::SingleIntegrator:
+      return "single_integrator";
+    case Fleet::Hetero:
+      return "hetero";
+    case Fleet::LargeDisk:
+      return "large_disk";
+    case Fleet::SmallDisk:
+      return "small_disk";
+    case Fleet::Fast:
+      return "fast";
+    case Fleet::Tugger:
+      return "tugger";
+  }
+  return "unknown";
+}
+
+const std::vector<Fleet>& allFleets() {
+  static const std::vector<Fleet> fleets = {Fleet::Sphere,
+                                            Fleet::BoxUnicycle,
+                                            Fleet::Car,
+                                            Fleet::SecondOrder,
+                                            Fleet::DoubleIntegrator,
+                                            Fleet::SingleIntegrator,
+                                            Fleet::Hetero,
+                                            Fleet::LargeDisk,
+                                            Fleet::SmallDisk,
+                                            Fleet::Fast,
+                                            Fleet::Tugger};
+  return fleets;
+}
+
+bool parseFleet(const std::string& text, Fleet& out) {
+  for (const Fleet fleet : allFleets()) {
+    if (text == toString(fleet)) {
+      out = fleet;
+      return true;
+    }
+  }
+  return false;
+}
+
+FleetSpec fleetSpec(Fleet fleet) {
+  constexpr const char* kSphere = "unicycle_first_order_0_sphere";
+  const auto row = [](std::string name, std::string like,
+                      std::vector<std::pair<std::string, std::vector<double>>> values) {
+    cipher::RobotTypeRow r;
+    r.name = std::move(name);
+    r.like = std::move(like);
+    r.values = std::move(values);
+    return r;
+  };
+  FleetSpec spec;
+  switch (fleet) {
+    case Fleet::Sphere:
+      spec.types = {kSphere};
+      break;
+    case Fleet::BoxUnicycle:
+      spec.types = {"unicycle_first_order_0"};
+      break;
+    case Fleet::Car:
+      spec.types = {"car_first_order_0"};
+      break;
+    case Fleet::SecondOrder:
+      spec.types = {"unicycle_second_order_0"};
+      break;
+    case Fleet::DoubleIntegrator:
+      spec.types = {"double_integrator_0"};
+      break;
+    case Fleet::SingleIntegrator:
+      spec.types = {"single_integrator_0"};
+      break;
+    case Fleet::Hetero:
+      spec.types = {"unicycle_first_order_0",
+                    "car_first_order_0",
+                    "double_integrator_0",
+                    "single_integrator_0",
+                    kSphere,
+                    "unicycle_second_order_0"};
+      spec.shuffled = true;
+      break;
+    case Fleet::LargeDisk:
+      spec.rows = {row("large_disk", kSphere, {{"radius", {1.0}}})};
+      spec.types = {"large_disk"};
+      break;
+    case Fleet::SmallDisk:
+      spec.rows = {row("small_disk", kSphere, {{"radius", {0.1}}})};
+      spec.types = {"small_disk"};
+      break;
+    case Fleet::Fast:
+      spec.rows = {row("fast_disk", kSphere, {{"radius", {0.4}}, {"v_max", {1.5}}, {"w_max", {1.5}}})};
+      spec.types = {"fast_disk"};
+      break;
+    case Fleet::Tugger:
+      spec.rows = {row("tugger", "unicycle_first_order_0", {{"size", {1.2, 0.7}}})};
+      spec.types = {"tugger"};
+      break;
+  }
+  return spec;
+}
+
+std::vector<cipher::RobotTypePtr> fleetTypes(const FleetSpec& spec) {
+  const std::vector<cipher::RobotTypePtr> custom = cipher::makeRobotTypes(spec.rows);
+  std::vector<cipher::RobotTypePtr> types;
+  for (const std::string& name : spec.types) {
+    cipher::RobotTypePtr type = cipher::resolveRobotType(name, custom);
+    if (type == nullptr) throw std::runtime_error(fmt::format("robot type {} is not known", name));
+    types.push_back(std::move(type));
+  }
+  return types;
+}
+
+double fleetRadius(const FleetSpec& spec) {
+  double radius = 0.0;
+  for (const cipher::RobotTypePtr& type : fleetTypes(spec)) {
+    radius = std::max(radius, type->footprint.boundingRadius());
+  }
+  return radius;
+}
+
 std::string generateInstance(const GeneratorOptions& options) {
   const cipher::ProblemLimits limits;
   if (options.size < 5 || options.size > 10000) {
@@ -247,21 +377,30 @@ std::string generateInstance(const GeneratorOptions& options) {
     throw std::invalid_argument(
         fmt::format("--robots must be in [1, {}], got {}", limits.maxRobots, options.robots));
   }
-  const cipher::RobotTypePtr type = cipher::findRobotType(kRobotType);
-  if (type == nullptr) throw std::runtime_error(fmt::format("robot type {} is not known", kRobotType));
-  const double radius = type->footprint.boundingRadius();
+  const FleetSpec spec = fleetSpec(options.fleet);
+  std::vector<cipher::RobotTypePtr> types = fleetTypes(spec);
+  const double radius = fleetRadius(spec);
   const double size = options.size;
 
-  // One engine per (seed, kind, robots, size): a different family never reuses the same stream.
-  std::seed_seq sequence{static_cast<std::uint32_t>(options.seed & 0xffffffffU),
-                         static_cast<std::uint32_t>(options.seed >> 32),
-                         static_cast<std::uint32_t>(options.kind), static_cast<std::uint32_t>(options.robots),
-                         static_cast<std::uint32_t>(options.size)};
+  // One engine per (seed, kind, robots, size, fleet): a different family never reuses the same
+  // stream. The default fleet keeps the five numbers it had before fleets existed, so its files
+  // stay byte-identical.
+  std::vector<std::uint32_t> words = {
+      static_cast<std::uint32_t>(options.seed & 0xffffffffU), static_cast<std::uint32_t>(options.seed >> 32),
+      static_cast<std::uint32_t>(options.kind), static_cast<std::uint32_t>(options.robots),
+      static_cast<std::uint32_t>(options.size)};
+  if (options.fleet != Fleet::Sphere) words.push_back(0x100U + static_cast<std::uint32_t>(options.fleet));
+  std::seed_seq sequence(words.begin(), words.end());
   Random random(sequence);
+  if (spec.shuffled) {
+    // Fisher-Yates with the generator's own uniform numbers: the same seed gives the same order.
+    for (std::size_t i = types.size(); i > 1; --i) std::swap(types[i - 1], types[random.below(i)]);
+  }
 
   std::string lastError = "no attempt made";
   for (int attempt = 1; attempt <= std::max(1, options.maxAttempts); ++attempt) {
     cipher::Problem problem;
+    problem.robotTypes = spec.rows;
     problem.workspace.min = Eigen::Vector2d(0.0, 0.0);
     problem.workspace.max = Eigen::Vector2d(size, size);
     auto boxes = drawObstacles(options.kind, size, random);
@@ -283,9 +422,17 @@ std::string generateInstance(const GeneratorOptions& options) {
     }
     for (std::size_t i = 0; i < starts->size(); ++i) {
       cipher::Robot robot;
-      robot.type = type;
-      robot.start = Eigen::Vector3d((*starts)[i].x(), (*starts)[i].y(), random.uniform(-kPi, kPi));
-      robot.goal = Eigen::Vector3d((*goals)[i].x(), (*goals)[i].y(), random.uniform(-kPi, kPi));
+      robot.type = types[i % types.size()];
+      // The type's state: the position, a random yaw where it has one, every other component
+      // (velocities) zero. Start first, then goal, as before fleets existed.
+      const auto state = [&](const Eigen::Vector2d& p) {
+        Eigen::VectorXd x = Eigen::VectorXd::Zero(robot.type->stateDim);
+        x.head<2>() = p;
+        if (robot.type->yawIndex >= 0) x[robot.type->yawIndex] = random.uniform(-kPi, kPi);
+        return x;
+      };
+      robot.start = state((*starts)[i]);
+      robot.goal = state((*goals)[i]);
       problem.robots.push_back(std::move(robot));
     }
     const std::string text = cipher::formatInstance(problem);
@@ -295,15 +442,22 @@ std::string generateInstance(const GeneratorOptions& options) {
       cipher::checkProblem(parsed, limits);
       if (parsed.robots.size() != problem.robots.size())
         throw std::runtime_error("robot count changed on read-back");
+      for (std::size_t i = 0; i < parsed.robots.size(); ++i) {
+        const cipher::Robot& r = parsed.robots[i];
+        if (r.type->name != problem.robots[i].type->name || r.start.size() != r.type->stateDim ||
+            r.goal.size() != r.type->stateDim) {
+          throw std::runtime_error(fmt::format("robot {} changed type or state size on read-back", i));
+        }
+      }
       return text;
     } catch (const std::exception& e) {
       lastError = e.what();
       spdlog::debug("generate: attempt {} rejected: {}", attempt, lastError);
     }
   }
-  throw GenerationError(fmt::format("no valid {} instance with {} robots on {}x{} after {} draws: {}",
-                                    toString(options.kind), options.robots, options.size, options.size,
-                                    options.maxAttempts, lastError));
+  throw GenerationError(fmt::format("no valid {} instance with {} {} robots on {}x{} after {} draws: {}",
+                                    toString(options.kind), options.robots, toString(options.fleet),
+                                    options.size, options.size, options.maxAttempts, lastError));
 }
 
 }  // namespace bench

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "cipher/model/robot_types.hpp"
+
 namespace bench {
 
 /// The instance families the generator draws, after the shared ones.
@@ -15,6 +17,44 @@ const char* toString(InstanceKind kind);
 bool parseInstanceKind(const std::string& text, InstanceKind& out);
 const std::vector<InstanceKind>& allInstanceKinds();
 
+/// The robots an instance gets (bench/README.md, "Fleets").
+enum class Fleet {
+  Sphere,            ///< unicycle_first_order_0_sphere (disk 0.4): the default
+  BoxUnicycle,       ///< unicycle_first_order_0 (box 0.5 x 0.25)
+  Car,               ///< car_first_order_0
+  SecondOrder,       ///< unicycle_second_order_0
+  DoubleIntegrator,  ///< double_integrator_0
+  SingleIntegrator,  ///< single_integrator_0
+  Hetero,            ///< six built-in types, round robin in a seeded order
+  LargeDisk,         ///< row large_disk: like the sphere, radius 1.0
+  SmallDisk,         ///< row small_disk: like the sphere, radius 0.1
+  Fast,              ///< row fast_disk: like the sphere, v_max 1.5, w_max 1.5
+  Tugger,            ///< row tugger: like unicycle_first_order_0, size [1.2, 0.7]
+};
+
+/// "sphere", "box_unicycle", "car", "second_order", "double_integrator", "single_integrator",
+/// "hetero", "large_disk", "small_disk", "fast", "tugger".
+const char* toString(Fleet fleet);
+/// One of the names above; false for anything else.
+bool parseFleet(const std::string& text, Fleet& out);
+const std::vector<Fleet>& allFleets();
+
+/// What a fleet puts into an instance file.
+struct FleetSpec {
+  /// The `robot_types` rows the instance carries (empty for built-in types only).
+  std::vector<cipher::RobotTypeRow> rows;
+  /// The type names the robots take, in turn (robot i: types[i % types.size()]).
+  std::vector<std::string> types;
+  /// Whether `types` is shuffled per instance (seeded) before the robots take them in turn.
+  bool shuffled = false;
+};
+FleetSpec fleetSpec(Fleet fleet);
+
+/// The types of a fleet, resolved (custom rows first), in the order of FleetSpec::types.
+std::vector<cipher::RobotTypePtr> fleetTypes(const FleetSpec& spec);
+/// The largest bounding radius of the fleet's types: what starts and goals keep clear with.
+double fleetRadius(const FleetSpec& spec);
+
 /// No draw gave a valid instance (e.g. too many robots for the free space).
 class GenerationError : public std::runtime_error {
  public:
@@ -24,9 +64,10 @@ class GenerationError : public std::runtime_error {
 struct GeneratorOptions {
   InstanceKind kind = InstanceKind::Rooms;
   int size = 100;    ///< square workspace [0, size]^2
-  int robots = 128;  ///< unicycle_first_order_0_sphere robots
+  int robots = 128;  ///< number of robots
   std::uint64_t seed = 1;
-  int maxAttempts = 200;  ///< draws tried before giving up
+  Fleet fleet = Fleet::Sphere;  ///< their types
+  int maxAttempts = 200;        ///< draws tried before giving up
 };
 
 /// Draws an instance and returns its file text (cipher::formatInstance). The same options give
@@ -35,7 +76,9 @@ struct GeneratorOptions {
 /// workspace at random places, apart from each other (clutter). Starts and goals are drawn in the
 /// largest connected component of the free space of a fine occupancy grid (so every goal is
 /// reachable from its start), clear of the boxes and borders by the radius plus a margin, and
-/// apart from every other start (goal) by twice the radius plus a margin. The text is read back
+/// apart from every other start (goal) by twice the radius plus a margin; the radius is the
+/// fleet's largest bounding radius, and the free component is computed for it. States have each
+/// type's length: yaw (where the type has one) random, velocities zero. The text is read back
 /// with cipher::parseInstance and checked with cipher::checkProblem; a draw that fails is
 /// redrawn. Throws std::invalid_argument for bad options and GenerationError when no draw
 /// succeeds.

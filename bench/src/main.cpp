@@ -63,6 +63,7 @@ struct GenerateArgs {
   int size = 100;
   int robots = 128;
   std::uint64_t seed = 1;
+  std::string fleet = "sphere";
   std::string output;
 };
 
@@ -71,6 +72,7 @@ struct GenerateSetArgs {
   int size = 100;
   std::vector<int> robots = {128};
   int seeds = 10;
+  std::vector<std::string> fleets = {"sphere"};
   std::string out;
 };
 
@@ -198,15 +200,30 @@ bench::InstanceKind kindFrom(const std::string& text) {
   return kind;
 }
 
+std::string fleetNames() {
+  std::vector<std::string> names;
+  for (const bench::Fleet fleet : bench::allFleets()) names.emplace_back(bench::toString(fleet));
+  return fmt::format("{}", fmt::join(names, ", "));
+}
+
+bench::Fleet fleetFrom(const std::string& text) {
+  bench::Fleet fleet{};
+  if (!bench::parseFleet(text, fleet)) {
+    throw UsageError(fmt::format("unknown fleet '{}' ({})", text, fleetNames()));
+  }
+  return fleet;
+}
+
 int generateCommand(const GenerateArgs& args) {
   bench::GeneratorOptions options;
   options.kind = kindFrom(args.kind);
   options.size = args.size;
   options.robots = args.robots;
   options.seed = args.seed;
+  options.fleet = fleetFrom(args.fleet);
   writeText(args.output, bench::generateInstance(options));
-  fmt::print("instance: {} ({} {}x{}, {} robots, seed {})\n", args.output, args.kind, args.size, args.size,
-             args.robots, args.seed);
+  fmt::print("instance: {} ({} {}x{}, {} {} robots, seed {})\n", args.output, args.kind, args.size, args.size,
+             args.robots, args.fleet, args.seed);
   return kOk;
 }
 
@@ -215,22 +232,30 @@ int generateSetCommand(const GenerateSetArgs& args) {
   for (const std::string& k : args.kinds) kinds.push_back(kindFrom(k));
   if (kinds.empty()) kinds = bench::allInstanceKinds();
   if (args.seeds < 1) throw UsageError("--seeds must be at least 1");
+  std::vector<bench::Fleet> fleets;
+  for (const std::string& f : args.fleets) fleets.push_back(fleetFrom(f));
+  if (fleets.empty()) throw UsageError("--fleet is empty");
   int written = 0;
-  for (const bench::InstanceKind kind : kinds) {
-    const std::string family = fmt::format("{}_{}x{}", bench::toString(kind), args.size, args.size);
-    for (const int robots : args.robots) {
-      for (int seed = 1; seed <= args.seeds; ++seed) {
-        bench::GeneratorOptions options;
-        options.kind = kind;
-        options.size = args.size;
-        options.robots = robots;
-        options.seed = static_cast<std::uint64_t>(seed);
-        const fs::path path =
-            fs::path(args.out) / family / "seeds" / std::to_string(robots) / fmt::format("{}.yaml", seed);
-        writeText(path, bench::generateInstance(options));
-        ++written;
+  for (const bench::Fleet fleet : fleets) {
+    for (const bench::InstanceKind kind : kinds) {
+      // The default fleet keeps the family names it had before fleets existed.
+      std::string family = fmt::format("{}_{}x{}", bench::toString(kind), args.size, args.size);
+      if (fleet != bench::Fleet::Sphere) family += fmt::format("_{}", bench::toString(fleet));
+      for (const int robots : args.robots) {
+        for (int seed = 1; seed <= args.seeds; ++seed) {
+          bench::GeneratorOptions options;
+          options.kind = kind;
+          options.size = args.size;
+          options.robots = robots;
+          options.seed = static_cast<std::uint64_t>(seed);
+          options.fleet = fleet;
+          const fs::path path =
+              fs::path(args.out) / family / "seeds" / std::to_string(robots) / fmt::format("{}.yaml", seed);
+          writeText(path, bench::generateInstance(options));
+          ++written;
+        }
+        spdlog::info("{}: {} robots, seeds 1..{}", family, robots, args.seeds);
       }
-      spdlog::info("{}: {} robots, seeds 1..{}", family, robots, args.seeds);
     }
   }
   fmt::print("instances: {} written under {}\n", written, args.out);
@@ -288,11 +313,12 @@ int main(int argc, char** argv) {
   generate->add_option("--robots", genArgs.robots, "number of robots")->capture_default_str();
   generate->add_option("--seed", genArgs.seed, "random seed; the same seed gives the same file")
       ->capture_default_str();
+  generate->add_option("--fleet", genArgs.fleet, "robot types: " + fleetNames())->capture_default_str();
   generate->add_option("-o,--output", genArgs.output, "instance file to write")->required();
 
   GenerateSetArgs setArgs;
-  CLI::App* generateSet =
-      app.add_subcommand("generate-set", "Write OUT/<kind>_<S>x<S>/seeds/<N>/<seed>.yaml for seeds 1..K");
+  CLI::App* generateSet = app.add_subcommand(
+      "generate-set", "Write OUT/<kind>_<S>x<S>[_<fleet>]/seeds/<N>/<seed>.yaml for seeds 1..K");
   generateSet->add_option("--kinds", setArgs.kinds, "kinds, comma-separated (default: all five)")
       ->delimiter(',');
   generateSet->add_option("--size", setArgs.size, "side of the square workspace (m)")->capture_default_str();
@@ -300,6 +326,12 @@ int main(int argc, char** argv) {
       ->delimiter(',')
       ->capture_default_str();
   generateSet->add_option("--seeds", setArgs.seeds, "seeds 1..K per kind and robot count")
+      ->capture_default_str();
+  generateSet
+      ->add_option(
+          "--fleet", setArgs.fleets,
+          "fleets, comma-separated (" + fleetNames() + "); others than sphere add _<fleet> to the family")
+      ->delimiter(',')
       ->capture_default_str();
   generateSet->add_option("--out", setArgs.out, "output folder")->required();
 
