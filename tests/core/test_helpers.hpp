@@ -78,11 +78,24 @@ inline Problem openProblem(double size) {
   return p;
 }
 
-/// A 20 x 20 m workspace whose box [11, 19] x [8, 12] is sealed off by four walls: a goal inside
-/// it can never be reached (tests/data/sealed_room.yaml, without its robot).
-inline Problem sealedGoalWorkspace() {
-  Problem problem = loadInstance(CIPHER_TEST_DATA_DIR "/sealed_room.yaml");
-  problem.robots.clear();
+/// A 20 x 20 m workspace whose box [11, 19] x [8, 12] is walled off but for a door of `door`
+/// metres in its west wall, centred on y = 10 (tests/data/sealed_room.yaml has the 0.76 m door).
+/// A robot wider than the door never reaches a goal inside, and a door wider than 0.9 of the
+/// robot's inscribed diameter keeps that from being proved (reachability.hpp proves gaps below
+/// 2 r - 0.2 r shut), so the planners search until their deadline or a cancel: 0.76 m for the
+/// 0.8 m disks, 0.24 m for 0.25 m wide boxes. `door` 0: sealed, proved unreachable at once.
+inline Problem sealedGoalWorkspace(double door = 0.76) {
+  Problem problem;
+  problem.workspace.min = Eigen::Vector2d(0.0, 0.0);
+  problem.workspace.max = Eigen::Vector2d(20.0, 20.0);
+  auto wall = [](double x0, double y0, double x1, double y1) {
+    Box b;
+    b.center = Eigen::Vector2d(0.5 * (x0 + x1), 0.5 * (y0 + y1));
+    b.size = Eigen::Vector2d(x1 - x0, y1 - y0);
+    return b;
+  };
+  problem.workspace.obstacles = {wall(10, 12, 20, 13), wall(10, 7, 20, 8), wall(10, 10 + 0.5 * door, 11, 13),
+                                 wall(10, 7, 11, 10 - 0.5 * door), wall(19, 7, 20, 13)};
   return problem;
 }
 

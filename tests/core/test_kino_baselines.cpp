@@ -239,7 +239,7 @@ TEST(KinoControlPlanner, SameSeedGivesTheSameTrajectory) {
 }
 
 TEST(KinoControlPlanner, ReturnsPromptlyWhenStopped) {
-  Problem p = test::sealedGoalWorkspace();
+  Problem p = test::sealedGoalWorkspace(0.24);
   p.robots = {makeRobot("unicycle_second_order_0", {3.0, 10.0}, {15.0, 10.0})};
   const auto started = std::chrono::steady_clock::now();
   const auto result = planOne(p, {}, {}, 0.2);

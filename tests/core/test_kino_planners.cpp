@@ -74,7 +74,8 @@ TEST_P(KinoPlanners, AYawToleranceMakesRobotsEndFacingTheirGoalHeading) {
 // Second-order unicycles (velocity states) in the sealed-goal workspace: robot 0's goal can never
 // be reached, so the planners run until the deadline or a cancel, through their fallbacks.
 Problem sealedSecondOrderProblem() {
-  Problem problem = test::sealedGoalWorkspace();
+  // A 0.24 m door: narrower than the 0.25 m wide boxes, too wide to prove them shut out.
+  Problem problem = test::sealedGoalWorkspace(0.24);
   problem.robots = {test::restingRobot("unicycle_second_order_0", 2.0, 2.0, 15.0, 10.0),
                     test::restingRobot("unicycle_second_order_0", 5.0, 2.0, 2.0, 18.0)};
   return problem;

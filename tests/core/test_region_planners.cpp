@@ -124,9 +124,24 @@ TEST(Cipher, SameSeedGivesTheSamePlan) {
   for (std::size_t i = 0; i < a.result.size(); ++i) EXPECT_EQ(a.result[i].states, b.result[i].states);
 }
 
+TEST(Cipher, ASealedOffGoalFailsAtOnceNamingTheRobot) {
+  // Robot 1's goal is walled off: reachability proves it before any planning.
+  Problem problem = test::sealedGoalWorkspace(0.0);
+  problem.robots = {test::diskRobot(2.0, 2.0, 2.0, 18.0), test::diskRobot(5.0, 2.0, 15.0, 10.0)};
+  PlanRequest request;
+  request.planner = "cipher";
+  request.timeLimitS = 30.0;
+  const auto started = std::chrono::steady_clock::now();
+  const Plan plan = runPlanner(problem, request);
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  EXPECT_EQ(plan.status, PlanStatus::Failed) << plan.reason;
+  EXPECT_NE(plan.reason.find("robot 1 cannot reach its goal"), std::string::npos) << plan.reason;
+  EXPECT_LT(elapsed, 1.0);
+}
+
 TEST(Cipher, FallsBackWhenARobotCannotBePlannedAloneAndStillHonoursTheDeadline) {
-  // Robot 1's goal is sealed off: guided planning fails, the fallbacks cannot succeed either, and
-  // the deadline ends the run with a timeout rather than a wrong plan.
+  // Robot 1's goal is behind a door narrower than the robot: guided planning fails, the fallbacks
+  // cannot succeed either, and the deadline ends the run with a timeout rather than a wrong plan.
   Problem problem = test::sealedGoalWorkspace();
   problem.robots = {test::diskRobot(2.0, 2.0, 2.0, 18.0), test::diskRobot(5.0, 2.0, 15.0, 10.0)};
   PlanRequest request;

@@ -9,6 +9,7 @@
 
 #include "cipher/kinodynamic/steering.hpp"
 #include "cipher/planning/admission.hpp"
+#include "cipher/planning/reachability.hpp"
 #include "cipher/planning/registry.hpp"
 #include "cipher/validate/validate.hpp"
 
@@ -55,6 +56,16 @@ Plan runPlanner(const Problem& problem, const PlanRequest& request, const Planne
 
   PlannerOutput output;
   try {
+    // A goal no passage is wide enough for cannot be planned: say so at once, not at the deadline.
+    if (const auto unreachable = provenUnreachable(problem)) {
+      spdlog::info("{}", unreachable->reason);
+      Plan plan;
+      plan.planner = plannerName;
+      plan.status = PlanStatus::Failed;
+      plan.reason = unreachable->reason;
+      plan.planningTimeS = secondsSince(started);
+      return plan;
+    }
     output = planner->solve(problem, context);
   } catch (const std::exception& e) {
     // Planners report failure through their status; an exception is a bug, but it must not take
