@@ -68,7 +68,9 @@ check unknown_planner 2 "unknown planner 'nope'" -- "$cipher" plan "$ex4" --loca
 check bad_option 2 "field 'clearance'.*invalid_option" -- "$cipher" plan "$ex4" --local --option clearance=-3
 sed 's/type: car_first_order_0/type: car_first_order_with_1_trailers_0/; /start:\|goal:/s/\]$/, 0.0]/' \
     "$instances/open_70x70_car/seeds/2/1.yaml" > "$work/trailers.yaml"
-check unsupported_type 2 "robot 0: field 'type'.*unsupported robot type" -- "$cipher" plan "$work/trailers.yaml" --local
+check unsupported_type 2 "robot 0: field 'type'.*unsupported robot type" -- "$cipher" plan "$work/trailers.yaml" --local \
+    --planner kino-pp-rg-rrt
+check trailers_plan 0 "^validated: yes" -- "$cipher" plan "$work/trailers.yaml" --local -o "$work/trailers-plan.yaml"
 check car_family_plans 0 "^validated: yes" -- "$cipher" plan "$instances/open_70x70_car/seeds/2/1.yaml" --local \
     -o "$work/car.yaml"
 check timeout_reported 1 "^status: timeout" -- "$cipher" plan "$instances/examples/simple_16_robots.yaml" --local -q \

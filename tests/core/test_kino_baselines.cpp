@@ -15,6 +15,7 @@
 #include "cipher/baselines/kino_baselines.hpp"
 #include "cipher/geometry/geometry.hpp"
 #include "cipher/kinodynamic/control_planner.hpp"
+#include "cipher/kinodynamic/steering.hpp"
 #include "cipher/planning/registry.hpp"
 #include "cipher/planning/run.hpp"
 #include "cipher/validate/validate.hpp"
@@ -346,8 +347,14 @@ TEST(KinoControlPlanner, OnlyTypesWithASteeringManoeuvre) {
   for (const std::string& type : kTypes) EXPECT_TRUE(kino::canPlan(*findRobotType(type))) << type;
   EXPECT_TRUE(kino::canPlan(*findRobotType("car_first_order_0")));
   EXPECT_TRUE(kino::canPlan(*findRobotType("single_integrator_0")));
-  // A trailer cannot shuffle on the spot (it would jack-knife): no steering manoeuvre yet.
-  EXPECT_FALSE(kino::canPlan(*findRobotType("car_first_order_with_1_trailers_0")));
+  // A trailer cannot shuffle on the spot (it would jack-knife): no primitives, but as a
+  // first-order type it stops anywhere, so a tree state near the goal is a final state.
+  EXPECT_FALSE(kino::hasPrimitives(*findRobotType("car_first_order_with_1_trailers_0")));
+  EXPECT_TRUE(kino::canPlan(*findRobotType("car_first_order_with_1_trailers_0")));
+  // A type with velocity states and no primitives could never stop at its goal.
+  RobotType noPrimitives = *findRobotType("unicycle_second_order_0");
+  noPrimitives.dynamics = Dynamics::None;
+  EXPECT_FALSE(kino::canPlan(noPrimitives));
 }
 
 // --- the baselines --------------------------------------------------------------------------
@@ -454,7 +461,7 @@ TEST_P(KinoBaselines, DeclareParametersAndTypes) {
   EXPECT_TRUE(planner->kinodynamic());
   for (const std::string& type : kTypes) EXPECT_TRUE(planner->supports(*findRobotType(type))) << type;
   EXPECT_TRUE(planner->supports(*findRobotType("car_first_order_0")));
-  EXPECT_FALSE(planner->supports(*findRobotType("car_first_order_with_1_trailers_0")));
+  EXPECT_TRUE(planner->supports(*findRobotType("car_first_order_with_1_trailers_0")));
   planner->params().set("planner", "rrt");
   planner->params().set("max_steps", "30");
   planner->params().set("goal_bias", "0.2");

@@ -196,7 +196,9 @@ TEST(KinoSelection, GeometricPlannersRefuseVelocityStateTypesWhenAskedDirectly) 
   EXPECT_TRUE(kino->kinodynamic());
   EXPECT_FALSE(cipher->supports(car));
   EXPECT_TRUE(kino->supports(car));
-  EXPECT_FALSE(kino->supports(trailer));  // no steering manoeuvre for trailers yet
+  // No motion primitives for trailers: kino-cipher plans them with its phase 6 control planners.
+  EXPECT_TRUE(kino->supports(trailer));
+  EXPECT_FALSE(PlannerRegistry::builtin().create("kino-pp-rg-rrt")->supports(trailer));
 }
 
 }  // namespace

@@ -208,13 +208,13 @@ TEST(CoupledRrt, CancelStopsPlanningPromptly) {
 }
 
 TEST(Planners, RejectUnsupportedRobotTypesBeforePlanning) {
-  // Known, but no planner steers it yet: a car with a trailer cannot shuffle on the spot.
+  // A car with a trailer has no motion primitives (it cannot shuffle on the spot): the planners
+  // built on them refuse it (kino-cipher and the control planners plan it).
   Problem problem = test::loadShared("open_70x70_car/seeds/2/1.yaml");
   problem.robots[0] =
       test::restingRobot("car_first_order_with_1_trailers_0", problem.robots[0].start[0],
                          problem.robots[0].start[1], problem.robots[0].goal[0], problem.robots[0].goal[1]);
-  for (const char* planner :
-       {"decoupled-rrt", "coupled-rrt", "cipher", "kino-cipher", "kino-decoupled-rrt"}) {
+  for (const char* planner : {"pp-rg-rrt", "kino-pp-rg-rrt"}) {
     try {
       plan(problem, planner);
       FAIL() << "expected UnsupportedRobotType";
@@ -223,6 +223,18 @@ TEST(Planners, RejectUnsupportedRobotTypesBeforePlanning) {
       EXPECT_EQ(e.robot(), 0);
       EXPECT_EQ(e.field(), "type");
     }
+  }
+}
+
+TEST(Planners, ACarWithATrailerIsPlannedByKinoCipherThroughItsControlPlanners) {
+  Problem problem = test::loadShared("open_70x70_car/seeds/2/1.yaml");
+  for (Robot& r : problem.robots) {
+    r = test::restingRobot("car_first_order_with_1_trailers_0", r.start[0], r.start[1], r.goal[0], r.goal[1]);
+  }
+  for (const char* planner : {"cipher", "kino-decoupled-rrt"}) {
+    SCOPED_TRACE(planner);
+    const Plan result = plan(problem, planner);
+    expectSolvedAndValid(problem, result);
   }
 }
 

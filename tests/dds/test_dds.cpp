@@ -188,8 +188,9 @@ TEST(DdsService, BadInputIsRejectedWithFieldAndServerKeepsServing) {
       {"negative time limit", [](cipher::Problem&, cipher::PlanRequest& r) { r.timeLimitS = -1; },
        cipher::InputErrorCode::InvalidValue, "time_limit_s", -1},
       {"unsupported type",
-       [](cipher::Problem& p, cipher::PlanRequest&) {
-         // Known, but no planner steers it yet (a car with a trailer).
+       [](cipher::Problem& p, cipher::PlanRequest& r) {
+         // A car with a trailer: no motion primitives, which kino-pp-rg-rrt needs.
+         r.planner = "kino-pp-rg-rrt";
          p.robots[0].type = cipher::findRobotType("car_first_order_with_1_trailers_0");
          p.robots[0].start = Eigen::Vector4d(p.robots[0].start[0], p.robots[0].start[1], 0.0, 0.0);
          p.robots[0].goal = Eigen::Vector4d(p.robots[0].goal[0], p.robots[0].goal[1], 0.0, 0.0);

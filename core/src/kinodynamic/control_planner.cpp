@@ -110,6 +110,8 @@ struct RobotModel {
   int extraSub = -1;
   std::vector<int> extra;  ///< state components stored in the extra subspace, in order
   std::vector<double> extraLo, extraHi;
+  std::vector<char> extraAngle;  ///< an angle (a trailer's yaw): kept wrapped into [-pi, pi]
+  int trailerYaw = -1;           ///< state index of the trailer's yaw, -1 without a trailer
   Eigen::Index actionOffset = 0;
   Eigen::Index actionDim = 0;
 };
@@ -145,11 +147,14 @@ class Model {
       m.radius = r.radius();
       m.posSub = sub++;
       if (r.type->yawIndex >= 0) m.yawSub = static_cast<int>(sub++);
+      if (r.type->footprint.trailer) m.trailerYaw = r.type->footprint.trailer->yawIndex;
       for (int c = 2; c < r.type->stateDim; ++c) {
         if (c == r.type->yawIndex) continue;
+        const bool angle = c == m.trailerYaw;
         m.extra.push_back(c);
-        m.extraLo.push_back(r.type->stateLower[static_cast<std::size_t>(c)]);
-        m.extraHi.push_back(r.type->stateUpper[static_cast<std::size_t>(c)]);
+        m.extraAngle.push_back(angle ? 1 : 0);
+        m.extraLo.push_back(angle ? -kPi : r.type->stateLower[static_cast<std::size_t>(c)]);
+        m.extraHi.push_back(angle ? kPi : r.type->stateUpper[static_cast<std::size_t>(c)]);
       }
       if (!m.extra.empty()) m.extraSub = static_cast<int>(sub++);
       m.actionOffset = actionOffset;
@@ -243,15 +248,23 @@ class Model {
     }
     if (m.extraSub >= 0) {
       double* e = reals(s, static_cast<unsigned>(m.extraSub));
-      for (std::size_t j = 0; j < m.extra.size(); ++j) e[j] = v[m.extra[j]];
+      for (std::size_t j = 0; j < m.extra.size(); ++j) {
+        e[j] = m.extraAngle[j] != 0 ? wrapAngle(v[m.extra[j]]) : v[m.extra[j]];
+      }
     }
   }
 
   // --- checks -----------------------------------------------------------------------------
+  /// State bounds, and for a car with a trailer the hitch angle (no jack-knife).
   bool extrasInBounds(const RobotModel& m, const Eigen::VectorXd& s) const {
     for (std::size_t j = 0; j < m.extra.size(); ++j) {
+      if (m.extraAngle[j] != 0) continue;
       const double x = s[m.extra[j]];
       if (!(x >= m.extraLo[j] - 1e-9 && x <= m.extraHi[j] + 1e-9)) return false;
+    }
+    if (m.trailerYaw >= 0) {
+      const double angle = wrapAngle(s[m.type->yawIndex] - s[m.trailerYaw]);
+      if (std::abs(angle) > m.type->hitchAngleMax - 1e-9) return false;
     }
     return true;
   }
@@ -772,7 +785,7 @@ std::string validateInputs(const std::vector<Robot>& robots, const ControlPlanni
     if (!canPlan(*t))
       return fmt::format("robot {}: type '{}' has no propagator or steering manoeuvre", i, t->name);
     for (int c = 2; c < t->stateDim; ++c) {
-      if (c == t->yawIndex) continue;
+      if (c == t->yawIndex || (t->footprint.trailer && c == t->footprint.trailer->yawIndex)) continue;
       const auto k = static_cast<std::size_t>(c);
       if (!std::isfinite(t->stateLower[k]) || !std::isfinite(t->stateUpper[k])) {
         return fmt::format("robot {}: state component '{}' of type '{}' is unbounded", i, t->stateNames[k],
@@ -818,7 +831,10 @@ bool recheck(const Model& model, const std::vector<Trajectory>& trajectories) {
 }  // namespace
 
 bool canPlan(const RobotType& type) {
-  return hasPrimitives(type);
+  // A first-order type without primitives (a car with a trailer) reaches its goal in the tree
+  // itself: it stops at any state, so a tree state within the tolerance is a final state.
+  return hasPrimitives(type) || (type.hasDynamics() && type.velocityIndices.empty() && type.stateDim >= 2 &&
+                                 !type.actionLower.empty());
 }
 
 ControlPlanningResult planControl(const Workspace& workspace, const Robot& robot,

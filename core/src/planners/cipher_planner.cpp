@@ -56,7 +56,10 @@ CipherPlanner::CipherPlanner(Motion motion) : motion_(motion) {
 }
 
 bool CipherPlanner::supports(const RobotType& type) const {
-  return motion_ == Motion::Kinodynamic ? kino::hasPrimitives(type) : type.geometricSupported;
+  // Kinodynamic types without motion primitives (a car with a trailer) go to the OMPL control
+  // planners of phase 6 directly.
+  return motion_ == Motion::Kinodynamic ? kino::hasPrimitives(type) || kino::canPlan(type)
+                                        : type.geometricSupported;
 }
 
 namespace {
@@ -207,6 +210,12 @@ PlannerOutput CipherPlanner::solve(const Problem& problem, const PlanningContext
   const std::size_t n = problem.robots.size();
   PlannerOutput out;
   out.dt = prioritized_.dt;
+  if (motion_ == Motion::Kinodynamic) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!kino::hasPrimitives(*problem.robots[i].type))
+        return solveWithControls(problem, context, static_cast<int>(i));
+    }
+  }
   if (std::string why = prioritized_.unsupportedReason(problem); !why.empty()) {
     out.status = PlanStatus::Failed;
     out.reason = std::move(why);
@@ -342,6 +351,42 @@ PlannerOutput CipherPlanner::solve(const Problem& problem, const PlanningContext
   PlannerOutput composite = coupled->solve(problem, context);
   composite.stats.insert(out.stats.begin(), out.stats.end());
   return composite;
+}
+
+PlannerOutput CipherPlanner::solveWithControls(const Problem& problem, const PlanningContext& context,
+                                               int robot) const {
+  // Phases 3-5 follow geometric paths with motion primitives and re-time them; a type without
+  // primitives cannot be re-timed that way. Phases 1-2 still run (their events and statistics),
+  // then phase 6 plans with the OMPL control planner, prioritized (kino-decoupled-rrt), and the
+  // composite one if that fails.
+  RegionPlan regions = planRegions(problem, regions_, context);
+  const Robot& r = problem.robots[static_cast<std::size_t>(robot)];
+  const std::string why = fmt::format(
+      "robot {} (type '{}') has no motion primitives: planned with the OMPL "
+      "control planner",
+      robot, r.type->name);
+  PlannerOutput result;
+  for (const char* name : {"kino-decoupled-rrt", "kino-coupled-rrt"}) {
+    if (!PlannerRegistry::builtin().contains(name)) continue;
+    context.emit(events::FallbackEntered{name, result.reason.empty() ? why : result.reason});
+    std::unique_ptr<Planner> planner = PlannerRegistry::builtin().create(name);
+    // The request's goal tolerance and heading, and this planner's step and clearance.
+    ParameterSet& params = planner->params();
+    params.set("goal_tolerance", fmt::format("{:.17g}", prioritized_.goalTolerance));
+    params.set("goal_yaw", prioritized_.goalYaw ? "true" : "false");
+    params.set("dt", fmt::format("{:.17g}", prioritized_.dt));
+    params.set("clearance", fmt::format("{:.17g}", prioritized_.clearance));
+    PlanningContext share = context;
+    if (std::string(name) == "kino-decoupled-rrt") {
+      share.stop = context.stop.withBudget(fallbackShare_ * context.stop.secondsLeft());
+    }
+    result = planner->solve(problem, share);
+    result.stats["mapf_solved"] = regions.mapf.solved ? 1.0 : 0.0;
+    result.stats["cells"] = regions.decomposition->leafCount();
+    result.stats["fallback"] = std::string(name) == "kino-decoupled-rrt" ? 1 : 2;
+    if (result.status == PlanStatus::Solved || context.stop.shouldStop()) return result;
+  }
+  return result;
 }
 
 }  // namespace cipher

@@ -46,6 +46,10 @@ class CipherPlanner : public Planner {
   PlannerOutput solve(const Problem& problem, const PlanningContext& context) override;
 
  private:
+  /// Kinodynamic problems with a robot (`robot`, the first) whose type has no motion primitives:
+  /// phases 1-2, then phase 6 with the OMPL control planners.
+  PlannerOutput solveWithControls(const Problem& problem, const PlanningContext& context, int robot) const;
+
   Motion motion_;
   RegionSettings regions_;
   PrioritizedSettings prioritized_;
