@@ -261,22 +261,19 @@ const char* toString(Fleet fleet) {
       return "fast";
     case Fleet::Tugger:
       return "tugger";
+    case Fleet::Trailer:
+      return "trailer";
   }
   return "unknown";
 }
 
 const std::vector<Fleet>& allFleets() {
-  static const std::vector<Fleet> fleets = {Fleet::Sphere,
-                                            Fleet::BoxUnicycle,
-                                            Fleet::Car,
-                                            Fleet::SecondOrder,
-                                            Fleet::DoubleIntegrator,
-                                            Fleet::SingleIntegrator,
-                                            Fleet::Hetero,
-                                            Fleet::LargeDisk,
-                                            Fleet::SmallDisk,
-                                            Fleet::Fast,
-                                            Fleet::Tugger};
+  static const std::vector<Fleet> fleets = {
+      Fleet::Sphere,      Fleet::BoxUnicycle,      Fleet::Car,
+      Fleet::SecondOrder, Fleet::DoubleIntegrator, Fleet::SingleIntegrator,
+      Fleet::Hetero,      Fleet::LargeDisk,        Fleet::SmallDisk,
+      Fleet::Fast,        Fleet::Tugger,           Fleet::Trailer,
+  };
   return fleets;
 }
 
@@ -344,6 +341,9 @@ FleetSpec fleetSpec(Fleet fleet) {
     case Fleet::Tugger:
       spec.rows = {row("tugger", "unicycle_first_order_0", {{"size", {1.2, 0.7}}})};
       spec.types = {"tugger"};
+      break;
+    case Fleet::Trailer:
+      spec.types = {"car_first_order_with_1_trailers_0"};
       break;
   }
   return spec;
@@ -423,12 +423,17 @@ std::string generateInstance(const GeneratorOptions& options) {
     for (std::size_t i = 0; i < starts->size(); ++i) {
       cipher::Robot robot;
       robot.type = types[i % types.size()];
-      // The type's state: the position, a random yaw where it has one, every other component
-      // (velocities) zero. Start first, then goal, as before fleets existed.
+      // The type's state: the position, a random yaw where it has one, a trailer's yaw equal
+      // to it (straight behind the car, not jack-knifed), every other component (velocities)
+      // zero. Start first, then goal, as before fleets existed.
       const auto state = [&](const Eigen::Vector2d& p) {
         Eigen::VectorXd x = Eigen::VectorXd::Zero(robot.type->stateDim);
         x.head<2>() = p;
-        if (robot.type->yawIndex >= 0) x[robot.type->yawIndex] = random.uniform(-kPi, kPi);
+        if (robot.type->yawIndex >= 0) {
+          x[robot.type->yawIndex] = random.uniform(-kPi, kPi);
+          if (robot.type->footprint.trailer)
+            x[robot.type->footprint.trailer->yawIndex] = x[robot.type->yawIndex];
+        }
         return x;
       };
       robot.start = state((*starts)[i]);

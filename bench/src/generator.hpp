@@ -30,10 +30,11 @@ enum class Fleet {
   SmallDisk,         ///< row small_disk: like the sphere, radius 0.1
   Fast,              ///< row fast_disk: like the sphere, v_max 1.5, w_max 1.5
   Tugger,            ///< row tugger: like unicycle_first_order_0, size [1.2, 0.7]
+  Trailer,           ///< car_first_order_with_1_trailers_0 (car + trailer), trailer_yaw = yaw
 };
 
 /// "sphere", "box_unicycle", "car", "second_order", "double_integrator", "single_integrator",
-/// "hetero", "large_disk", "small_disk", "fast", "tugger".
+/// "hetero", "large_disk", "small_disk", "fast", "tugger", "trailer".
 const char* toString(Fleet fleet);
 /// One of the names above; false for anything else.
 bool parseFleet(const std::string& text, Fleet& out);
@@ -78,7 +79,8 @@ struct GeneratorOptions {
 /// reachable from its start), clear of the boxes and borders by the radius plus a margin, and
 /// apart from every other start (goal) by twice the radius plus a margin; the radius is the
 /// fleet's largest bounding radius, and the free component is computed for it. States have each
-/// type's length: yaw (where the type has one) random, velocities zero. The text is read back
+/// type's length: yaw (where the type has one) random, a trailer's yaw equal to it (not
+/// jack-knifed), velocities zero. The text is read back
 /// with cipher::parseInstance and checked with cipher::checkProblem; a draw that fails is
 /// redrawn. Throws std::invalid_argument for bad options and GenerationError when no draw
 /// succeeds.

@@ -18,7 +18,7 @@ check() {  # check NAME CONDITION-COMMAND... : passes when the command succeeds
 }
 
 fleets=(sphere box_unicycle car second_order double_integrator single_integrator hetero large_disk small_disk
-  fast tugger)
+  fast tugger trailer)
 "$bench" generate-set --kinds open,rooms --size 20 --robots 3 --seeds 2 \
     --fleet "$(IFS=,; echo "${fleets[*]}")" --out "$work/set" >/dev/null 2>&1
 check generate_set_exit test $? -eq 0
@@ -31,8 +31,8 @@ for fleet in "${fleets[@]:1}"; do
       --fleet $fleet -o '$work/$fleet.yaml' >/dev/null 2>&1 &&
       cmp -s '$work/$fleet.yaml' '$work/set/rooms_20x20_$fleet/seeds/3/2.yaml'"
 done
-check count_families test "$(find "$work/set" -mindepth 1 -maxdepth 1 -type d | wc -l)" -eq 22
-check count_files test "$(find "$work/set" -name '*.yaml' | wc -l)" -eq 44
+check count_families test "$(find "$work/set" -mindepth 1 -maxdepth 1 -type d | wc -l)" -eq 24
+check count_files test "$(find "$work/set" -name '*.yaml' | wc -l)" -eq 48
 
 # Without --fleet: the sphere fleet, byte for byte.
 "$bench" generate --kind rooms --size 20 --robots 3 --seed 2 -o "$work/default.yaml" >/dev/null 2>&1
@@ -40,9 +40,11 @@ check default_is_sphere cmp -s "$work/default.yaml" "$work/set/rooms_20x20/seeds
 check tugger_row grep -q "^  - name: tugger$" "$work/tugger.yaml"
 check tugger_size grep -q "^    size: \[1.2, 0.7\]$" "$work/tugger.yaml"
 check car_types test "$(grep -c "type: car_first_order_0$" "$work/car.yaml")" -eq 3
+check trailer_types test "$(grep -c "type: car_first_order_with_1_trailers_0$" "$work/trailer.yaml")" -eq 3
+check trailer_no_rows bash -c "! grep -q '^robot_types:' '$work/trailer.yaml'"
 
 # Unknown fleets are usage errors.
-"$bench" generate --kind rooms --size 20 --robots 3 --fleet trailer -o "$work/x.yaml" >/dev/null 2>&1
+"$bench" generate --kind rooms --size 20 --robots 3 --fleet trailers -o "$work/x.yaml" >/dev/null 2>&1
 check unknown_fleet_exit test $? -eq 2
 "$bench" generate-set --kinds rooms --size 20 --robots 3 --seeds 1 --fleet car,nope --out "$work/y" \
     >/dev/null 2>&1

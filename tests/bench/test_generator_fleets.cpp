@@ -54,7 +54,7 @@ double clearance(const cipher::Workspace& ws, const Eigen::Vector2d& p) {
 }
 
 TEST(GeneratorFleets, NamesRoundTripAndUnknownNamesAreRefused) {
-  EXPECT_EQ(bench::allFleets().size(), 11u);
+  EXPECT_EQ(bench::allFleets().size(), 12u);
   std::set<std::string> names;
   for (const Fleet fleet : bench::allFleets()) {
     Fleet parsed{};
@@ -64,7 +64,7 @@ TEST(GeneratorFleets, NamesRoundTripAndUnknownNamesAreRefused) {
   }
   EXPECT_EQ(names.size(), bench::allFleets().size());
   Fleet out{};
-  EXPECT_FALSE(bench::parseFleet("trailer", out));
+  EXPECT_FALSE(bench::parseFleet("trailers", out));
   EXPECT_FALSE(bench::parseFleet("", out));
   EXPECT_FALSE(bench::parseFleet("Sphere", out));
 }
@@ -92,6 +92,8 @@ TEST(GeneratorFleets, EveryFleetParsesWithItsTypesStateSizesAndClearance) {
           if (k == r.type->yawIndex) {
             EXPECT_GE((*state)[k], -kPi);
             EXPECT_LE((*state)[k], kPi);
+          } else if (r.type->footprint.trailer && k == r.type->footprint.trailer->yawIndex) {
+            EXPECT_EQ((*state)[k], (*state)[r.type->yawIndex]) << "trailer_yaw equals yaw";
           } else {
             EXPECT_EQ((*state)[k], 0.0) << "velocity component " << k;
           }
@@ -118,9 +120,12 @@ TEST(GeneratorFleets, SingleTypeFleetsUseTheirType) {
       {Fleet::SmallDisk, "small_disk"},
       {Fleet::Fast, "fast_disk"},
       {Fleet::Tugger, "tugger"},
+      {Fleet::Trailer, "car_first_order_with_1_trailers_0"},
   };
-  const std::map<Fleet, int> stateSize = {
-      {Fleet::SecondOrder, 5}, {Fleet::DoubleIntegrator, 4}, {Fleet::SingleIntegrator, 2}};
+  const std::map<Fleet, int> stateSize = {{Fleet::SecondOrder, 5},
+                                          {Fleet::DoubleIntegrator, 4},
+                                          {Fleet::SingleIntegrator, 2},
+                                          {Fleet::Trailer, 4}};
   for (const auto& [fleet, type] : expected) {
     SCOPED_TRACE(bench::toString(fleet));
     const cipher::Problem p = cipher::parseInstance(bench::generateInstance(options(fleet)), "<fleet>");
@@ -162,8 +167,42 @@ TEST(GeneratorFleets, ClearanceRadiusIsTheFleetsLargestFootprint) {
   EXPECT_DOUBLE_EQ(bench::fleetRadius(bench::fleetSpec(Fleet::SmallDisk)), 0.1);
   EXPECT_DOUBLE_EQ(bench::fleetRadius(bench::fleetSpec(Fleet::Tugger)), std::hypot(0.6, 0.35));
   EXPECT_DOUBLE_EQ(bench::fleetRadius(bench::fleetSpec(Fleet::BoxUnicycle)), std::hypot(0.25, 0.125));
+  // The trailer's far corners: hitch 0.5 m plus half its 0.3 m length behind the car's position,
+  // half its 0.25 m width aside (about 0.66 m, more than the car's own 0.28 m).
+  EXPECT_DOUBLE_EQ(bench::fleetRadius(bench::fleetSpec(Fleet::Trailer)), std::hypot(0.5 + 0.15, 0.125));
   // The mix includes the 0.4 disk, its largest footprint.
   EXPECT_DOUBLE_EQ(bench::fleetRadius(bench::fleetSpec(Fleet::Hetero)), 0.4);
+}
+
+TEST(GeneratorFleets, TrailersStartAndEndStraightInsideAndClear) {
+  // Many trailers in the tightest kinds: at every start and goal the trailer is straight behind
+  // the car (trailer_yaw = yaw, far from jack-knifed), its centre lies in the workspace, and its
+  // whole box keeps clear of every box and border (the centre's clearance exceeds the box's half
+  // diagonal). The generator keeps the hitch R + margin clear, which implies both.
+  const double halfDiagonal = 0.5 * std::hypot(0.3, 0.25);
+  for (const InstanceKind kind :
+       {InstanceKind::Rooms, InstanceKind::MediumClutter, InstanceKind::HighClutter}) {
+    SCOPED_TRACE(bench::toString(kind));
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      const std::string text = bench::generateInstance(options(Fleet::Trailer, kind, 30, 16, seed));
+      const cipher::Problem p = cipher::parseInstance(text, "<trailer>");
+      EXPECT_NO_THROW(cipher::checkProblem(p));
+      ASSERT_EQ(p.robots.size(), 16u);
+      EXPECT_TRUE(p.robotTypes.empty());
+      for (const cipher::Robot& r : p.robots) {
+        ASSERT_TRUE(r.type->footprint.trailer.has_value());
+        const cipher::Trailer& trailer = *r.type->footprint.trailer;
+        for (const Eigen::VectorXd* state : {&r.start, &r.goal}) {
+          ASSERT_EQ(state->size(), 4);
+          EXPECT_EQ((*state)[trailer.yawIndex], (*state)[r.type->yawIndex]);
+          const double yaw = (*state)[trailer.yawIndex];
+          const Eigen::Vector2d centre =
+              state->head<2>() - trailer.hitchLength * Eigen::Vector2d(std::cos(yaw), std::sin(yaw));
+          EXPECT_GE(clearance(p.workspace, centre), halfDiagonal) << centre.transpose();
+        }
+      }
+    }
+  }
 }
 
 TEST(GeneratorFleets, HeteroTakesEveryTypeInTurnInASeededOrder) {
