@@ -5,7 +5,7 @@
 #include <chrono>
 #include <thread>
 
-#include "cipher/baselines/prioritized.hpp"
+#include "cipher/prioritized/prioritized.hpp"
 #include "cipher/planning/run.hpp"
 #include "cipher/validate/validate.hpp"
 #include "test_helpers.hpp"

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "cipher/baselines/prioritized.hpp"
+#include "cipher/prioritized/prioritized.hpp"
 #include "test_helpers.hpp"
 
 namespace cipher {

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "cipher/baselines/time_parameterization.hpp"
+#include "cipher/motion/time_parameterization.hpp"
 #include "cipher/geometry/geometry.hpp"
 #include "cipher/kinodynamic/steering.hpp"
 #include "cipher/model/robot_types.hpp"

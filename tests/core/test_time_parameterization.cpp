@@ -6,7 +6,7 @@
 #include <queue>
 #include <random>
 
-#include "cipher/baselines/time_parameterization.hpp"
+#include "cipher/motion/time_parameterization.hpp"
 #include "cipher/geometry/geometry.hpp"
 
 namespace cipher {

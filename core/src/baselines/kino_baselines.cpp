@@ -6,7 +6,7 @@
 #include <chrono>
 #include <numeric>
 
-#include "cipher/baselines/prioritized.hpp"
+#include "cipher/prioritized/prioritized.hpp"
 
 namespace cipher {
 

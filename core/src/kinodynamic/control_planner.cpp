@@ -76,29 +76,6 @@ std::uint_fast32_t mix(std::uint64_t seed, std::uint64_t salt) {
 
 using Actions = std::vector<Eigen::VectorXd>;
 
-/// Actions that bring a robot of type `t` from `s` to rest as fast as the action bounds allow
-/// (none for first-order types); `s` ends at the rest state. For the types with velocity states
-/// (second-order unicycles, double integrators) action component j is the rate of velocity
-/// component t.velocityIndices[j].
-Actions brake(const RobotType& t, Eigen::VectorXd& s, double dt) {
-  Actions out;
-  const std::size_t n = t.velocityIndices.size();
-  const auto moving = [&] {
-    return std::any_of(t.velocityIndices.begin(), t.velocityIndices.end(),
-                       [&](int v) { return std::abs(s[v]) > 1e-12; });
-  };
-  for (int guard = 0; moving() && guard < 100000; ++guard) {
-    Eigen::VectorXd u = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(t.actionLower.size()));
-    for (std::size_t j = 0; j < n; ++j) {
-      const double bound = symmetricBound(t.actionLower, t.actionUpper, j);
-      u[static_cast<Eigen::Index>(j)] = std::clamp(-s[t.velocityIndices[j]] / dt, -bound, bound);
-    }
-    s = t.propagate(s, u, dt);
-    out.push_back(std::move(u));
-  }
-  return out;
-}
-
 // One robot in the compound state space: [position R^2][yaw SO2]?[other components R^k]? per
 // robot, then one time component shared by all.
 struct RobotModel {
@@ -116,14 +93,16 @@ struct RobotModel {
   Eigen::Index actionDim = 0;
 };
 
-// A moving obstacle's positions, with bounding boxes of chunks of its segments.
+// A moving obstacle: its positions with chunk bounds (motion's PositionTrack, the one the
+// space-time searches use) and its radius.
 struct OtherTrack {
-  std::vector<Eigen::Vector2d> positions;
+  PositionTrack track;
   double radius = 0.0;
-  static constexpr std::size_t kChunk = 32;
-  std::vector<Eigen::Vector2d> chunkLo, chunkHi;  ///< chunk c: positions [c K, (c + 1) K]
 
-  const Eigen::Vector2d& at(std::size_t k) const { return positions[std::min(k, positions.size() - 1)]; }
+  const Eigen::Vector2d& at(std::size_t k) const {
+    return track.positions[std::min(k, track.positions.size() - 1)];
+  }
+  const std::vector<Eigen::Vector2d>& positions() const { return track.positions; }
 };
 
 double boxDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
@@ -170,19 +149,8 @@ class Model {
       if (d.trajectory == nullptr || d.trajectory->states.empty()) continue;
       OtherTrack t;
       t.radius = d.radius;
-      for (const Eigen::VectorXd& s : d.trajectory->states) t.positions.push_back(s.head<2>());
-      for (std::size_t begin = 0; begin < t.positions.size(); begin += OtherTrack::kChunk) {
-        const std::size_t end = std::min(t.positions.size() - 1, begin + OtherTrack::kChunk);
-        Eigen::Vector2d lo = t.positions[begin];
-        Eigen::Vector2d hi = lo;
-        for (std::size_t k = begin + 1; k <= end; ++k) {
-          lo = lo.cwiseMin(t.positions[k]);
-          hi = hi.cwiseMax(t.positions[k]);
-        }
-        t.chunkLo.push_back(lo);
-        t.chunkHi.push_back(hi);
-      }
-      othersEnd = std::max(othersEnd, static_cast<double>(t.positions.size() - 1) * options.dt);
+      t.track = PositionTrack(*d.trajectory);  // from step 0 (a given track may start later)
+      othersEnd = std::max(othersEnd, static_cast<double>(t.positions().size() - 1) * options.dt);
       others_.push_back(std::move(t));
     }
     double travel = 0.0;
@@ -325,17 +293,20 @@ class Model {
       const double r = robots_[i].radius + clearance;
       for (const OtherTrack& o : others_) {
         const double reach = r + o.radius;
-        const std::size_t last = o.positions.size() - 1;
+        const std::vector<Eigen::Vector2d>& positions = o.positions();
+        const std::size_t last = positions.size() - 1;
         if (k >= last) {
-          if ((p - o.positions[last]).norm() < reach) return false;
+          if ((p - positions[last]).norm() < reach) return false;
           continue;
         }
-        for (std::size_t c = k / OtherTrack::kChunk; c < o.chunkLo.size(); ++c) {
-          if (boxDistance(p, o.chunkLo[c], o.chunkHi[c]) >= reach) continue;
-          const std::size_t begin = std::max(k, c * OtherTrack::kChunk);
-          const std::size_t end = std::min(last, (c + 1) * OtherTrack::kChunk);
+        // A chunk's bounds hold the positions of its states; its last segment ends at most one
+        // step (maxStep) beyond them.
+        for (std::size_t c = k / PositionTrack::kChunk; c < o.track.chunkLo.size(); ++c) {
+          if (boxDistance(p, o.track.chunkLo[c], o.track.chunkHi[c]) >= reach + o.track.maxStep) continue;
+          const std::size_t begin = std::max(k, c * PositionTrack::kChunk);
+          const std::size_t end = std::min(last, (c + 1) * PositionTrack::kChunk);
           for (std::size_t j = begin; j < end; ++j) {
-            if (geometry::pointSegmentDistance(p, o.positions[j], o.positions[j + 1]) < reach) return false;
+            if (geometry::pointSegmentDistance(p, positions[j], positions[j + 1]) < reach) return false;
           }
         }
       }
@@ -349,9 +320,7 @@ class Model {
   bool atGoal(std::size_t i, const Eigen::VectorXd& s) const {
     const RobotModel& m = robots_[i];
     if ((s.head<2>() - m.robot->goalPosition()).norm() > options_.goalTolerance - 1e-9) return false;
-    for (int v : m.type->velocityIndices) {
-      if (std::abs(s[v]) > 1e-9) return false;
-    }
+    if (!atRest(*m.type, s)) return false;
     return yawOk(m, s, 1.0);
   }
 
@@ -381,11 +350,13 @@ class Model {
       if (t.velocityIndices.empty() && atGoal(i, s)) return Actions{};
       return std::nullopt;
     }
-    Actions out = brake(t, s, dt);
+    // The one braking rule of every planner (kino::brakeToRest): all velocities to zero at
+    // once, with one constant deceleration.
+    PrimitiveTrack stop = brakeToRest(t, s, dt);
+    Actions out = std::move(stop.actions);
+    s = stop.states.back();
     brakeSteps = out.size();
-    for (int v : t.velocityIndices) {
-      if (std::abs(s[v]) > 1e-12) return std::nullopt;
-    }
+    if (!atRest(t, s)) return std::nullopt;
     const Eigen::Vector2d goal = m.robot->goalPosition();
     std::vector<Eigen::Vector2d> polyline{s.head<2>()};
     if ((goal - s.head<2>()).norm() > 0.9 * options_.goalTolerance) polyline.push_back(goal);
@@ -466,10 +437,11 @@ class Model {
       const double r = robots_[i].radius + clearance;
       for (const OtherTrack& o : others_) {
         const double reach = r + o.radius;
-        const std::size_t last = o.positions.size() - 1;
-        if ((p - o.positions[last]).norm() < reach) return std::nullopt;
+        const std::vector<Eigen::Vector2d>& positions = o.positions();
+        const std::size_t last = positions.size() - 1;
+        if ((p - positions[last]).norm() < reach) return std::nullopt;
         for (std::size_t j = last; j-- > from;) {
-          if (geometry::pointSegmentDistance(p, o.positions[j], o.positions[j + 1]) < reach) {
+          if (geometry::pointSegmentDistance(p, positions[j], positions[j + 1]) < reach) {
             first = std::max(first, j + 1);
             break;
           }
@@ -877,7 +849,8 @@ ControlPlanningResult planControlJoint(const Workspace& workspace, const std::ve
       extend(trajectories[i], *robots[i].type, (*finish)[i], dt);
       // Braking leaves velocities of the order of 1e-17: the rest is exact.
       for (int v : robots[i].type->velocityIndices) {
-        if (std::abs(trajectories[i].states.back()[v]) < 1e-9) trajectories[i].states.back()[v] = 0.0;
+        if (std::abs(trajectories[i].states.back()[v]) <= kRestTolerance)
+          trajectories[i].states.back()[v] = 0.0;
       }
     }
     if (!recheck(*model, trajectories)) {

@@ -289,10 +289,12 @@ PrimitiveTrack followPolyline(const RobotType& type, const Eigen::VectorXd& star
     throw std::invalid_argument(
         fmt::format("start has {} numbers; type '{}' needs {}", start.size(), type.name, type.stateDim));
   }
-  for (int c : type.velocityIndices) {
-    if (std::abs(start[c]) > 1e-9) {
-      throw std::invalid_argument(fmt::format("the start is not at rest ({} = {})",
-                                              type.stateNames[static_cast<std::size_t>(c)], start[c]));
+  if (!atRest(type, start)) {
+    for (int c : type.velocityIndices) {
+      if (std::abs(start[c]) > kRestTolerance) {
+        throw std::invalid_argument(fmt::format("the start is not at rest ({} = {})",
+                                                type.stateNames[static_cast<std::size_t>(c)], start[c]));
+      }
     }
   }
   Builder b(type, start, options.dt);
@@ -328,7 +330,8 @@ PrimitiveTrack brakeToRest(const RobotType& type, const Eigen::VectorXd& state, 
   for (std::size_t i = 0; i < type.velocityIndices.size() && static_cast<int>(i) < actionDim; ++i) {
     const double speed = std::abs(state[type.velocityIndices[i]]);
     const double bound = symmetricBound(type.actionLower, type.actionUpper, i);
-    if (speed > 1e-9) steps = std::max(steps, static_cast<int>(std::ceil(speed / (bound * dt) - 1e-9)));
+    if (speed > kRestTolerance)
+      steps = std::max(steps, static_cast<int>(std::ceil(speed / (bound * dt) - 1e-9)));
   }
   if (steps == 0) return b.take();
   Eigen::VectorXd action = Eigen::VectorXd::Zero(actionDim);

@@ -31,6 +31,13 @@ const char* toString(Dynamics dynamics) {
   return "unknown";
 }
 
+bool atRest(const RobotType& type, const Eigen::VectorXd& state) {
+  for (int c : type.velocityIndices) {
+    if (c < state.size() && std::abs(state[c]) > kRestTolerance) return false;
+  }
+  return true;
+}
+
 double Trailer::reach() const {
   return std::hypot(hitchLength + 0.5 * length, 0.5 * width);
 }

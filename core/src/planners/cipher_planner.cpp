@@ -8,10 +8,10 @@
 #include <cmath>
 #include <optional>
 
-#include "cipher/baselines/time_parameterization.hpp"
 #include "cipher/conflicts/conflicts.hpp"
 #include "cipher/guided/region_sampler.hpp"
 #include "cipher/kinodynamic/control_planner.hpp"
+#include "cipher/motion/time_parameterization.hpp"
 #include "cipher/planning/registry.hpp"
 #include "cipher/resolution/conflict_resolver.hpp"
 
@@ -19,12 +19,12 @@ namespace cipher {
 
 CipherPlanner::CipherPlanner(Motion motion) : motion_(motion) {
   if (motion == Motion::Kinodynamic) {
-    prioritized_.kinodynamic = true;
+    prioritized_.motion.kinodynamic = true;
     regions_ = RegionSettings::kinodynamicDefaults();
-    params_.declare("goal_tolerance", prioritized_.goalTolerance, 1e-6, 1e6,
+    params_.declare("goal_tolerance", prioritized_.motion.goalTolerance, 1e-6, 1e6,
                     "guided_planner=control: distance from the goal the robot may stop at (m); a "
                     "request's goal tolerance sets it");
-    params_.declare("goal_yaw", prioritized_.goalYaw,
+    params_.declare("goal_yaw", prioritized_.motion.goalYaw,
                     "turn to the goal's heading at the end (default: the final heading is free)");
     params_.declare("guided_planner", guidedPlanner_, {"primitives", "control"},
                     "phase 3 planner: guided RRT-Connect followed with motion primitives, or an OMPL "
@@ -104,14 +104,14 @@ struct GuidedPlanning {
   bool planAloneWithControls(int robot, ConflictResolver& resolver) {
     const Robot& r = problem.robots[static_cast<std::size_t>(robot)];
     kino::ControlPlanningOptions options;
-    options.dt = settings.dt;
+    options.dt = settings.motion.dt;
     options.clearance = settings.clearance;
     options.planner = *control;
     // The request's goal tolerance (runPlanner sets goal_tolerance). The closing manoeuvre
     // turns exactly onto the goal heading; the yaw tolerance only absorbs rounding (as
     // kino-decoupled-rrt).
-    options.goalTolerance = settings.goalTolerance;
-    if (settings.goalYaw && r.type->yawIndex >= 0) options.yawTolerance = 1e-6;
+    options.goalTolerance = settings.motion.goalTolerance;
+    if (settings.motion.goalYaw && r.type->yawIndex >= 0) options.yawTolerance = 1e-6;
     options.seed = resolutionSeed(context.seed, 0, robot);
     guideControlPlanner(options, regions.guides[static_cast<std::size_t>(robot)]);
     kino::ControlPlanningResult result = kino::planControl(problem.workspace, r, {}, options,
@@ -161,10 +161,10 @@ struct GuidedPlanning {
                              pathOptions(robot), resolutionSeed(context.seed, 0, robot),
                              context.stop.withBudget(settings.robotTimeLimit));
     if (!path) return false;
-    const PathFollowing following = settings.follow(r, *path);
+    const PathFollowing following = settings.motionOf(r).follow(*path);
     VelocityTuningOptions timing;
     timing.notBefore = regionSchedule(robot, following.samples);
-    auto t = settings.timeAlong(following, r, {}, timing, context.stop);
+    auto t = settings.motionOf(r).timeAlong(following, {}, timing, context.stop);
     if (!t) return false;
     resolver.setPlan(robot, std::move(*path), std::move(*t));
     return true;
@@ -184,8 +184,8 @@ struct GuidedPlanning {
     std::vector<std::pair<int, std::size_t>> entries;  // (cell, first dt step allowed in it)
     for (std::size_t k = 0; k < route.size(); ++k) {
       if (entries.empty() || entries.back().first != route[k]) {
-        entries.emplace_back(route[k],
-                             static_cast<std::size_t>(std::ceil(k * stepSeconds / settings.dt - 1e-9)));
+        entries.emplace_back(
+            route[k], static_cast<std::size_t>(std::ceil(k * stepSeconds / settings.motion.dt - 1e-9)));
       }
     }
     std::vector<std::size_t> notBefore(samples.size(), 0);
@@ -209,14 +209,14 @@ struct GuidedPlanning {
 PlannerOutput CipherPlanner::solve(const Problem& problem, const PlanningContext& context) {
   const std::size_t n = problem.robots.size();
   PlannerOutput out;
-  out.dt = prioritized_.dt;
+  out.dt = prioritized_.motion.dt;
   if (motion_ == Motion::Kinodynamic) {
     for (std::size_t i = 0; i < n; ++i) {
       if (!kino::hasPrimitives(*problem.robots[i].type))
         return solveWithControls(problem, context, static_cast<int>(i));
     }
   }
-  if (std::string why = prioritized_.unsupportedReason(problem); !why.empty()) {
+  if (std::string why = unsupportedReason(problem, prioritized_.motion); !why.empty()) {
     out.status = PlanStatus::Failed;
     out.reason = std::move(why);
     return out;
@@ -372,9 +372,9 @@ PlannerOutput CipherPlanner::solveWithControls(const Problem& problem, const Pla
     std::unique_ptr<Planner> planner = PlannerRegistry::builtin().create(name);
     // The request's goal tolerance and heading, and this planner's step and clearance.
     ParameterSet& params = planner->params();
-    params.set("goal_tolerance", fmt::format("{:.17g}", prioritized_.goalTolerance));
-    params.set("goal_yaw", prioritized_.goalYaw ? "true" : "false");
-    params.set("dt", fmt::format("{:.17g}", prioritized_.dt));
+    params.set("goal_tolerance", fmt::format("{:.17g}", prioritized_.motion.goalTolerance));
+    params.set("goal_yaw", prioritized_.motion.goalYaw ? "true" : "false");
+    params.set("dt", fmt::format("{:.17g}", prioritized_.motion.dt));
     params.set("clearance", fmt::format("{:.17g}", prioritized_.clearance));
     PlanningContext share = context;
     if (std::string(name) == "kino-decoupled-rrt") {

@@ -7,9 +7,9 @@ namespace cipher {
 PpRgRrtPlanner::PpRgRrtPlanner(bool kinodynamic) {
   prioritized_.maxRestarts = 0;
   if (kinodynamic) {
-    prioritized_.kinodynamic = true;
+    prioritized_.motion.kinodynamic = true;
     regions_ = RegionSettings::kinodynamicDefaults();
-    params_.declare("goal_yaw", prioritized_.goalYaw,
+    params_.declare("goal_yaw", prioritized_.motion.goalYaw,
                     "turn to the goal's heading at the end (default: the final heading is free)");
   }
   regions_.declare(params_);
@@ -17,7 +17,7 @@ PpRgRrtPlanner::PpRgRrtPlanner(bool kinodynamic) {
 }
 
 bool PpRgRrtPlanner::supports(const RobotType& type) const {
-  return prioritized_.kinodynamic ? kino::hasPrimitives(type) : type.geometricSupported;
+  return prioritized_.motion.kinodynamic ? kino::hasPrimitives(type) : type.geometricSupported;
 }
 
 PlannerOutput PpRgRrtPlanner::solve(const Problem& problem, const PlanningContext& context) {

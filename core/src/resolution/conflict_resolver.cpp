@@ -8,10 +8,10 @@
 #include <optional>
 #include <utility>
 
-#include "cipher/baselines/time_parameterization.hpp"
 #include "cipher/geometry/geometry.hpp"
 #include "cipher/guided/guided_path.hpp"
 #include "cipher/kinodynamic/steering.hpp"
+#include "cipher/motion/time_parameterization.hpp"
 
 namespace cipher {
 
@@ -60,7 +60,7 @@ struct ConflictResolver::State {
 
   ConflictQuery query() const {
     ConflictQuery q;
-    q.dt = settings.dt;
+    q.dt = settings.motion.dt;
     return q;
   }
 
@@ -107,7 +107,7 @@ struct ConflictResolver::State {
   bool repair(int robot, int round) {
     const Robot& r = problem.robots[static_cast<std::size_t>(robot)];
     VelocityTuningOptions tuning;
-    tuning.dt = settings.dt;
+    tuning.dt = settings.motion.dt;
     tuning.clearance = settings.clearance;
     // A repair should fail fast so that the next strategy gets its turn: one path length of
     // waiting at most, and a greedy search.
@@ -115,8 +115,8 @@ struct ConflictResolver::State {
     tuning.heuristicWeight = 2.0;
     const auto others = othersThan(robot);
     Trajectory previous = trajectories[static_cast<std::size_t>(robot)];
-    auto retimed = settings.timeAlong(settings.follow(r, paths[static_cast<std::size_t>(robot)]), r, others,
-                                      tuning, phaseStop);
+    auto retimed =
+        settings.motionOf(r).alongPath(paths[static_cast<std::size_t>(robot)], others, tuning, phaseStop);
     if (retimed) {
       setTrajectory(robot, std::move(*retimed));
       if (conflictFree(robot)) return true;
@@ -128,7 +128,7 @@ struct ConflictResolver::State {
                              pathOptions(robot), resolutionSeed(context.seed, round, robot),
                              phaseStop.withBudget(settings.robotTimeLimit));
     if (!path) return false;
-    auto rerouted = settings.timeAlong(settings.follow(r, *path), r, others, tuning, phaseStop);
+    auto rerouted = settings.motionOf(r).alongPath(*path, others, tuning, phaseStop);
     if (!rerouted) return false;
     setTrajectory(robot, std::move(*rerouted));
     if (conflictFree(robot)) {
@@ -148,11 +148,11 @@ struct ConflictResolver::State {
 
   double endTime(int robot) const {
     const auto& states = trajectories[static_cast<std::size_t>(robot)].states;
-    return states.empty() ? 0.0 : static_cast<double>(states.size() - 1) * settings.dt;
+    return states.empty() ? 0.0 : static_cast<double>(states.size() - 1) * settings.motion.dt;
   }
 
   Eigen::Vector2d positionAt(int robot, double t) const {
-    return trajectories[static_cast<std::size_t>(robot)].positionAt(t, settings.dt);
+    return trajectories[static_cast<std::size_t>(robot)].positionAt(t, settings.motion.dt);
   }
 
   // Refines the area's leaves below the level limit, emitting one CellRefined per refined cell.
@@ -256,16 +256,11 @@ struct ConflictResolver::State {
     polyline.push_back(p);
   }
 
-  static bool atRest(const RobotType& type, const Eigen::VectorXd& state) {
-    return std::all_of(type.velocityIndices.begin(), type.velocityIndices.end(),
-                       [&state](int c) { return std::abs(state[c]) <= 1e-9; });
-  }
-
   // Whether robot r's braking from `state` keeps its bounding disk clear of the boxes and inside
   // the workspace (checked along the chords between steps, with 1 mm for the arcs they cut).
   bool brakingClear(const Robot& r, const Eigen::VectorXd& state) const {
-    if (!settings.kinodynamic || atRest(*r.type, state)) return true;
-    const kino::PrimitiveTrack brake = kino::brakeToRest(*r.type, state, settings.dt);
+    if (!settings.motion.kinodynamic || atRest(*r.type, state)) return true;
+    const kino::PrimitiveTrack brake = settings.motionOf(r).brake(state);
     const double reach = r.radius() + 1e-3;
     const Workspace& ws = problem.workspace;
     for (std::size_t k = 0; k < brake.states.size(); ++k) {
@@ -287,8 +282,8 @@ struct ConflictResolver::State {
     const auto& states = trajectories[static_cast<std::size_t>(w.robot)].states;
     const double exitTime = w.exit * tau;
     Continuation c;
-    c.fromStep =
-        std::min(static_cast<std::size_t>(std::floor(w.entry * tau / settings.dt + 1e-9)), states.size() - 1);
+    c.fromStep = std::min(static_cast<std::size_t>(std::floor(w.entry * tau / settings.motion.dt + 1e-9)),
+                          states.size() - 1);
     // A robot on a primitive brakes along the segment it drives (clear: the old trajectory drove
     // it); one on a curved trajectory (guided_planner=control) may brake off it, so its braking
     // is checked, and if it is not clear the robot continues from its last rest before instead.
@@ -296,18 +291,19 @@ struct ConflictResolver::State {
       while (c.fromStep > 0 && !atRest(*r.type, states[c.fromStep])) --c.fromStep;
     }
     for (std::size_t k = 0; k <= c.fromStep; ++k) appendVertex(c.fullPath, states[k].head<2>());
-    if (settings.kinodynamic) {  // the braking, step by step (on a primitive: along its segment)
-      for (const Eigen::VectorXd& s : kino::brakeToRest(*r.type, states[c.fromStep], settings.dt).states) {
+    if (settings.motion.kinodynamic) {  // the braking, step by step (on a primitive: along its segment)
+      for (const Eigen::VectorXd& s : settings.motionOf(r).brake(states[c.fromStep]).states) {
         appendVertex(c.fullPath, s.head<2>());
       }
     }
     const Eigen::Vector2d exitPoint = w.rests ? r.goalPosition() : positionAt(w.robot, exitTime);
-    auto middle = pathThrough(w.robot, settings.restPosition(r, states[c.fromStep]), exitPoint, cells, round);
+    auto middle =
+        pathThrough(w.robot, settings.motionOf(r).restPosition(states[c.fromStep]), exitPoint, cells, round);
     if (!middle) return std::nullopt;
     for (const auto& p : *middle) appendVertex(c.path, p);
     if (!w.rests) {
       for (std::size_t k = 0; k < states.size(); ++k) {
-        if (static_cast<double>(k) * settings.dt > exitTime) appendVertex(c.path, states[k].head<2>());
+        if (static_cast<double>(k) * settings.motion.dt > exitTime) appendVertex(c.path, states[k].head<2>());
       }
     }
     appendVertex(c.path, r.goalPosition());
@@ -330,8 +326,8 @@ struct ConflictResolver::State {
           {&trajectories[static_cast<std::size_t>(j)], radii[static_cast<std::size_t>(j)], &shifted.back()});
     }
     const auto from = static_cast<std::ptrdiff_t>(plan.fromStep);
-    auto tail = settings.timeAlong(settings.follow(r, old.states[plan.fromStep], plan.path), r, others,
-                                   tuning, phaseStop);
+    auto tail =
+        settings.motionOf(r).alongPath(old.states[plan.fromStep], plan.path, others, tuning, phaseStop);
     if (!tail) return std::nullopt;
     Trajectory spliced;
     spliced.states.assign(old.states.begin(), old.states.begin() + from + 1);
@@ -350,7 +346,7 @@ struct ConflictResolver::State {
     const Robot& r = problem.robots[static_cast<std::size_t>(robot)];
     std::vector<MovingDisk> others;
     for (const int j : settled) others.push_back(movingDisk(static_cast<std::size_t>(j)));
-    return settings.timeAlong(settings.follow(r, path), r, others, tuning, phaseStop);
+    return settings.motionOf(r).alongPath(path, others, tuning, phaseStop);
   }
 
   // One attempt in the area of `rings` rings around the conflict. True when accepted.
@@ -464,7 +460,7 @@ struct ConflictResolver::State {
       plans.push_back(std::move(*plan));
     }
     VelocityTuningOptions tuning;
-    tuning.dt = settings.dt;
+    tuning.dt = settings.motion.dt;
     tuning.clearance = settings.clearance;
     tuning.horizonFactor = 2;
     tuning.heuristicWeight = 2.0;

@@ -1,7 +1,7 @@
 #pragma once
 
-#include "cipher/baselines/prioritized.hpp"
 #include "cipher/planning/planner.hpp"
+#include "cipher/prioritized/prioritized.hpp"
 
 namespace cipher {
 

@@ -11,9 +11,9 @@
 #include <string_view>
 #include <vector>
 
-#include "cipher/baselines/time_parameterization.hpp"
 #include "cipher/model/plan.hpp"
 #include "cipher/model/problem.hpp"
+#include "cipher/motion/time_parameterization.hpp"
 #include "cipher/planning/stop_condition.hpp"
 
 namespace cipher::kino {

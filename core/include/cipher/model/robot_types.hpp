@@ -102,6 +102,13 @@ struct RobotType {
 
 using RobotTypePtr = std::shared_ptr<const RobotType>;
 
+/// A state is at rest when every velocity component is within this of zero (first-order types:
+/// always). The one threshold of braking, waiting and arriving, in every planner.
+constexpr double kRestTolerance = 1e-9;
+
+/// Whether `state` of a robot of `type` is at rest (it may wait there, for ever).
+bool atRest(const RobotType& type, const Eigen::VectorXd& state);
+
 /// A built-in type by its name or one of its aliases (`unicycle_first_order`, `single_integrator`,
 /// the names the public db-CBS files also use). Unknown names return nullptr.
 RobotTypePtr findRobotType(std::string_view name);

@@ -2,9 +2,8 @@
 
 #include <string>
 
-#include "cipher/baselines/coupled_rrt.hpp"
-#include "cipher/baselines/prioritized.hpp"
 #include "cipher/planners/region_guidance.hpp"
+#include "cipher/prioritized/prioritized.hpp"
 #include "cipher/resolution/conflict_resolver.hpp"
 
 namespace cipher {

@@ -1,7 +1,7 @@
 #pragma once
 
-#include "cipher/baselines/prioritized.hpp"
 #include "cipher/planners/region_guidance.hpp"
+#include "cipher/prioritized/prioritized.hpp"
 
 namespace cipher {
 
@@ -15,9 +15,11 @@ namespace cipher {
 class PpRgRrtPlanner : public Planner {
  public:
   explicit PpRgRrtPlanner(bool kinodynamic = false);
-  std::string name() const override { return prioritized_.kinodynamic ? "kino-pp-rg-rrt" : "pp-rg-rrt"; }
+  std::string name() const override {
+    return prioritized_.motion.kinodynamic ? "kino-pp-rg-rrt" : "pp-rg-rrt";
+  }
   bool supports(const RobotType& type) const override;
-  bool kinodynamic() const override { return prioritized_.kinodynamic; }
+  bool kinodynamic() const override { return prioritized_.motion.kinodynamic; }
   PlannerOutput solve(const Problem& problem, const PlanningContext& context) override;
 
  private:

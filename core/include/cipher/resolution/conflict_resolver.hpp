@@ -9,11 +9,11 @@
 #include <memory>
 #include <vector>
 
-#include "cipher/baselines/prioritized.hpp"
 #include "cipher/conflicts/conflicts.hpp"
 #include "cipher/model/plan.hpp"
 #include "cipher/planners/region_guidance.hpp"
 #include "cipher/planning/planner.hpp"
+#include "cipher/prioritized/prioritized.hpp"
 
 namespace cipher {
 

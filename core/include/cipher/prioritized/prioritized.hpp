@@ -6,63 +6,30 @@
 #include <string>
 #include <vector>
 
-#include "cipher/baselines/time_parameterization.hpp"
 #include "cipher/guided/guided_path.hpp"
-#include "cipher/kinodynamic/steering.hpp"
+#include "cipher/motion/motion_model.hpp"
+#include "cipher/motion/time_parameterization.hpp"
 #include "cipher/planning/planner.hpp"
 
 namespace cipher {
 
-/// How a robot follows a geometric path step by step: the positions it passes, at most one time
-/// step apart at top speed, and for kinodynamic robots the states and actions of the type's
-/// motion primitives behind them.
-struct PathFollowing {
-  Eigen::VectorXd start;  ///< the state the robot follows the path from
-  std::vector<Eigen::Vector2d> samples;
-  std::optional<kino::PrimitiveTrack> primitives;
-};
-
+/// Prioritized planning's settings: the planner's own, and how every robot moves (MotionModel).
 struct PrioritizedSettings {
-  double dt = 0.1;              ///< plan time step
+  MotionSettings motion;        ///< dt, kinodynamic, goal heading and tolerance
   double clearance = 0.02;      ///< extra distance kept from obstacles and robots
   double rrtRange = 0.0;        ///< RRT-Connect step; 0 lets OMPL choose
   double robotTimeLimit = 5.0;  ///< seconds of RRT-Connect per robot and attempt
   double simplifyTime = 0.1;    ///< seconds of path simplification per robot
   int maxRestarts = 1000;       ///< priority reorderings before giving up
   int horizonFactor = 4;        ///< the space-time search looks this many path-lengths ahead
-  /// Paths are followed with the robot types' motion primitives (trajectories carry actions that
-  /// obey the dynamics) instead of at will at top speed.
-  bool kinodynamic = false;
-  bool goalYaw = false;  ///< kinodynamic: turn to the goal's heading at the end
-  /// Kinodynamic planners that stop near the goal rather than on it (OMPL control planners):
-  /// the largest distance they may stop from it (m). Motion primitives end on the goal.
-  double goalTolerance = 0.1;
 
   /// Declares these settings as parameters of `params` (names: dt, clearance, rrt_range, ...).
   void declare(ParameterSet& params);
 
   /// RRT-Connect options from these settings, guided by `guide` (null: unguided).
   PathPlanningOptions pathOptions(const RegionGuide* guide) const;
-  /// Longest path-sample spacing robot `r` covers in one time step (just under v_max * dt).
-  double maxStep(const Robot& r) const { return r.type->maxSpeed * dt * (1.0 - 1e-9); }
-
-  /// How robot `r` follows `path` (its first vertex is the robot's start position).
-  PathFollowing follow(const Robot& r, const std::vector<Eigen::Vector2d>& path) const;
-  /// The same from any state `from` of the robot: how a repair continues a trajectory from one
-  /// of its states. A moving kinodynamic robot first brakes to rest (kino::brakeToRest); `path`
-  /// begins where it stops (restPosition).
-  PathFollowing follow(const Robot& r, const Eigen::VectorXd& from,
-                       const std::vector<Eigen::Vector2d>& path) const;
-  /// Where robot `r` comes to rest from state `from` (its position when it is at rest).
-  Eigen::Vector2d restPosition(const Robot& r, const Eigen::VectorXd& from) const;
-  /// A trajectory along `following` that avoids `others` at every instant (the space-time
-  /// search of tuneVelocity; kinodynamic robots wait only where they are at rest), or nothing.
-  std::optional<Trajectory> timeAlong(const PathFollowing& following, const Robot& r,
-                                      const std::vector<MovingDisk>& others, VelocityTuningOptions tuning,
-                                      const StopCondition& stop) const;
-  /// Empty when every robot can follow paths as these settings say; else why not (a
-  /// kinodynamic robot that does not start at rest, a type without motion primitives).
-  std::string unsupportedReason(const Problem& problem) const;
+  /// How robot `r` moves under these settings.
+  MotionModel motionOf(const Robot& r) const { return MotionModel(r, motion); }
 };
 
 /// The region guide for a robot's path, or null for unguided sampling.

@@ -1,4 +1,4 @@
-#include "cipher/baselines/prioritized.hpp"
+#include "cipher/prioritized/prioritized.hpp"
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -8,13 +8,13 @@
 #include <numeric>
 #include <stdexcept>
 
-#include "cipher/baselines/time_parameterization.hpp"
 #include "cipher/guided/guided_path.hpp"
+#include "cipher/motion/time_parameterization.hpp"
 
 namespace cipher {
 
 void PrioritizedSettings::declare(ParameterSet& params) {
-  params.declare("dt", dt, 0.01, 1.0, "plan time step (s)");
+  params.declare("dt", motion.dt, 0.01, 1.0, "plan time step (s)");
   params.declare("clearance", clearance, 0.0, 1.0, "extra distance kept from obstacles and robots (m)");
   params.declare("rrt_range", rrtRange, 0.0, 1e6, "RRT-Connect step length (m); 0 = OMPL default");
   params.declare("robot_time_limit", robotTimeLimit, 0.01, 1e6, "RRT-Connect seconds per robot");
@@ -31,64 +31,6 @@ PathPlanningOptions PrioritizedSettings::pathOptions(const RegionGuide* guide) c
   o.simplifyTime = simplifyTime;
   o.guide = guide;
   return o;
-}
-
-PathFollowing PrioritizedSettings::follow(const Robot& r, const std::vector<Eigen::Vector2d>& path) const {
-  return follow(r, r.start, path);
-}
-
-PathFollowing PrioritizedSettings::follow(const Robot& r, const Eigen::VectorXd& from,
-                                          const std::vector<Eigen::Vector2d>& path) const {
-  PathFollowing f;
-  f.start = from;
-  if (!kinodynamic) {
-    f.samples = discretizePolyline(path, maxStep(r));
-    return f;
-  }
-  kino::SteeringOptions steering;
-  steering.dt = dt;
-  if (goalYaw && r.type->yawIndex >= 0) steering.goalYaw = r.goal[r.type->yawIndex];
-  f.primitives = kino::continueAlong(*r.type, from, path, steering);
-  f.samples = f.primitives->positions();
-  return f;
-}
-
-Eigen::Vector2d PrioritizedSettings::restPosition(const Robot& r, const Eigen::VectorXd& from) const {
-  if (!kinodynamic) return from.head<2>();
-  return kino::brakeToRest(*r.type, from, dt).states.back().head<2>();
-}
-
-std::optional<Trajectory> PrioritizedSettings::timeAlong(const PathFollowing& following, const Robot& r,
-                                                         const std::vector<MovingDisk>& others,
-                                                         VelocityTuningOptions tuning,
-                                                         const StopCondition& stop) const {
-  tuning.dt = dt;
-  if (!following.primitives) {
-    return tuneVelocity(following.samples, r.radius(), following.start, r.type->yawIndex, others, tuning,
-                        stop);
-  }
-  tuning.canWait = following.primitives->restable;
-  tuning.allowBackUp = following.primitives->reversible;
-  const auto schedule = tuneSchedule(following.samples, r.radius(), others, tuning, stop);
-  if (!schedule) return std::nullopt;
-  return kino::realize(*following.primitives, *schedule);
-}
-
-std::string PrioritizedSettings::unsupportedReason(const Problem& problem) const {
-  if (!kinodynamic) return {};
-  for (std::size_t i = 0; i < problem.robots.size(); ++i) {
-    const Robot& r = problem.robots[i];
-    if (!kino::hasPrimitives(*r.type)) {
-      return fmt::format("robot {}: type '{}' has no motion primitives", i, r.type->name);
-    }
-    for (int c : r.type->velocityIndices) {
-      if (r.start[c] != 0.0) {
-        return fmt::format("robot {}: start {} = {} is not at rest; kinodynamic paths start from rest", i,
-                           r.type->stateNames[static_cast<std::size_t>(c)], r.start[c]);
-      }
-    }
-  }
-  return {};
 }
 
 namespace {
@@ -129,9 +71,9 @@ PlannerOutput planPrioritized(const Problem& problem, const PlanningContext& con
                               std::size_t keptAttemptExpansions) {
   const std::size_t n = problem.robots.size();
   PlannerOutput out;
-  out.dt = settings.dt;
+  out.dt = settings.motion.dt;
   const StopCondition& stop = context.stop;
-  if (std::string why = settings.unsupportedReason(problem); !why.empty()) {
+  if (std::string why = unsupportedReason(problem, settings.motion); !why.empty()) {
     out.status = PlanStatus::Failed;
     out.reason = std::move(why);
     return out;
@@ -153,7 +95,7 @@ PlannerOutput planPrioritized(const Problem& problem, const PlanningContext& con
         order.begin());
   }
   VelocityTuningOptions tuning;
-  tuning.dt = settings.dt;
+  tuning.dt = settings.motion.dt;
   tuning.clearance = settings.clearance;
   tuning.horizonFactor = settings.horizonFactor;
 
@@ -177,14 +119,13 @@ PlannerOutput planPrioritized(const Problem& problem, const PlanningContext& con
     if (!path) return {std::nullopt, fmt::format("robot {}: RRT-Connect found no path", robot)};
     VelocityTuningOptions robotTuning = tuning;
     if (attempt == 0 && keptCount > 0) robotTuning.maxExpansions = keptAttemptExpansions;
-    std::optional<Trajectory> trajectory =
-        settings.timeAlong(settings.follow(r, *path), r, placed, robotTuning, stop);
+    std::optional<Trajectory> trajectory = settings.motionOf(r).alongPath(*path, placed, robotTuning, stop);
     if (!trajectory)
       return {std::nullopt, fmt::format("robot {}: no collision-free schedule along its path", robot)};
     return {std::move(trajectory), {}};
   };
   out = runPriorityRestarts(problem, context, std::move(order), settings.maxRestarts, "decoupled-rrt", place);
-  out.dt = settings.dt;
+  out.dt = settings.motion.dt;
   return out;
 }
 

@@ -1,4 +1,4 @@
-#include "cipher/baselines/time_parameterization.hpp"
+#include "cipher/motion/time_parameterization.hpp"
 
 #include <algorithm>
 #include <array>
