@@ -112,14 +112,19 @@ TEST(Prioritized, KeptRobotsKeepTheirTrajectoriesAndTheOthersArePlannedAroundThe
   // in priority, as they were: those come back unchanged, the others are planned anew around
   // them without a restart, and the whole plan is still valid.
   const Problem problem = test::loadShared("examples/simple_8_robots.yaml");
-  PlanningContext context{StopCondition::after(30.0), 3, nullptr};
+  // The first seed whose plan needs no priority restart (so robots 0-3 are the first four).
+  PlanningContext context{StopCondition::after(30.0), 1, nullptr};
   const PrioritizedSettings settings;
-  const PlannerOutput first = planPrioritized(problem, context, settings);
+  PlannerOutput first;
+  for (; context.seed <= 50; ++context.seed) {
+    first = planPrioritized(problem, context, settings);
+    if (first.status == PlanStatus::Solved && first.stats.at("restarts") == 0.0) break;
+  }
   ASSERT_EQ(first.status, PlanStatus::Solved) << first.reason;
   ASSERT_EQ(first.stats.at("restarts"), 0.0);
   std::vector<const Trajectory*> keep(problem.robots.size(), nullptr);
   for (std::size_t i = 0; i < 4; ++i) keep[i] = &first.trajectories[i];
-  context.seed = 4;
+  ++context.seed;
   const PlannerOutput second = planPrioritized(problem, context, settings, {}, {}, keep);
   ASSERT_EQ(second.status, PlanStatus::Solved) << second.reason;
   EXPECT_EQ(second.stats.at("restarts"), 0.0);

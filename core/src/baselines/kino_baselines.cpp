@@ -6,6 +6,7 @@
 #include <chrono>
 #include <numeric>
 
+#include "cipher/planning/seeds.hpp"
 #include "cipher/prioritized/prioritized.hpp"
 
 namespace cipher {
@@ -53,14 +54,7 @@ kino::ControlPlanningOptions KinoBaselineSettings::options(std::uint64_t seed) c
   return o;
 }
 
-namespace {
-
-std::uint64_t robotSeed(std::uint64_t seed, int attempt, int robot) {
-  return seed * 1000003ULL + static_cast<std::uint64_t>(attempt) * 7919ULL +
-         static_cast<std::uint64_t>(robot);
-}
-
-}  // namespace
+namespace {}  // namespace
 
 KinoDecoupledRrtPlanner::KinoDecoupledRrtPlanner() {
   settings_.declare(params_);
@@ -83,7 +77,9 @@ PlannerOutput KinoDecoupledRrtPlanner::solve(const Problem& problem, const Plann
     const int robot = priority[pos];
     const Robot& r = problem.robots[static_cast<std::size_t>(robot)];
     const auto robotStarted = std::chrono::steady_clock::now();
-    const kino::ControlPlanningOptions options = settings_.options(robotSeed(context.seed, attempt, robot));
+    const kino::ControlPlanningOptions options = settings_.options(deriveSeed(
+        context.seed,
+        {seeds::kKinoPrioritized, static_cast<std::uint64_t>(attempt), static_cast<std::uint64_t>(robot)}));
 
     kino::ControlPlanningResult result;
     // The robots after this one wait at their starts until they are planned; keeping clear of

@@ -29,6 +29,7 @@
 #include "cipher/geometry/geometry.hpp"
 #include "cipher/kinodynamic/steering.hpp"
 #include "cipher/ompl/ompl_support.hpp"
+#include "cipher/planning/seeds.hpp"
 #include "kino_util.hpp"
 
 namespace ob = ompl::base;
@@ -65,14 +66,6 @@ namespace {
 using detail::kPi;
 using detail::symmetricBound;
 using detail::wrapAngle;
-
-std::uint_fast32_t mix(std::uint64_t seed, std::uint64_t salt) {
-  // splitmix64 step: decorrelates nearby seeds and the streams of one run.
-  std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (salt + 1);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return static_cast<std::uint_fast32_t>((z ^ (z >> 31)) & 0xFFFFFFFFULL);
-}
 
 using Actions = std::vector<Eigen::VectorXd>;
 
@@ -879,7 +872,7 @@ ControlPlanningResult planControlJoint(const Workspace& workspace, const std::ve
   const std::uint64_t seed = options.seed;
   space->setStateSamplerAllocator(
       [model, seed, samplerCounter](const ob::StateSpace* s) -> ob::StateSamplerPtr {
-        return std::make_shared<KinoStateSampler>(s, model, mix(seed, 100 + (*samplerCounter)++));
+        return std::make_shared<KinoStateSampler>(s, model, deriveSeed32(seed, {100 + (*samplerCounter)++}));
       });
   space->registerDefaultProjection(std::make_shared<PositionProjection>(space.get(), model));
 
@@ -898,7 +891,7 @@ ControlPlanningResult planControlJoint(const Workspace& workspace, const std::ve
   auto controlCounter = std::make_shared<std::uint64_t>(0);
   cspace->setControlSamplerAllocator(
       [seed, controlCounter](const oc::ControlSpace* c) -> oc::ControlSamplerPtr {
-        return std::make_shared<SeededControlSampler>(c, mix(seed, 200 + (*controlCounter)++));
+        return std::make_shared<SeededControlSampler>(c, deriveSeed32(seed, {200 + (*controlCounter)++}));
       });
 
   auto si = std::make_shared<oc::SpaceInformation>(space, cspace);
@@ -923,10 +916,10 @@ ControlPlanningResult planControlJoint(const Workspace& workspace, const std::ve
 
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   pdef->addStartState(start);
-  pdef->setGoal(std::make_shared<KinoGoal>(si, model, mix(seed, 300)));
+  pdef->setGoal(std::make_shared<KinoGoal>(si, model, deriveSeed32(seed, {300})));
   pdef->setOptimizationObjective(std::make_shared<MinimumTimeObjective>(si, model));
 
-  const std::uint_fast32_t plannerSeed = mix(seed, 400);
+  const std::uint_fast32_t plannerSeed = deriveSeed32(seed, {400});
   ob::PlannerPtr planner;
   switch (options.planner) {
     case ControlPlannerKind::Sst: {

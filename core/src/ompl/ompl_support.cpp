@@ -9,6 +9,7 @@
 #include <mutex>
 
 #include "cipher/geometry/geometry.hpp"
+#include "cipher/planning/seeds.hpp"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -42,14 +43,6 @@ class SeededRealVectorSampler : public ob::RealVectorStateSampler {
     rng_.setLocalSeed(seed);
   }
 };
-
-std::uint_fast32_t mix(std::uint64_t seed, std::uint64_t salt) {
-  // splitmix64 step: decorrelates nearby seeds.
-  std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (salt + 1);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return static_cast<std::uint_fast32_t>((z ^ (z >> 31)) & 0xFFFFFFFFULL);
-}
 
 class DiskSetValidityChecker : public ob::StateValidityChecker {
  public:
@@ -146,18 +139,18 @@ void seedSamplers(ob::StateSpace& space, std::uint64_t seed, SamplerFactory fact
   // own reproducible stream.
   auto counter = std::make_shared<std::uint64_t>(0);
   space.setStateSamplerAllocator([seed, counter, factory](const ob::StateSpace* s) -> ob::StateSamplerPtr {
-    return factory(s, mix(seed, (*counter)++));
+    return factory(s, deriveSeed32(seed, {(*counter)++}));
   });
 }
 
 SeededRRTConnect::SeededRRTConnect(const ob::SpaceInformationPtr& si, std::uint64_t seed)
     : og::RRTConnect(si) {
-  rng_.setLocalSeed(mix(seed, 1000));
+  rng_.setLocalSeed(deriveSeed32(seed, {1000}));
 }
 
 SeededPathSimplifier::SeededPathSimplifier(const ob::SpaceInformationPtr& si, std::uint64_t seed)
     : og::PathSimplifier(si) {
-  rng_.setLocalSeed(mix(seed, 2000));
+  rng_.setLocalSeed(deriveSeed32(seed, {2000}));
 }
 
 DiskSet::DiskSet(const Workspace& ws, std::vector<double> radii, double clearance)

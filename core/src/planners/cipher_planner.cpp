@@ -13,6 +13,7 @@
 #include "cipher/kinodynamic/control_planner.hpp"
 #include "cipher/motion/time_parameterization.hpp"
 #include "cipher/planning/registry.hpp"
+#include "cipher/planning/seeds.hpp"
 #include "cipher/resolution/conflict_resolver.hpp"
 
 namespace cipher {
@@ -112,7 +113,7 @@ struct GuidedPlanning {
     // kino-decoupled-rrt).
     options.goalTolerance = settings.motion.goalTolerance;
     if (settings.motion.goalYaw && r.type->yawIndex >= 0) options.yawTolerance = 1e-6;
-    options.seed = resolutionSeed(context.seed, 0, robot);
+    options.seed = deriveSeed(context.seed, {seeds::kGuided, static_cast<std::uint64_t>(robot)});
     guideControlPlanner(options, regions.guides[static_cast<std::size_t>(robot)]);
     kino::ControlPlanningResult result = kino::planControl(problem.workspace, r, {}, options,
                                                            context.stop.withBudget(settings.robotTimeLimit));
@@ -144,7 +145,8 @@ struct GuidedPlanning {
           "with guided RRT-Connect",
           robot);
       path = planDiskPath(problem.workspace, r.radius(), r.startPosition(), r.goalPosition(), {},
-                          pathOptions(robot), resolutionSeed(context.seed, 0, robot),
+                          pathOptions(robot),
+                          deriveSeed(context.seed, {seeds::kGuided, static_cast<std::uint64_t>(robot)}),
                           context.stop.withBudget(settings.robotTimeLimit));
       if (!path) return false;
     }
@@ -158,7 +160,8 @@ struct GuidedPlanning {
   bool planAloneWithPrimitives(int robot, ConflictResolver& resolver) {
     const Robot& r = problem.robots[static_cast<std::size_t>(robot)];
     auto path = planDiskPath(problem.workspace, r.radius(), r.startPosition(), r.goalPosition(), {},
-                             pathOptions(robot), resolutionSeed(context.seed, 0, robot),
+                             pathOptions(robot),
+                             deriveSeed(context.seed, {seeds::kGuided, static_cast<std::uint64_t>(robot)}),
                              context.stop.withBudget(settings.robotTimeLimit));
     if (!path) return false;
     const PathFollowing following = settings.motionOf(r).follow(*path);

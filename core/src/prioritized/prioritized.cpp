@@ -10,6 +10,7 @@
 
 #include "cipher/guided/guided_path.hpp"
 #include "cipher/motion/time_parameterization.hpp"
+#include "cipher/planning/seeds.hpp"
 
 namespace cipher {
 
@@ -36,11 +37,6 @@ PathPlanningOptions PrioritizedSettings::pathOptions(const RegionGuide* guide) c
 namespace {
 
 using StaticDisk = omplx::DiskSet::StaticDisk;
-
-std::uint64_t robotSeed(std::uint64_t seed, int attempt, int robot) {
-  return seed * 1000003ULL + static_cast<std::uint64_t>(attempt) * 7919ULL +
-         static_cast<std::uint64_t>(robot);
-}
 
 // Disks the path of robot `robot` keeps away from: goals of robots already planned (they rest
 // there for ever) and starts of robots still to come (they may wait there), minus any that would
@@ -104,7 +100,9 @@ PlannerOutput planPrioritized(const Problem& problem, const PlanningContext& con
     const int robot = priority[pos];
     const Robot& r = problem.robots[static_cast<std::size_t>(robot)];
     if (attempt == 0 && pos < keptCount) return {*kept(robot), {}, false};
-    const std::uint64_t seed = robotSeed(context.seed, attempt, robot);
+    const std::uint64_t seed = deriveSeed(
+        context.seed,
+        {seeds::kPrioritized, static_cast<std::uint64_t>(attempt), static_cast<std::uint64_t>(robot)});
     const StopCondition robotStop = stop.withBudget(settings.robotTimeLimit);
 
     const PathPlanningOptions robotPathOptions = settings.pathOptions(guides ? guides(robot) : nullptr);

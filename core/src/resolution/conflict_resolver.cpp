@@ -12,13 +12,15 @@
 #include "cipher/guided/guided_path.hpp"
 #include "cipher/kinodynamic/steering.hpp"
 #include "cipher/motion/time_parameterization.hpp"
+#include "cipher/planning/seeds.hpp"
 
 namespace cipher {
 
-std::uint64_t resolutionSeed(std::uint64_t seed, int round, int robot) {
-  return seed * 6364136223846793005ULL + static_cast<std::uint64_t>(round) * 1442695040888963407ULL +
-         static_cast<std::uint64_t>(robot);
+namespace {
+std::uint64_t u64(int v) {
+  return static_cast<std::uint64_t>(v);
 }
+}  // namespace
 
 struct ConflictResolver::State {
   const Problem& problem;
@@ -125,7 +127,8 @@ struct ConflictResolver::State {
     if (phaseStop.shouldStop()) return false;
     const auto resting = restingDisks(robot);
     auto path = planDiskPath(problem.workspace, r.radius(), r.startPosition(), r.goalPosition(), resting,
-                             pathOptions(robot), resolutionSeed(context.seed, round, robot),
+                             pathOptions(robot),
+                             deriveSeed(context.seed, {seeds::kResolution, u64(round), 0, u64(robot)}),
                              phaseStop.withBudget(settings.robotTimeLimit));
     if (!path) return false;
     auto rerouted = settings.motionOf(r).alongPath(*path, others, tuning, phaseStop);
@@ -211,9 +214,10 @@ struct ConflictResolver::State {
       bool advanced = false;
       for (std::size_t next = at + 1; next < waypoints.size() && !advanced; ++next) {
         if (phaseStop.shouldStop()) return std::nullopt;
-        auto segment = planDiskPath(problem.workspace, r.radius(), out.back(), waypoints[next], resting,
-                                    options, resolutionSeed(context.seed, round * 1024 + piece, robot),
-                                    phaseStop.withBudget(std::min(0.25, settings.robotTimeLimit)));
+        auto segment = planDiskPath(
+            problem.workspace, r.radius(), out.back(), waypoints[next], resting, options,
+            deriveSeed(context.seed, {seeds::kResolution, u64(round), u64(piece) + 1, u64(robot)}),
+            phaseStop.withBudget(std::min(0.25, settings.robotTimeLimit)));
         ++piece;
         if (!segment) {
           if (next + 1 == waypoints.size()) return std::nullopt;
@@ -436,7 +440,7 @@ struct ConflictResolver::State {
     }
     CapacityGraph graph(dec, capacity);
     mapf::Options options;
-    options.seed = resolutionSeed(context.seed, round, rings);
+    options.seed = deriveSeed(context.seed, {seeds::kLocalMapf, u64(round), u64(rings)});
     options.maxExpansions = escalation.localMapfExpansions;
     const auto solution =
         mapf::solve(graph, local, options, phaseStop.withBudget(0.25 * phaseStop.secondsLeft()));

@@ -17,9 +17,6 @@
 
 namespace cipher {
 
-/// Seed of robot `robot`'s sampling in repair round `round` (round 0: phase 3, planned alone).
-std::uint64_t resolutionSeed(std::uint64_t seed, int round, int robot);
-
 struct ResolutionSettings {
   int refineLevels = 3;              ///< refinement levels at most below a coarse cell
   int refineFactor = 2;              ///< children per side when a cell is refined
