@@ -23,6 +23,7 @@
 #include "cipher/io/instance_io.hpp"
 #include "cipher/io/plan_io.hpp"
 #include "cipher/model/robot_types.hpp"
+#include "cipher/planning/admission.hpp"
 #include "cipher/planning/registry.hpp"
 #include "cipher/planning/run.hpp"
 #include "cipher/protocol/convert.hpp"
@@ -357,18 +358,14 @@ int runPlan(const PlanArgs& args) {
     }
     request.options[option.substr(0, eq)] = option.substr(eq + 1);
   }
-  // What a server would default (protocol: empty planner, time limit 0) is refused here as it is
-  // locally, so `cipher plan` answers the same in both modes.
-  if (request.planner.empty()) {
-    throw cipher::InputError(cipher::InputErrorCode::UnknownPlanner, "--planner", -1,
-                             "the planner id is empty");
+  // The one request admission (core/planning/admission) before anything is sent or planned, so
+  // `cipher plan` answers the same in both modes (what a server would default, an empty planner
+  // or a time limit of 0, is refused here as it is locally); a server admits again with its own
+  // limits.
+  if (!args.local) {
+    (void)cipher::admitRequest(problem, request, cipher::PlannerRegistry::builtin());
+    return runRemotePlan(problem, request, args);
   }
-  if (!(request.timeLimitS > 0.0) || !std::isfinite(request.timeLimitS)) {
-    throw cipher::InputError(
-        cipher::InputErrorCode::InvalidValue, "--time-limit", -1,
-        fmt::format("time limit must be a positive number of seconds, got {}", request.timeLimitS));
-  }
-  if (!args.local) return runRemotePlan(problem, request, args);
   std::signal(SIGINT, onInterrupt);
   std::signal(SIGTERM, onInterrupt);
   ProgressDisplay observer(isatty(fileno(stderr)) != 0);

@@ -460,7 +460,6 @@ struct Server::Impl {
     // clamped to max_time_limit_s (documented in config/server.yaml).
     AdmissionLimits limits = config.limits;
     limits.maxRobots = config.maxRobots;
-    limits.timeLimitField = "time_limit_s";  // the wire's field
     Admission admission = admitRequest(goal->problem, goal->request, registry, limits);
     goal->request.planner = admission.plannerName;
     goal->request.timeLimitS = std::min(goal->request.timeLimitS, config.maxTimeLimitS);

@@ -137,9 +137,9 @@ check dds_goal_tolerance_negative 2 "field '--goal-tolerance'" -- timeout 20 "$c
     --domain 203 --server-timeout 1 --udp --goal-tolerance -1 -o "$work/x.yaml"
 # An empty planner and a time limit of 0 are refused in server mode as they are locally (the
 # server would take them as "its default").
-check dds_planner_empty 2 "field '--planner'" -- timeout 20 "$cipher" plan "$open2" --domain 203 \
+check dds_planner_empty 2 "field 'planner'.*planner id is empty" -- timeout 20 "$cipher" plan "$open2" --domain 203 \
     --server-timeout 1 --udp --planner '' -o "$work/x.yaml"
-check dds_time_limit_zero 2 "field '--time-limit'" -- timeout 20 "$cipher" plan "$open2" --domain 203 \
+check dds_time_limit_zero 2 "field 'time_limit_s'" -- timeout 20 "$cipher" plan "$open2" --domain 203 \
     --server-timeout 1 --udp --time-limit 0 -o "$work/x.yaml"
 # An unknown key is named, not ignored.
 sed 's/^\( *\)\(start: .*\)$/\1\2\n\1radius: -1/' "$open2" >"$work/radius.yaml"
@@ -205,7 +205,7 @@ EOF
       --goal-tolerance 0.02 --yaw-tolerance 0.1
   check dds_bad_input_local 2 "robot 1: field 'start'.*start_in_obstacle" -- "$cipher" plan "$work/occupied.yaml" \
       --domain 202 --udp
-  check dds_unknown_planner 2 "rejected by server cli-test.*unknown planner 'nope'" -- timeout 30 "$cipher" plan \
+  check dds_unknown_planner 2 "unknown planner 'nope'" -- timeout 30 "$cipher" plan \
       "$ex4" --domain 202 --udp --planner nope
   check dds_timeout 1 "^status: timeout" -- timeout 30 "$cipher" plan "$work/sealed.yaml" --domain 202 --udp -q \
       --time-limit 0.3 -o "$work/dt.yaml"

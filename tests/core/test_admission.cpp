@@ -63,7 +63,7 @@ TEST(Admission, EmptyPlannerAndBadTimeLimitsAreRefused) {
     PlanRequest request = quick();
     request.timeLimitS = limit;
     expectError(thrown([&] { admitRequest(problem, request, PlannerRegistry::builtin()); }),
-                InputErrorCode::InvalidValue, -1, "time_limit", "");
+                InputErrorCode::InvalidValue, -1, "time_limit_s", "");
   }
 }
 

@@ -134,7 +134,7 @@ TEST(RunPlanner, RejectsBadRequestsBeforePlanning) {
     runPlanner(problem, request);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), "time_limit");
+    EXPECT_EQ(e.field(), "time_limit_s");
   }
   request.timeLimitS = 1.0;
   problem.robots.push_back(test::diskRobot(1.2, 1.2, 5.0, 5.0));  // overlaps robot 0's start

@@ -63,7 +63,7 @@ Admission admitRequest(const Problem& problem, const PlanRequest& request, const
   }
   if (!(request.timeLimitS > 0.0) || !std::isfinite(request.timeLimitS)) {
     throw InputError(
-        InputErrorCode::InvalidValue, limits.timeLimitField, -1,
+        InputErrorCode::InvalidValue, "time_limit_s", -1,
         fmt::format("time limit must be a positive number of seconds, got {}", request.timeLimitS));
   }
   requireShort(request.planner, "planner", limits.maxStringLength);

@@ -27,9 +27,6 @@ struct AdmissionLimits {
   std::size_t maxWorkspaceCells = 250000;
   std::size_t maxStringLength = 256;  ///< planner id, option names and values
   std::size_t maxOptions = 64;
-  /// The name a bad time limit is reported under: the caller's own (the CLI's "time_limit", the
-  /// wire's "time_limit_s").
-  std::string timeLimitField = "time_limit";
 };
 
 /// The planner a request runs with, configured from its options.
