@@ -5,8 +5,8 @@
 #include <chrono>
 #include <thread>
 
-#include "cipher/prioritized/prioritized.hpp"
 #include "cipher/planning/run.hpp"
+#include "cipher/prioritized/prioritized.hpp"
 #include "cipher/validate/validate.hpp"
 #include "test_helpers.hpp"
 

@@ -5,10 +5,10 @@
 
 #include <cmath>
 
-#include "cipher/motion/time_parameterization.hpp"
 #include "cipher/geometry/geometry.hpp"
 #include "cipher/kinodynamic/steering.hpp"
 #include "cipher/model/robot_types.hpp"
+#include "cipher/motion/time_parameterization.hpp"
 
 namespace cipher {
 namespace {

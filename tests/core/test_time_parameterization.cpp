@@ -6,8 +6,8 @@
 #include <queue>
 #include <random>
 
-#include "cipher/motion/time_parameterization.hpp"
 #include "cipher/geometry/geometry.hpp"
+#include "cipher/motion/time_parameterization.hpp"
 
 namespace cipher {
 namespace {

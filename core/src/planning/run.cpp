@@ -4,8 +4,11 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <optional>
+#include <thread>
 
 #include "cipher/kinodynamic/steering.hpp"
 #include "cipher/planning/admission.hpp"
@@ -48,24 +51,31 @@ Plan runPlanner(const Problem& problem, const PlanRequest& request, const Planne
   Planner* planner = admission.planner.get();
   // A deadline beyond any plan (1e10 s would overflow the clock): saturated at 10^7 s.
   constexpr double kMaxSeconds = 1e7;
+  // The planner stops on the caller's cancel, or when the reachability proof (run beside it, so
+  // that an easy plan never waits for it) shows a goal no passage is wide enough for.
+  const CancelToken planning = cancel.child();
   PlanningContext context{
       StopCondition(started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                   std::chrono::duration<double>(std::min(request.timeLimitS, kMaxSeconds))),
-                    cancel),
+                    planning),
       request.seed, observer};
 
+  std::atomic<bool> planned{false};
+  std::optional<Unreachable> unreachable;
+  std::thread prover([&] {
+    // Most plans take less than this: they never pay for the proof (its grids take tens of ms).
+    for (int ms = 0; ms < 50 && !planned.load(); ++ms)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    if (planned.load()) return;
+    try {
+      unreachable = provenUnreachable(problem, [&] { return planned.load(); });
+    } catch (const std::exception& e) {  // out of memory for a grid: no claim
+      spdlog::warn("reachability proof abandoned: {}", e.what());
+    }
+    if (unreachable) planning.cancel();
+  });
   PlannerOutput output;
   try {
-    // A goal no passage is wide enough for cannot be planned: say so at once, not at the deadline.
-    if (const auto unreachable = provenUnreachable(problem)) {
-      spdlog::info("{}", unreachable->reason);
-      Plan plan;
-      plan.planner = plannerName;
-      plan.status = PlanStatus::Failed;
-      plan.reason = unreachable->reason;
-      plan.planningTimeS = secondsSince(started);
-      return plan;
-    }
     output = planner->solve(problem, context);
   } catch (const std::exception& e) {
     // Planners report failure through their status; an exception is a bug, but it must not take
@@ -74,6 +84,23 @@ Plan runPlanner(const Problem& problem, const PlanRequest& request, const Planne
     output = PlannerOutput{};
     output.status = PlanStatus::Failed;
     output.reason = fmt::format("internal error: {}", e.what());
+  }
+  const double solveSeconds = secondsSince(started);
+  planned = true;
+  prover.join();
+  spdlog::debug("planner {} returned after {:.3f} s; the reachability proof ended {:.3f} s later ({})",
+                plannerName, solveSeconds, secondsSince(started) - solveSeconds,
+                unreachable ? "unreachable goal" : "no claim");
+  if (unreachable && output.status != PlanStatus::Solved && !cancel.cancelled()) {
+    // A goal no passage is wide enough for cannot be planned: say so, not "cancelled" or at the
+    // deadline.
+    spdlog::info("{}", unreachable->reason);
+    Plan plan;
+    plan.planner = plannerName;
+    plan.status = PlanStatus::Failed;
+    plan.reason = unreachable->reason;
+    plan.planningTimeS = secondsSince(started);
+    return plan;
   }
 
   Plan plan;

@@ -1,9 +1,11 @@
 #pragma once
 
 // A proof that a robot cannot reach its goal whatever the other robots do: no passage of the
-// workspace is wide enough for its footprint. Lets a planner answer `failed` at once, with the
-// reason, instead of searching until its deadline.
+// workspace is wide enough for its footprint. runPlanner runs it beside the planner (from 50 ms
+// on, so that quick plans never wait for it) and, when it succeeds, stops the planner and answers
+// `failed` with the reason instead of searching until the deadline.
 
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -26,6 +28,8 @@ struct Unreachable {
   int robot = -1;
   std::string reason;
 };
-std::optional<Unreachable> provenUnreachable(const Problem& problem);
+/// `stop`, when given, is polled while the grids are built; it returning true abandons the proof
+/// (nothing is claimed).
+std::optional<Unreachable> provenUnreachable(const Problem& problem, const std::function<bool()>& stop = {});
 
 }  // namespace cipher

@@ -12,10 +12,19 @@ class CancelToken {
  public:
   CancelToken() : flag_(std::make_shared<std::atomic<bool>>(false)) {}
   void cancel() const { flag_->store(true, std::memory_order_relaxed); }
-  bool cancelled() const { return flag_->load(std::memory_order_relaxed); }
+  bool cancelled() const {
+    return flag_->load(std::memory_order_relaxed) || (parent_ && parent_->load(std::memory_order_relaxed));
+  }
+  /// A token cancelled by this one or by its own cancel() (which leaves this one alone).
+  CancelToken child() const {
+    CancelToken c;
+    c.parent_ = flag_;
+    return c;
+  }
 
  private:
   std::shared_ptr<std::atomic<bool>> flag_;
+  std::shared_ptr<std::atomic<bool>> parent_;
 };
 
 /// Why a StopCondition fired.
