@@ -327,6 +327,27 @@ TEST(KinoControlPlanner, TheClosingManoeuvreSkipsWhatIsAlreadyWithinTheTolerance
 
 // The planner goes by the row's dynamics family and bounds, never by the type's name: a new row
 // of a known family (here a slower, renamed second-order unicycle and double integrator) plans.
+// A car with a trailer has no primitives; it reaches its goal by pure pursuit from a tree state
+// within the connection radius, its curvature capped so that the hitch angle stays in bounds.
+TEST(KinoControlPlanner, ATrailerPursuesItsGoalWithoutJackKnifing) {
+  Problem p = test::openProblem(12.0);
+  // Goal 4 m ahead and 2 m to the left, and one behind it (a loop first).
+  for (const Eigen::Vector2d& goal : {Eigen::Vector2d(7.0, 8.0), Eigen::Vector2d(3.0, 6.0)}) {
+    SCOPED_TRACE(goal.transpose());
+    p.robots = {makeRobot("car_first_order_with_1_trailers_0", {3.0, 6.0}, goal)};
+    p.robots[0].start[0] = 5.0;
+    const auto result = planOne(p);
+    ASSERT_TRUE(result.solved) << result.message;
+    EXPECT_LT(result.propagations, 5000u);  // the manoeuvre, not a search of the map
+    Plan plan;
+    plan.status = PlanStatus::Solved;
+    plan.dt = kDt;
+    plan.result = result.trajectories;
+    const ValidationReport report = validatePlan(p, plan);
+    EXPECT_TRUE(report.valid()) << (report.valid() ? "" : report.violations.front().message);
+  }
+}
+
 TEST(KinoControlPlanner, ANewTableRowOfAKnownFamilyNeedsNoPlannerChange) {
   for (const char* base : {"unicycle_second_order_0", "double_integrator_0"}) {
     SCOPED_TRACE(base);

@@ -328,6 +328,43 @@ class Model {
   // --- steering ---------------------------------------------------------------------------
   Eigen::VectorXd holdAction(std::size_t i) const { return Eigen::VectorXd::Zero(robots_[i].actionDim); }
 
+  /// A car without primitives (one with a trailer) drives forwards to its goal by pure pursuit:
+  /// at each step it steers onto the circle through its position and the goal, tangent to its
+  /// heading, its curvature capped so that a trailer's hitch angle settles at 80 % of its limit
+  /// (sin(angle) = hitch / radius), the last step shortened to land on the goal. Nothing is
+  /// checked for collisions here; a manoeuvre that jack-knifes or never arrives gives nothing.
+  std::optional<Actions> pursue(std::size_t i, Eigen::VectorXd s) const {
+    const RobotModel& m = robots_[i];
+    const RobotType& t = *m.type;
+    const double dt = options_.dt;
+    const double speed = t.actionUpper[0];
+    if (!(speed > 0.0) || !(t.wheelbase > 0.0)) return std::nullopt;
+    double radius = t.wheelbase / std::tan(t.actionUpper[1]);
+    if (t.footprint.trailer && t.hitchAngleMax > 0.0) {
+      radius = std::max(radius, t.footprint.trailer->hitchLength / std::sin(0.8 * t.hitchAngleMax));
+    }
+    const Eigen::Vector2d goal = m.robot->goalPosition();
+    const double reach = 0.9 * options_.goalTolerance;
+    const double distance = (goal - s.head<2>()).norm();
+    const auto limit =
+        static_cast<std::size_t>(std::ceil((distance + 2.0 * kPi * radius) / (speed * dt))) + 20;
+    Actions out;
+    for (std::size_t step = 0; step < limit; ++step) {
+      const Eigen::Vector2d d = goal - s.head<2>();
+      const double length = d.norm();
+      if (length <= reach) return out;
+      const double alpha = wrapAngle(std::atan2(d.y(), d.x()) - s[t.yawIndex]);
+      const double curvature = std::clamp(2.0 * std::sin(alpha) / length, -1.0 / radius, 1.0 / radius);
+      Eigen::VectorXd u = Eigen::VectorXd::Zero(m.actionDim);
+      u[0] = std::abs(alpha) < 0.5 * kPi ? std::min(speed, length / dt) : speed;
+      u[1] = std::atan(curvature * t.wheelbase);
+      s = t.propagate(s, u, dt);
+      if (!extrasInBounds(m, s)) return std::nullopt;  // jack-knifed
+      out.push_back(std::move(u));
+    }
+    return std::nullopt;
+  }
+
   /// Actions that take robot i from `s` to rest at its goal: brake (types with velocity states),
   /// then, at rest, the type's primitives (kino::followPolyline): if the rest position is not
   /// already within the tolerance, turn towards the goal (in place), drive there and stop; turn
@@ -341,6 +378,7 @@ class Model {
     brakeSteps = 0;
     if (!hasPrimitives(t)) {
       if (t.velocityIndices.empty() && atGoal(i, s)) return Actions{};
+      if (t.isCar()) return pursue(i, std::move(s));
       return std::nullopt;
     }
     // The one braking rule of every planner (kino::brakeToRest): all velocities to zero at

@@ -437,7 +437,8 @@ RobotTypePtr makeRobotType(const RobotTypeRow& row, int index, const std::vector
   bool radius = false;
   bool size = false;
   for (std::size_t i = 0; i < row.values.size(); ++i) {
-    const auto& [k, v] = row.values[i];
+    const std::string& k = row.values[i].first;  // named, not bound: a lambda below uses it
+    const std::vector<double>& v = row.values[i].second;
     for (std::size_t j = 0; j < i; ++j) {
       if (row.values[j].first == k) throw fail(k, "given twice");
     }
