@@ -467,6 +467,25 @@ TEST(RenderSvg, BoxFootprintsAreRotatedRects) {
   }
 }
 
+TEST(RenderSvg, ATrailerIsDrawnBehindItsCar) {
+  Problem problem;
+  problem.workspace.max = Eigen::Vector2d(10.0, 10.0);
+  Robot r;
+  r.type = findRobotType("car_first_order_with_1_trailers_0");
+  r.start = Eigen::Vector4d(3.0, 2.0, 0.0, 0.0);
+  r.goal = Eigen::Vector4d(8.0, 8.0, 0.0, 0.0);
+  problem.robots.push_back(r);
+  SvgOptions options;
+  options.pixelsPerMeter = 20.0;
+  const std::string svg = renderSvg(problem, nullptr, options);
+  EXPECT_TRUE(wellFormed(svg));
+  const auto starts = tagsWith(svg, "class=\"start\"");
+  ASSERT_EQ(starts.size(), 2u);  // the car and its trailer
+  EXPECT_NEAR(std::stod(attribute(starts[1], "width")), 0.3 * 20.0, 1e-6);
+  // The trailer box sits elsewhere than the car box (0.5 m behind the hitch).
+  EXPECT_NE(attribute(starts[0], "transform"), attribute(starts[1], "transform"));
+}
+
 TEST(RenderSvg, PlannerNameIsEscaped) {
   const Problem problem = fourRobotProblem();
   Plan plan = straightPlan(problem, {5, 5, 5, 5});

@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "cipher/geometry/footprint.hpp"
+
 namespace cipher {
 namespace {
 
@@ -136,24 +138,28 @@ void drawGrid(fmt::memory_buffer& out, const Workspace& ws, const Frame& f) {
       fmt::to_string(d));
 }
 
-/// The footprint of `robot` at `state`. `style` is the presentation attributes.
+/// The footprint of `robot` at `state`, every body of it (a box along the yaw, a disk, a
+/// trailer). `style` is the presentation attributes.
 void drawFootprint(fmt::memory_buffer& out, const char* cls, std::size_t index, const Robot& robot,
                    const Eigen::VectorXd& state, const Frame& f, std::string_view style) {
-  const double cx = f.x(state[0]);
-  const double cy = f.y(state[1]);
-  const Footprint* fp = robot.type != nullptr ? &robot.type->footprint : nullptr;
-  if (fp != nullptr && fp->shape == FootprintShape::Box) {
-    // World yaw is counter-clockwise with y up; in the picture (y down) that is a clockwise turn.
-    const double deg = -yawOf(robot, state) * 180.0 / kPi;
-    put(out,
-        "<rect class=\"{}\" data-robot=\"{}\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" "
-        "transform=\"translate({} {}) rotate({})\" {}/>\n",
-        cls, index, num(-0.5 * f.len(fp->length)), num(-0.5 * f.len(fp->width)), num(f.len(fp->length)),
-        num(f.len(fp->width)), num(cx), num(cy), num(deg), style);
-  } else {
-    const double r = fp != nullptr ? fp->boundingRadius() : 0.0;
-    put(out, "<circle class=\"{}\" data-robot=\"{}\" cx=\"{}\" cy=\"{}\" r=\"{}\" {}/>\n", cls, index,
-        num(cx), num(cy), num(std::max(f.len(r), 1.0)), style);
+  if (robot.type == nullptr || state.size() < 2) return;
+  for (const geometry::Body& body : geometry::footprintAt(*robot.type, state)) {
+    const double cx = f.x(body.centre.x());
+    const double cy = f.y(body.centre.y());
+    if (body.isBox) {
+      // World yaw is counter-clockwise with y up; in the picture (y down) that is a clockwise turn.
+      const double yaw = std::atan2(body.box.axes(1, 0), body.box.axes(0, 0));
+      const double length = 2.0 * body.box.halfExtents.x();
+      const double width = 2.0 * body.box.halfExtents.y();
+      put(out,
+          "<rect class=\"{}\" data-robot=\"{}\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" "
+          "transform=\"translate({} {}) rotate({})\" {}/>\n",
+          cls, index, num(-0.5 * f.len(length)), num(-0.5 * f.len(width)), num(f.len(length)),
+          num(f.len(width)), num(cx), num(cy), num(-yaw * 180.0 / kPi), style);
+    } else {
+      put(out, "<circle class=\"{}\" data-robot=\"{}\" cx=\"{}\" cy=\"{}\" r=\"{}\" {}/>\n", cls, index,
+          num(cx), num(cy), num(std::max(f.len(body.radius), 1.0)), style);
+    }
   }
 }
 
