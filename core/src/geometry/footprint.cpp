@@ -5,30 +5,38 @@
 
 namespace cipher::geometry {
 
-std::vector<Body> footprintAt(const RobotType& type, const Eigen::VectorXd& state) {
+std::vector<Body> footprintAt(const Footprint& fp, const Eigen::Vector2d& position, double yaw,
+                              double trailerYaw) {
   std::vector<Body> bodies;
-  const Footprint& fp = type.footprint;
-  const Eigen::Vector2d position = state.head<2>();
   Body main;
   main.centre = position;
   main.radius = fp.bodyRadius();
   if (fp.shape == FootprintShape::Box) {
-    const double yaw = type.yawIndex >= 0 && type.yawIndex < state.size() ? state[type.yawIndex] : 0.0;
     main.isBox = true;
     main.box = OrientedBox::fromPose(position, yaw, fp.length, fp.width);
   }
   bodies.push_back(main);
-  if (fp.trailer && fp.trailer->yawIndex < state.size()) {
+  if (fp.trailer) {
     const Trailer& t = *fp.trailer;
-    const double yaw = state[t.yawIndex];
     Body trailer;
     trailer.isBox = true;
-    trailer.centre = position - t.hitchLength * Eigen::Vector2d(std::cos(yaw), std::sin(yaw));
+    trailer.centre = position - t.hitchLength * Eigen::Vector2d(std::cos(trailerYaw), std::sin(trailerYaw));
     trailer.radius = 0.5 * std::hypot(t.length, t.width);
-    trailer.box = OrientedBox::fromPose(trailer.centre, yaw, t.length, t.width);
+    trailer.box = OrientedBox::fromPose(trailer.centre, trailerYaw, t.length, t.width);
     bodies.push_back(trailer);
   }
   return bodies;
+}
+
+std::vector<Body> footprintAt(const RobotType& type, const Eigen::VectorXd& state) {
+  const Footprint& fp = type.footprint;
+  const double yaw = type.yawIndex >= 0 && type.yawIndex < state.size() ? state[type.yawIndex] : 0.0;
+  if (fp.trailer && fp.trailer->yawIndex >= state.size()) {
+    Footprint body = fp;  // a malformed state: the main body only
+    body.trailer.reset();
+    return footprintAt(body, state.head<2>(), yaw, 0.0);
+  }
+  return footprintAt(fp, state.head<2>(), yaw, fp.trailer ? state[fp.trailer->yawIndex] : 0.0);
 }
 
 double bodyDistance(const Body& a, const Body& b) {

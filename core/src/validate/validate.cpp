@@ -137,9 +137,10 @@ struct Track {
   bool box = false;     ///< box footprint: its yaw matters
   double length = 0.0;  ///< box footprint only
   double width = 0.0;
-  double bodyRadius = 0.0;         ///< bounding radius of the main body alone
-  std::optional<Trailer> trailer;  ///< a trailer box behind the main (box) body
-  double maxTravel = 0.0;          ///< largest distance any body point moves in one step
+  double bodyRadius = 0.0;               ///< bounding radius of the main body alone
+  std::optional<Trailer> trailer;        ///< a trailer box behind the main (box) body
+  const Footprint* footprint = nullptr;  ///< the type's (the problem outlives the validation)
+  double maxTravel = 0.0;                ///< largest distance any body point moves in one step
   std::vector<Eigen::Vector2d> positions;
   std::vector<double> yaws;         ///< box footprints only
   std::vector<double> trailerYaws;  ///< with a trailer only
@@ -266,23 +267,7 @@ geometry::OrientedBox footprintBox(const Track& track, const Eigen::Vector2d& ce
 /// The bodies of a track's footprint at a pose (main body, then the trailer).
 std::vector<geometry::Body> bodiesOf(const Track& track, const Eigen::Vector2d& centre, double yaw,
                                      double trailerYaw) {
-  std::vector<geometry::Body> bodies(1);
-  bodies[0].centre = centre;
-  bodies[0].radius = track.bodyRadius;
-  if (track.box) {
-    bodies[0].isBox = true;
-    bodies[0].box = footprintBox(track, centre, yaw);
-  }
-  if (track.trailer) {
-    const Trailer& t = *track.trailer;
-    geometry::Body body;
-    body.isBox = true;
-    body.centre = centre - t.hitchLength * Eigen::Vector2d(std::cos(trailerYaw), std::sin(trailerYaw));
-    body.radius = 0.5 * std::hypot(t.length, t.width);
-    body.box = geometry::OrientedBox::fromPose(body.centre, trailerYaw, t.length, t.width);
-    bodies.push_back(body);
-  }
-  return bodies;
+  return geometry::footprintAt(*track.footprint, centre, yaw, trailerYaw);
 }
 
 /// Signed distance between the footprints of `a` (at centre pa, yaw ya, trailer yaw ta) and `b`:
@@ -951,6 +936,7 @@ class Validator {
     track.robot = robot;
     track.radius = type.footprint.boundingRadius();
     track.bodyRadius = type.footprint.bodyRadius();
+    track.footprint = &type.footprint;
     track.trailer = type.footprint.trailer;
     // A trailer makes the footprint two bodies: swept with the sub-sample tests of boxes.
     track.box = type.footprint.shape == FootprintShape::Box || track.trailer.has_value();

@@ -20,8 +20,13 @@ struct Body {
   OrientedBox box;      ///< boxes only
 };
 
-/// The bodies of `type`'s footprint at `state`: the main body (a disk, or a box along the yaw),
-/// then the trailer (its centre hitch_length behind (x, y) along trailer_yaw).
+/// The bodies of `footprint` with its position at `position`, heading `yaw` (box footprints) and
+/// trailer heading `trailerYaw` (with a trailer): the main body (a disk, or a box along the yaw),
+/// then the trailer (its centre hitch_length behind the position along trailerYaw).
+std::vector<Body> footprintAt(const Footprint& footprint, const Eigen::Vector2d& position, double yaw,
+                              double trailerYaw);
+
+/// The same at a state of `type` (its yaw and trailer yaw components).
 std::vector<Body> footprintAt(const RobotType& type, const Eigen::VectorXd& state);
 
 /// Exact signed distance between two bodies: their distance when disjoint, minus the penetration
