@@ -64,7 +64,6 @@ std::vector<std::string> controlPlannerNames() {
 namespace {
 
 using detail::kPi;
-using detail::symmetricBound;
 using detail::wrapAngle;
 
 using Actions = std::vector<Eigen::VectorXd>;

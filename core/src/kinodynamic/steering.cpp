@@ -137,6 +137,20 @@ class Builder {
     }
   }
 
+  // Where `to` lies from the current state: its distance, and the turn that faces it (forward)
+  // or puts it straight behind (backward), each in [-pi, pi].
+  struct Approach {
+    double length = 0.0;
+    double forward = 0.0;
+    double backward = 0.0;
+  };
+  Approach approach(const Eigen::Vector2d& to) const {
+    const Eigen::Vector2d d = to - Eigen::Vector2d(state().head<2>());
+    const double yaw = state()[type_.yawIndex];
+    const double heading = std::atan2(d.y(), d.x());
+    return {d.norm(), wrapAngle(heading - yaw), wrapAngle(heading + kPi - yaw)};
+  }
+
   // A car's segment: shuffle round to face the target (or away from it, driving backwards, when
   // that is faster), shuffle again by the small heading error the first shuffle's drift made,
   // then drive straight by the target's distance along the heading. The drift shrinks with every
@@ -147,19 +161,14 @@ class Builder {
     const double turnRate = carShuffleSpeed(type_) * std::tan(type_.actionUpper[1]) / type_.wheelbase;
     bool reverse = false;
     for (int pass = 0; pass < 4; ++pass) {
-      const Eigen::Vector2d d = to - Eigen::Vector2d(state().head<2>());
-      const double length = d.norm();
-      if (length < 1e-12) return;
-      const double yaw = state()[type_.yawIndex];
-      const double heading = std::atan2(d.y(), d.x());
-      const double forward = wrapAngle(heading - yaw);
-      const double backward = wrapAngle(heading + kPi - yaw);
+      const Approach a = approach(to);
+      if (a.length < 1e-12) return;
       if (pass == 0) {
-        const double forwardTime = std::abs(forward) / turnRate + length / forwardSpeed;
-        reverse = std::abs(backward) / turnRate + length / reverseSpeed < forwardTime;
+        const double forwardTime = std::abs(a.forward) / turnRate + a.length / forwardSpeed;
+        reverse = std::abs(a.backward) / turnRate + a.length / reverseSpeed < forwardTime;
       }
-      const double needed = reverse ? backward : forward;
-      if (std::abs(needed) * length < 1e-9) break;
+      const double needed = reverse ? a.backward : a.forward;
+      if (std::abs(needed) * a.length < 1e-9) break;
       carTurn(needed);
     }
     const double yaw = state()[type_.yawIndex];
@@ -185,19 +194,14 @@ class Builder {
   }
 
   void unicycleSegment(const Eigen::Vector2d& to) {
-    const Eigen::Vector2d d = to - Eigen::Vector2d(state().head<2>());
-    const double length = d.norm();
-    if (length < 1e-12) return;
-    const double yaw = state()[type_.yawIndex];
-    const double heading = std::atan2(d.y(), d.x());
-    const double forward = wrapAngle(heading - yaw);
-    const double backward = wrapAngle(heading + kPi - yaw);
-    if (std::abs(backward) < std::abs(forward)) {
-      turn(backward);
-      drive(-length);
+    const Approach a = approach(to);
+    if (a.length < 1e-12) return;
+    if (std::abs(a.backward) < std::abs(a.forward)) {
+      turn(a.backward);
+      drive(-a.length);
     } else {
-      turn(forward);
-      drive(length);
+      turn(a.forward);
+      drive(a.length);
     }
   }
 

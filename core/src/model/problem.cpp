@@ -46,17 +46,14 @@ void requireHitchAngle(const Robot& r, const Eigen::VectorXd& state, const char*
 }
 
 // Every body's centre stays inside the workspace (docs/FORMATS.md); the main body's is checked
-// above with its own error code.
-void requireTrailerInside(const Robot& r, const Eigen::VectorXd& state, const Workspace& ws,
+// before, with the same code.
+void requireTrailerInside(const std::vector<geometry::Body>& bodies, const Workspace& ws, InputErrorCode code,
                           const char* field, int idx) {
-  const std::vector<geometry::Body> bodies = geometry::footprintAt(*r.type, state);
   for (std::size_t b = 1; b < bodies.size(); ++b) {
     if (!ws.contains(bodies[b].centre)) {
-      throw InputError(
-          field[0] == 's' ? InputErrorCode::StartOutsideWorkspace : InputErrorCode::GoalOutsideWorkspace,
-          field, idx,
-          fmt::format("the trailer's centre ({:.3f}, {:.3f}) is outside the workspace", bodies[b].centre.x(),
-                      bodies[b].centre.y()));
+      throw InputError(code, field, idx,
+                       fmt::format("the trailer's centre ({:.3f}, {:.3f}) is outside the workspace",
+                                   bodies[b].centre.x(), bodies[b].centre.y()));
     }
   }
 }
@@ -91,6 +88,9 @@ void checkProblem(const Problem& problem, const ProblemLimits& limits) {
         fmt::format("{} robots exceed the limit of {}", problem.robots.size(), limits.maxRobots));
   }
 
+  // Every robot's footprint placed once at its start and at its goal (after the state checks).
+  std::vector<std::vector<geometry::Body>> starts;
+  std::vector<std::vector<geometry::Body>> goals;
   for (std::size_t i = 0; i < problem.robots.size(); ++i) {
     const Robot& r = problem.robots[i];
     const int idx = static_cast<int>(i);
@@ -115,13 +115,15 @@ void checkProblem(const Problem& problem, const ProblemLimits& limits) {
     }
     requireHitchAngle(r, r.start, "start", idx);
     requireHitchAngle(r, r.goal, "goal", idx);
-    requireTrailerInside(r, r.start, ws, "start", idx);
-    requireTrailerInside(r, r.goal, ws, "goal", idx);
-    if (int o = touchedObstacle(geometry::footprintAt(*r.type, r.start), ws); o >= 0) {
+    starts.push_back(geometry::footprintAt(*r.type, r.start));
+    goals.push_back(geometry::footprintAt(*r.type, r.goal));
+    requireTrailerInside(starts.back(), ws, InputErrorCode::StartOutsideWorkspace, "start", idx);
+    requireTrailerInside(goals.back(), ws, InputErrorCode::GoalOutsideWorkspace, "goal", idx);
+    if (int o = touchedObstacle(starts.back(), ws); o >= 0) {
       throw InputError(InputErrorCode::StartInObstacle, "start", idx,
                        fmt::format("start ({}, {}) touches obstacle {}", r.start[0], r.start[1], o));
     }
-    if (int o = touchedObstacle(geometry::footprintAt(*r.type, r.goal), ws); o >= 0) {
+    if (int o = touchedObstacle(goals.back(), ws); o >= 0) {
       throw InputError(InputErrorCode::GoalInObstacle, "goal", idx,
                        fmt::format("goal ({}, {}) touches obstacle {}", r.goal[0], r.goal[1], o));
     }
@@ -129,12 +131,6 @@ void checkProblem(const Problem& problem, const ProblemLimits& limits) {
 
   // Footprints at the starts (and at the goals) must not overlap: exact bodies, after a cheap
   // bounding-disk rejection (quadratic in the robots, but only pairs within reach are exact).
-  std::vector<std::vector<geometry::Body>> starts;
-  std::vector<std::vector<geometry::Body>> goals;
-  for (const Robot& r : problem.robots) {
-    starts.push_back(geometry::footprintAt(*r.type, r.start));
-    goals.push_back(geometry::footprintAt(*r.type, r.goal));
-  }
   for (std::size_t i = 0; i < problem.robots.size(); ++i) {
     for (std::size_t j = i + 1; j < problem.robots.size(); ++j) {
       const Robot& a = problem.robots[i];

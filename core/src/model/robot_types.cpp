@@ -277,7 +277,7 @@ constexpr double kMaxRate = 100.0;   // rad/s, rad/s^2, m/s^2
 
 RobotTypeKey key(std::string name, int count, std::string unit, double lower, double upper,
                  std::string description) {
-  return RobotTypeKey{std::move(name), count, std::move(unit), lower, upper, std::move(description)};
+  return RobotTypeKey{std::move(name), count, std::move(unit), lower, upper, std::move(description), false};
 }
 
 bool hasHeading(const RobotType& t) {
@@ -314,8 +314,9 @@ std::vector<RobotTypeKey> robotTypeKeys(const RobotType& base) {
     case Dynamics::Car:
     case Dynamics::CarWithTrailer:
       keys.push_back(key("v_max", 1, "m/s", 0.0, kMaxSpeed, "forward speed v <= v_max"));
-      keys.push_back(key("v_reverse_max", 1, "m/s", -1.0, kMaxSpeed,
+      keys.push_back(key("v_reverse_max", 1, "m/s", 0.0, kMaxSpeed,
                          "reverse speed -v <= v_reverse_max (0: never reverses)"));
+      keys.back().lowerIncluded = true;
       keys.push_back(key("steering_max", 1, "rad", 0.0, 1.5, "|steering| <= steering_max (< pi/2)"));
       keys.push_back(key("wheelbase", 1, "m", 0.0, kMaxSize, "distance between the axles"));
       if (base.dynamics == Dynamics::CarWithTrailer) {
@@ -456,12 +457,11 @@ RobotTypePtr makeRobotType(const RobotTypeRow& row, int index, const std::vector
     }
     for (double x : v) {
       if (!std::isfinite(x)) throw fail(k, "not a finite number");
-      // v_reverse_max may be 0 (the car never reverses); every other value must be positive.
-      const double lower = it->lower < 0.0 ? 0.0 : it->lower;
-      const bool aboveLower = it->lower < 0.0 ? x >= lower : x > lower;
+      const double lower = it->lower;
+      const bool aboveLower = it->lowerIncluded ? x >= lower : x > lower;
       if (!aboveLower || x > it->upper) {
         throw fail(k, fmt::format("{} {} is out of range: {} {} and at most {} {}", k, x,
-                                  it->lower < 0.0 ? "at least" : "more than", lower, it->upper, it->unit));
+                                  it->lowerIncluded ? "at least" : "more than", lower, it->upper, it->unit));
       }
     }
     radius = radius || k == "radius";

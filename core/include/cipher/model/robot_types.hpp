@@ -129,11 +129,12 @@ struct RobotTypeRow {
 /// A key a custom row may set, for the families it applies to.
 struct RobotTypeKey {
   std::string key;
-  int count = 1;            ///< numbers it takes
-  std::string unit;         ///< e.g. "m/s"
-  double lower = 0.0;       ///< exclusive lower bound of every number
-  double upper = 0.0;       ///< inclusive upper bound
-  std::string description;  ///< what it sets, for docs and errors
+  int count = 1;               ///< numbers it takes
+  std::string unit;            ///< e.g. "m/s"
+  double lower = 0.0;          ///< lower bound of every number: exclusive, or inclusive with lowerIncluded
+  double upper = 0.0;          ///< inclusive upper bound
+  std::string description;     ///< what it sets, for docs and errors
+  bool lowerIncluded = false;  ///< the lower bound itself is allowed (v_reverse_max 0: never reverses)
 };
 
 /// The keys a row made from `base` may set (docs/FORMATS.md lists them all).
