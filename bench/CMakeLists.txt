@@ -24,10 +24,12 @@ if(CIPHER_BUILD_TESTS)
                    ${CIPHER_INSTANCES_DIR})
   set_tests_properties(bench.smoke PROPERTIES TIMEOUT 300)
 
-  # The generator's fleets: unit tests (gtest) and the command line (generate, generate-set).
+  # The generator's fleets, crowded families and puzzles: unit tests (gtest), and the command line
+  # (generate, generate-set; generate-crowded[-set], generate-puzzle[-set]).
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  add_executable(cipher_bench_tests ${PROJECT_SOURCE_DIR}/tests/bench/test_generator_fleets.cpp)
+  add_executable(cipher_bench_tests ${PROJECT_SOURCE_DIR}/tests/bench/test_generator_fleets.cpp
+                                  ${PROJECT_SOURCE_DIR}/tests/bench/test_generator_crowded.cpp)
   target_link_libraries(cipher_bench_tests PRIVATE cipher_bench_generator GTest::gtest GTest::gtest_main)
   target_compile_definitions(cipher_bench_tests
                              PRIVATE CIPHER_BENCH_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/bench/data")
@@ -36,4 +38,7 @@ if(CIPHER_BUILD_TESTS)
   add_test(NAME bench.fleets_cli
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/bench/fleets_test.sh $<TARGET_FILE:cipher-bench>)
   set_tests_properties(bench.fleets_cli PROPERTIES TIMEOUT 120)
+  add_test(NAME bench.generators_cli
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/bench/generators_cli_test.sh $<TARGET_FILE:cipher-bench>)
+  set_tests_properties(bench.generators_cli PROPERTIES TIMEOUT 120)
 endif()

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "cipher/model/problem.hpp"
 #include "cipher/model/robot_types.hpp"
 
 namespace bench {
@@ -85,5 +86,73 @@ struct GeneratorOptions {
 /// redrawn. Throws std::invalid_argument for bad options and GenerationError when no draw
 /// succeeds.
 std::string generateInstance(const GeneratorOptions& options);
+
+/// Box clutter of the crowded families: none, or squares covering 8 % (light) or 16 % (heavy) of
+/// the workspace.
+enum class Clutter { None, Light, Heavy };
+
+/// "none", "light", "heavy".
+const char* toString(Clutter clutter);
+/// One of the names above; false for anything else.
+bool parseClutter(const std::string& text, Clutter& out);
+const std::vector<Clutter>& allClutters();
+/// The share of the workspace the boxes cover: 0, 0.08 or 0.16.
+double clutterCoverage(Clutter clutter);
+
+/// The densest crowded instance the generator draws: robot disk area / free area.
+constexpr double kMaxCrowdedDensity = 0.10;
+
+struct CrowdedOptions {
+  /// Side of the square workspace (m); 0: derived from robots, radius, density and clutter.
+  double size = 0.0;
+  int robots = 100;
+  double radius = 0.4;    ///< disk radius (m); 0.4 is the built-in unicycle_first_order_0_sphere
+  double density = 0.08;  ///< total robot disk area / free area, in (0, 0.10]; used when size is 0
+  Clutter clutter = Clutter::None;
+  std::uint64_t seed = 1;
+  int maxAttempts = 200;  ///< draws tried before giving up
+};
+
+/// The workspace side the options give: `size` when set, else the side at which the robots'
+/// disks cover `density` of the free area (rounded up to 0.01 m). Throws std::invalid_argument
+/// for bad options (including a density above kMaxCrowdedDensity either way).
+double crowdedSide(const CrowdedOptions& options);
+
+/// Total robot footprint area (bounding disks) / (workspace area - obstacle area), for problems
+/// whose boxes lie inside the workspace and do not overlap (as the crowded generator draws them).
+double crowdedDensity(const cipher::Problem& problem);
+
+/// Draws a crowded instance and returns its file text: a square workspace of side
+/// crowdedSide(options), square boxes covering clutterCoverage() of it on a jittered grid (each box
+/// in its own cell, boxes at least 2 (radius + margin) + 0.4 m apart and half that from the
+/// borders, so the free space stays connected), and disks of the radius (the built-in sphere
+/// type for 0.4, else a `crowded_disk` robot_types row) with starts and goals drawn uniformly in
+/// the largest connected free component as generateInstance draws them. The same options give
+/// byte-identical text. Throws std::invalid_argument for bad options and GenerationError when no
+/// draw succeeds.
+std::string generateCrowdedInstance(const CrowdedOptions& options);
+
+/// Small coordination puzzles for unicycle_first_order_0_sphere disks (bench/README.md).
+enum class PuzzleKind { CorridorAlcove, ParkedRobot, Window, DoorSwap, Roundabout, Forest };
+
+/// "corridor_alcove", "parked_robot", "window", "door_swap", "roundabout", "forest".
+const char* toString(PuzzleKind kind);
+/// One of the names above; false for anything else.
+bool parsePuzzleKind(const std::string& text, PuzzleKind& out);
+const std::vector<PuzzleKind>& allPuzzleKinds();
+
+struct PuzzleOptions {
+  PuzzleKind kind = PuzzleKind::CorridorAlcove;
+  std::uint64_t seed = 1;
+};
+
+/// Draws a puzzle of the kind and returns its file text. The seed varies the lengths (about
+/// +-10 %), positions, robot counts where the kind allows, a mirror of the map and the robots'
+/// order; every kind keeps its defining structure and is feasible for 0.4 m disks (passages at
+/// least 1.05 m wide, pockets deep enough to hold a robot clear of the corridor). Every start and
+/// goal keeps 0.5 m from boxes and borders, starts (goals) keep 0.9 m from each other, and the
+/// text reads back through cipher::parseInstance and cipher::checkProblem. The same options give
+/// byte-identical text.
+std::string generatePuzzle(const PuzzleOptions& options);
 
 }  // namespace bench

@@ -76,6 +76,38 @@ struct GenerateSetArgs {
   std::string out;
 };
 
+struct CrowdedArgs {
+  double size = 0.0;
+  int robots = 100;
+  double radius = 0.4;
+  double density = 0.08;
+  std::string clutter = "none";
+  std::uint64_t seed = 1;
+  std::string output;
+};
+
+struct CrowdedSetArgs {
+  double size = 0.0;
+  std::vector<int> robots = {40, 60, 80, 100};
+  double radius = 0.4;
+  double density = 0.08;
+  std::vector<std::string> clutters = {"none", "light", "heavy"};
+  int seeds = 5;
+  std::string out;
+};
+
+struct PuzzleArgs {
+  std::string kind;
+  std::uint64_t seed = 1;
+  std::string output;
+};
+
+struct PuzzleSetArgs {
+  std::vector<std::string> kinds;
+  int seeds = 5;
+  std::string out;
+};
+
 std::string knownPlanners() {
   std::vector<std::string> names;
   for (const auto& e : cipher::PlannerRegistry::builtin().entries()) names.push_back(e.name);
@@ -262,6 +294,120 @@ int generateSetCommand(const GenerateSetArgs& args) {
   return kOk;
 }
 
+bench::Clutter clutterFrom(const std::string& text) {
+  bench::Clutter clutter{};
+  if (!bench::parseClutter(text, clutter)) {
+    throw UsageError(fmt::format("unknown clutter '{}' (none, light, heavy)", text));
+  }
+  return clutter;
+}
+
+std::string puzzleKindNames() {
+  std::vector<std::string> names;
+  for (const bench::PuzzleKind kind : bench::allPuzzleKinds()) names.emplace_back(bench::toString(kind));
+  return fmt::format("{}", fmt::join(names, ", "));
+}
+
+bench::PuzzleKind puzzleKindFrom(const std::string& text) {
+  bench::PuzzleKind kind{};
+  if (!bench::parsePuzzleKind(text, kind)) {
+    throw UsageError(fmt::format("unknown puzzle kind '{}' ({})", text, puzzleKindNames()));
+  }
+  return kind;
+}
+
+/// --size and --density both set the workspace side: refuse both at once.
+void checkSideOrDensity(double size, bool densityGiven) {
+  if (size != 0.0 && densityGiven) throw UsageError("give --size or --density, not both");
+}
+
+int generateCrowdedCommand(const CrowdedArgs& args, bool densityGiven) {
+  checkSideOrDensity(args.size, densityGiven);
+  bench::CrowdedOptions options;
+  options.size = args.size;
+  options.robots = args.robots;
+  options.radius = args.radius;
+  options.density = args.density;
+  options.clutter = clutterFrom(args.clutter);
+  options.seed = args.seed;
+  const double side = bench::crowdedSide(options);
+  writeText(args.output, bench::generateCrowdedInstance(options));
+  fmt::print("instance: {} (crowded {}x{}, {} clutter, {} robots of radius {}, seed {})\n", args.output, side,
+             side, args.clutter, args.robots, args.radius, args.seed);
+  return kOk;
+}
+
+int generateCrowdedSetCommand(const CrowdedSetArgs& args, bool densityGiven) {
+  checkSideOrDensity(args.size, densityGiven);
+  if (args.seeds < 1) throw UsageError("--seeds must be at least 1");
+  if (args.robots.empty()) throw UsageError("--robots is empty");
+  std::vector<bench::Clutter> clutters;
+  for (const std::string& c : args.clutters) clutters.push_back(clutterFrom(c));
+  if (clutters.empty()) throw UsageError("--clutter is empty");
+  // Check every combination before writing anything.
+  std::vector<bench::CrowdedOptions> all;
+  for (const bench::Clutter clutter : clutters) {
+    for (const int robots : args.robots) {
+      for (int seed = 1; seed <= args.seeds; ++seed) {
+        bench::CrowdedOptions options;
+        options.size = args.size;
+        options.robots = robots;
+        options.radius = args.radius;
+        options.density = args.density;
+        options.clutter = clutter;
+        options.seed = static_cast<std::uint64_t>(seed);
+        bench::crowdedSide(options);
+        all.push_back(options);
+      }
+    }
+  }
+  for (const bench::CrowdedOptions& options : all) {
+    // crowded_<S>x<S>_<clutter> for a fixed side, crowded_d<percent>_<clutter> for a density.
+    const std::string family =
+        args.size != 0.0
+            ? fmt::format("crowded_{:g}x{:g}_{}", args.size, args.size, bench::toString(options.clutter))
+            : fmt::format("crowded_d{:g}_{}", args.density * 100.0, bench::toString(options.clutter));
+    const fs::path path = fs::path(args.out) / family / "seeds" / std::to_string(options.robots) /
+                          fmt::format("{}.yaml", options.seed);
+    writeText(path, bench::generateCrowdedInstance(options));
+    if (static_cast<int>(options.seed) == args.seeds) {
+      spdlog::info("{}: {} robots on {}x{}, seeds 1..{}", family, options.robots, bench::crowdedSide(options),
+                   bench::crowdedSide(options), args.seeds);
+    }
+  }
+  fmt::print("instances: {} written under {}\n", all.size(), args.out);
+  return kOk;
+}
+
+int generatePuzzleCommand(const PuzzleArgs& args) {
+  bench::PuzzleOptions options;
+  options.kind = puzzleKindFrom(args.kind);
+  options.seed = args.seed;
+  writeText(args.output, bench::generatePuzzle(options));
+  fmt::print("instance: {} (puzzle {}, seed {})\n", args.output, args.kind, args.seed);
+  return kOk;
+}
+
+int generatePuzzleSetCommand(const PuzzleSetArgs& args) {
+  std::vector<bench::PuzzleKind> kinds;
+  for (const std::string& k : args.kinds) kinds.push_back(puzzleKindFrom(k));
+  if (kinds.empty()) kinds = bench::allPuzzleKinds();
+  if (args.seeds < 1) throw UsageError("--seeds must be at least 1");
+  int written = 0;
+  for (const bench::PuzzleKind kind : kinds) {
+    for (int seed = 1; seed <= args.seeds; ++seed) {
+      bench::PuzzleOptions options;
+      options.kind = kind;
+      options.seed = static_cast<std::uint64_t>(seed);
+      writeText(fs::path(args.out) / bench::toString(kind) / fmt::format("{}.yaml", seed),
+                bench::generatePuzzle(options));
+      ++written;
+    }
+  }
+  fmt::print("instances: {} written under {}\n", written, args.out);
+  return kOk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -335,6 +481,63 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   generateSet->add_option("--out", setArgs.out, "output folder")->required();
 
+  CrowdedArgs crowdedArgs;
+  CLI::App* crowded = app.add_subcommand(
+      "generate-crowded",
+      "Write one seeded crowded instance (disks at a given density, optional box clutter)");
+  crowded->add_option("--size", crowdedArgs.size,
+                      "side of the square workspace (m); default: from --density");
+  crowded->add_option("--robots", crowdedArgs.robots, "number of robots")->capture_default_str();
+  crowded->add_option("--radius", crowdedArgs.radius, "disk radius (m)")->capture_default_str();
+  CLI::Option* crowdedDensity =
+      crowded
+          ->add_option("--density", crowdedArgs.density,
+                       "robot disk area / free area, at most 0.10; sets the side (not with --size)")
+          ->capture_default_str();
+  crowded->add_option("--clutter", crowdedArgs.clutter, "none, light (8 % boxes) or heavy (16 %)")
+      ->capture_default_str();
+  crowded->add_option("--seed", crowdedArgs.seed, "random seed; the same seed gives the same file")
+      ->capture_default_str();
+  crowded->add_option("-o,--output", crowdedArgs.output, "instance file to write")->required();
+
+  CrowdedSetArgs crowdedSetArgs;
+  CLI::App* crowdedSet = app.add_subcommand(
+      "generate-crowded-set",
+      "Write OUT/crowded_d<percent>_<clutter>/seeds/<N>/<seed>.yaml (crowded_<S>x<S>_<clutter> with --size)");
+  crowdedSet->add_option("--size", crowdedSetArgs.size,
+                         "side of the square workspace (m); default: from --density");
+  crowdedSet->add_option("--robots", crowdedSetArgs.robots, "robot counts, comma-separated")
+      ->delimiter(',')
+      ->capture_default_str();
+  crowdedSet->add_option("--radius", crowdedSetArgs.radius, "disk radius (m)")->capture_default_str();
+  CLI::Option* crowdedSetDensity =
+      crowdedSet
+          ->add_option("--density", crowdedSetArgs.density,
+                       "robot disk area / free area, at most 0.10; sets the side (not with --size)")
+          ->capture_default_str();
+  crowdedSet
+      ->add_option("--clutter", crowdedSetArgs.clutters, "clutters, comma-separated (none, light, heavy)")
+      ->delimiter(',')
+      ->capture_default_str();
+  crowdedSet->add_option("--seeds", crowdedSetArgs.seeds, "seeds 1..K per clutter and robot count")
+      ->capture_default_str();
+  crowdedSet->add_option("--out", crowdedSetArgs.out, "output folder")->required();
+
+  PuzzleArgs puzzleArgs;
+  CLI::App* puzzle = app.add_subcommand("generate-puzzle", "Write one seeded coordination puzzle");
+  puzzle->add_option("--kind", puzzleArgs.kind, puzzleKindNames())->required();
+  puzzle->add_option("--seed", puzzleArgs.seed, "random seed; the same seed gives the same file")
+      ->capture_default_str();
+  puzzle->add_option("-o,--output", puzzleArgs.output, "instance file to write")->required();
+
+  PuzzleSetArgs puzzleSetArgs;
+  CLI::App* puzzleSet =
+      app.add_subcommand("generate-puzzle-set", "Write OUT/<kind>/<seed>.yaml for every kind and seeds 1..K");
+  puzzleSet->add_option("--kinds", puzzleSetArgs.kinds, "kinds, comma-separated (default: all six)")
+      ->delimiter(',');
+  puzzleSet->add_option("--seeds", puzzleSetArgs.seeds, "seeds 1..K per kind")->capture_default_str();
+  puzzleSet->add_option("--out", puzzleSetArgs.out, "output folder")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -348,6 +551,10 @@ int main(int argc, char** argv) {
     if (*runOne) return runOneCommand(oneArgs);
     if (*generate) return generateCommand(genArgs);
     if (*generateSet) return generateSetCommand(setArgs);
+    if (*crowded) return generateCrowdedCommand(crowdedArgs, crowdedDensity->count() > 0);
+    if (*crowdedSet) return generateCrowdedSetCommand(crowdedSetArgs, crowdedSetDensity->count() > 0);
+    if (*puzzle) return generatePuzzleCommand(puzzleArgs);
+    if (*puzzleSet) return generatePuzzleSetCommand(puzzleSetArgs);
   } catch (const UsageError& e) {
     spdlog::error("{}", e.what());
     return kBadInput;
