@@ -212,6 +212,28 @@ TEST(MapfCorridor, SwapWithSidePocketIsOptimalWithCbs) {
   EXPECT_TRUE(prioritized.paths.empty());
 }
 
+TEST(MapfBudget, EcbsNodeBudgetHandsOverToPrioritizedPlanningInAuto) {
+  const Grid grid = corridorWithPocket();
+  Problem problem;
+  problem.agents.push_back(agent(grid.id(0, 0), grid.id(4, 0)));
+  problem.agents.push_back(agent(grid.id(4, 0), grid.id(0, 0)));
+  // Auto with one ECBS node: ECBS stops at the root (it has a conflict), prioritized planning
+  // gets the problem and cannot solve it (whoever goes first blocks the other), and the message
+  // says both.
+  Options capped = options(Solver::Auto);
+  capped.ecbsMaxNodes = 1;
+  capped.maxRestarts = 20;
+  const Result result = run(grid, problem, capped);
+  EXPECT_FALSE(result.solved);
+  EXPECT_EQ(result.stats.highLevelExpanded, 1);
+  EXPECT_NE(result.message.find("ECBS gave up after 1 constraint-tree node"), std::string::npos)
+      << result.message;
+  // The budget applies to Auto only: ECBS on its own still solves it.
+  Options ecbs = options(Solver::Ecbs);
+  ecbs.ecbsMaxNodes = 1;
+  EXPECT_TRUE(run(grid, problem, ecbs).solved);
+}
+
 TEST(MapfCapacity, CellWithCapacityTwoLetsAgentsPass) {
   Grid grid(3, 1);
   grid.setCapacity(1, 0, 2);

@@ -77,7 +77,14 @@ std::optional<std::vector<Eigen::Vector2d>> planDiskPath(
   if (options.range > 0.0) planner->setRange(options.range);
   planner->setProblemDefinition(pdef);
   planner->setup();
-  const ob::PlannerStatus status = planner->solve(omplx::toOmpl(stop));
+  std::size_t iterations = 0;
+  const ob::PlannerTerminationCondition stopped = omplx::toOmpl(stop);
+  const ob::PlannerStatus status =
+      options.maxIterations == 0
+          ? planner->solve(stopped)
+          : planner->solve(ob::PlannerTerminationCondition([&iterations, &options, &stopped]() {
+              return ++iterations > options.maxIterations || stopped();
+            }));
   if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) return std::nullopt;
 
   og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());

@@ -4,9 +4,11 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <optional>
+#include <thread>
 
 #include "cipher/conflicts/conflicts.hpp"
 #include "cipher/guided/region_sampler.hpp"
@@ -48,6 +50,21 @@ CipherPlanner::CipherPlanner(Motion motion) : motion_(motion) {
   params_.declare("region_step", regionStep_, 0.0, 100.0,
                   "phase 3 follows the region schedule: one MAPF step lasts this many times the time to "
                   "cross a cell at top speed (0 = plan at full speed, ignoring the schedule)");
+  params_.declare("threads", threads_, 1, 64,
+                  "threads for one plan (phase 3 plans robots in parallel); the same seed and threads "
+                  "give the same plan");
+  params_.declare("max_attempts", maxAttempts_, 1, 1000000,
+                  "attempts at most (each with its own seed) while the deadline allows; a failed attempt is "
+                  "followed by another");
+  params_.declare(
+      "retime_sweeps", retimeSweeps_, 0, 1000,
+      "phase 5 wide re-timing rounds (prioritized, keeping the paths) before the pairwise repairs");
+  params_.declare("crowd_density", crowdDensity_, 0.0, 1.0,
+                  "phase 5 re-times widely before the pairwise repairs when the robots cover this share of "
+                  "the free area or more (and conflicting pairs outnumber robots)");
+  params_.declare("avoid_endpoints", avoidEndpoints_,
+                  "phase 3 paths keep off the other robots' starts and goals where they can (a short "
+                  "attempt first, then without)");
   params_.declare(
       "local_mapf_expansions", localMapfExpansions_, 1000, 1000000000,
       "single-agent search expansions at most for each local MAPF solve of refinement or expansion");
@@ -67,6 +84,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+/// RRT-Connect iterations of phase 3's attempt to keep off the other robots' starts and goals.
+constexpr std::size_t kEndpointIterations = 1000;
+
 // Phase 3: every robot alone, region-guided: RRT-Connect followed with primitives and timed along
 // the region schedule, or (guided_planner=control) an OMPL control planner.
 struct GuidedPlanning {
@@ -76,14 +96,66 @@ struct GuidedPlanning {
   const RegionPlan& regions;
   const Decomposition& dec;
   double regionStep;
+  bool avoidEndpoints;  ///< paths keep off the other robots' starts and goals where they can
 
   /// guided_planner=control: the OMPL control planner to use; none: motion primitives only.
   std::optional<kino::ControlPlannerKind> control;
-  int controlPlanned = 0;    ///< robots whose phase 3 trajectory the control planner gave
-  int controlFallbacks = 0;  ///< robots the control planner failed, planned with primitives
+  std::atomic<int> controlPlanned{0};    ///< robots whose phase 3 trajectory the control planner gave
+  std::atomic<int> controlFallbacks{0};  ///< robots the control planner failed, planned with primitives
 
   PathPlanningOptions pathOptions(int robot) const {
     return settings.pathOptions(&regions.guides[static_cast<std::size_t>(robot)]);
+  }
+
+  // The other robots' starts and goals as static disks, except those touching the robot's own
+  // start or goal: a path that keeps off them leaves conflicts that waiting can resolve.
+  std::vector<omplx::DiskSet::StaticDisk> endpointDisks(int robot) const {
+    const Robot& self = problem.robots[static_cast<std::size_t>(robot)];
+    const double reach = self.radius() + settings.clearance;
+    std::vector<omplx::DiskSet::StaticDisk> disks;
+    for (std::size_t j = 0; j < problem.robots.size(); ++j) {
+      if (static_cast<int>(j) == robot) continue;
+      const Robot& other = problem.robots[j];
+      for (const Eigen::Vector2d& c : {other.startPosition(), other.goalPosition()}) {
+        const double keep = reach + other.radius();
+        if ((c - self.startPosition()).norm() < keep || (c - self.goalPosition()).norm() < keep) continue;
+        disks.push_back({c, other.radius()});
+      }
+    }
+    return disks;
+  }
+
+  // Phase 3 for every robot, on `threads` threads. Each robot's path and timing depend only on
+  // its own seed, so the plans are the same for any number of threads; the RobotPlanned events
+  // come in robot order once all are done (or at the first robot that could not be planned).
+  bool planAll(ConflictResolver& resolver, int threads) {
+    const std::size_t n = problem.robots.size();
+    std::vector<char> planned(n, 0);  // 0: not attempted (after a failure), 1: planned, 2: failed
+    std::vector<double> seconds(n, 0.0);
+    std::atomic<std::size_t> next{0};
+    std::atomic<bool> failed{false};
+    const auto work = [&]() {
+      for (std::size_t i = next++; i < n && !failed; i = next++) {
+        const auto robotStarted = Clock::now();
+        planned[i] = planAlone(static_cast<int>(i), resolver) ? 1 : 2;
+        seconds[i] = secondsSince(robotStarted);
+        if (planned[i] == 2) failed = true;
+      }
+    };
+    const std::size_t extra = std::min(n, static_cast<std::size_t>(std::max(threads, 1))) - (n > 0 ? 1 : 0);
+    std::vector<std::thread> pool;
+    pool.reserve(extra);
+    for (std::size_t t = 0; t < extra; ++t) pool.emplace_back(work);
+    work();
+    for (std::thread& t : pool) t.join();
+    for (std::size_t i = 0; i < n; ++i) {
+      if (planned[i] == 0) continue;
+      const bool ok = planned[i] == 1;
+      context.emit(events::RobotPlanned{static_cast<int>(i), seconds[i],
+                                        ok ? resolver.trajectories()[i].pathLength() : 0.0, ok});
+      if (!ok) return false;
+    }
+    return !failed;
   }
 
   // Phase 3: the robot alone, with the control planner if asked (falling back to primitives).
@@ -159,10 +231,21 @@ struct GuidedPlanning {
   // The robot alone, along its guided path at top speed where the region schedule allows.
   bool planAloneWithPrimitives(int robot, ConflictResolver& resolver) {
     const Robot& r = problem.robots[static_cast<std::size_t>(robot)];
-    auto path = planDiskPath(problem.workspace, r.radius(), r.startPosition(), r.goalPosition(), {},
-                             pathOptions(robot),
-                             deriveSeed(context.seed, {seeds::kGuided, static_cast<std::uint64_t>(robot)}),
-                             context.stop.withBudget(settings.robotTimeLimit));
+    const std::uint64_t seed = deriveSeed(context.seed, {seeds::kGuided, static_cast<std::uint64_t>(robot)});
+    std::optional<std::vector<Eigen::Vector2d>> path;
+    if (avoidEndpoints) {
+      // A short attempt (a count of iterations, so that the plan does not depend on the load):
+      // when the others' endpoints block every passage it fails, and the path ignores them.
+      PathPlanningOptions options = pathOptions(robot);
+      options.maxIterations = kEndpointIterations;
+      path =
+          planDiskPath(problem.workspace, r.radius(), r.startPosition(), r.goalPosition(),
+                       endpointDisks(robot), options, seed, context.stop.withBudget(settings.robotTimeLimit));
+    }
+    if (!path) {
+      path = planDiskPath(problem.workspace, r.radius(), r.startPosition(), r.goalPosition(), {},
+                          pathOptions(robot), seed, context.stop.withBudget(settings.robotTimeLimit));
+    }
     if (!path) return false;
     const PathFollowing following = settings.motionOf(r).follow(*path);
     VelocityTuningOptions timing;
@@ -210,6 +293,38 @@ struct GuidedPlanning {
 }  // namespace
 
 PlannerOutput CipherPlanner::solve(const Problem& problem, const PlanningContext& context) {
+  // Anytime: an attempt that fails before the deadline (every phase, the fallbacks included, gave
+  // up) is followed by another with a seed derived from the request's, until one succeeds or
+  // the time is up. Only a proof ends a run early: the problem's own (unsupported robots, below)
+  // or runPlanner's reachability proof, which stops the planner.
+  const bool controlsOnly = motion_ == Motion::Kinodynamic &&
+                            std::any_of(problem.robots.begin(), problem.robots.end(),
+                                        [](const Robot& r) { return !kino::hasPrimitives(*r.type); });
+  if (std::string why = controlsOnly ? std::string() : unsupportedReason(problem, prioritized_.motion);
+      !why.empty()) {
+    PlannerOutput out;
+    out.dt = prioritized_.motion.dt;
+    out.status = PlanStatus::Failed;
+    out.reason = std::move(why);
+    return out;
+  }
+  PlanningContext attempt = context;
+  PlannerOutput out;
+  for (int k = 0;; ++k) {
+    if (k > 0) attempt.seed = deriveSeed(context.seed, {seeds::kRetry, static_cast<std::uint64_t>(k)});
+    out = solveOnce(problem, attempt);
+    out.stats["attempts"] = k + 1;
+    if (out.status != PlanStatus::Failed || context.stop.shouldStop() || context.stop.secondsLeft() < 1e-3 ||
+        k + 1 >= maxAttempts_) {
+      return out;
+    }
+    context.emit(
+        events::Message{fmt::format("attempt {} failed ({}); trying again with another seed, {:.1f} s left",
+                                    k + 1, out.reason, context.stop.secondsLeft())});
+  }
+}
+
+PlannerOutput CipherPlanner::solveOnce(const Problem& problem, const PlanningContext& context) {
   const std::size_t n = problem.robots.size();
   PlannerOutput out;
   out.dt = prioritized_.motion.dt;
@@ -237,30 +352,25 @@ PlannerOutput CipherPlanner::solve(const Problem& problem, const PlanningContext
   resolution.localMapfExpansions = localMapfExpansions_;
   resolution.maxRepairs = maxRepairs_;
   resolution.escalationShare = escalationShare_;
+  resolution.retimeSweeps = retimeSweeps_;
+  resolution.crowdDensity = crowdDensity_;
   ConflictResolver resolver(problem, context, prioritized_, regions, *regions.decomposition, resolution);
   std::optional<kino::ControlPlannerKind> control;
   if (motion_ == Motion::Kinodynamic && guidedPlanner_ == "control") {
     control = kino::parseControlPlanner(controlPlanner_).value_or(kino::ControlPlannerKind::Rrt);
   }
-  GuidedPlanning guided{problem,     context, prioritized_, regions, *regions.decomposition,
-                        regionStep_, control};
+  GuidedPlanning guided{problem,     context,         prioritized_, regions, *regions.decomposition,
+                        regionStep_, avoidEndpoints_, control};
   out.stats["refinements"] = 0;
   out.stats["expansions"] = 0;
 
   auto started = Clock::now();
   context.emit(events::PhaseStarted{"guided-planning"});
-  bool allPlanned = true;
-  for (std::size_t i = 0; i < n && allPlanned; ++i) {
-    const auto robotStarted = Clock::now();
-    allPlanned = guided.planAlone(static_cast<int>(i), resolver);
-    context.emit(events::RobotPlanned{static_cast<int>(i), secondsSince(robotStarted),
-                                      allPlanned ? resolver.trajectories()[i].pathLength() : 0.0,
-                                      allPlanned});
-  }
+  const bool allPlanned = guided.planAll(resolver, threads_);
   context.emit(events::PhaseFinished{"guided-planning", secondsSince(started), allPlanned});
   if (guided.control) {
-    out.stats["control_planned"] = guided.controlPlanned;
-    out.stats["control_fallbacks"] = guided.controlFallbacks;
+    out.stats["control_planned"] = guided.controlPlanned.load();
+    out.stats["control_fallbacks"] = guided.controlFallbacks.load();
   }
   if (context.stop.shouldStop()) {
     out.status = statusFor(context.stop.reason());
@@ -289,6 +399,8 @@ PlannerOutput CipherPlanner::solve(const Problem& problem, const PlanningContext
     out.stats["refinements"] = resolver.stats().refinements;
     out.stats["expansions"] = resolver.stats().expansions;
     out.stats["escalations"] = resolver.stats().escalations;
+    out.stats["sweeps"] = resolver.stats().sweeps;
+    out.stats["swept"] = resolver.stats().swept;
     out.stats["continued"] = resolver.stats().continued;
     out.stats["kept_steps"] = static_cast<double>(resolver.stats().keptSteps);
     resolved = conflicts.empty();

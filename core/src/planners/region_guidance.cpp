@@ -24,6 +24,8 @@ void RegionSettings::declare(ParameterSet& params) {
   params.declare("min_cell_factor", minCellFactor, 1.0, 1000.0, "smallest cell side, in robot diameters");
   params.declare("cell_capacity", cellCapacity, 1, 1000, "robots per cell per MAPF step");
   params.declare("mapf_share", mapfShare, 0.01, 1.0, "share of the time limit for MAPF");
+  params.declare("mapf_ecbs_nodes", ecbsNodes, 0, 100000000,
+                 "ECBS constraint-tree nodes before prioritized MAPF takes over (0 = only the time share)");
   params.declare("mapf_suboptimality", mapfSuboptimality, 1.0, 10.0, "ECBS suboptimality bound");
   params.declare("guide_bias", guideBias, 0.0, 1.0, "probability of sampling inside the region path");
 }
@@ -96,6 +98,7 @@ RegionPlan planRegions(const Problem& problem, const RegionSettings& settings,
   if (allPlaced) {
     mapf::Options options;
     options.suboptimality = settings.mapfSuboptimality;
+    options.ecbsMaxNodes = settings.ecbsNodes;
     options.seed = context.seed;
     plan.mapf = mapf::solve(graph, mp, options,
                             context.stop.withBudget(settings.mapfShare * context.stop.secondsLeft()));

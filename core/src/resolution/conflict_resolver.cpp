@@ -17,10 +17,30 @@
 namespace cipher {
 
 namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+/// RRT-Connect iterations of a wide re-timing's re-route (a count: the same on every machine).
+constexpr std::size_t kRerouteIterations = 1000;
+
 std::uint64_t u64(int v) {
   return static_cast<std::uint64_t>(v);
 }
 }  // namespace
+
+double robotDensity(const Problem& problem) {
+  const Workspace& ws = problem.workspace;
+  const Eigen::Vector2d extent = ws.max - ws.min;
+  const double area = extent.x() * extent.y();
+  double blocked = 0.0;
+  for (const Box& box : ws.obstacles) {
+    const Eigen::Vector2d lo = (box.center - 0.5 * box.size).cwiseMax(ws.min);
+    const Eigen::Vector2d hi = (box.center + 0.5 * box.size).cwiseMin(ws.max);
+    blocked += std::max(0.0, hi.x() - lo.x()) * std::max(0.0, hi.y() - lo.y());
+  }
+  double robots = 0.0;
+  for (const Robot& r : problem.robots) robots += kPi * r.radius() * r.radius();
+  return robots / std::max(area - blocked, 0.01 * area);
+}
 
 struct ConflictResolver::State {
   const Problem& problem;
@@ -102,6 +122,83 @@ struct ConflictResolver::State {
       resting.push_back({g, radii[j]});
     }
     return resting;
+  }
+
+  // Phase 5, wide re-timing: the robots in `conflicts` are re-timed along their paths one after
+  // another (in the order of their earliest conflict) against the robots in no conflict and those
+  // re-timed before them, as prioritized planning would, but keeping every path. A robot that
+  // finds no schedule keeps its trajectory (the pairwise repairs take it up). Returns how many
+  // robots were re-timed.
+  int sweep(const std::vector<Conflict>& conflicts, std::vector<int>& failed, int sweepRound) {
+    const std::size_t n = trajectories.size();
+    std::vector<char> pending(n, 0);
+    std::vector<int> order;
+    // The robots that found no schedule in the sweep before go first this time.
+    for (const int robot : failed) {
+      const bool involved = std::any_of(conflicts.begin(), conflicts.end(), [robot](const Conflict& c) {
+        return c.robotA == robot || c.robotB == robot;
+      });
+      if (!involved || pending[static_cast<std::size_t>(robot)] != 0) continue;
+      pending[static_cast<std::size_t>(robot)] = 1;
+      order.push_back(robot);
+    }
+    failed.clear();
+    for (const Conflict& c : conflicts) {
+      for (const int robot : {c.robotA, c.robotB}) {
+        if (pending[static_cast<std::size_t>(robot)] != 0) continue;
+        pending[static_cast<std::size_t>(robot)] = 1;
+        order.push_back(robot);
+      }
+    }
+    std::vector<MovingDisk> settled;
+    settled.reserve(n);
+    for (std::size_t j = 0; j < n; ++j) {
+      if (pending[j] == 0) settled.push_back(movingDisk(j));
+    }
+    VelocityTuningOptions tuning;
+    tuning.dt = settings.motion.dt;
+    tuning.clearance = settings.clearance;
+    tuning.horizonFactor = settings.horizonFactor;
+    int retimed = 0;
+    for (const int robot : order) {
+      if (phaseStop.shouldStop()) break;
+      const Robot& r = problem.robots[static_cast<std::size_t>(robot)];
+      auto t =
+          settings.motionOf(r).alongPath(paths[static_cast<std::size_t>(robot)], settled, tuning, phaseStop);
+      if (!t && !phaseStop.shouldStop()) {
+        // Re-routed around the goals of the robots settled so far (they rest there at the end) and
+        // the starts of those still to come (they may wait there), then re-timed.
+        std::vector<omplx::DiskSet::StaticDisk> disks;
+        const double reach = r.radius() + settings.clearance;
+        for (std::size_t j = 0; j < n; ++j) {
+          if (static_cast<int>(j) == robot) continue;
+          const Robot& other = problem.robots[j];
+          const Eigen::Vector2d c = pending[j] == 0 ? other.goalPosition() : other.startPosition();
+          const double keep = reach + other.radius();
+          if ((c - r.startPosition()).norm() < keep || (c - r.goalPosition()).norm() < keep) continue;
+          disks.push_back({c, other.radius()});
+        }
+        PathPlanningOptions options = pathOptions(robot);
+        options.maxIterations = kRerouteIterations;
+        auto path =
+            planDiskPath(problem.workspace, r.radius(), r.startPosition(), r.goalPosition(), disks, options,
+                         deriveSeed(context.seed, {seeds::kResolution, 0, u64(sweepRound), u64(robot)}),
+                         phaseStop.withBudget(settings.robotTimeLimit));
+        if (path) {
+          t = settings.motionOf(r).alongPath(*path, settled, tuning, phaseStop);
+          if (t) paths[static_cast<std::size_t>(robot)] = std::move(*path);
+        }
+      }
+      if (!t) {
+        failed.push_back(robot);
+        continue;
+      }
+      setTrajectory(robot, std::move(*t));
+      settled.push_back(movingDisk(static_cast<std::size_t>(robot)));
+      pending[static_cast<std::size_t>(robot)] = 0;
+      ++retimed;
+    }
+    return retimed;
   }
 
   // Phase 5 repair of one robot: re-time along its path against everyone else; failing that,
@@ -602,10 +699,28 @@ std::vector<Conflict> ConflictResolver::findAll() const {
 
 std::vector<Conflict> ConflictResolver::resolve(std::vector<Conflict> conflicts,
                                                 const StopCondition& phaseStop) {
-  const PlanningContext& context = state_->context;
   state_->phaseStop = phaseStop;
-  int repairs = 0;
-  int round = 1;
+  // In a crowd (robots covering `crowdDensity` of the free area or more, and more conflicting
+  // pairs than robots) pairwise repairs are slow and often fail: wide re-timing goes first and
+  // the pairwise repairs take what it leaves. Elsewhere the pairwise repairs go first and wide
+  // re-timing takes what they leave.
+  const bool crowded = conflicts.size() > state_->trajectories.size() &&
+                       robotDensity(state_->problem) >= state_->escalation.crowdDensity;
+  if (crowded) conflicts = sweeps(std::move(conflicts), phaseStop);
+  conflicts = pairwise(std::move(conflicts), phaseStop);
+  if (!crowded && !conflicts.empty() && !phaseStop.shouldStop())
+    conflicts = sweeps(std::move(conflicts), phaseStop);
+  stats_.refinements = state_->refinements;
+  stats_.expansions = state_->expansions;
+  stats_.escalations = state_->escalated;
+  stats_.continued = state_->continued;
+  stats_.keptSteps = state_->keptSteps;
+  return conflicts;
+}
+
+std::vector<Conflict> ConflictResolver::pairwise(std::vector<Conflict> conflicts,
+                                                 const StopCondition& phaseStop) {
+  const PlanningContext& context = state_->context;
   // Conflicts in time order; a pair that neither re-timing nor escalation can repair is left
   // for the fallback and the next one is tried, so that the fallback has as few robots to
   // re-plan as possible.
@@ -614,29 +729,40 @@ std::vector<Conflict> ConflictResolver::resolve(std::vector<Conflict> conflicts,
     return std::find(givenUp.begin(), givenUp.end(), std::make_pair(c.robotA, c.robotB)) == givenUp.end();
   };
   for (auto next = std::find_if(conflicts.begin(), conflicts.end(), open);
-       next != conflicts.end() && repairs < state_->escalation.maxRepairs && !phaseStop.shouldStop();
+       next != conflicts.end() && stats_.repairs < state_->escalation.maxRepairs && !phaseStop.shouldStop();
        next = std::find_if(conflicts.begin(), conflicts.end(), open)) {
     const Conflict c = *next;
-    ++repairs;
+    ++stats_.repairs;
+    const int round = stats_.repairs;
     const bool fixed = state_->repair(c.robotB, round) ||
                        (!phaseStop.shouldStop() && state_->repair(c.robotA, round)) ||
                        (!phaseStop.shouldStop() && state_->escalate(c, round));
-    ++round;
     if (!fixed) {
-      context.emit(events::Message{
-          fmt::format("conflict of robots {} and {} at t={:.1f} s not repaired; left for the fallback",
-                      c.robotA, c.robotB, c.time)});
+      context.emit(events::Message{fmt::format("conflict of robots {} and {} at t={:.1f} s not repaired",
+                                               c.robotA, c.robotB, c.time)});
       givenUp.emplace_back(c.robotA, c.robotB);
       continue;
     }
     conflicts = state_->updatedConflicts(std::move(conflicts), c.robotA, c.robotB);
   }
-  stats_.repairs = repairs;
-  stats_.refinements = state_->refinements;
-  stats_.expansions = state_->expansions;
-  stats_.escalations = state_->escalated;
-  stats_.continued = state_->continued;
-  stats_.keptSteps = state_->keptSteps;
+  return conflicts;
+}
+
+std::vector<Conflict> ConflictResolver::sweeps(std::vector<Conflict> conflicts,
+                                               const StopCondition& phaseStop) {
+  std::vector<int> failed;
+  for (int round = 0;
+       round < state_->escalation.retimeSweeps && !conflicts.empty() && !phaseStop.shouldStop(); ++round) {
+    const int retimed = state_->sweep(conflicts, failed, round);
+    ++stats_.sweeps;
+    stats_.swept += retimed;
+    const std::size_t before = conflicts.size();
+    conflicts = findAll();
+    spdlog::debug(
+        "wide re-timing {}: {} robot(s) re-timed, {} failed; {} conflicting pair(s) before, {} after", round,
+        retimed, failed.size(), before, conflicts.size());
+    if (retimed == 0) break;
+  }
   return conflicts;
 }
 

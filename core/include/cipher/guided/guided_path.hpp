@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -25,6 +26,9 @@ struct PathPlanningOptions {
   double range = 0.0;                  ///< RRT-Connect step; 0 lets OMPL choose
   double simplifyTime = 0.1;           ///< seconds of OMPL path simplification
   const RegionGuide* guide = nullptr;  ///< bias sampling toward these cells; null = uniform
+  /// RRT-Connect iterations at most (0 = until `stop`): a budget that gives the same answer on
+  /// every machine and under any load, for attempts that are expected to fail often.
+  std::size_t maxIterations = 0;
 };
 
 /// A collision-free polyline for one disk robot from `start` to `goal` among the workspace's boxes

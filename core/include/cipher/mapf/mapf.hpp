@@ -98,6 +98,9 @@ struct Options {
   /// Low-level expansions (summed over every single-agent search of the solve) before it gives
   /// up with BudgetExhausted; 0 = no limit. A count, not a time: the same answer on every machine.
   long long maxExpansions = 0;
+  /// Auto: ECBS constraint-tree nodes expanded before prioritized planning takes over; 0 = no
+  /// limit (only the time share). A count: the same hand-over on every machine.
+  long long ecbsMaxNodes = 0;
 };
 
 struct Statistics {
@@ -908,6 +911,13 @@ Attempt solveEcbs(Context<Graph>& ctx, const StopCondition& stop) {
 
   while (!queue.empty()) {
     if (stop.shouldStop()) return stopped("searching");
+    if (ctx.options.solver == Solver::Auto && ctx.options.ecbsMaxNodes > 0 &&
+        ctx.stats.highLevelExpanded >= ctx.options.ecbsMaxNodes) {
+      out.reason = FailureReason::BudgetExhausted;
+      out.message =
+          "ECBS gave up after " + std::to_string(ctx.stats.highLevelExpanded) + " constraint-tree node(s)";
+      return out;
+    }
     const int id = queue.pop();
     ++ctx.stats.highLevelExpanded;
     if (!tree[static_cast<std::size_t>(id)].conflict) {

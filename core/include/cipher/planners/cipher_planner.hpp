@@ -10,15 +10,20 @@ namespace cipher {
 
 /// `cipher`: the CIPHER pipeline of ALGORITHM.md.
 /// 1-2. decomposition and region MAPF (planRegions);
-/// 3. every robot planned alone with region-guided RRT-Connect, then timed along its path at top
+/// 3. every robot planned alone with region-guided RRT-Connect (first a short attempt that keeps
+///    off the other robots' starts and goals, `avoid_endpoints`), then timed along its path at top
 ///    speed without advancing into the next cell of its region path before the MAPF step that
 ///    enters it (`region_step` MAPF step length in cell-crossing times; 0 = full speed throughout);
-/// 4-5. conflict detection and hierarchical repair touching only the robots in conflict
-///    (ConflictResolver, core/resolution/), all within `resolution_share` of the time left
+/// 4-5. conflict detection, wide re-timing of the robots in conflict (`retime_sweeps` rounds of
+///    prioritized re-timing along their paths) and hierarchical repair touching only the robots
+///    in conflict (ConflictResolver, core/resolution/), all within `resolution_share` of the time left
 ///    when phase 5 starts;
 /// 6. fallback: prioritized planning with the region guides, first keeping every robot in no
 ///    remaining conflict and planning only the others around them, then (restarts) all robots;
 ///    then coupled RRT; each with its share of the remaining time.
+/// Anytime: an attempt that fails before the deadline is followed by another with a derived seed
+/// (`max_attempts`), so `failed` before the deadline means proved: robots it cannot plan, or
+/// runPlanner's reachability proof.
 ///
 /// `kino-cipher` (Motion::Kinodynamic) is the same pipeline for robots with dynamics: cells of
 /// about 10 robot diameters (at least 1.8), every path followed with the type's motion primitives
@@ -45,6 +50,8 @@ class CipherPlanner : public Planner {
   PlannerOutput solve(const Problem& problem, const PlanningContext& context) override;
 
  private:
+  /// One attempt of the pipeline with the context's seed.
+  PlannerOutput solveOnce(const Problem& problem, const PlanningContext& context);
   /// Kinodynamic problems with a robot (`robot`, the first) whose type has no motion primitives:
   /// phases 1-2, then phase 6 with the OMPL control planners.
   PlannerOutput solveWithControls(const Problem& problem, const PlanningContext& context, int robot) const;
@@ -62,6 +69,11 @@ class CipherPlanner : public Planner {
   int localMapfExpansions_ = 100000;  ///< single-agent search expansions per local MAPF solve
   double escalationShare_ = 0.25;     ///< share of phase 5's time left for one conflict's escalation
   double regionStep_ = 1.0;           ///< MAPF step of the phase 3 region schedule, in cell crossings
+  int retimeSweeps_ = 8;              ///< phase 5 wide re-timing rounds
+  double crowdDensity_ = 0.02;        ///< robot density from which wide re-timing goes first
+  bool avoidEndpoints_ = true;        ///< phase 3 paths keep off the other robots' starts and goals
+  int threads_ = 1;                   ///< threads for one plan (phase 3 in parallel)
+  int maxAttempts_ = 1000000;         ///< attempts (each with its own seed) while the deadline allows
   std::string guidedPlanner_ = "primitives";  ///< kino-cipher phase 3: primitives | control
   std::string controlPlanner_ = "rrt";        ///< guided_planner=control: rrt | sst | kpiece
 };

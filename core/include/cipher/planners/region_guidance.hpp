@@ -21,6 +21,7 @@ struct RegionSettings {
   double minCellFactor = 1.3;      ///< cells never smaller than this many robot diameters
   int cellCapacity = 1;            ///< robots per cell per MAPF step (raised where starts/goals share)
   double mapfShare = 0.3;          ///< share of the time limit MAPF may use at most
+  int ecbsNodes = 500;             ///< ECBS constraint-tree nodes before prioritized MAPF takes over
   double mapfSuboptimality = 1.5;  ///< ECBS bound
   double guideBias = 0.7;          ///< probability that a sample is drawn inside the region path
 

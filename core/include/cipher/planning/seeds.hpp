@@ -16,8 +16,10 @@ namespace seeds {
 constexpr std::uint64_t kPrioritized = 1;      ///< {attempt, robot}: prioritized planning's RRT
 constexpr std::uint64_t kKinoPrioritized = 2;  ///< {attempt, robot}: kino-decoupled-rrt's control planner
 constexpr std::uint64_t kGuided = 3;           ///< {robot}: CIPHER phase 3
-constexpr std::uint64_t kResolution = 4;       ///< {round, piece, robot}: CIPHER phase 5 re-plans
+constexpr std::uint64_t kResolution = 4;       ///< {round, piece, robot}: CIPHER phase 5 re-plans (round 0:
+                                               ///< wide re-timing's re-routes, piece = its round)
 constexpr std::uint64_t kLocalMapf = 5;        ///< {round, rings}: phase 5's local MAPF
+constexpr std::uint64_t kRetry = 6;            ///< {attempt}: CIPHER's run seed after a failed attempt
 }  // namespace seeds
 
 /// `seed` mixed with each coordinate in turn (a splitmix64 step per coordinate).

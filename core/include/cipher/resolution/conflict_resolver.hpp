@@ -25,6 +25,8 @@ struct ResolutionSettings {
   int localMapfExpansions = 100000;  ///< low-level expansions per local MAPF solve (a count as well)
   int maxRepairs = 200;              ///< conflicts taken up at most
   double escalationShare = 0.25;     ///< share of the time left in phase 5 for one conflict's escalation
+  int retimeSweeps = 8;              ///< wide re-timing rounds (0 = none)
+  double crowdDensity = 0.02;        ///< robot density from which wide re-timing goes first
 };
 
 struct ResolutionStats {
@@ -32,13 +34,24 @@ struct ResolutionStats {
   int refinements = 0;  ///< cells refined
   int expansions = 0;   ///< rings added to a repair area
   int escalations = 0;  ///< conflicts that needed refinement or expansion
+  int sweeps = 0;       ///< wide re-timing rounds run
+  int swept = 0;        ///< robots re-timed (or re-routed and re-timed) by them
   int continued = 0;    ///< agents of accepted escalations re-planned from their area entry
   long keptSteps = 0;   ///< states of their old trajectories those agents kept (before the entry)
 };
 
 /// Holds every robot's geometric path and trajectory and repairs their conflicts.
 ///
-/// A conflict (earliest first) is repaired, touching only its two robots:
+/// Wide re-timing: the robots in conflict are re-timed along their paths one after
+/// another, in the order of their earliest conflict, against the robots in no conflict and those
+/// re-timed before them (prioritized planning that keeps the paths; a robot that finds no schedule
+/// is re-routed around the goals of the robots settled before it and the starts of those after
+/// it, and re-timed). Rounds repeat on the conflicts that remain, the robots that failed first,
+/// up to `retimeSweeps` rounds or until a round re-times nobody. It takes the conflicts the
+/// pairwise repairs leave, except in a crowd (the robots' disks cover `crowdDensity` of the free
+/// area or more, see robotDensity, and there are more conflicting pairs than robots), where it
+/// goes first and the pairwise repairs take what it leaves.
+/// Pairwise repairs: each conflict (earliest first) is repaired, touching only its two robots:
 /// 1. the later robot is re-timed along its path by a space-time search against every other
 ///    trajectory (then the other robot); if that fails it is re-routed around the robots resting
 ///    on its way and re-timed;
@@ -57,6 +70,10 @@ struct ResolutionStats {
 ///    exists is the same path re-timed from the start.
 /// A repair is accepted only if the repaired robots then conflict with nobody. A pair that cannot
 /// be repaired is left (for the fallback) and the next conflict is taken up.
+/// The share of the free area (workspace minus boxes, overlaps counted twice) the robots'
+/// bounding disks cover.
+double robotDensity(const Problem& problem);
+
 class ConflictResolver {
  public:
   /// `decomposition` is refined in place by escalations; `regions` gives the robots' guides.
@@ -82,6 +99,11 @@ class ConflictResolver {
   const ResolutionStats& stats() const;
 
  private:
+  /// Pairwise repairs of `conflicts` (earliest first); the conflicts that remain.
+  std::vector<Conflict> pairwise(std::vector<Conflict> conflicts, const StopCondition& phaseStop);
+  /// Wide re-timing rounds over `conflicts`; the conflicts that remain.
+  std::vector<Conflict> sweeps(std::vector<Conflict> conflicts, const StopCondition& phaseStop);
+
   struct State;
   std::unique_ptr<State> state_;
   ResolutionStats stats_;
