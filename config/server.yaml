@@ -8,6 +8,10 @@ domain: 0
 server_id: ""
 # Planning threads; 0: one per core.
 workers: 0
+# Threads one plan may use (planners with a `threads` parameter, e.g. cipher), never more than
+# the cores not busy with other goals when it starts; a goal's own `threads` option is capped the
+# same way. 0: the cores divided among the workers (at least 1).
+planning_threads: 0
 # Goals waiting for a worker; one more is rejected with QUEUE_FULL (the queue never grows).
 queue_size: 64
 # Larger problems are rejected with TOO_MANY_ROBOTS.

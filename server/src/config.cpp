@@ -41,6 +41,7 @@ ServerConfig loadServerConfig(const std::string& path) {
   static const char* const known[] = {"domain",
                                       "server_id",
                                       "workers",
+                                      "planning_threads",
                                       "queue_size",
                                       "max_robots",
                                       "max_obstacles",
@@ -71,6 +72,7 @@ ServerConfig loadServerConfig(const std::string& path) {
   read(root, "domain", config.domain, path);
   read(root, "server_id", config.serverId, path);
   read(root, "workers", config.workers, path);
+  read(root, "planning_threads", config.planningThreads, path);
   read(root, "queue_size", config.queueSize, path);
   read(root, "max_robots", config.maxRobots, path);
   read(root, "max_obstacles", config.limits.maxObstacles, path);

@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <cstdlib>
 #include <cstring>
 #include <deque>
 #include <map>
@@ -801,6 +802,7 @@ struct Server::Impl {
     }
     for (;;) {
       std::shared_ptr<Goal> goal;
+      std::size_t activeGoals = 0;
       {
         std::unique_lock<std::mutex> lock(mutex);
         workAvailable.wait(lock, [&] { return stopping || !queue.empty(); });
@@ -809,17 +811,39 @@ struct Server::Impl {
         queue.pop_front();
         goal->running = true;
         ++active;
+        activeGoals = active;
         markStatusDirty();
       }
-      plan(goal);
+      plan(goal, threadsFor(*goal, activeGoals));
       std::lock_guard<std::mutex> lock(mutex);
       --active;
       markStatusDirty();
     }
   }
 
-  void plan(const std::shared_ptr<Goal>& goal) {
-    spdlog::info("goal={} planning started planner={}", goal->idText, goal->request.planner);
+  // The `threads` option of a goal whose planner has one: the goal's own or the configured
+  // default, capped by the cores not busy with the other `running - 1` running goals.
+  std::map<std::string, std::string> threadsFor(const Goal& goal, std::size_t running) const {
+    std::map<std::string, std::string> options = goal.request.options;
+    const auto planner = registry.create(goal.request.planner);
+    if (!planner || !planner->params().has("threads")) return options;
+    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    const unsigned busy =
+        static_cast<unsigned>(std::min<std::size_t>(running > 0 ? running - 1 : 0, cores - 1));
+    const unsigned free = cores - busy;
+    unsigned threads =
+        config.planningThreads > 0 ? config.planningThreads : std::max(1u, cores / config.workers);
+    if (const auto it = options.find("threads"); it != options.end()) {
+      threads = static_cast<unsigned>(std::max(1L, std::strtol(it->second.c_str(), nullptr, 10)));
+    }
+    options["threads"] = std::to_string(std::min(threads, free));
+    return options;
+  }
+
+  void plan(const std::shared_ptr<Goal>& goal, std::map<std::string, std::string> options) {
+    goal->request.options = std::move(options);
+    spdlog::info("goal={} planning started planner={} threads={}", goal->idText, goal->request.planner,
+                 goal->request.options.count("threads") != 0 ? goal->request.options.at("threads") : "-");
     auto sent = resultFor(*goal);
     msg::Result& result = sent->header;
     FeedbackStream feedback(*this, *goal);

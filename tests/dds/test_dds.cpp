@@ -454,6 +454,7 @@ TEST(DdsConfig, ShippedServerYamlGivesTheDocumentedDefaults) {
   const auto config = cipher::server::loadServerConfig(CIPHER_SERVER_YAML);
   EXPECT_EQ(config.domain, 0);
   EXPECT_EQ(config.workers, 0u);
+  EXPECT_EQ(config.planningThreads, 0u);
   EXPECT_EQ(config.queueSize, 64u);
   EXPECT_EQ(config.maxRobots, 256u);
   EXPECT_EQ(config.limits.maxObstacles, 100000u);

@@ -15,9 +15,13 @@ namespace cipher::server {
 
 /// Server settings: config/server.yaml (every key documented there), overridable by flags.
 struct ServerConfig {
-  int domain = 0;               ///< DDS domain id
-  std::string serverId;         ///< unique id in the domain; empty: "<hostname>-<pid>-<n>"
-  unsigned workers = 0;         ///< planning threads; 0: one per core
+  int domain = 0;        ///< DDS domain id
+  std::string serverId;  ///< unique id in the domain; empty: "<hostname>-<pid>-<n>"
+  unsigned workers = 0;  ///< planning threads; 0: one per core
+  /// Threads one plan may use (planners with a `threads` parameter), at most the cores not busy
+  /// with other goals when it starts; a goal's own `threads` option is capped the same way.
+  /// 0: the cores divided among the workers (at least 1).
+  unsigned planningThreads = 0;
   std::size_t queueSize = 64;   ///< goals waiting for a worker; beyond it: REJECTED QUEUE_FULL
   std::size_t maxRobots = 256;  ///< larger problems: REJECTED TOO_MANY_ROBOTS
   /// Obstacles, workspace cells, string lengths (max_obstacles, max_workspace_cells); robots:
