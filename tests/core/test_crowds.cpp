@@ -92,8 +92,7 @@ TEST(Crowds, ThreadsIsAPlannerParameterWithBounds) {
 }
 
 // A swap in a corridor one robot wide with an alcove in the middle: someone has to step aside.
-// Whatever cipher does, it does not give up before its deadline (it is not proved infeasible).
-TEST(Crowds, AnytimeCipherNeverFailsBeforeItsDeadlineUnlessProved) {
+Problem alcoveSwap() {
   Problem problem = test::openProblem(12.0);
   problem.workspace.max = Eigen::Vector2d(12.0, 4.0);
   const auto wall = [](double x0, double y0, double x1, double y1) {
@@ -106,7 +105,25 @@ TEST(Crowds, AnytimeCipherNeverFailsBeforeItsDeadlineUnlessProved) {
   problem.workspace.obstacles = {wall(0.0, 0.0, 12.0, 1.0), wall(0.0, 2.0, 5.4, 4.0),
                                  wall(6.6, 2.0, 12.0, 4.0), wall(5.4, 3.4, 6.6, 4.0)};
   problem.robots = {test::diskRobot(0.6, 1.5, 11.4, 1.5), test::diskRobot(11.4, 1.5, 0.6, 1.5)};
+  return problem;
+}
+
+// Phase 5 cannot repair the swap pair by pair; the two robots planned jointly can.
+TEST(Crowds, TheLocalCompositePlanLetsOneRobotStepAside) {
+  const Problem problem = alcoveSwap();
+  const Plan plan = runPlanner(problem, cipherRequest(30.0));
+  ASSERT_EQ(plan.status, PlanStatus::Solved) << plan.reason;
+  EXPECT_TRUE(validatePlan(problem, plan).valid());
+  EXPECT_EQ(plan.stats.at("local_composite"), 1.0);
+  EXPECT_EQ(plan.stats.at("fallback"), 0.0);
+}
+
+// Without the joint plan (composite_group 0) and with a short deadline, whatever cipher does, it
+// does not give up before its deadline: the swap is not proved infeasible.
+TEST(Crowds, AnytimeCipherNeverFailsBeforeItsDeadlineUnlessProved) {
+  const Problem problem = alcoveSwap();
   PlanRequest request = cipherRequest(4.0);
+  request.options["composite_group"] = "0";
   const auto started = std::chrono::steady_clock::now();
   const Plan plan = runPlanner(problem, request);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

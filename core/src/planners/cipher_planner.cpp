@@ -1,6 +1,7 @@
 #include "cipher/planners/cipher_planner.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 #include <optional>
 #include <thread>
 
+#include "cipher/baselines/coupled_rrt.hpp"
 #include "cipher/conflicts/conflicts.hpp"
 #include "cipher/guided/region_sampler.hpp"
 #include "cipher/kinodynamic/control_planner.hpp"
@@ -56,9 +58,13 @@ CipherPlanner::CipherPlanner(Motion motion) : motion_(motion) {
   params_.declare("max_attempts", maxAttempts_, 1, 1000000,
                   "attempts at most (each with its own seed) while the deadline allows; a failed attempt is "
                   "followed by another");
-  params_.declare(
-      "retime_sweeps", retimeSweeps_, 0, 1000,
-      "phase 5 wide re-timing rounds (prioritized, keeping the paths) before the pairwise repairs");
+  params_.declare("composite_group", compositeGroup_, 0, 64,
+                  "after phase 5, the robots still in conflict are planned jointly (composite RRT-Connect) "
+                  "when there are at most this many (geometric robots; 0 = never)");
+  params_.declare("composite_share", compositeShare_, 0.0, 1.0, "share of the time left for that joint plan");
+  params_.declare("retime_sweeps", retimeSweeps_, 0, 1000,
+                  "phase 5 wide re-timing rounds (prioritized re-timing of the robots in conflict, keeping "
+                  "their paths)");
   params_.declare("crowd_density", crowdDensity_, 0.0, 1.0,
                   "phase 5 re-times widely before the pairwise repairs when the robots cover this share of "
                   "the free area or more (and conflicting pairs outnumber robots)");
@@ -406,6 +412,10 @@ PlannerOutput CipherPlanner::solveOnce(const Problem& problem, const PlanningCon
     resolved = conflicts.empty();
     context.emit(events::PhaseFinished{"conflict-resolution", secondsSince(started), resolved});
   }
+  if (!resolved && allPlanned && !context.stop.shouldStop()) {
+    resolved = localComposite(problem, context, resolver, conflicts);
+    out.stats["local_composite"] = resolved ? 1.0 : 0.0;
+  }
   if (resolved) {
     out.status = PlanStatus::Solved;
     out.trajectories = resolver.takeTrajectories();
@@ -466,6 +476,78 @@ PlannerOutput CipherPlanner::solveOnce(const Problem& problem, const PlanningCon
   PlannerOutput composite = coupled->solve(problem, context);
   composite.stats.insert(out.stats.begin(), out.stats.end());
   return composite;
+}
+
+bool CipherPlanner::localComposite(const Problem& problem, const PlanningContext& context,
+                                   ConflictResolver& resolver, std::vector<Conflict>& conflicts) const {
+  // The robots still in conflict, planned jointly by RRT-Connect in their composite space (the
+  // others ignored), then the others re-timed around them; robots that still conflict with the
+  // group join it and the group is planned again, while it has at most `composite_group` robots.
+  // Geometric robots only: the composite planner moves them in straight composite segments.
+  if (motion_ != Motion::Geometric || compositeGroup_ < 2) return false;
+  std::vector<int> group;
+  const auto join = [&group](const std::vector<Conflict>& remaining) {
+    for (const Conflict& c : remaining) {
+      for (const int robot : {c.robotA, c.robotB}) {
+        if (std::find(group.begin(), group.end(), robot) == group.end()) group.push_back(robot);
+      }
+    }
+    std::sort(group.begin(), group.end());
+  };
+  join(conflicts);
+  if (group.size() < 2 || group.size() > static_cast<std::size_t>(compositeGroup_)) return false;
+  const auto started = Clock::now();
+  context.emit(events::PhaseStarted{"local-composite"});
+  const StopCondition phase = context.stop.withBudget(compositeShare_ * context.stop.secondsLeft());
+  const std::vector<Trajectory> before = resolver.trajectories();
+  const std::vector<std::vector<Eigen::Vector2d>> beforePaths = resolver.paths();
+  bool solved = false;
+  for (std::size_t size = 0; group.size() > size &&
+                             group.size() <= static_cast<std::size_t>(compositeGroup_) && !solved &&
+                             !phase.shouldStop();) {
+    size = group.size();
+    Problem sub = problem;
+    sub.robots.clear();
+    for (const int robot : group) sub.robots.push_back(problem.robots[static_cast<std::size_t>(robot)]);
+    CoupledRrtPlanner composite;
+    composite.params().set("dt", fmt::format("{:.17g}", prioritized_.motion.dt));
+    composite.params().set("clearance", fmt::format("{:.17g}", prioritized_.clearance));
+    composite.params().set("simplify_time", "0.1");
+    PlanningContext share = context;
+    share.seed = deriveSeed(context.seed, {seeds::kLocalComposite, static_cast<std::uint64_t>(size)});
+    share.stop = phase;
+    PlannerOutput joint = composite.solve(sub, share);
+    if (joint.status != PlanStatus::Solved) {
+      context.emit(events::Message{
+          fmt::format("local composite of robots {}: {}", fmt::join(group, ", "), joint.reason)});
+      break;
+    }
+    for (std::size_t k = 0; k < group.size(); ++k) {
+      std::vector<Eigen::Vector2d> path;
+      for (const Eigen::VectorXd& q : joint.trajectories[k].states) {
+        if (path.empty() || (path.back() - q.head<2>()).norm() > 1e-12) path.emplace_back(q.head<2>());
+      }
+      if (path.size() < 2) path.push_back(path.back());
+      resolver.setPlan(group[k], std::move(path), std::move(joint.trajectories[k]));
+    }
+    conflicts = resolver.findAll();
+    if (!conflicts.empty()) conflicts = resolver.retimeAround(group, std::move(conflicts), phase);
+    solved = conflicts.empty();
+    context.emit(events::Message{fmt::format("local composite of robots {}: {}", fmt::join(group, ", "),
+                                             solved ? "solved" : "conflicts with the others remain")});
+    join(conflicts);
+  }
+  if (!solved) {
+    // Phase 6 starts from phase 5's trajectories and conflicts.
+    for (std::size_t i = 0; i < before.size(); ++i) {
+      if (resolver.trajectories()[i].states != before[i].states) {
+        resolver.setPlan(static_cast<int>(i), beforePaths[i], before[i]);
+      }
+    }
+    conflicts = resolver.findAll();
+  }
+  context.emit(events::PhaseFinished{"local-composite", secondsSince(started), solved});
+  return solved;
 }
 
 PlannerOutput CipherPlanner::solveWithControls(const Problem& problem, const PlanningContext& context,

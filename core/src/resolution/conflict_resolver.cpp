@@ -21,6 +21,8 @@ constexpr double kPi = 3.14159265358979323846;
 
 /// RRT-Connect iterations of a wide re-timing's re-route (a count: the same on every machine).
 constexpr std::size_t kRerouteIterations = 1000;
+/// RRT-Connect iterations of a pairwise repair's re-route around the robots resting on the way.
+constexpr std::size_t kRepairRerouteIterations = 5000;
 
 std::uint64_t u64(int v) {
   return static_cast<std::uint64_t>(v);
@@ -54,6 +56,7 @@ struct ConflictResolver::State {
   std::vector<Trajectory> trajectories;
   std::vector<PositionTrack> tracks;  ///< parallel to trajectories, kept current by setTrajectory
   std::vector<double> radii;
+  std::vector<char> kept;  ///< robots wide re-timing keeps as they are (retimeAround)
   int refinements = 0;
   int expansions = 0;
   int escalated = 0;
@@ -138,14 +141,17 @@ struct ConflictResolver::State {
       const bool involved = std::any_of(conflicts.begin(), conflicts.end(), [robot](const Conflict& c) {
         return c.robotA == robot || c.robotB == robot;
       });
-      if (!involved || pending[static_cast<std::size_t>(robot)] != 0) continue;
+      if (!involved || pending[static_cast<std::size_t>(robot)] != 0 ||
+          kept[static_cast<std::size_t>(robot)] != 0)
+        continue;
       pending[static_cast<std::size_t>(robot)] = 1;
       order.push_back(robot);
     }
     failed.clear();
     for (const Conflict& c : conflicts) {
       for (const int robot : {c.robotA, c.robotB}) {
-        if (pending[static_cast<std::size_t>(robot)] != 0) continue;
+        if (pending[static_cast<std::size_t>(robot)] != 0 || kept[static_cast<std::size_t>(robot)] != 0)
+          continue;
         pending[static_cast<std::size_t>(robot)] = 1;
         order.push_back(robot);
       }
@@ -223,10 +229,13 @@ struct ConflictResolver::State {
     }
     if (phaseStop.shouldStop()) return false;
     const auto resting = restingDisks(robot);
-    auto path = planDiskPath(problem.workspace, r.radius(), r.startPosition(), r.goalPosition(), resting,
-                             pathOptions(robot),
-                             deriveSeed(context.seed, {seeds::kResolution, u64(round), 0, u64(robot)}),
-                             phaseStop.withBudget(settings.robotTimeLimit));
+    // Robots resting on the only way make this fail often: a budget of iterations, not seconds.
+    PathPlanningOptions options = pathOptions(robot);
+    options.maxIterations = kRepairRerouteIterations;
+    auto path =
+        planDiskPath(problem.workspace, r.radius(), r.startPosition(), r.goalPosition(), resting, options,
+                     deriveSeed(context.seed, {seeds::kResolution, u64(round), 0, u64(robot)}),
+                     phaseStop.withBudget(settings.robotTimeLimit));
     if (!path) return false;
     auto rerouted = settings.motionOf(r).alongPath(*path, others, tuning, phaseStop);
     if (!rerouted) return false;
@@ -666,6 +675,7 @@ ConflictResolver::ConflictResolver(const Problem& problem, const PlanningContext
                                            {},
                                            {},
                                            {},
+                                           {},
                                            0,
                                            0,
                                            0,
@@ -675,6 +685,7 @@ ConflictResolver::ConflictResolver(const Problem& problem, const PlanningContext
   state_->paths.resize(n);
   state_->trajectories.resize(n);
   state_->tracks.resize(n);
+  state_->kept.assign(n, 0);
   for (const Robot& r : problem.robots) state_->radii.push_back(r.radius());
 }
 
@@ -687,6 +698,10 @@ void ConflictResolver::setPlan(int robot, std::vector<Eigen::Vector2d> path, Tra
 
 const std::vector<Trajectory>& ConflictResolver::trajectories() const {
   return state_->trajectories;
+}
+
+const std::vector<std::vector<Eigen::Vector2d>>& ConflictResolver::paths() const {
+  return state_->paths;
 }
 
 std::vector<Trajectory> ConflictResolver::takeTrajectories() {
@@ -763,6 +778,16 @@ std::vector<Conflict> ConflictResolver::sweeps(std::vector<Conflict> conflicts,
         retimed, failed.size(), before, conflicts.size());
     if (retimed == 0) break;
   }
+  return conflicts;
+}
+
+std::vector<Conflict> ConflictResolver::retimeAround(const std::vector<int>& kept,
+                                                     std::vector<Conflict> conflicts,
+                                                     const StopCondition& stop) {
+  state_->phaseStop = stop;
+  for (const int robot : kept) state_->kept[static_cast<std::size_t>(robot)] = 1;
+  conflicts = sweeps(std::move(conflicts), stop);
+  std::fill(state_->kept.begin(), state_->kept.end(), 0);
   return conflicts;
 }
 

@@ -18,6 +18,8 @@ namespace cipher {
 ///    prioritized re-timing along their paths) and hierarchical repair touching only the robots
 ///    in conflict (ConflictResolver, core/resolution/), all within `resolution_share` of the time left
 ///    when phase 5 starts;
+/// 5b. local composite: if at most `composite_group` robots remain in conflict, they are planned
+///    jointly (composite RRT-Connect among the boxes) and the others re-timed around them;
 /// 6. fallback: prioritized planning with the region guides, first keeping every robot in no
 ///    remaining conflict and planning only the others around them, then (restarts) all robots;
 ///    then coupled RRT; each with its share of the remaining time.
@@ -52,6 +54,10 @@ class CipherPlanner : public Planner {
  private:
   /// One attempt of the pipeline with the context's seed.
   PlannerOutput solveOnce(const Problem& problem, const PlanningContext& context);
+  /// After phase 5: the robots in `conflicts`, if few, planned jointly by composite RRT-Connect and
+  /// the others re-timed around them; true when no conflict remains (`conflicts` updated).
+  bool localComposite(const Problem& problem, const PlanningContext& context, ConflictResolver& resolver,
+                      std::vector<Conflict>& conflicts) const;
   /// Kinodynamic problems with a robot (`robot`, the first) whose type has no motion primitives:
   /// phases 1-2, then phase 6 with the OMPL control planners.
   PlannerOutput solveWithControls(const Problem& problem, const PlanningContext& context, int robot) const;
@@ -74,6 +80,8 @@ class CipherPlanner : public Planner {
   bool avoidEndpoints_ = true;        ///< phase 3 paths keep off the other robots' starts and goals
   int threads_ = 1;                   ///< threads for one plan (phase 3 in parallel)
   int maxAttempts_ = 1000000;         ///< attempts (each with its own seed) while the deadline allows
+  int compositeGroup_ = 8;            ///< robots in conflict at most for the local composite plan
+  double compositeShare_ = 0.25;      ///< share of the time left for it
   std::string guidedPlanner_ = "primitives";  ///< kino-cipher phase 3: primitives | control
   std::string controlPlanner_ = "rrt";        ///< guided_planner=control: rrt | sst | kpiece
 };

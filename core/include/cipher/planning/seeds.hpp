@@ -20,6 +20,7 @@ constexpr std::uint64_t kResolution = 4;       ///< {round, piece, robot}: CIPHE
                                                ///< wide re-timing's re-routes, piece = its round)
 constexpr std::uint64_t kLocalMapf = 5;        ///< {round, rings}: phase 5's local MAPF
 constexpr std::uint64_t kRetry = 6;            ///< {attempt}: CIPHER's run seed after a failed attempt
+constexpr std::uint64_t kLocalComposite = 7;  ///< {group size}: CIPHER's joint plan of the robots in conflict
 }  // namespace seeds
 
 /// `seed` mixed with each coordinate in turn (a splitmix64 step per coordinate).

@@ -87,6 +87,7 @@ class ConflictResolver {
   /// Robot `robot`'s geometric path and its trajectory along it (phase 3's result).
   void setPlan(int robot, std::vector<Eigen::Vector2d> path, Trajectory trajectory);
   const std::vector<Trajectory>& trajectories() const;
+  const std::vector<std::vector<Eigen::Vector2d>>& paths() const;
   std::vector<Trajectory> takeTrajectories();
 
   /// Every conflict among the current trajectories (phase 4), earliest first.
@@ -95,6 +96,11 @@ class ConflictResolver {
   /// Phase 5 over `conflicts` (as findAll gives them), within `phaseStop` (its share of the time
   /// limit: what is left after it belongs to the fallback). Returns the conflicts that remain.
   std::vector<Conflict> resolve(std::vector<Conflict> conflicts, const StopCondition& phaseStop);
+
+  /// Wide re-timing of the robots in `conflicts` except those in `kept`, whose trajectories stay
+  /// as they are (e.g. a group just planned jointly); the conflicts that remain.
+  std::vector<Conflict> retimeAround(const std::vector<int>& kept, std::vector<Conflict> conflicts,
+                                     const StopCondition& stop);
 
   const ResolutionStats& stats() const;
 
