@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -46,8 +47,10 @@ struct Problem {
   std::vector<RobotTypeRow> robotTypes;
 };
 
+/// What checkProblem refuses beyond. Local planning has no robot limit; a server sets its own
+/// (max_robots in config/server.yaml).
 struct ProblemLimits {
-  std::size_t maxRobots = 256;
+  std::size_t maxRobots = std::numeric_limits<std::size_t>::max();
 };
 
 /// Semantic checks every planner relies on: finite numbers, a proper workspace and obstacles,
