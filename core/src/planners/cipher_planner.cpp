@@ -65,9 +65,12 @@ CipherPlanner::CipherPlanner(Motion motion) : motion_(motion) {
   params_.declare("retime_sweeps", retimeSweeps_, 0, 1000,
                   "phase 5 wide re-timing rounds (prioritized re-timing of the robots in conflict, keeping "
                   "their paths)");
-  params_.declare("crowd_density", crowdDensity_, 0.0, 1.0,
-                  "phase 5 re-times widely before the pairwise repairs when the robots cover this share of "
-                  "the free area or more (and conflicting pairs outnumber robots)");
+  params_.declare(
+      "crowd_density", crowdDensity_, 0.0, 1.0,
+      "phase 5 re-times widely before the pairwise repairs when conflicting pairs outnumber robots "
+      "and the robots cover this share of the free area or more");
+  params_.declare("crowd_pairs", crowdPairs_, 1, 100000000,
+                  "... or when conflicting pairs outnumber robots and are at least this many");
   params_.declare("avoid_endpoints", avoidEndpoints_,
                   "phase 3 paths keep off the other robots' starts and goals where they can (a short "
                   "attempt first, then without)");
@@ -360,6 +363,7 @@ PlannerOutput CipherPlanner::solveOnce(const Problem& problem, const PlanningCon
   resolution.escalationShare = escalationShare_;
   resolution.retimeSweeps = retimeSweeps_;
   resolution.crowdDensity = crowdDensity_;
+  resolution.crowdPairs = crowdPairs_;
   ConflictResolver resolver(problem, context, prioritized_, regions, *regions.decomposition, resolution);
   std::optional<kino::ControlPlannerKind> control;
   if (motion_ == Motion::Kinodynamic && guidedPlanner_ == "control") {

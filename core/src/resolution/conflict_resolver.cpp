@@ -715,12 +715,14 @@ std::vector<Conflict> ConflictResolver::findAll() const {
 std::vector<Conflict> ConflictResolver::resolve(std::vector<Conflict> conflicts,
                                                 const StopCondition& phaseStop) {
   state_->phaseStop = phaseStop;
-  // In a crowd (robots covering `crowdDensity` of the free area or more, and more conflicting
-  // pairs than robots) pairwise repairs are slow and often fail: wide re-timing goes first and
-  // the pairwise repairs take what it leaves. Elsewhere the pairwise repairs go first and wide
-  // re-timing takes what they leave.
-  const bool crowded = conflicts.size() > state_->trajectories.size() &&
-                       robotDensity(state_->problem) >= state_->escalation.crowdDensity;
+  // In a crowd (more conflicting pairs than robots, and the robots covering `crowdDensity` of the
+  // free area or at least `crowdPairs` pairs) pairwise repairs are slow and often fail: wide
+  // re-timing goes first and the pairwise repairs take what it leaves. Elsewhere the pairwise
+  // repairs go first and wide re-timing takes what they leave.
+  const std::size_t pairs = conflicts.size();
+  const bool crowded = pairs > state_->trajectories.size() &&
+                       (pairs >= static_cast<std::size_t>(state_->escalation.crowdPairs) ||
+                        robotDensity(state_->problem) >= state_->escalation.crowdDensity);
   if (crowded) conflicts = sweeps(std::move(conflicts), phaseStop);
   conflicts = pairwise(std::move(conflicts), phaseStop);
   if (!crowded && !conflicts.empty() && !phaseStop.shouldStop())

@@ -77,6 +77,7 @@ class CipherPlanner : public Planner {
   double regionStep_ = 1.0;           ///< MAPF step of the phase 3 region schedule, in cell crossings
   int retimeSweeps_ = 8;              ///< phase 5 wide re-timing rounds
   double crowdDensity_ = 0.02;        ///< robot density from which wide re-timing goes first
+  int crowdPairs_ = 64;               ///< conflicting pairs from which it goes first
   bool avoidEndpoints_ = true;        ///< phase 3 paths keep off the other robots' starts and goals
   int threads_ = 1;                   ///< threads for one plan (phase 3 in parallel)
   int maxAttempts_ = 1000000;         ///< attempts (each with its own seed) while the deadline allows

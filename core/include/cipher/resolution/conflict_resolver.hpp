@@ -27,6 +27,7 @@ struct ResolutionSettings {
   double escalationShare = 0.25;     ///< share of the time left in phase 5 for one conflict's escalation
   int retimeSweeps = 8;              ///< wide re-timing rounds (0 = none)
   double crowdDensity = 0.02;        ///< robot density from which wide re-timing goes first
+  int crowdPairs = 64;               ///< conflicting pairs from which it goes first (if more than robots)
 };
 
 struct ResolutionStats {
@@ -48,8 +49,9 @@ struct ResolutionStats {
 /// is re-routed around the goals of the robots settled before it and the starts of those after
 /// it, and re-timed). Rounds repeat on the conflicts that remain, the robots that failed first,
 /// up to `retimeSweeps` rounds or until a round re-times nobody. It takes the conflicts the
-/// pairwise repairs leave, except in a crowd (the robots' disks cover `crowdDensity` of the free
-/// area or more, see robotDensity, and there are more conflicting pairs than robots), where it
+/// pairwise repairs leave, except in a crowd (more conflicting pairs than robots, and either the
+/// robots' disks cover `crowdDensity` of the free area or more, see robotDensity, or there are at
+/// least `crowdPairs` pairs: each pairwise repair re-times against everybody), where it
 /// goes first and the pairwise repairs take what it leaves.
 /// Pairwise repairs: each conflict (earliest first) is repaired, touching only its two robots:
 /// 1. the later robot is re-timed along its path by a space-time search against every other
