@@ -156,6 +156,66 @@ SeededPathSimplifier::SeededPathSimplifier(const ob::SpaceInformationPtr& si, st
 DiskSet::DiskSet(const Workspace& ws, std::vector<double> radii, double clearance)
     : ws_(ws), radii_(std::move(radii)), clearance_(clearance) {}
 
+void DiskSet::setStaticDisks(std::vector<StaticDisk> disks) {
+  staticDisks_ = std::move(disks);
+  maxStaticRadius_ = 0.0;
+  for (const StaticDisk& d : staticDisks_) maxStaticRadius_ = std::max(maxStaticRadius_, d.radius);
+  gridStart_.clear();
+  gridDisks_.clear();
+  gridNx_ = gridNy_ = 0;
+  if (staticDisks_.size() < 16) return;  // a linear scan is as fast
+  // Cells of a few disk diameters, at most 256 per side.
+  const Eigen::Vector2d extent = ws_.max - ws_.min;
+  gridOrigin_ = ws_.min;
+  gridCell_ = std::max({4.0 * maxStaticRadius_, extent.x() / 256.0, extent.y() / 256.0, 1e-6});
+  gridNx_ = static_cast<int>(std::floor(extent.x() / gridCell_)) + 1;
+  gridNy_ = static_cast<int>(std::floor(extent.y() / gridCell_)) + 1;
+  const auto cellOf = [this](const Eigen::Vector2d& c) {
+    const int x =
+        std::clamp(static_cast<int>(std::floor((c.x() - gridOrigin_.x()) / gridCell_)), 0, gridNx_ - 1);
+    const int y =
+        std::clamp(static_cast<int>(std::floor((c.y() - gridOrigin_.y()) / gridCell_)), 0, gridNy_ - 1);
+    return static_cast<std::size_t>(y) * static_cast<std::size_t>(gridNx_) + static_cast<std::size_t>(x);
+  };
+  gridStart_.assign(static_cast<std::size_t>(gridNx_) * static_cast<std::size_t>(gridNy_) + 1, 0);
+  for (const StaticDisk& d : staticDisks_) ++gridStart_[cellOf(d.center) + 1];
+  for (std::size_t c = 1; c < gridStart_.size(); ++c) gridStart_[c] += gridStart_[c - 1];
+  gridDisks_.resize(staticDisks_.size());
+  std::vector<std::size_t> fill(gridStart_.begin(), gridStart_.end() - 1);
+  for (std::size_t k = 0; k < staticDisks_.size(); ++k)
+    gridDisks_[fill[cellOf(staticDisks_[k].center)]++] = k;
+}
+
+template <typename F>
+bool DiskSet::forStaticDisksNear(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double reach,
+                                 F&& f) const {
+  if (gridNx_ == 0) {
+    for (const StaticDisk& d : staticDisks_) {
+      if (!f(d)) return false;
+    }
+    return true;
+  }
+  // Centres outside the grid were clamped into its border cells, so clamping the query does too.
+  const double r = reach + maxStaticRadius_;
+  const auto index = [this](double v, double origin, int n) {
+    return std::clamp(static_cast<int>(std::floor((v - origin) / gridCell_)), 0, n - 1);
+  };
+  const int x0 = index(lo.x() - r, gridOrigin_.x(), gridNx_);
+  const int x1 = index(hi.x() + r, gridOrigin_.x(), gridNx_);
+  const int y0 = index(lo.y() - r, gridOrigin_.y(), gridNy_);
+  const int y1 = index(hi.y() + r, gridOrigin_.y(), gridNy_);
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
+      const std::size_t c =
+          static_cast<std::size_t>(y) * static_cast<std::size_t>(gridNx_) + static_cast<std::size_t>(x);
+      for (std::size_t k = gridStart_[c]; k < gridStart_[c + 1]; ++k) {
+        if (!f(staticDisks_[gridDisks_[k]])) return false;
+      }
+    }
+  }
+  return true;
+}
+
 bool DiskSet::valid(const double* q) const {
   const int k = count();
   for (int i = 0; i < k; ++i) {
@@ -163,9 +223,10 @@ bool DiskSet::valid(const double* q) const {
     if (!ws_.contains(p)) return false;
     const double r = radii_[static_cast<std::size_t>(i)] + clearance_;
     if (!geometry::diskClearOfObstacles(p, r, ws_)) return false;
-    for (const StaticDisk& d : staticDisks_) {
-      if ((p - d.center).squaredNorm() < (r + d.radius) * (r + d.radius)) return false;
-    }
+    const bool clear = forStaticDisksNear(p, p, r, [&p, r](const StaticDisk& d) {
+      return (p - d.center).squaredNorm() >= (r + d.radius) * (r + d.radius);
+    });
+    if (!clear) return false;
     for (int j = i + 1; j < k; ++j) {
       const double rr = r + radii_[static_cast<std::size_t>(j)];
       if ((p - Eigen::Vector2d(q[2 * j], q[2 * j + 1])).squaredNorm() < rr * rr) return false;
@@ -183,9 +244,11 @@ bool DiskSet::motionValid(const double* a, const double* b) const {
     if (!ws_.contains(a0) || !ws_.contains(a1)) return false;
     const double r = radii_[static_cast<std::size_t>(i)] + clearance_;
     if (!geometry::sweptDiskClearOfObstacles(a0, a1, r, ws_)) return false;
-    for (const StaticDisk& d : staticDisks_) {
-      if (geometry::pointSegmentDistance(d.center, a0, a1) < r + d.radius) return false;
-    }
+    const bool clear =
+        forStaticDisksNear(a0.cwiseMin(a1), a0.cwiseMax(a1), r, [&a0, &a1, r](const StaticDisk& d) {
+          return geometry::pointSegmentDistance(d.center, a0, a1) >= r + d.radius;
+        });
+    if (!clear) return false;
     for (int j = i + 1; j < k; ++j) {
       const Eigen::Vector2d b0(a[2 * j], a[2 * j + 1]);
       const Eigen::Vector2d b1(b[2 * j], b[2 * j + 1]);

@@ -775,9 +775,10 @@ std::vector<Conflict> ConflictResolver::sweeps(std::vector<Conflict> conflicts,
     stats_.swept += retimed;
     const std::size_t before = conflicts.size();
     conflicts = findAll();
-    spdlog::debug(
-        "wide re-timing {}: {} robot(s) re-timed, {} failed; {} conflicting pair(s) before, {} after", round,
-        retimed, failed.size(), before, conflicts.size());
+    state_->context.emit(events::Message{
+        fmt::format("wide re-timing round {}: {} robot(s) re-timed, {} without a schedule; {} conflicting "
+                    "pair(s) before, {} after",
+                    round + 1, retimed, failed.size(), before, conflicts.size())});
     if (retimed == 0) break;
   }
   return conflicts;

@@ -126,7 +126,7 @@ struct Bounds {
   double gap(const Bounds& other) const {
     const double dx = std::max({0.0, other.lo.x() - hi.x(), lo.x() - other.hi.x()});
     const double dy = std::max({0.0, other.lo.y() - hi.y(), lo.y() - other.hi.y()});
-    return std::hypot(dx, dy);
+    return std::sqrt(dx * dx + dy * dy);
   }
 };
 

@@ -66,7 +66,9 @@ class DiskSet {
 
   DiskSet(const Workspace& ws, std::vector<double> radii, double clearance);
 
-  void setStaticDisks(std::vector<StaticDisk> disks) { staticDisks_ = std::move(disks); }
+  /// The disks every robot keeps clear of; bucketed by centre in a uniform grid, so a check looks
+  /// only at the disks near it (thousands of disks cost what a few do).
+  void setStaticDisks(std::vector<StaticDisk> disks);
   const std::vector<StaticDisk>& staticDisks() const { return staticDisks_; }
 
   int count() const { return static_cast<int>(radii_.size()); }
@@ -77,7 +79,19 @@ class DiskSet {
   const Workspace& ws_;
   std::vector<double> radii_;
   double clearance_;
+  /// Calls f(disk) for every static disk whose centre lies within `reach` of the box [lo, hi]
+  /// (and possibly a few more); f returns false to stop. Returns false if f did.
+  template <typename F>
+  bool forStaticDisksNear(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double reach, F&& f) const;
+
   std::vector<StaticDisk> staticDisks_;
+  double maxStaticRadius_ = 0.0;
+  double gridCell_ = 1.0;
+  Eigen::Vector2d gridOrigin_ = Eigen::Vector2d::Zero();
+  int gridNx_ = 0;
+  int gridNy_ = 0;
+  std::vector<std::size_t> gridStart_;  ///< disks of cell c: gridDisks_[gridStart_[c] .. gridStart_[c + 1])
+  std::vector<std::size_t> gridDisks_;
 };
 
 /// Installs `disks` as the validity checker and the (exact) motion validator of `si`.
