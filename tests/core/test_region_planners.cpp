@@ -63,6 +63,22 @@ TEST(RegionGuidance, StartInAMostlyBlockedCellIsReachedByRefining) {
   EXPECT_TRUE(plan.mapf.solved) << plan.mapf.message;
 }
 
+TEST(RegionGuidance, ARobotTheRegionGraphCannotConnectSamplesUnguidedAndTheOthersKeepTheirPaths) {
+  // A wall across the workspace (x in [8.5, 11.5], blocking the 4 m cells it covers by 75 %): robot 0
+  // would cross it, robot 1 stays on the west.
+  // The region MAPF is solved for robot 1 and robot 0 gets no region path instead of sinking it.
+  Problem problem = test::openProblem(20.0);
+  problem.workspace.obstacles = {{Eigen::Vector2d(10.0, 10.0), Eigen::Vector2d(3.0, 20.0)}};
+  problem.robots = {test::diskRobot(2.0, 2.0, 18.0, 18.0), test::diskRobot(2.0, 18.0, 6.0, 2.0)};
+  const RegionPlan plan = planRegions(problem, RegionSettings{}, contextFor(10.0));
+  ASSERT_TRUE(plan.mapf.solved) << plan.mapf.message;
+  ASSERT_EQ(plan.mapf.paths.size(), 2u);
+  EXPECT_TRUE(plan.mapf.paths[0].empty());
+  EXPECT_TRUE(plan.guides[0].cells.empty());
+  EXPECT_FALSE(plan.mapf.paths[1].empty());
+  EXPECT_FALSE(plan.guides[1].cells.empty());
+}
+
 TEST(PpRgRrt, SolvesSixteenRobotsInEveryFiftyMetreFamilyWithValidPlans) {
   for (const char* family : {"open", "rooms", "low_clutter", "medium_clutter", "high_clutter"}) {
     SCOPED_TRACE(family);

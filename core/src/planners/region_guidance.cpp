@@ -86,24 +86,59 @@ RegionPlan planRegions(const Problem& problem, const RegionSettings& settings,
 
   started = std::chrono::steady_clock::now();
   context.emit(events::PhaseStarted{"mapf"});
-  mapf::Problem mp;
-  bool allPlaced = true;
-  for (std::size_t i = 0; i < n; ++i) {
-    mapf::Agent agent;
-    agent.start = plan.startCells[i];
-    agent.goal = plan.goalCells[i];
-    allPlaced = allPlaced && agent.start >= 0 && agent.goal >= 0;
-    mp.agents.push_back(agent);
+  // Robots whose goal cell the region graph does not connect to their start cell (a passage the
+  // coarse cells block) get no region path and sample unguided; the others still get theirs.
+  std::vector<int> component(static_cast<std::size_t>(dec.cellCount()), -1);
+  for (int seed = 0, label = 0; seed < dec.cellCount(); ++seed) {
+    if (graph.capacity(seed) <= 0 || component[static_cast<std::size_t>(seed)] >= 0) continue;
+    std::vector<int> stack{seed};
+    component[static_cast<std::size_t>(seed)] = label;
+    while (!stack.empty()) {
+      const int v = stack.back();
+      stack.pop_back();
+      for (const int w : graph.neighbours(v)) {
+        if (graph.capacity(w) <= 0 || component[static_cast<std::size_t>(w)] >= 0) continue;
+        component[static_cast<std::size_t>(w)] = label;
+        stack.push_back(w);
+      }
+    }
+    ++label;
   }
-  if (allPlaced) {
+  mapf::Problem mp;
+  std::vector<std::size_t> agentRobot;  // the robot of each MAPF agent
+  for (std::size_t i = 0; i < n; ++i) {
+    const int s = plan.startCells[i];
+    const int g = plan.goalCells[i];
+    if (s < 0 || g < 0 || component[static_cast<std::size_t>(s)] < 0 ||
+        component[static_cast<std::size_t>(s)] != component[static_cast<std::size_t>(g)]) {
+      continue;
+    }
+    mapf::Agent agent;
+    agent.start = s;
+    agent.goal = g;
+    mp.agents.push_back(agent);
+    agentRobot.push_back(i);
+  }
+  if (agentRobot.size() < n) {
+    context.emit(events::Message{
+        fmt::format("{} robot(s) without a region path between their start and goal cells sample unguided",
+                    n - agentRobot.size())});
+  }
+  if (!mp.agents.empty()) {
     mapf::Options options;
     options.suboptimality = settings.mapfSuboptimality;
     options.ecbsMaxNodes = settings.ecbsNodes;
     options.seed = context.seed;
     plan.mapf = mapf::solve(graph, mp, options,
                             context.stop.withBudget(settings.mapfShare * context.stop.secondsLeft()));
+    if (plan.mapf.solved) {  // paths per robot again (empty for the robots left out)
+      std::vector<mapf::Path> paths(n);
+      for (std::size_t a = 0; a < agentRobot.size(); ++a)
+        paths[agentRobot[a]] = std::move(plan.mapf.paths[a]);
+      plan.mapf.paths = std::move(paths);
+    }
   } else {
-    plan.mapf.message = "a start or goal lies outside every cell";
+    plan.mapf.message = "no robot has a region path between its start and goal cells";
   }
   context.emit(events::PhaseFinished{"mapf", secondsSince(started), plan.mapf.solved});
   if (plan.mapf.solved) {
@@ -118,7 +153,7 @@ RegionPlan planRegions(const Problem& problem, const RegionSettings& settings,
   plan.guides.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     plan.guides[i].bias = settings.guideBias;
-    if (!plan.mapf.solved) continue;
+    if (!plan.mapf.solved || plan.mapf.paths[i].empty()) continue;
     int previous = -1;
     for (int cell : plan.mapf.paths[i]) {
       if (cell == previous) continue;  // waits add nothing to the spatial guide
