@@ -16,10 +16,11 @@ namespace bench {
 
 namespace {
 
-constexpr double kMargin = 0.1;          ///< extra clearance to obstacles, borders and other robots (m)
-constexpr double kBoxGap = 2.0;          ///< minimum gap between two clutter boxes (m)
-constexpr int kTriesPerBox = 2000;       ///< placements tried per clutter box
-constexpr int kTriesPerPosition = 4000;  ///< placements tried per start or goal
+constexpr int kMaxGeneratedRobots = 10000;  ///< robots per generated instance at most
+constexpr double kMargin = 0.1;             ///< extra clearance to obstacles, borders and other robots (m)
+constexpr double kBoxGap = 2.0;             ///< minimum gap between two clutter boxes (m)
+constexpr int kTriesPerBox = 2000;          ///< placements tried per clutter box
+constexpr int kTriesPerPosition = 4000;     ///< placements tried per start or goal
 constexpr double kPi = 3.14159265358979323846;
 
 /// Uniform numbers from std::mt19937_64 through explicit arithmetic (the standard distributions'
@@ -392,9 +393,9 @@ std::string generateInstance(const GeneratorOptions& options) {
   if (options.size < 5 || options.size > 10000) {
     throw std::invalid_argument(fmt::format("--size must be in [5, 10000], got {}", options.size));
   }
-  if (options.robots < 1 || static_cast<std::size_t>(options.robots) > limits.maxRobots) {
+  if (options.robots < 1 || options.robots > kMaxGeneratedRobots) {
     throw std::invalid_argument(
-        fmt::format("--robots must be in [1, {}], got {}", limits.maxRobots, options.robots));
+        fmt::format("--robots must be in [1, {}], got {}", kMaxGeneratedRobots, options.robots));
   }
   const FleetSpec spec = fleetSpec(options.fleet);
   std::vector<cipher::RobotTypePtr> types = fleetTypes(spec);
@@ -548,10 +549,9 @@ std::vector<cipher::Box> drawClutter(double size, const ClutterLayout& layout, R
 }
 
 void checkCrowdedOptions(const CrowdedOptions& options) {
-  const cipher::ProblemLimits limits;
-  if (options.robots < 1 || static_cast<std::size_t>(options.robots) > limits.maxRobots) {
+  if (options.robots < 1 || options.robots > kMaxGeneratedRobots) {
     throw std::invalid_argument(
-        fmt::format("--robots must be in [1, {}], got {}", limits.maxRobots, options.robots));
+        fmt::format("--robots must be in [1, {}], got {}", kMaxGeneratedRobots, options.robots));
   }
   if (!(options.radius >= 0.05 && options.radius <= 2.0)) {
     throw std::invalid_argument(fmt::format("--radius must be in [0.05, 2], got {}", options.radius));

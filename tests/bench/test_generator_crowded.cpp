@@ -176,7 +176,7 @@ TEST(GeneratorCrowded, BadOptionsAreRefused) {
   EXPECT_THROW(bench::crowdedSide(crowded(40, Clutter::None, 1, 0.11)), std::invalid_argument);
   EXPECT_THROW(bench::crowdedSide(crowded(40, Clutter::None, 1, 0.0)), std::invalid_argument);
   EXPECT_THROW(bench::crowdedSide(crowded(0, Clutter::None, 1)), std::invalid_argument);
-  EXPECT_THROW(bench::crowdedSide(crowded(257, Clutter::None, 1)), std::invalid_argument);
+  EXPECT_THROW(bench::crowdedSide(crowded(10001, Clutter::None, 1)), std::invalid_argument);
   CrowdedOptions tooDense = crowded(100, Clutter::None, 1);
   tooDense.size = 20.0;  // 100 disks of 0.4 m cover 12.6 % of 20 x 20
   EXPECT_THROW(bench::generateCrowdedInstance(tooDense), std::invalid_argument);

@@ -118,12 +118,13 @@ TEST(Crowds, TheLocalCompositePlanLetsOneRobotStepAside) {
   EXPECT_EQ(plan.stats.at("fallback"), 0.0);
 }
 
-// Without the joint plan (composite_group 0) and with a short deadline, whatever cipher does, it
+// Without the joint plans (composite_group and early_composite_group 0) and with a short deadline, whatever cipher does, it
 // does not give up before its deadline: the swap is not proved infeasible.
 TEST(Crowds, AnytimeCipherNeverFailsBeforeItsDeadlineUnlessProved) {
   const Problem problem = alcoveSwap();
   PlanRequest request = cipherRequest(4.0);
   request.options["composite_group"] = "0";
+  request.options["early_composite_group"] = "0";
   const auto started = std::chrono::steady_clock::now();
   const Plan plan = runPlanner(problem, request);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

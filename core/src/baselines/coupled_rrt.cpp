@@ -21,6 +21,8 @@ CoupledRrtPlanner::CoupledRrtPlanner() {
                   "extra distance kept from obstacles and robots (m)");
   params_.declare("rrt_range", settings_.rrtRange, 0.0, 1e6, "RRT-Connect step length (m); 0 = OMPL default");
   params_.declare("simplify_time", settings_.simplifyTime, 0.0, 1e6, "path simplification seconds");
+  params_.declare("max_iterations", settings_.maxIterations, 0, 2000000000,
+                  "RRT-Connect iterations at most (0 = until the deadline)");
 }
 
 namespace {
@@ -108,7 +110,15 @@ PlannerOutput CoupledRrtPlanner::solve(const Problem& problem, const PlanningCon
     if (settings_.rrtRange > 0.0) planner->setRange(settings_.rrtRange);
     planner->setProblemDefinition(pdef);
     planner->setup();
-    const ob::PlannerStatus status = planner->solve(omplx::toOmpl(context.stop));
+    std::size_t iterations = 0;
+    const ob::PlannerTerminationCondition stopped = omplx::toOmpl(context.stop);
+    const std::size_t maxIterations = static_cast<std::size_t>(settings_.maxIterations);
+    const ob::PlannerStatus status =
+        maxIterations == 0
+            ? planner->solve(stopped)
+            : planner->solve(ob::PlannerTerminationCondition([&iterations, maxIterations, &stopped]() {
+                return ++iterations > maxIterations || stopped();
+              }));
     const double seconds = secondsSince(started);
     if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) {
       context.emit(events::PhaseFinished{"coupled-rrt", seconds, false});

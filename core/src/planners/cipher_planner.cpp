@@ -62,6 +62,9 @@ CipherPlanner::CipherPlanner(Motion motion) : motion_(motion) {
                   "after phase 5, the robots still in conflict are planned jointly (composite RRT-Connect) "
                   "when there are at most this many (geometric robots; 0 = never)");
   params_.declare("composite_share", compositeShare_, 0.0, 1.0, "share of the time left for that joint plan");
+  params_.declare("early_composite_group", earlyCompositeGroup_, 0, 64,
+                  "before the pairwise repairs, robots in conflict up to this many get a short joint plan "
+                  "(50000 composite RRT-Connect iterations) where robots cover crowd_density; 0 = never");
   params_.declare("retime_sweeps", retimeSweeps_, 0, 1000,
                   "phase 5 wide re-timing rounds (prioritized re-timing of the robots in conflict, keeping "
                   "their paths)");
@@ -95,6 +98,18 @@ using Clock = std::chrono::steady_clock;
 
 /// RRT-Connect iterations of phase 3's attempt to keep off the other robots' starts and goals.
 constexpr std::size_t kEndpointIterations = 1000;
+/// Composite RRT-Connect iterations of the joint plan tried before the pairwise repairs.
+constexpr int kEarlyCompositeIterations = 50000;
+
+std::size_t conflictingRobots(const std::vector<Conflict>& conflicts) {
+  std::vector<int> robots;
+  for (const Conflict& c : conflicts) {
+    robots.push_back(c.robotA);
+    robots.push_back(c.robotB);
+  }
+  std::sort(robots.begin(), robots.end());
+  return static_cast<std::size_t>(std::unique(robots.begin(), robots.end()) - robots.begin());
+}
 
 // Phase 3: every robot alone, region-guided: RRT-Connect followed with primitives and timed along
 // the region schedule, or (guided_planner=control) an OMPL control planner.
@@ -402,6 +417,16 @@ PlannerOutput CipherPlanner::solveOnce(const Problem& problem, const PlanningCon
           {conflicts[k].robotA, conflicts[k].robotB, conflicts[k].time, conflicts[k].position});
     }
     context.emit(found);
+    // A few robots in conflict in a dense space (robots covering crowd_density of the free area:
+    // tight rooms): first a short joint plan of just them (an iteration budget), which settles a
+    // tight coordination at once where pairwise repairs would escalate at length. On sparse maps
+    // the pairwise repairs keep their shorter paths.
+    if (!conflicts.empty() &&
+        conflictingRobots(conflicts) <= static_cast<std::size_t>(earlyCompositeGroup_) &&
+        robotDensity(problem) >= crowdDensity_ &&
+        localComposite(problem, context, resolver, conflicts, kEarlyCompositeIterations)) {
+      out.stats["local_composite"] = 1.0;
+    }
     conflicts = resolver.resolve(std::move(conflicts),
                                  context.stop.withBudget(resolutionShare_ * context.stop.secondsLeft()));
     out.stats["unrepaired"] = static_cast<double>(conflicts.size());
@@ -417,7 +442,7 @@ PlannerOutput CipherPlanner::solveOnce(const Problem& problem, const PlanningCon
     context.emit(events::PhaseFinished{"conflict-resolution", secondsSince(started), resolved});
   }
   if (!resolved && allPlanned && !context.stop.shouldStop()) {
-    resolved = localComposite(problem, context, resolver, conflicts);
+    resolved = localComposite(problem, context, resolver, conflicts, 0);
     out.stats["local_composite"] = resolved ? 1.0 : 0.0;
   }
   if (resolved) {
@@ -483,7 +508,8 @@ PlannerOutput CipherPlanner::solveOnce(const Problem& problem, const PlanningCon
 }
 
 bool CipherPlanner::localComposite(const Problem& problem, const PlanningContext& context,
-                                   ConflictResolver& resolver, std::vector<Conflict>& conflicts) const {
+                                   ConflictResolver& resolver, std::vector<Conflict>& conflicts,
+                                   int iterations) const {
   // The robots still in conflict, planned jointly by RRT-Connect in their composite space (the
   // others ignored), then the others re-timed around them; robots that still conflict with the
   // group join it and the group is planned again, while it has at most `composite_group` robots.
@@ -517,6 +543,7 @@ bool CipherPlanner::localComposite(const Problem& problem, const PlanningContext
     composite.params().set("dt", fmt::format("{:.17g}", prioritized_.motion.dt));
     composite.params().set("clearance", fmt::format("{:.17g}", prioritized_.clearance));
     composite.params().set("simplify_time", "0.1");
+    composite.params().set("max_iterations", std::to_string(iterations));
     PlanningContext share = context;
     share.seed = deriveSeed(context.seed, {seeds::kLocalComposite, static_cast<std::uint64_t>(size)});
     share.stop = phase;

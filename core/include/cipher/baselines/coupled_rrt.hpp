@@ -19,6 +19,7 @@ class CoupledRrtPlanner : public Planner {
     double clearance = 0.02;
     double rrtRange = 0.0;      ///< 0 lets OMPL choose
     double simplifyTime = 1.0;  ///< seconds of path simplification at most
+    int maxIterations = 0;      ///< RRT-Connect iterations at most; 0 = until the deadline
   };
 
  private:

@@ -19,7 +19,10 @@ namespace cipher {
 ///    in conflict (ConflictResolver, core/resolution/), all within `resolution_share` of the time left
 ///    when phase 5 starts;
 /// 5b. local composite: if at most `composite_group` robots remain in conflict, they are planned
-///    jointly (composite RRT-Connect among the boxes) and the others re-timed around them;
+///    jointly (composite RRT-Connect among the boxes) and the others re-timed around them; when at
+///    most `early_composite_group` robots are in conflict after phase 4 and the robots cover
+///    `crowd_density` of the free area (tight rooms), a short joint plan (50000 iterations) is
+///    tried before phase 5;
 /// 6. fallback: prioritized planning with the region guides, first keeping every robot in no
 ///    remaining conflict and planning only the others around them, then (restarts) all robots;
 ///    then coupled RRT; each with its share of the remaining time.
@@ -56,8 +59,9 @@ class CipherPlanner : public Planner {
   PlannerOutput solveOnce(const Problem& problem, const PlanningContext& context);
   /// After phase 5: the robots in `conflicts`, if few, planned jointly by composite RRT-Connect and
   /// the others re-timed around them; true when no conflict remains (`conflicts` updated).
+  /// `iterations` bounds each composite RRT-Connect (0 = its share of the time only).
   bool localComposite(const Problem& problem, const PlanningContext& context, ConflictResolver& resolver,
-                      std::vector<Conflict>& conflicts) const;
+                      std::vector<Conflict>& conflicts, int iterations) const;
   /// Kinodynamic problems with a robot (`robot`, the first) whose type has no motion primitives:
   /// phases 1-2, then phase 6 with the OMPL control planners.
   PlannerOutput solveWithControls(const Problem& problem, const PlanningContext& context, int robot) const;
@@ -83,6 +87,7 @@ class CipherPlanner : public Planner {
   int maxAttempts_ = 1000000;         ///< attempts (each with its own seed) while the deadline allows
   int compositeGroup_ = 8;            ///< robots in conflict at most for the local composite plan
   double compositeShare_ = 0.25;      ///< share of the time left for it
+  int earlyCompositeGroup_ = 4;       ///< robots in conflict at most for a short joint plan before phase 5
   std::string guidedPlanner_ = "primitives";  ///< kino-cipher phase 3: primitives | control
   std::string controlPlanner_ = "rrt";        ///< guided_planner=control: rrt | sst | kpiece
 };
