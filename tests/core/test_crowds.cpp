@@ -118,8 +118,9 @@ TEST(Crowds, TheLocalCompositePlanLetsOneRobotStepAside) {
   EXPECT_EQ(plan.stats.at("fallback"), 0.0);
 }
 
-// Without the joint plans (composite_group and early_composite_group 0) and with a short deadline, whatever cipher does, it
-// does not give up before its deadline: the swap is not proved infeasible.
+// Without the joint plans (composite_group and early_composite_group 0) and with a short
+// deadline, whatever cipher does, it does not give up before its deadline: the swap is not proved
+// infeasible.
 TEST(Crowds, AnytimeCipherNeverFailsBeforeItsDeadlineUnlessProved) {
   const Problem problem = alcoveSwap();
   PlanRequest request = cipherRequest(4.0);
