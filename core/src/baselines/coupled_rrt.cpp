@@ -110,15 +110,8 @@ PlannerOutput CoupledRrtPlanner::solve(const Problem& problem, const PlanningCon
     if (settings_.rrtRange > 0.0) planner->setRange(settings_.rrtRange);
     planner->setProblemDefinition(pdef);
     planner->setup();
-    std::size_t iterations = 0;
-    const ob::PlannerTerminationCondition stopped = omplx::toOmpl(context.stop);
-    const std::size_t maxIterations = static_cast<std::size_t>(settings_.maxIterations);
     const ob::PlannerStatus status =
-        maxIterations == 0
-            ? planner->solve(stopped)
-            : planner->solve(ob::PlannerTerminationCondition([&iterations, maxIterations, &stopped]() {
-                return ++iterations > maxIterations || stopped();
-              }));
+        planner->solve(omplx::toOmpl(context.stop, static_cast<std::size_t>(settings_.maxIterations)));
     const double seconds = secondsSince(started);
     if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) {
       context.emit(events::PhaseFinished{"coupled-rrt", seconds, false});

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <numeric>
 
+#include "cipher/guided/guided_path.hpp"
 #include "cipher/planning/seeds.hpp"
 #include "cipher/prioritized/prioritized.hpp"
 
@@ -92,10 +93,7 @@ PlannerOutput KinoDecoupledRrtPlanner::solve(const Problem& problem, const Plann
     if (avoidLaterStarts_) {
       for (std::size_t later = pos + 1; later < n; ++later) {
         const Robot& w = problem.robots[static_cast<std::size_t>(priority[later])];
-        const double keep = r.radius() + w.radius() + settings_.clearance;
-        if ((w.startPosition() - r.startPosition()).norm() < keep ||
-            (w.startPosition() - r.goalPosition()).norm() < keep)
-          continue;
+        if (touchesEndpoints(r, w.startPosition(), w.radius(), settings_.clearance)) continue;
         waiting.push_back(Trajectory{{w.start}, {}});
         obstacles.push_back({&waiting.back(), w.radius()});
       }

@@ -37,6 +37,11 @@ class RegionGuidedSampler : public ob::RealVectorStateSampler {
 
 }  // namespace
 
+bool touchesEndpoints(const Robot& self, const Eigen::Vector2d& center, double radius, double clearance) {
+  const double keep = self.radius() + clearance + radius;
+  return (center - self.startPosition()).norm() < keep || (center - self.goalPosition()).norm() < keep;
+}
+
 std::optional<std::vector<Eigen::Vector2d>> planDiskPath(
     const Workspace& ws, double radius, const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
     const std::vector<omplx::DiskSet::StaticDisk>& staticDisks, const PathPlanningOptions& options,
@@ -77,14 +82,7 @@ std::optional<std::vector<Eigen::Vector2d>> planDiskPath(
   if (options.range > 0.0) planner->setRange(options.range);
   planner->setProblemDefinition(pdef);
   planner->setup();
-  std::size_t iterations = 0;
-  const ob::PlannerTerminationCondition stopped = omplx::toOmpl(stop);
-  const ob::PlannerStatus status =
-      options.maxIterations == 0
-          ? planner->solve(stopped)
-          : planner->solve(ob::PlannerTerminationCondition([&iterations, &options, &stopped]() {
-              return ++iterations > options.maxIterations || stopped();
-            }));
+  const ob::PlannerStatus status = planner->solve(omplx::toOmpl(stop, options.maxIterations));
   if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) return std::nullopt;
 
   og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());

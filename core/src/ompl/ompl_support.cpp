@@ -112,6 +112,14 @@ void installLogBridge() {
   });
 }
 
+ob::PlannerTerminationCondition toOmpl(const StopCondition& stop, std::size_t maxIterations) {
+  ob::PlannerTerminationCondition stopped = toOmpl(stop);
+  if (maxIterations == 0) return stopped;
+  auto iterations = std::make_shared<std::size_t>(0);
+  return ob::PlannerTerminationCondition(
+      [iterations, maxIterations, stopped]() { return ++*iterations > maxIterations || stopped(); });
+}
+
 ob::PlannerTerminationCondition toOmpl(const StopCondition& stop) {
   return ob::PlannerTerminationCondition([stop] { return stop.shouldStop(); });
 }

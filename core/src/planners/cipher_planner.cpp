@@ -8,11 +8,13 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <iterator>
 #include <optional>
 #include <thread>
 
 #include "cipher/baselines/coupled_rrt.hpp"
 #include "cipher/conflicts/conflicts.hpp"
+#include "cipher/guided/guided_path.hpp"
 #include "cipher/guided/region_sampler.hpp"
 #include "cipher/kinodynamic/control_planner.hpp"
 #include "cipher/motion/time_parameterization.hpp"
@@ -101,14 +103,16 @@ constexpr std::size_t kEndpointIterations = 1000;
 /// Composite RRT-Connect iterations of the joint plan tried before the pairwise repairs.
 constexpr int kEarlyCompositeIterations = 50000;
 
-std::size_t conflictingRobots(const std::vector<Conflict>& conflicts) {
+/// The robots in `conflicts`, sorted, each once.
+std::vector<int> robotsIn(const std::vector<Conflict>& conflicts) {
   std::vector<int> robots;
   for (const Conflict& c : conflicts) {
     robots.push_back(c.robotA);
     robots.push_back(c.robotB);
   }
   std::sort(robots.begin(), robots.end());
-  return static_cast<std::size_t>(std::unique(robots.begin(), robots.end()) - robots.begin());
+  robots.erase(std::unique(robots.begin(), robots.end()), robots.end());
+  return robots;
 }
 
 // Phase 3: every robot alone, region-guided: RRT-Connect followed with primitives and timed along
@@ -135,15 +139,13 @@ struct GuidedPlanning {
   // start or goal: a path that keeps off them leaves conflicts that waiting can resolve.
   std::vector<omplx::DiskSet::StaticDisk> endpointDisks(int robot) const {
     const Robot& self = problem.robots[static_cast<std::size_t>(robot)];
-    const double reach = self.radius() + settings.clearance;
     std::vector<omplx::DiskSet::StaticDisk> disks;
     for (std::size_t j = 0; j < problem.robots.size(); ++j) {
       if (static_cast<int>(j) == robot) continue;
       const Robot& other = problem.robots[j];
       for (const Eigen::Vector2d& c : {other.startPosition(), other.goalPosition()}) {
-        const double keep = reach + other.radius();
-        if ((c - self.startPosition()).norm() < keep || (c - self.goalPosition()).norm() < keep) continue;
-        disks.push_back({c, other.radius()});
+        if (!touchesEndpoints(self, c, other.radius(), settings.clearance))
+          disks.push_back({c, other.radius()});
       }
     }
     return disks;
@@ -321,10 +323,15 @@ PlannerOutput CipherPlanner::solve(const Problem& problem, const PlanningContext
   // up) is followed by another with a seed derived from the request's, until one succeeds or
   // the time is up. Only a proof ends a run early: the problem's own (unsupported robots, below)
   // or runPlanner's reachability proof, which stops the planner.
-  const bool controlsOnly = motion_ == Motion::Kinodynamic &&
-                            std::any_of(problem.robots.begin(), problem.robots.end(),
-                                        [](const Robot& r) { return !kino::hasPrimitives(*r.type); });
-  if (std::string why = controlsOnly ? std::string() : unsupportedReason(problem, prioritized_.motion);
+  // Kinodynamic problems with a robot whose type has no motion primitives go to the control
+  // planners (solveWithControls, the first such robot named); the others through solveOnce.
+  int withoutPrimitives = -1;
+  for (std::size_t i = 0;
+       i < problem.robots.size() && motion_ == Motion::Kinodynamic && withoutPrimitives < 0; ++i) {
+    if (!kino::hasPrimitives(*problem.robots[i].type)) withoutPrimitives = static_cast<int>(i);
+  }
+  if (std::string why =
+          withoutPrimitives >= 0 ? std::string() : unsupportedReason(problem, prioritized_.motion);
       !why.empty()) {
     PlannerOutput out;
     out.dt = prioritized_.motion.dt;
@@ -336,7 +343,8 @@ PlannerOutput CipherPlanner::solve(const Problem& problem, const PlanningContext
   PlannerOutput out;
   for (int k = 0;; ++k) {
     if (k > 0) attempt.seed = deriveSeed(context.seed, {seeds::kRetry, static_cast<std::uint64_t>(k)});
-    out = solveOnce(problem, attempt);
+    out = withoutPrimitives >= 0 ? solveWithControls(problem, attempt, withoutPrimitives)
+                                 : solveOnce(problem, attempt);
     out.stats["attempts"] = k + 1;
     if (out.status != PlanStatus::Failed || context.stop.shouldStop() || context.stop.secondsLeft() < 1e-3 ||
         k + 1 >= maxAttempts_) {
@@ -352,17 +360,6 @@ PlannerOutput CipherPlanner::solveOnce(const Problem& problem, const PlanningCon
   const std::size_t n = problem.robots.size();
   PlannerOutput out;
   out.dt = prioritized_.motion.dt;
-  if (motion_ == Motion::Kinodynamic) {
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!kino::hasPrimitives(*problem.robots[i].type))
-        return solveWithControls(problem, context, static_cast<int>(i));
-    }
-  }
-  if (std::string why = unsupportedReason(problem, prioritized_.motion); !why.empty()) {
-    out.status = PlanStatus::Failed;
-    out.reason = std::move(why);
-    return out;
-  }
   RegionPlan regions = planRegions(problem, regions_, context);
   out.stats["mapf_solved"] = regions.mapf.solved ? 1.0 : 0.0;
   out.stats["cells"] = regions.decomposition->leafCount();
@@ -421,8 +418,7 @@ PlannerOutput CipherPlanner::solveOnce(const Problem& problem, const PlanningCon
     // tight rooms): first a short joint plan of just them (an iteration budget), which settles a
     // tight coordination at once where pairwise repairs would escalate at length. On sparse maps
     // the pairwise repairs keep their shorter paths.
-    if (!conflicts.empty() &&
-        conflictingRobots(conflicts) <= static_cast<std::size_t>(earlyCompositeGroup_) &&
+    if (!conflicts.empty() && robotsIn(conflicts).size() <= static_cast<std::size_t>(earlyCompositeGroup_) &&
         robotDensity(problem) >= crowdDensity_ &&
         localComposite(problem, context, resolver, conflicts, kEarlyCompositeIterations)) {
       out.stats["local_composite"] = 1.0;
@@ -515,16 +511,13 @@ bool CipherPlanner::localComposite(const Problem& problem, const PlanningContext
   // group join it and the group is planned again, while it has at most `composite_group` robots.
   // Geometric robots only: the composite planner moves them in straight composite segments.
   if (motion_ != Motion::Geometric || compositeGroup_ < 2) return false;
-  std::vector<int> group;
+  std::vector<int> group = robotsIn(conflicts);
   const auto join = [&group](const std::vector<Conflict>& remaining) {
-    for (const Conflict& c : remaining) {
-      for (const int robot : {c.robotA, c.robotB}) {
-        if (std::find(group.begin(), group.end(), robot) == group.end()) group.push_back(robot);
-      }
-    }
-    std::sort(group.begin(), group.end());
+    const std::vector<int> more = robotsIn(remaining);
+    std::vector<int> joined;
+    std::set_union(group.begin(), group.end(), more.begin(), more.end(), std::back_inserter(joined));
+    group = std::move(joined);
   };
-  join(conflicts);
   if (group.size() < 2 || group.size() > static_cast<std::size_t>(compositeGroup_)) return false;
   const auto started = Clock::now();
   context.emit(events::PhaseStarted{"local-composite"});

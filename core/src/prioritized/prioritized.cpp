@@ -44,17 +44,12 @@ using StaticDisk = omplx::DiskSet::StaticDisk;
 std::vector<StaticDisk> pathConstraints(const Problem& problem, const std::vector<int>& order,
                                         std::size_t position, double clearance) {
   const Robot& self = problem.robots[static_cast<std::size_t>(order[position])];
-  const double reach = self.radius() + clearance;
   std::vector<StaticDisk> disks;
-  auto add = [&](const Eigen::Vector2d& c, double r) {
-    const double keep = reach + r;
-    if ((c - self.startPosition()).norm() < keep || (c - self.goalPosition()).norm() < keep) return;
-    disks.push_back({c, r});
-  };
   for (std::size_t p = 0; p < order.size(); ++p) {
     if (p == position) continue;
     const Robot& other = problem.robots[static_cast<std::size_t>(order[p])];
-    add(p < position ? other.goalPosition() : other.startPosition(), other.radius());
+    const Eigen::Vector2d c = p < position ? other.goalPosition() : other.startPosition();
+    if (!touchesEndpoints(self, c, other.radius(), clearance)) disks.push_back({c, other.radius()});
   }
   return disks;
 }

@@ -120,9 +120,7 @@ struct ConflictResolver::State {
     for (std::size_t j = 0; j < problem.robots.size(); ++j) {
       if (static_cast<int>(j) == robot) continue;
       const Eigen::Vector2d g = problem.robots[j].goalPosition();
-      const double keep = r.radius() + settings.clearance + radii[j];
-      if ((g - r.startPosition()).norm() < keep || (g - r.goalPosition()).norm() < keep) continue;
-      resting.push_back({g, radii[j]});
+      if (!touchesEndpoints(r, g, radii[j], settings.clearance)) resting.push_back({g, radii[j]});
     }
     return resting;
   }
@@ -175,14 +173,12 @@ struct ConflictResolver::State {
         // Re-routed around the goals of the robots settled so far (they rest there at the end) and
         // the starts of those still to come (they may wait there), then re-timed.
         std::vector<omplx::DiskSet::StaticDisk> disks;
-        const double reach = r.radius() + settings.clearance;
         for (std::size_t j = 0; j < n; ++j) {
           if (static_cast<int>(j) == robot) continue;
           const Robot& other = problem.robots[j];
           const Eigen::Vector2d c = pending[j] == 0 ? other.goalPosition() : other.startPosition();
-          const double keep = reach + other.radius();
-          if ((c - r.startPosition()).norm() < keep || (c - r.goalPosition()).norm() < keep) continue;
-          disks.push_back({c, other.radius()});
+          if (!touchesEndpoints(r, c, other.radius(), settings.clearance))
+            disks.push_back({c, other.radius()});
         }
         PathPlanningOptions options = pathOptions(robot);
         options.maxIterations = kRerouteIterations;

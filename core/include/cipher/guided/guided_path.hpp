@@ -31,6 +31,11 @@ struct PathPlanningOptions {
   std::size_t maxIterations = 0;
 };
 
+/// Whether a static disk at `center` of `radius` comes within `clearance` of `self`'s bounding
+/// disk at its start or goal: such a disk would make every path impossible, so the planners
+/// leave it out of the disks a path keeps off.
+bool touchesEndpoints(const Robot& self, const Eigen::Vector2d& center, double radius, double clearance);
+
 /// A collision-free polyline for one disk robot from `start` to `goal` among the workspace's boxes
 /// and `staticDisks`, planned with OMPL's RRT-Connect (region-guided when `options.guide` is set)
 /// and simplified with OMPL's PathSimplifier. Only exact solutions count. Empty when none is

@@ -27,6 +27,9 @@ void installLogBridge();
 
 /// An OMPL termination condition that polls a Cipher StopCondition.
 ompl::base::PlannerTerminationCondition toOmpl(const StopCondition& stop);
+/// The same, also true after `maxIterations` evaluations (a planner evaluates it once per
+/// iteration; 0 = no such bound): a budget that gives the same answer on every machine.
+ompl::base::PlannerTerminationCondition toOmpl(const StopCondition& stop, std::size_t maxIterations);
 
 /// A real vector space of `2 * k` dimensions: k planar positions, each within the workspace.
 std::shared_ptr<ompl::base::RealVectorStateSpace> makePositionSpace(const Workspace& ws, int k);

@@ -55,7 +55,8 @@ class CipherPlanner : public Planner {
   PlannerOutput solve(const Problem& problem, const PlanningContext& context) override;
 
  private:
-  /// One attempt of the pipeline with the context's seed.
+  /// One attempt of the pipeline with the context's seed (problems solve() has checked: every
+  /// robot supported, none without motion primitives).
   PlannerOutput solveOnce(const Problem& problem, const PlanningContext& context);
   /// After phase 5: the robots in `conflicts`, if few, planned jointly by composite RRT-Connect and
   /// the others re-timed around them; true when no conflict remains (`conflicts` updated).
