@@ -38,6 +38,16 @@ class Random {
   std::mt19937_64 engine_;
 };
 
+/// The value of `all` whose toString is `text`; false (out untouched) for any other text.
+template <typename Enum>
+bool parseByName(const std::string& text, const std::vector<Enum>& all, Enum& out) {
+  const auto it =
+      std::find_if(all.begin(), all.end(), [&text](Enum value) { return text == toString(value); });
+  if (it == all.end()) return false;
+  out = *it;
+  return true;
+}
+
 double rounded(double value, double step) {
   return std::round(value / step) * step;
 }
@@ -248,13 +258,7 @@ const std::vector<InstanceKind>& allInstanceKinds() {
 }
 
 bool parseInstanceKind(const std::string& text, InstanceKind& out) {
-  for (const InstanceKind kind : allInstanceKinds()) {
-    if (text == toString(kind)) {
-      out = kind;
-      return true;
-    }
-  }
-  return false;
+  return parseByName(text, allInstanceKinds(), out);
 }
 
 const char* toString(Fleet fleet) {
@@ -298,13 +302,7 @@ const std::vector<Fleet>& allFleets() {
 }
 
 bool parseFleet(const std::string& text, Fleet& out) {
-  for (const Fleet fleet : allFleets()) {
-    if (text == toString(fleet)) {
-      out = fleet;
-      return true;
-    }
-  }
-  return false;
+  return parseByName(text, allFleets(), out);
 }
 
 FleetSpec fleetSpec(Fleet fleet) {
@@ -586,13 +584,7 @@ const std::vector<Clutter>& allClutters() {
 }
 
 bool parseClutter(const std::string& text, Clutter& out) {
-  for (const Clutter clutter : allClutters()) {
-    if (text == toString(clutter)) {
-      out = clutter;
-      return true;
-    }
-  }
-  return false;
+  return parseByName(text, allClutters(), out);
 }
 
 double clutterCoverage(Clutter clutter) {
@@ -988,13 +980,7 @@ const std::vector<PuzzleKind>& allPuzzleKinds() {
 }
 
 bool parsePuzzleKind(const std::string& text, PuzzleKind& out) {
-  for (const PuzzleKind kind : allPuzzleKinds()) {
-    if (text == toString(kind)) {
-      out = kind;
-      return true;
-    }
-  }
-  return false;
+  return parseByName(text, allPuzzleKinds(), out);
 }
 
 std::string generatePuzzle(const PuzzleOptions& options) {
