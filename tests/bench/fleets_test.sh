@@ -4,18 +4,8 @@
 # Usage: fleets_test.sh PATH/TO/cipher-bench
 set -uo pipefail
 bench=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-passed=0
-failed=0
-
-ok() { echo "ok   $1"; passed=$((passed + 1)); }
-fail() { echo "FAIL $1: $2"; failed=$((failed + 1)); }
-check() {  # check NAME CONDITION-COMMAND... : passes when the command succeeds
-  local name=$1
-  shift
-  if "$@" >/dev/null 2>&1; then ok "$name"; else fail "$name" "$*"; fi
-}
+# shellcheck source=checks.sh
+source "$(dirname "${BASH_SOURCE[0]}")/checks.sh"
 
 fleets=(sphere box_unicycle car second_order double_integrator single_integrator hetero large_disk small_disk
   fast tugger trailer)
@@ -54,5 +44,4 @@ check unknown_fleet_wrote_nothing test ! -e "$work/y"
 "$bench" generate --kind open --size 5 --robots 30 --fleet large_disk -o "$work/z.yaml" >/dev/null 2>&1
 check too_many_exit test $? -eq 1
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+report

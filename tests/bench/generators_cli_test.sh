@@ -5,18 +5,8 @@
 # Usage: generators_cli_test.sh PATH/TO/cipher-bench
 set -uo pipefail
 bench=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-passed=0
-failed=0
-
-ok() { echo "ok   $1"; passed=$((passed + 1)); }
-fail() { echo "FAIL $1: $2"; failed=$((failed + 1)); }
-check() {  # check NAME CONDITION-COMMAND... : passes when the command succeeds
-  local name=$1
-  shift
-  if "$@" >/dev/null 2>&1; then ok "$name"; else fail "$name" "$*"; fi
-}
+# shellcheck source=checks.sh
+source "$(dirname "${BASH_SOURCE[0]}")/checks.sh"
 
 "$bench" generate-crowded-set --robots 10,20 --density 0.08 --clutter none,heavy --seeds 2 --out "$work/c" \
     >/dev/null 2>&1
@@ -48,5 +38,4 @@ done
 "$bench" generate-puzzle --kind maze -o "$work/y.yaml" >/dev/null 2>&1
 check unknown_puzzle_exit test $? -eq 2
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+report

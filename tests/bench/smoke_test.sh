@@ -5,18 +5,8 @@
 set -uo pipefail
 bench=$1
 instances=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-passed=0
-failed=0
-
-ok() { echo "ok   $1"; passed=$((passed + 1)); }
-fail() { echo "FAIL $1: $2"; failed=$((failed + 1)); }
-check() {  # check NAME CONDITION-COMMAND... : passes when the command succeeds
-  local name=$1
-  shift
-  if "$@" >/dev/null 2>&1; then ok "$name"; else fail "$name" "$*"; fi
-}
+# shellcheck source=checks.sh
+source "$(dirname "${BASH_SOURCE[0]}")/checks.sh"
 
 header="family,robots,seed,planner,status,valid,planning_time_s,makespan_s,sum_of_costs,cost_ratio,conflicts,refinements,expansions,fallback"
 rows() { tail -n +2 "$1" | grep -c .; }
@@ -71,5 +61,4 @@ check generate_set_layout test -s "$work/set/high_clutter_20x20/seeds/4/2.yaml"
 check generate_set_matches_generate bash -c "'$bench' generate --kind rooms --size 20 --robots 4 --seed 2 \
     -o '$work/s.yaml' >/dev/null 2>&1 && cmp -s '$work/s.yaml' '$work/set/rooms_20x20/seeds/4/2.yaml'"
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+report

@@ -16,6 +16,7 @@
 #include "cipher/planning/run.hpp"
 #include "cipher/validate/validate.hpp"
 #include "generator.hpp"
+#include "generator_test_support.hpp"
 
 namespace {
 
@@ -26,15 +27,7 @@ using bench::PuzzleOptions;
 
 constexpr double kMargin = 0.1;  // the generators' clearance margin (bench/README.md)
 
-double distanceToBox(const cipher::Box& box, const Eigen::Vector2d& p) {
-  return ((p - box.center).cwiseAbs() - 0.5 * box.size).cwiseMax(0.0).norm();
-}
-
-double clearance(const cipher::Workspace& ws, const Eigen::Vector2d& p) {
-  double c = std::min({p.x() - ws.min.x(), ws.max.x() - p.x(), p.y() - ws.min.y(), ws.max.y() - p.y()});
-  for (const cipher::Box& box : ws.obstacles) c = std::min(c, distanceToBox(box, p));
-  return c;
-}
+using bench::test::clearance;
 
 CrowdedOptions crowded(int robots, Clutter clutter, std::uint64_t seed = 1, double density = 0.08) {
   CrowdedOptions o;

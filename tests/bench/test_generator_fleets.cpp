@@ -15,6 +15,7 @@
 #include "cipher/io/instance_io.hpp"
 #include "cipher/model/problem.hpp"
 #include "generator.hpp"
+#include "generator_test_support.hpp"
 
 namespace {
 
@@ -43,15 +44,7 @@ GeneratorOptions options(Fleet fleet, InstanceKind kind = InstanceKind::MediumCl
   return o;
 }
 
-double distanceToBox(const cipher::Box& box, const Eigen::Vector2d& p) {
-  return ((p - box.center).cwiseAbs() - 0.5 * box.size).cwiseMax(0.0).norm();
-}
-
-double clearance(const cipher::Workspace& ws, const Eigen::Vector2d& p) {
-  double c = std::min({p.x() - ws.min.x(), ws.max.x() - p.x(), p.y() - ws.min.y(), ws.max.y() - p.y()});
-  for (const cipher::Box& box : ws.obstacles) c = std::min(c, distanceToBox(box, p));
-  return c;
-}
+using bench::test::clearance;
 
 TEST(GeneratorFleets, NamesRoundTripAndUnknownNamesAreRefused) {
   EXPECT_EQ(bench::allFleets().size(), 12u);
