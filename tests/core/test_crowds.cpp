@@ -57,7 +57,9 @@ TEST(Crowds, RobotDensityIsTheShareOfTheFreeAreaTheDisksCover) {
 
 TEST(Crowds, WideRetimingGoesFirstInACrowdAndThePlanIsValid) {
   const Problem problem = gridCrowd();
-  const Plan plan = runPlanner(problem, cipherRequest(60.0));
+  PlanRequest request = cipherRequest(60.0);
+  request.options["lattice"] = "false";  // the lattice would take the crowd first
+  const Plan plan = runPlanner(problem, request);
   ASSERT_EQ(plan.status, PlanStatus::Solved) << plan.reason;
   EXPECT_TRUE(validatePlan(problem, plan).valid());
   EXPECT_GT(plan.stats.at("conflicts"), 25.0);
@@ -70,6 +72,7 @@ TEST(Crowds, WithoutWideRetimingTheSameCrowdIsStillSolved) {
   const Problem problem = gridCrowd();
   PlanRequest request = cipherRequest(60.0);
   request.options["retime_sweeps"] = "0";
+  request.options["lattice"] = "false";
   const Plan plan = runPlanner(problem, request);
   ASSERT_EQ(plan.status, PlanStatus::Solved) << plan.reason;
   EXPECT_EQ(plan.stats.at("sweeps"), 0.0);

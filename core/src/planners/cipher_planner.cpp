@@ -17,10 +17,12 @@
 #include "cipher/guided/guided_path.hpp"
 #include "cipher/guided/region_sampler.hpp"
 #include "cipher/kinodynamic/control_planner.hpp"
+#include "cipher/mapf/lattice.hpp"
 #include "cipher/motion/time_parameterization.hpp"
 #include "cipher/planning/registry.hpp"
 #include "cipher/planning/seeds.hpp"
 #include "cipher/resolution/conflict_resolver.hpp"
+#include "cipher/validate/validate.hpp"
 
 namespace cipher {
 
@@ -76,6 +78,12 @@ CipherPlanner::CipherPlanner(Motion motion) : motion_(motion) {
       "and the robots cover this share of the free area or more");
   params_.declare("crowd_pairs", crowdPairs_, 1, 100000000,
                   "... or when conflicting pairs outnumber robots and are at least this many");
+  params_.declare("lattice", lattice_,
+                  "in a crowd (geometric disks), phase 5 first refines all the way to cells one robot wide "
+                  "over the whole workspace and solves the MAPF there (prioritized space-time A*); its "
+                  "solution is the plan");
+  params_.declare("lattice_expansions", latticeExpansions_, 1000, 1000000000,
+                  "search states at most for one robot on the lattice");
   params_.declare("avoid_endpoints", avoidEndpoints_,
                   "phase 3 paths keep off the other robots' starts and goals where they can (a short "
                   "attempt first, then without)");
@@ -414,6 +422,15 @@ PlannerOutput CipherPlanner::solveOnce(const Problem& problem, const PlanningCon
           {conflicts[k].robotA, conflicts[k].robotB, conflicts[k].time, conflicts[k].position});
     }
     context.emit(found);
+    if (lattice_ && motion_ == Motion::Geometric && !conflicts.empty() &&
+        isCrowd(problem, conflicts.size(), resolution)) {
+      if (std::optional<std::vector<Trajectory>> planned = planOnLattice(problem, context, out)) {
+        context.emit(events::PhaseFinished{"conflict-resolution", secondsSince(started), true});
+        out.status = PlanStatus::Solved;
+        out.trajectories = std::move(*planned);
+        return out;
+      }
+    }
     // A few robots in conflict in a dense space (robots covering crowd_density of the free area:
     // tight rooms): first a short joint plan of just them (an iteration budget), which settles a
     // tight coordination at once where pairwise repairs would escalate at length. On sparse maps
@@ -501,6 +518,41 @@ PlannerOutput CipherPlanner::solveOnce(const Problem& problem, const PlanningCon
   PlannerOutput composite = coupled->solve(problem, context);
   composite.stats.insert(out.stats.begin(), out.stats.end());
   return composite;
+}
+
+std::optional<std::vector<Trajectory>> CipherPlanner::planOnLattice(const Problem& problem,
+                                                                    const PlanningContext& context,
+                                                                    PlannerOutput& out) const {
+  lattice::Settings settings;
+  settings.dt = prioritized_.motion.dt;
+  settings.maxExpansions = static_cast<std::size_t>(latticeExpansions_);
+  const auto started = Clock::now();
+  lattice::Result result = lattice::plan(
+      problem, settings, context.stop.withBudget(resolutionShare_ * context.stop.secondsLeft()));
+  out.stats["lattice_restarts"] = result.restarts;
+  out.stats["lattice_expansions"] = static_cast<double>(result.expansions);
+  if (!result.solved) {
+    context.emit(events::Message{fmt::format("refinement to robot resolution ({:.3f} m cells, {} usable): {}",
+                                             result.side, result.cells, result.reason)});
+    return std::nullopt;
+  }
+  // The lattice's own guarantee is checked like any plan before it is taken.
+  Plan plan;
+  plan.status = PlanStatus::Solved;
+  plan.dt = settings.dt;
+  plan.result = result.trajectories;
+  const ValidationReport report = validatePlan(problem, plan);
+  if (!report.valid()) {
+    spdlog::warn("lattice plan rejected by the validator: {}", report.violations.front().message);
+    return std::nullopt;
+  }
+  out.stats["lattice"] = 1.0;
+  context.emit(events::Message{
+      fmt::format("refinement to robot resolution over the whole workspace: {} usable {:.3f} m cells, MAPF "
+                  "solved for {} robots in {:.3f} s ({} restart(s), {} states expanded)",
+                  result.cells, result.side, problem.robots.size(), secondsSince(started), result.restarts,
+                  result.expansions)});
+  return std::move(result.trajectories);
 }
 
 bool CipherPlanner::localComposite(const Problem& problem, const PlanningContext& context,

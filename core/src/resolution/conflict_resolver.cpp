@@ -44,6 +44,11 @@ double robotDensity(const Problem& problem) {
   return robots / std::max(area - blocked, 0.01 * area);
 }
 
+bool isCrowd(const Problem& problem, std::size_t pairs, const ResolutionSettings& settings) {
+  return pairs > problem.robots.size() && (pairs >= static_cast<std::size_t>(settings.crowdPairs) ||
+                                           robotDensity(problem) >= settings.crowdDensity);
+}
+
 struct ConflictResolver::State {
   const Problem& problem;
   const PlanningContext& context;
@@ -715,10 +720,7 @@ std::vector<Conflict> ConflictResolver::resolve(std::vector<Conflict> conflicts,
   // free area or at least `crowdPairs` pairs) pairwise repairs are slow and often fail: wide
   // re-timing goes first and the pairwise repairs take what it leaves. Elsewhere the pairwise
   // repairs go first and wide re-timing takes what they leave.
-  const std::size_t pairs = conflicts.size();
-  const bool crowded = pairs > state_->trajectories.size() &&
-                       (pairs >= static_cast<std::size_t>(state_->escalation.crowdPairs) ||
-                        robotDensity(state_->problem) >= state_->escalation.crowdDensity);
+  const bool crowded = isCrowd(state_->problem, conflicts.size(), state_->escalation);
   if (crowded) conflicts = sweeps(std::move(conflicts), phaseStop);
   conflicts = pairwise(std::move(conflicts), phaseStop);
   if (!crowded && !conflicts.empty() && !phaseStop.shouldStop())

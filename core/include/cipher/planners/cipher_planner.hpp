@@ -1,6 +1,8 @@
 #pragma once
 
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "cipher/planners/region_guidance.hpp"
 #include "cipher/prioritized/prioritized.hpp"
@@ -63,6 +65,10 @@ class CipherPlanner : public Planner {
   /// `iterations` bounds each composite RRT-Connect (0 = its share of the time only).
   bool localComposite(const Problem& problem, const PlanningContext& context, ConflictResolver& resolver,
                       std::vector<Conflict>& conflicts, int iterations) const;
+  /// In a crowd: every robot planned on a lattice of cells one robot wide (lattice::plan) and the
+  /// plan validated; nothing if that fails. Statistics go to `out`.
+  std::optional<std::vector<Trajectory>> planOnLattice(const Problem& problem, const PlanningContext& context,
+                                                       PlannerOutput& out) const;
   /// Kinodynamic problems with a robot (`robot`, the first) whose type has no motion primitives:
   /// phases 1-2, then phase 6 with the OMPL control planners.
   PlannerOutput solveWithControls(const Problem& problem, const PlanningContext& context, int robot) const;
@@ -83,6 +89,8 @@ class CipherPlanner : public Planner {
   int retimeSweeps_ = 8;              ///< phase 5 wide re-timing rounds
   double crowdDensity_ = 0.02;        ///< robot density from which wide re-timing goes first
   int crowdPairs_ = 64;               ///< conflicting pairs from which it goes first
+  bool lattice_ = true;               ///< in a crowd, phase 5 first plans on a robot-wide lattice
+  int latticeExpansions_ = 200000;    ///< search states for one robot on it
   bool avoidEndpoints_ = true;        ///< phase 3 paths keep off the other robots' starts and goals
   int threads_ = 1;                   ///< threads for one plan (phase 3 in parallel)
   int maxAttempts_ = 1000000;         ///< attempts (each with its own seed) while the deadline allows

@@ -76,6 +76,10 @@ struct ResolutionStats {
 /// bounding disks cover.
 double robotDensity(const Problem& problem);
 
+/// A crowd: more conflicting pairs than robots, and the robots cover `settings.crowdDensity` of
+/// the free area or there are at least `settings.crowdPairs` pairs.
+bool isCrowd(const Problem& problem, std::size_t pairs, const ResolutionSettings& settings);
+
 class ConflictResolver {
  public:
   /// `decomposition` is refined in place by escalations; `regions` gives the robots' guides.

@@ -1,0 +1,60 @@
+#pragma once
+
+// Multi-agent path finding at robot resolution: the end point of CIPHER's refinement (phase 5),
+// where the cells are one robot wide and the MAPF solution is itself the plan.
+//
+// The workspace is covered by a square lattice of cell centres `side` = 2 r_max + clearance
+// apart (r_max: the largest robot radius); a centre is usable when the largest robot fits there,
+// and two neighbouring centres (4-connected) are joined when it can move between them. Each
+// robot's start is joined to the usable centres within `side` of it, and so is its goal; a start
+// within `side` of its goal is joined to it directly.
+//
+// Time is discrete: in each step of tau = ceil(side / (v_min dt)) * dt every robot moves along
+// one edge, at constant speed and all robots together, or waits. Two robots conflict when their
+// straight moves in the same step come closer than the sum of their radii plus the clearance
+// (exactly: the closest approach of two linear motions), so a plan without conflicts is
+// collision-free at every instant; a robot that has arrived rests on its goal for ever and
+// counts there. Robots are planned one after another (prioritized planning) with a space-time
+// A* (earliest arrival; BFS hop distances as the heuristic) against the moves of the robots before
+// them, their resting disks and the starts of the robots after them. A robot whose goal lies on
+// another's start goes after it. A robot that finds no path is moved to the front and the
+// robots are planned again (a bounded number of restarts). Every budget is a count, so the
+// result does not depend on the machine.
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "cipher/model/plan.hpp"
+#include "cipher/model/problem.hpp"
+#include "cipher/planning/stop_condition.hpp"
+
+namespace cipher::lattice {
+
+struct Settings {
+  double dt = 0.1;          ///< plan time step; a lattice step is a whole number of them
+  double clearance = 0.02;  ///< distance kept between robots beyond the sum of their radii (m)
+  /// Space-time states one robot's search may expand before it gives up.
+  std::size_t maxExpansions = 200000;
+  int maxRestarts = -1;            ///< restarts with a failed robot first; -1 = as many as robots
+  std::size_t maxCells = 4000000;  ///< larger lattices are refused
+};
+
+struct Result {
+  bool solved = false;
+  std::string reason;  ///< why not, naming the robot where one is to blame
+  std::vector<Trajectory> trajectories;
+  double side = 0.0;      ///< distance between neighbouring cell centres (m)
+  std::size_t cells = 0;  ///< usable cell centres
+  int restarts = 0;
+  std::size_t expansions = 0;  ///< over every search
+};
+
+/// Empty if the lattice can move every robot (geometric disks), else why not, naming the robot.
+std::string unsupportedReason(const Problem& problem);
+
+/// Plans every robot on the lattice. The trajectories start at the robots' starts and end on
+/// their goals; they are sampled every `settings.dt`.
+Result plan(const Problem& problem, const Settings& settings, const StopCondition& stop);
+
+}  // namespace cipher::lattice

@@ -1,0 +1,640 @@
+#include "cipher/mapf/lattice.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <queue>
+#include <unordered_map>
+#include <unordered_set>
+#include <utility>
+
+#include "cipher/geometry/geometry.hpp"
+
+namespace cipher::lattice {
+
+namespace {
+
+using Vec = Eigen::Vector2d;
+
+/// Key of a bucket (and optionally a step) in the hash maps: 24 bits of step, 20 of each index.
+std::uint64_t bucketKey(int bx, int by, int step = 0) {
+  constexpr std::uint64_t kMask = (1ULL << 20) - 1;
+  const auto x = static_cast<std::uint64_t>(bx + (1 << 19)) & kMask;
+  const auto y = static_cast<std::uint64_t>(by + (1 << 19)) & kMask;
+  return (static_cast<std::uint64_t>(step) << 40) | (x << 20) | y;
+}
+
+/// The lattice: usable centres and the edges between them, for the largest robot.
+struct Grid {
+  Vec origin = Vec::Zero();  ///< centre of cell (0, 0)
+  double side = 0.0;
+  int nx = 0;
+  int ny = 0;
+  std::vector<char> usable;
+  std::vector<char> right;  ///< edge to (x + 1, y) usable
+  std::vector<char> up;     ///< edge to (x, y + 1) usable
+
+  int id(int x, int y) const { return y * nx + x; }
+  Vec centre(int v) const { return origin + side * Vec(v % nx, v / nx); }
+  /// Bucket of a point (cells of `side` around the centres).
+  int bucketX(double x) const { return static_cast<int>(std::floor((x - origin.x()) / side + 0.5)); }
+  int bucketY(double y) const { return static_cast<int>(std::floor((y - origin.y()) / side + 0.5)); }
+
+  template <class F>
+  void forNeighbours(int v, F&& f) const {
+    const int x = v % nx;
+    const int y = v / nx;
+    if (x + 1 < nx && right[v]) f(v + 1);
+    if (x > 0 && right[v - 1]) f(v - 1);
+    if (y + 1 < ny && up[v]) f(v + nx);
+    if (y > 0 && up[v - nx]) f(v - nx);
+  }
+};
+
+Grid buildGrid(const Workspace& ws, double side, double radius) {
+  Grid g;
+  g.side = side;
+  const Vec size = ws.max - ws.min;
+  g.nx = std::max(1, static_cast<int>(std::floor(size.x() / side)) + 1);
+  g.ny = std::max(1, static_cast<int>(std::floor(size.y() / side)) + 1);
+  // Centred in the workspace; a centre must lie inside it.
+  g.origin = ws.min + 0.5 * (size - side * Vec(g.nx - 1, g.ny - 1));
+  const std::size_t n = static_cast<std::size_t>(g.nx) * static_cast<std::size_t>(g.ny);
+  g.usable.assign(n, 1);
+  g.right.assign(n, 1);
+  g.up.assign(n, 1);
+  for (int y = 0; y < g.ny; ++y) {
+    for (int x = 0; x < g.nx; ++x) {
+      const int v = g.id(x, y);
+      if (!ws.contains(g.centre(v))) g.usable[v] = 0;
+      if (x + 1 == g.nx) g.right[v] = 0;
+      if (y + 1 == g.ny) g.up[v] = 0;
+    }
+  }
+  // Each box blocks the centres and edges near it only.
+  for (const Box& box : ws.obstacles) {
+    const Vec lo = box.lower().array() - radius - side;
+    const Vec hi = box.upper().array() + radius + side;
+    const int x0 = std::max(0, g.bucketX(lo.x()));
+    const int x1 = std::min(g.nx - 1, g.bucketX(hi.x()));
+    const int y0 = std::max(0, g.bucketY(lo.y()));
+    const int y1 = std::min(g.ny - 1, g.bucketY(hi.y()));
+    for (int y = y0; y <= y1; ++y) {
+      for (int x = x0; x <= x1; ++x) {
+        const int v = g.id(x, y);
+        const Vec c = g.centre(v);
+        if (geometry::pointBoxDistance(c, box) < radius) g.usable[v] = 0;
+        if (x + 1 < g.nx && geometry::segmentBoxDistance(c, g.centre(v + 1), box) < radius) g.right[v] = 0;
+        if (y + 1 < g.ny && geometry::segmentBoxDistance(c, g.centre(v + g.nx), box) < radius) g.up[v] = 0;
+      }
+    }
+  }
+  for (int v = 0; v < static_cast<int>(n); ++v) {
+    if (!g.usable[v]) {
+      g.right[v] = 0;
+      g.up[v] = 0;
+      if (v % g.nx > 0) g.right[v - 1] = 0;
+      if (v >= g.nx) g.up[v - g.nx] = 0;
+    }
+  }
+  return g;
+}
+
+/// One robot's move in one step (a wait when from == to).
+struct Move {
+  Vec from;
+  Vec to;
+  double radius = 0.0;
+  int step = 0;
+};
+
+/// A disk that stays put: a planned robot resting on its goal from step `from` on, or an
+/// unplanned robot on its start.
+struct Disk {
+  Vec position;
+  double radius = 0.0;
+  int from = 0;
+  int robot = -1;
+  bool start = false;
+};
+
+/// The moves and disks of the robots planned so far, bucketed by lattice cell (and step).
+class Reservations {
+ public:
+  Reservations(const Grid& grid, double clearance) : grid_(&grid), clearance_(clearance) {}
+
+  void reset() {
+    latest_ = 0;
+    moves_.clear();
+    atStep_.clear();
+    anyStep_.clear();
+    disks_.clear();
+    diskBuckets_.clear();
+  }
+
+  void addMove(const Move& m) {
+    const int index = static_cast<int>(moves_.size());
+    moves_.push_back(m);
+    latest_ = std::max(latest_, m.step);
+    forBuckets(m.from, m.to, m.radius + 0.5 * clearance_, [&](int bx, int by) {
+      atStep_[bucketKey(bx, by, m.step)].push_back(index);
+      anyStep_[bucketKey(bx, by)].push_back(index);
+    });
+  }
+
+  int addDisk(const Disk& d) {
+    const int index = static_cast<int>(disks_.size());
+    disks_.push_back(d);
+    forBuckets(d.position, d.position, d.radius + 0.5 * clearance_,
+               [&](int bx, int by) { diskBuckets_[bucketKey(bx, by)].push_back(index); });
+    return index;
+  }
+  Disk& disk(int index) { return disks_[static_cast<std::size_t>(index)]; }
+
+  /// Whether a robot of `radius` moving from `a` to `b` in `step` keeps clear of every reserved
+  /// move of that step and every disk there then (start disks of the robots flagged in
+  /// `ignoreStart` do not count).
+  bool free(const Vec& a, const Vec& b, double radius, int step, const std::vector<char>& ignoreStart) const {
+    bool ok = true;
+    forBuckets(a, b, radius + 0.5 * clearance_, [&](int bx, int by) {
+      if (!ok) return;
+      if (auto it = atStep_.find(bucketKey(bx, by, step)); it != atStep_.end()) {
+        for (int index : it->second) {
+          const Move& m = moves_[static_cast<std::size_t>(index)];
+          if (geometry::closestApproach(a, b, m.from, m.to).distance < radius + m.radius + clearance_) {
+            ok = false;
+            return;
+          }
+        }
+      }
+      if (auto it = diskBuckets_.find(bucketKey(bx, by)); it != diskBuckets_.end()) {
+        for (int index : it->second) {
+          const Disk& d = disks_[static_cast<std::size_t>(index)];
+          if (d.from < 0 || d.from > step) continue;
+          if (d.start && ignoreStart[static_cast<std::size_t>(d.robot)]) continue;
+          if (geometry::pointSegmentDistance(d.position, a, b) < radius + d.radius + clearance_) {
+            ok = false;
+            return;
+          }
+        }
+      }
+    });
+    return ok;
+  }
+
+  /// The first step from which a robot of `radius` may rest at `p` for ever, as far as the
+  /// reserved moves go; nothing if a resting disk is in the way for ever.
+  std::optional<int> restableFrom(const Vec& p, double radius, const std::vector<char>& ignoreStart) const {
+    int from = 0;
+    bool blocked = false;
+    forBuckets(p, p, radius + 0.5 * clearance_, [&](int bx, int by) {
+      if (auto it = anyStep_.find(bucketKey(bx, by)); it != anyStep_.end()) {
+        for (int index : it->second) {
+          const Move& m = moves_[static_cast<std::size_t>(index)];
+          if (m.step + 1 > from &&
+              geometry::pointSegmentDistance(p, m.from, m.to) < radius + m.radius + clearance_)
+            from = m.step + 1;
+        }
+      }
+      if (auto it = diskBuckets_.find(bucketKey(bx, by)); it != diskBuckets_.end()) {
+        for (int index : it->second) {
+          const Disk& d = disks_[static_cast<std::size_t>(index)];
+          if (d.from < 0 || (d.start && ignoreStart[static_cast<std::size_t>(d.robot)])) continue;
+          if ((p - d.position).norm() < radius + d.radius + clearance_) blocked = true;
+        }
+      }
+    });
+    if (blocked) return std::nullopt;
+    return from;
+  }
+
+  /// The robots whose start disks (still counted) a robot of `radius` moving from `a` to `b`
+  /// comes too close to, appended to `out`.
+  void startsHit(const Vec& a, const Vec& b, double radius, std::vector<int>& out) const {
+    forBuckets(a, b, radius + 0.5 * clearance_, [&](int bx, int by) {
+      if (auto it = diskBuckets_.find(bucketKey(bx, by)); it != diskBuckets_.end()) {
+        for (int index : it->second) {
+          const Disk& d = disks_[static_cast<std::size_t>(index)];
+          if (d.start && d.from >= 0 &&
+              geometry::pointSegmentDistance(d.position, a, b) < radius + d.radius + clearance_ &&
+              std::find(out.begin(), out.end(), d.robot) == out.end())
+            out.push_back(d.robot);
+        }
+      }
+    });
+  }
+
+  /// The last step of any reserved move.
+  int latest() const { return latest_; }
+
+ private:
+  template <class F>
+  void forBuckets(const Vec& a, const Vec& b, double pad, F&& f) const {
+    const int x0 = grid_->bucketX(std::min(a.x(), b.x()) - pad);
+    const int x1 = grid_->bucketX(std::max(a.x(), b.x()) + pad);
+    const int y0 = grid_->bucketY(std::min(a.y(), b.y()) - pad);
+    const int y1 = grid_->bucketY(std::max(a.y(), b.y()) + pad);
+    for (int by = y0; by <= y1; ++by) {
+      for (int bx = x0; bx <= x1; ++bx) f(bx, by);
+    }
+  }
+
+  const Grid* grid_;
+  double clearance_;
+  int latest_ = 0;
+  std::vector<Move> moves_;
+  std::unordered_map<std::uint64_t, std::vector<int>> atStep_;
+  std::unordered_map<std::uint64_t, std::vector<int>> anyStep_;
+  std::vector<Disk> disks_;
+  std::unordered_map<std::uint64_t, std::vector<int>> diskBuckets_;
+};
+
+/// One robot's connections to the lattice.
+struct Attachment {
+  std::vector<int> fromStart;  ///< centres its start is joined to
+  std::vector<int> toGoal;     ///< centres joined to its goal
+  bool direct = false;         ///< start joined to goal
+};
+
+/// The usable centres within `side` of `p` that a disk of `radius` reaches in a straight line.
+std::vector<int> centresNear(const Grid& g, const Vec& p, double radius, const Workspace& ws) {
+  std::vector<std::pair<double, int>> found;
+  const int bx = g.bucketX(p.x());
+  const int by = g.bucketY(p.y());
+  for (int y = std::max(0, by - 1); y <= std::min(g.ny - 1, by + 1); ++y) {
+    for (int x = std::max(0, bx - 1); x <= std::min(g.nx - 1, bx + 1); ++x) {
+      const int v = g.id(x, y);
+      const double d = (g.centre(v) - p).norm();
+      if (g.usable[v] && d <= g.side && geometry::sweptDiskClearOfObstacles(p, g.centre(v), radius, ws))
+        found.emplace_back(d, v);
+    }
+  }
+  std::sort(found.begin(), found.end());
+  std::vector<int> out;
+  for (const auto& f : found) out.push_back(f.second);
+  return out;
+}
+
+/// Hops from every centre to the goal (the goal edge counts one); -1 where it cannot be reached.
+std::vector<int> hopsToGoal(const Grid& g, const Attachment& att) {
+  std::vector<int> hops(g.usable.size(), -1);
+  std::vector<int> queue;
+  for (int v : att.toGoal) {
+    hops[static_cast<std::size_t>(v)] = 1;
+    queue.push_back(v);
+  }
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const int v = queue[head];
+    g.forNeighbours(v, [&](int w) {
+      if (hops[static_cast<std::size_t>(w)] < 0) {
+        hops[static_cast<std::size_t>(w)] = hops[static_cast<std::size_t>(v)] + 1;
+        queue.push_back(w);
+      }
+    });
+  }
+  return hops;
+}
+
+class LatticePlanner {
+ public:
+  LatticePlanner(const Problem& problem, const Settings& settings, const StopCondition& stop)
+      : problem_(problem), settings_(settings), stop_(stop) {}
+
+  Result run() {
+    Result out;
+    const std::size_t n = problem_.robots.size();
+    double largest = 0.0;
+    double slowest = std::numeric_limits<double>::infinity();
+    for (const Robot& r : problem_.robots) {
+      largest = std::max(largest, r.radius());
+      slowest = std::min(slowest, r.type->maxSpeed);
+    }
+    out.side = 2.0 * largest + settings_.clearance;
+    const Vec size = problem_.workspace.max - problem_.workspace.min;
+    const double cells = (std::floor(size.x() / out.side) + 1.0) * (std::floor(size.y() / out.side) + 1.0);
+    if (n == 0 || cells > static_cast<double>(settings_.maxCells)) {
+      out.reason = fmt::format("a lattice of {:.0f} cells of {:.3f} m is beyond the limit of {}", cells,
+                               out.side, settings_.maxCells);
+      return out;
+    }
+    grid_ = buildGrid(problem_.workspace, out.side, largest);
+    out.cells = static_cast<std::size_t>(std::count(grid_.usable.begin(), grid_.usable.end(), 1));
+    substeps_ = std::max(1, static_cast<int>(std::ceil(out.side / (slowest * settings_.dt) - 1e-9)));
+
+    attachments_.resize(n);
+    hops_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Robot& r = problem_.robots[i];
+      Attachment& a = attachments_[i];
+      a.fromStart = centresNear(grid_, r.startPosition(), r.radius(), problem_.workspace);
+      a.toGoal = centresNear(grid_, r.goalPosition(), r.radius(), problem_.workspace);
+      a.direct = (r.goalPosition() - r.startPosition()).norm() <= grid_.side &&
+                 geometry::sweptDiskClearOfObstacles(r.startPosition(), r.goalPosition(), r.radius(),
+                                                     problem_.workspace);
+      if (!a.direct && (a.fromStart.empty() || a.toGoal.empty())) {
+        out.reason = fmt::format("robot {}: its {} is not within {:.3f} m of a lattice cell it can reach", i,
+                                 a.fromStart.empty() ? "start" : "goal", grid_.side);
+        return out;
+      }
+      hops_[i] = hopsToGoal(grid_, a);
+      if (!a.direct && startHops(static_cast<int>(i)) < 0) {
+        out.reason = fmt::format("robot {}: its goal cannot be reached on the lattice", i);
+        return out;
+      }
+    }
+
+    std::vector<int> order = initialOrder();
+    const int maxRestarts = settings_.maxRestarts < 0 ? static_cast<int>(n) : settings_.maxRestarts;
+    Reservations reserved(grid_, settings_.clearance);
+    std::vector<std::vector<Vec>> paths(n);
+    std::vector<int> failures(n, 0);
+    for (int attempt = 0;; ++attempt) {
+      reserved.reset();
+      std::vector<int> startDisk(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        startDisk[i] = reserved.addDisk(
+            {problem_.robots[i].startPosition(), problem_.robots[i].radius(), 0, static_cast<int>(i), true});
+      }
+      int failed = -1;
+      for (int robot : order) {
+        if (stop_.shouldStop()) {
+          out.reason = "stopped";
+          return out;
+        }
+        // This robot's own start no longer counts as an obstacle: its moves do.
+        reserved.disk(startDisk[static_cast<std::size_t>(robot)]).from = -1;
+        std::optional<std::vector<Vec>> path =
+            search(robot, reserved, out.expansions, failures[static_cast<std::size_t>(robot)] >= 2);
+        if (!path) {
+          failed = robot;
+          break;
+        }
+        const double radius = problem_.robots[static_cast<std::size_t>(robot)].radius();
+        for (std::size_t k = 0; k + 1 < path->size(); ++k) {
+          reserved.addMove({(*path)[k], (*path)[k + 1], radius, static_cast<int>(k)});
+        }
+        reserved.addDisk({path->back(), radius, static_cast<int>(path->size()) - 1, robot, false});
+        paths[static_cast<std::size_t>(robot)] = std::move(*path);
+      }
+      if (failed < 0) break;
+      // The robots on whose starts its way would run (found by a search that ignores the
+      // starts) go first, then the failed robot, then the others in their order. A robot that
+      // fails again (robots on each other's way) goes first and no longer treats the unplanned
+      // starts as obstacles; the robots on its way come right after it and have to make room.
+      std::vector<int> blockers = blockersOf(failed, reserved, out.expansions);
+      const bool again = ++failures[static_cast<std::size_t>(failed)] >= 2;
+      const bool progress = order.front() != failed || !blockers.empty();
+      if (!progress || attempt >= maxRestarts) {
+        out.reason = fmt::format(
+            "robot {}: no path on the lattice around the robots before it ({} restart(s))", failed, attempt);
+        out.restarts = attempt;
+        return out;
+      }
+      spdlog::debug("lattice: robot {} found no path (attempt {}); {} robot(s) on its way go first: {}",
+                    failed, attempt + 1, blockers.size(), fmt::join(blockers, ", "));
+      std::vector<int> next;
+      if (again) next.push_back(failed);
+      next.insert(next.end(), blockers.begin(), blockers.end());
+      if (!again) next.push_back(failed);
+      for (int robot : order) {
+        if (std::find(next.begin(), next.end(), robot) == next.end()) next.push_back(robot);
+      }
+      order = std::move(next);
+      out.restarts = attempt + 1;
+    }
+
+    out.trajectories.resize(n);
+    for (std::size_t i = 0; i < n; ++i) out.trajectories[i] = sample(problem_.robots[i], paths[i]);
+    out.solved = true;
+    return out;
+  }
+
+ private:
+  int startHops(int robot) const {
+    const Attachment& a = attachments_[static_cast<std::size_t>(robot)];
+    if (a.direct) return 1;
+    int best = -1;
+    for (int v : a.fromStart) {
+      const int h = hops_[static_cast<std::size_t>(robot)][static_cast<std::size_t>(v)];
+      if (h >= 0 && (best < 0 || h + 1 < best)) best = h + 1;
+    }
+    return best;
+  }
+
+  /// The unplanned robots whose starts the failed robot's way runs into, by a search that ignores
+  /// them (empty when even that finds nothing).
+  std::vector<int> blockersOf(int robot, const Reservations& reserved, std::size_t& expansions) const {
+    std::vector<int> blockers;
+    const std::optional<std::vector<Vec>> path = search(robot, reserved, expansions, true);
+    if (!path) return blockers;
+    const double radius = problem_.robots[static_cast<std::size_t>(robot)].radius();
+    for (std::size_t k = 0; k + 1 < path->size(); ++k)
+      reserved.startsHit((*path)[k], (*path)[k + 1], radius, blockers);
+    blockers.erase(std::remove(blockers.begin(), blockers.end(), robot), blockers.end());
+    return blockers;
+  }
+
+  /// Longest way first, except that a robot whose goal is on another's start goes after it (as
+  /// far as such pairs are not circular).
+  std::vector<int> initialOrder() const {
+    const std::size_t n = problem_.robots.size();
+    std::vector<std::vector<int>> after(n);
+    std::vector<int> before(n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Robot& ri = problem_.robots[i];
+      for (std::size_t j = 0; j < n; ++j) {
+        const Robot& rj = problem_.robots[j];
+        if (i == j) continue;
+        if ((ri.goalPosition() - rj.startPosition()).norm() <
+            ri.radius() + rj.radius() + settings_.clearance) {
+          after[j].push_back(static_cast<int>(i));  // j before i
+          ++before[i];
+        }
+      }
+    }
+    auto longer = [this](int a, int b) {
+      const int ha = startHops(a);
+      const int hb = startHops(b);
+      return ha != hb ? ha < hb : a > b;  // priority_queue: top = most hops, then lowest index
+    };
+    std::priority_queue<int, std::vector<int>, decltype(longer)> ready(longer);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (before[i] == 0) ready.push(static_cast<int>(i));
+    }
+    std::vector<int> order;
+    std::vector<char> placed(n, 0);
+    while (order.size() < n) {
+      if (ready.empty()) {
+        // A cycle: take the longest unplaced robot.
+        int pick = -1;
+        for (std::size_t i = 0; i < n; ++i) {
+          if (!placed[i] && (pick < 0 || longer(pick, static_cast<int>(i)))) pick = static_cast<int>(i);
+        }
+        before[static_cast<std::size_t>(pick)] = 0;
+        ready.push(pick);
+      }
+      const int v = ready.top();
+      ready.pop();
+      if (placed[static_cast<std::size_t>(v)]) continue;
+      placed[static_cast<std::size_t>(v)] = 1;
+      order.push_back(v);
+      for (int w : after[static_cast<std::size_t>(v)]) {
+        if (!placed[static_cast<std::size_t>(w)] && --before[static_cast<std::size_t>(w)] == 0) ready.push(w);
+      }
+    }
+    return order;
+  }
+
+  /// Earliest-arrival space-time A* of one robot; positions per step from its start to its goal.
+  /// `ignoreStarts`: the unplanned robots' starts are no obstacles.
+  std::optional<std::vector<Vec>> search(int robot, const Reservations& reserved, std::size_t& expansions,
+                                         bool ignoreStarts = false) const {
+    const Robot& r = problem_.robots[static_cast<std::size_t>(robot)];
+    const Attachment& att = attachments_[static_cast<std::size_t>(robot)];
+    const std::vector<int>& hops = hops_[static_cast<std::size_t>(robot)];
+    const double radius = r.radius();
+    const int cells = static_cast<int>(grid_.usable.size());
+    const int kStart = cells;
+    const int kGoal = cells + 1;
+    // Start disks of robots whose start this robot's goal covers are not obstacles to it: they
+    // go first when they can, and otherwise have to leave before it arrives.
+    std::vector<char> ignoreStart(problem_.robots.size(), ignoreStarts ? 1 : 0);
+    for (std::size_t j = 0; j < problem_.robots.size() && !ignoreStarts; ++j) {
+      const Robot& o = problem_.robots[j];
+      if ((r.goalPosition() - o.startPosition()).norm() < radius + o.radius() + settings_.clearance)
+        ignoreStart[j] = 1;
+    }
+    const std::optional<int> restFrom = reserved.restableFrom(r.goalPosition(), radius, ignoreStart);
+    if (!restFrom) return std::nullopt;
+    const int h0 = startHops(robot);
+    const int horizon = std::max(*restFrom, reserved.latest()) + 2 * h0 + 64;
+
+    auto position = [&](int v) {
+      if (v == kStart) return r.startPosition();
+      if (v == kGoal) return r.goalPosition();
+      return grid_.centre(v);
+    };
+    auto h = [&](int v) {
+      if (v == kGoal) return 0;
+      if (v == kStart) return h0;
+      return hops[static_cast<std::size_t>(v)];
+    };
+    struct Node {
+      int vertex;
+      int step;
+      int parent;
+    };
+    std::vector<Node> nodes;
+    std::unordered_set<std::uint64_t> seen;
+    auto key = [](int v, int t) {
+      return (static_cast<std::uint64_t>(t) << 32) | static_cast<std::uint32_t>(v);
+    };
+    // Open list: smallest f, then the deepest, then the earliest pushed.
+    using Entry = std::tuple<int, int, int>;  // f, -step, node
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+    nodes.push_back({kStart, 0, -1});
+    seen.insert(key(kStart, 0));
+    open.emplace(h0, 0, 0);
+    std::size_t expanded = 0;
+    int found = -1;
+    while (!open.empty()) {
+      const int index = std::get<2>(open.top());
+      open.pop();
+      const Node node = nodes[static_cast<std::size_t>(index)];
+      if (node.vertex == kGoal) {
+        found = index;
+        break;
+      }
+      if (++expanded > settings_.maxExpansions || ((expanded & 1023) == 0 && stop_.shouldStop())) break;
+      if (node.step >= horizon) continue;
+      const Vec from = position(node.vertex);
+      const int t = node.step;
+      auto tryMove = [&](int to) {
+        const int hv = h(to);
+        if (hv < 0 || !seen.insert(key(to, t + 1)).second) return;
+        const Vec p = position(to);
+        if (to == kGoal && t + 1 < *restFrom) {
+          seen.erase(key(to, t + 1));
+          return;
+        }
+        if (!reserved.free(from, p, radius, t, ignoreStart)) {
+          seen.erase(key(to, t + 1));
+          return;
+        }
+        nodes.push_back({to, t + 1, index});
+        open.emplace(t + 1 + hv, -(t + 1), static_cast<int>(nodes.size()) - 1);
+      };
+      tryMove(node.vertex);  // wait
+      if (node.vertex == kStart) {
+        for (int v : att.fromStart) tryMove(v);
+        if (att.direct) tryMove(kGoal);
+      } else {
+        grid_.forNeighbours(node.vertex, [&](int w) { tryMove(w); });
+        if (std::find(att.toGoal.begin(), att.toGoal.end(), node.vertex) != att.toGoal.end()) tryMove(kGoal);
+      }
+    }
+    expansions += expanded;
+    if (found < 0) return std::nullopt;
+    std::vector<Vec> path;
+    for (int k = found; k >= 0; k = nodes[static_cast<std::size_t>(k)].parent) {
+      path.push_back(position(nodes[static_cast<std::size_t>(k)].vertex));
+    }
+    std::reverse(path.begin(), path.end());
+    return path;
+  }
+
+  Trajectory sample(const Robot& robot, const std::vector<Vec>& path) const {
+    Trajectory t;
+    Eigen::VectorXd state = robot.start;
+    t.states.reserve((path.size() - 1) * static_cast<std::size_t>(substeps_) + 1);
+    for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+      for (int j = 0; j < substeps_; ++j) {
+        const double s = static_cast<double>(j) / substeps_;
+        state.head<2>() = (1.0 - s) * path[k] + s * path[k + 1];
+        t.states.push_back(state);
+      }
+    }
+    state.head<2>() = path.back();
+    t.states.push_back(state);
+    t.states.front() = robot.start;
+    return t;
+  }
+
+  const Problem& problem_;
+  Settings settings_;
+  const StopCondition& stop_;
+  Grid grid_;
+  int substeps_ = 1;
+  std::vector<Attachment> attachments_;
+  std::vector<std::vector<int>> hops_;
+};
+
+}  // namespace
+
+std::string unsupportedReason(const Problem& problem) {
+  for (std::size_t i = 0; i < problem.robots.size(); ++i) {
+    const RobotType& type = *problem.robots[i].type;
+    if (type.footprint.shape != FootprintShape::Disk || type.footprint.trailer || !type.geometricSupported ||
+        !type.velocityIndices.empty() || !(type.maxSpeed > 0.0)) {
+      return fmt::format("robot {}: type '{}' is not a disk moving at will", i, type.name);
+    }
+  }
+  return {};
+}
+
+Result plan(const Problem& problem, const Settings& settings, const StopCondition& stop) {
+  if (std::string why = unsupportedReason(problem); !why.empty()) {
+    Result out;
+    out.reason = std::move(why);
+    return out;
+  }
+  return LatticePlanner(problem, settings, stop).run();
+}
+
+}  // namespace cipher::lattice

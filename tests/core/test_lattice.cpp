@@ -1,0 +1,177 @@
+// MAPF at robot resolution (lattice::plan): plans are valid at every instant, robots step aside,
+// budgets and stops are honoured, results are repeatable, unsupported robots are named.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "cipher/mapf/lattice.hpp"
+#include "cipher/planning/run.hpp"
+#include "cipher/validate/validate.hpp"
+#include "core/test_helpers.hpp"
+
+namespace cipher {
+namespace {
+
+Box wall(double x0, double y0, double x1, double y1) {
+  Box b;
+  b.center = Eigen::Vector2d(0.5 * (x0 + x1), 0.5 * (y0 + y1));
+  b.size = Eigen::Vector2d(x1 - x0, y1 - y0);
+  return b;
+}
+
+Plan asPlan(const lattice::Result& result, double dt) {
+  Plan plan;
+  plan.status = result.solved ? PlanStatus::Solved : PlanStatus::Failed;
+  plan.dt = dt;
+  plan.result = result.trajectories;
+  return plan;
+}
+
+void expectValid(const Problem& problem, const lattice::Result& result, double dt = 0.1) {
+  ASSERT_TRUE(result.solved) << result.reason;
+  const ValidationReport report = validatePlan(problem, asPlan(result, dt));
+  EXPECT_TRUE(report.valid()) << report.violations.front().message;
+}
+
+// 36 disks on a 6 x 6 grid of 1.7 m pitch in a 12 x 12 m square, each going to the point 13
+// places further on: every path crosses many others.
+Problem denseCrowd() {
+  Problem problem = test::openProblem(12.0);
+  const auto point = [](int k) { return Eigen::Vector2d(1.5 + 1.7 * (k % 6), 1.5 + 1.7 * (k / 6)); };
+  for (int i = 0; i < 36; ++i) {
+    const Eigen::Vector2d s = point(i);
+    const Eigen::Vector2d g = point((i + 13) % 36);
+    problem.robots.push_back(test::diskRobot(s.x(), s.y(), g.x(), g.y()));
+  }
+  return problem;
+}
+
+TEST(Lattice, ADenseCrowdGetsAPlanThatIsCollisionFreeAtEveryInstant) {
+  const Problem problem = denseCrowd();
+  const lattice::Result result = lattice::plan(problem, {}, StopCondition::after(30.0));
+  expectValid(problem, result);
+  EXPECT_NEAR(result.side, 2.0 * problem.robots[0].radius() + lattice::Settings{}.clearance, 1e-12);
+  EXPECT_GT(result.cells, 100u);
+  for (std::size_t i = 0; i < problem.robots.size(); ++i) {
+    EXPECT_EQ(result.trajectories[i].states.front(), problem.robots[i].start) << "robot " << i;
+    EXPECT_EQ(result.trajectories[i].states.back().head<2>(), problem.robots[i].goalPosition())
+        << "robot " << i;
+  }
+}
+
+TEST(Lattice, TheSameProblemGivesTheSamePlan) {
+  const Problem problem = denseCrowd();
+  const lattice::Result a = lattice::plan(problem, {}, StopCondition::after(30.0));
+  const lattice::Result b = lattice::plan(problem, {}, StopCondition::after(30.0));
+  ASSERT_TRUE(a.solved && b.solved);
+  for (std::size_t i = 0; i < a.trajectories.size(); ++i) {
+    EXPECT_EQ(a.trajectories[i].states, b.trajectories[i].states) << "robot " << i;
+  }
+}
+
+TEST(Lattice, ObstaclesMixedRadiiAndSpeedsStayValid) {
+  Problem problem = denseCrowd();
+  problem.workspace.obstacles = {wall(5.6, 5.6, 6.4, 6.4)};
+  // The robots whose start or goal the box covers are left out; two are made smaller.
+  std::vector<Robot> kept;
+  for (const Robot& r : problem.robots) {
+    const auto inBox = [](const Eigen::Vector2d& p) { return (p - Eigen::Vector2d(6.0, 6.0)).norm() < 1.5; };
+    if (!inBox(r.startPosition()) && !inBox(r.goalPosition())) kept.push_back(r);
+  }
+  problem.robots = kept;
+  problem.robots.push_back(test::restingRobot("single_integrator_0", 11.5, 0.5, 0.5, 11.5));
+  const lattice::Result result = lattice::plan(problem, {}, StopCondition::after(30.0));
+  expectValid(problem, result);
+}
+
+TEST(Lattice, ARobotParkedInADoorwayStepsAsideAndComesBack) {
+  // A wall at x = 5 with a door one robot wide; robot 0 rests in the door, robot 1 crosses.
+  Problem problem = test::openProblem(10.0);
+  problem.workspace.obstacles = {wall(4.6, 0.0, 5.4, 4.5), wall(4.6, 5.5, 5.4, 10.0)};
+  problem.robots = {test::diskRobot(5.0, 5.0, 5.0, 5.0), test::diskRobot(1.0, 5.0, 9.0, 5.0)};
+  const lattice::Result result = lattice::plan(problem, {}, StopCondition::after(30.0));
+  expectValid(problem, result);
+  EXPECT_GE(result.restarts, 1);
+  // Robot 0 left its goal on the way and came back.
+  double farthest = 0.0;
+  for (const Eigen::VectorXd& s : result.trajectories[0].states) {
+    farthest = std::max(farthest, (s.head<2>() - problem.robots[0].goalPosition()).norm());
+  }
+  EXPECT_GT(farthest, 0.5);
+}
+
+TEST(Lattice, AGoalOnAnotherRobotsStartIsReachedAfterThatRobotLeaves) {
+  // A chain: each robot's goal is the next one's start.
+  Problem problem = test::openProblem(10.0);
+  problem.robots = {test::diskRobot(2.0, 5.0, 4.0, 5.0), test::diskRobot(4.0, 5.0, 6.0, 5.0),
+                    test::diskRobot(6.0, 5.0, 8.0, 5.0)};
+  const lattice::Result result = lattice::plan(problem, {}, StopCondition::after(30.0));
+  expectValid(problem, result);
+  EXPECT_EQ(result.restarts, 0);
+}
+
+TEST(Lattice, AGoalWalledOffFromTheLatticeIsRefusedNamingTheRobot) {
+  Problem problem = test::sealedGoalWorkspace(0.0);
+  problem.robots = {test::diskRobot(2.0, 2.0, 3.0, 3.0), test::diskRobot(2.0, 10.0, 15.0, 10.0)};
+  const lattice::Result result = lattice::plan(problem, {}, StopCondition::after(30.0));
+  EXPECT_FALSE(result.solved);
+  EXPECT_TRUE(test::contains(result.reason, "robot 1")) << result.reason;
+}
+
+TEST(Lattice, RobotsThatAreNoDisksMovingAtWillAreRefusedByName) {
+  Problem problem = test::openProblem(10.0);
+  problem.robots = {test::diskRobot(2.0, 2.0, 8.0, 8.0),
+                    test::restingRobot("unicycle_second_order_0", 8.0, 2.0, 2.0, 8.0)};
+  const std::string why = lattice::unsupportedReason(problem);
+  EXPECT_TRUE(test::contains(why, "robot 1")) << why;
+  const lattice::Result result = lattice::plan(problem, {}, StopCondition::after(30.0));
+  EXPECT_FALSE(result.solved);
+  EXPECT_EQ(result.reason, why);
+}
+
+TEST(Lattice, AStoppedSearchReturnsAtOnceWithoutAPlan) {
+  CancelToken cancel;
+  cancel.cancel();
+  const lattice::Result result = lattice::plan(denseCrowd(), {}, StopCondition::after(30.0, cancel));
+  EXPECT_FALSE(result.solved);
+  EXPECT_EQ(result.reason, "stopped");
+}
+
+TEST(Lattice, AnExhaustedExpansionBudgetIsAFailureNotAWrongPlan) {
+  lattice::Settings settings;
+  settings.maxExpansions = 3;
+  settings.maxRestarts = 2;
+  const lattice::Result result = lattice::plan(denseCrowd(), settings, StopCondition::after(30.0));
+  EXPECT_FALSE(result.solved);
+  EXPECT_TRUE(result.trajectories.empty());
+  EXPECT_TRUE(test::contains(result.reason, "no path on the lattice")) << result.reason;
+}
+
+TEST(Lattice, CipherPlansACrowdOnTheLatticeAndSaysSo) {
+  const Problem problem = denseCrowd();
+  PlanRequest request;
+  request.planner = "cipher";
+  request.timeLimitS = 60.0;
+  request.seed = 3;
+  struct Messages : ProgressObserver {
+    std::vector<std::string> texts;
+    void onEvent(const ProgressEvent& e) override {
+      if (const auto* m = std::get_if<events::Message>(&e)) texts.push_back(m->text);
+    }
+  } messages;
+  const Plan plan = runPlanner(problem, request, &messages);
+  ASSERT_EQ(plan.status, PlanStatus::Solved) << plan.reason;
+  EXPECT_TRUE(validatePlan(problem, plan).valid());
+  EXPECT_EQ(plan.stats.at("lattice"), 1.0);
+  EXPECT_EQ(plan.stats.at("fallback"), 0.0);
+  bool said = false;
+  for (const std::string& m : messages.texts) said = said || test::contains(m, "robot resolution");
+  EXPECT_TRUE(said);
+}
+
+}  // namespace
+}  // namespace cipher
