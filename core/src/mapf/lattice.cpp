@@ -349,6 +349,21 @@ class LatticePlanner {
       }
     }
 
+    // The centres a robot resting on each goal would block (for the largest robot there).
+    goalCells_.assign(n, {});
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec g = problem_.robots[i].goalPosition();
+      const double reach = largest + problem_.robots[i].radius() + settings_.clearance;
+      const int span = static_cast<int>(std::ceil(reach / grid_.side));
+      for (int y = std::max(0, grid_.bucketY(g.y()) - span);
+           y <= std::min(grid_.ny - 1, grid_.bucketY(g.y()) + span); ++y) {
+        for (int x = std::max(0, grid_.bucketX(g.x()) - span);
+             x <= std::min(grid_.nx - 1, grid_.bucketX(g.x()) + span); ++x) {
+          if ((grid_.centre(grid_.id(x, y)) - g).norm() < reach) goalCells_[i].push_back(grid_.id(x, y));
+        }
+      }
+    }
+
     std::vector<int> order = initialOrder();
     const int maxRestarts = settings_.maxRestarts < 0 ? static_cast<int>(n) : settings_.maxRestarts;
     Reservations reserved(grid_, settings_.clearance);
@@ -356,6 +371,10 @@ class LatticePlanner {
     std::vector<int> failures(n, 0);
     for (int attempt = 0;; ++attempt) {
       reserved.reset();
+      goalCover_.assign(grid_.usable.size(), 0);
+      for (const std::vector<int>& covered : goalCells_) {
+        for (int v : covered) ++goalCover_[static_cast<std::size_t>(v)];
+      }
       std::vector<int> startDisk(n);
       for (std::size_t i = 0; i < n; ++i) {
         startDisk[i] = reserved.addDisk(
@@ -367,8 +386,10 @@ class LatticePlanner {
           out.reason = "stopped";
           return out;
         }
-        // This robot's own start no longer counts as an obstacle: its moves do.
+        // This robot's own start no longer counts as an obstacle (its moves do), nor its goal as
+        // somebody else's.
         reserved.disk(startDisk[static_cast<std::size_t>(robot)]).from = -1;
+        for (int v : goalCells_[static_cast<std::size_t>(robot)]) --goalCover_[static_cast<std::size_t>(v)];
         std::optional<std::vector<Vec>> path =
             search(robot, reserved, out.expansions, failures[static_cast<std::size_t>(robot)] >= 2);
         if (!path) {
@@ -529,18 +550,23 @@ class LatticePlanner {
       int vertex;
       int step;
       int parent;
+      int penalty;  ///< kGoalPenalty for every entry into a centre next to a goal still to come
     };
     std::vector<Node> nodes;
     std::unordered_set<std::uint64_t> seen;
     auto key = [](int v, int t) {
       return (static_cast<std::uint64_t>(t) << 32) | static_cast<std::uint32_t>(v);
     };
-    // Open list: smallest f, then the deepest, then the earliest pushed.
-    using Entry = std::tuple<int, int, int>;  // f, -step, node
+    // Open list: smallest f, then the nearest to the goal, then the earliest pushed. The goal
+    // cannot be entered before *restFrom, so f = max(t + h, *restFrom): a robot that has to
+    // arrive late heads for its goal and waits there instead of trying every detour that arrives
+    // no later. Passing next to the goal of a robot planned later costs kGoalPenalty steps: that
+    // robot would have to arrive after it, which a late pass can make impossible.
+    using Entry = std::tuple<int, int, int>;  // f, h, node
     std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-    nodes.push_back({kStart, 0, -1});
+    nodes.push_back({kStart, 0, -1, 0});
     seen.insert(key(kStart, 0));
-    open.emplace(h0, 0, 0);
+    open.emplace(std::max(h0, *restFrom), h0, 0);
     std::size_t expanded = 0;
     int found = -1;
     while (!open.empty()) {
@@ -567,8 +593,12 @@ class LatticePlanner {
           seen.erase(key(to, t + 1));
           return;
         }
-        nodes.push_back({to, t + 1, index});
-        open.emplace(t + 1 + hv, -(t + 1), static_cast<int>(nodes.size()) - 1);
+        const int penalty =
+            node.penalty + (to < cells && to != node.vertex && goalCover_[static_cast<std::size_t>(to)] > 0
+                                ? kGoalPenalty
+                                : 0);
+        nodes.push_back({to, t + 1, index, penalty});
+        open.emplace(std::max(t + 1 + hv, *restFrom) + penalty, hv, static_cast<int>(nodes.size()) - 1);
       };
       tryMove(node.vertex);  // wait
       if (node.vertex == kStart) {
@@ -580,6 +610,10 @@ class LatticePlanner {
       }
     }
     expansions += expanded;
+    if (found < 0)
+      spdlog::debug(
+          "lattice: robot {} search ended after {} expansions (h0 {}, rest from {}, horizon {}, open {})",
+          robot, expanded, h0, *restFrom, horizon, open.size());
     if (found < 0) return std::nullopt;
     std::vector<Vec> path;
     for (int k = found; k >= 0; k = nodes[static_cast<std::size_t>(k)].parent) {
@@ -606,6 +640,9 @@ class LatticePlanner {
     return t;
   }
 
+  /// Steps an entry into a centre next to the goal of a robot still to be planned costs.
+  static constexpr int kGoalPenalty = 4;
+
   const Problem& problem_;
   Settings settings_;
   const StopCondition& stop_;
@@ -613,6 +650,8 @@ class LatticePlanner {
   int substeps_ = 1;
   std::vector<Attachment> attachments_;
   std::vector<std::vector<int>> hops_;
+  std::vector<std::vector<int>> goalCells_;  ///< per robot: centres its resting disk blocks
+  std::vector<int> goalCover_;               ///< per centre: goals of robots not yet planned there
 };
 
 }  // namespace
