@@ -114,6 +114,24 @@ TEST(Lattice, AGoalOnAnotherRobotsStartIsReachedAfterThatRobotLeaves) {
   EXPECT_EQ(result.restarts, 0);
 }
 
+TEST(Lattice, ARobotPlannedEarlierThatWouldPassAGoalLateIsPlannedAgainAroundIt) {
+  // A wall at x = 6 with a near door (y 5.5-6.5) and a far one (y 10.4-11.4). Robot 0 (the
+  // longer way, planned first) would go through the near door and past robot 1's goal just
+  // behind it, later than robot 1 could be there: robot 0 is planned again, through the far door,
+  // around robot 1 resting on its goal.
+  Problem problem = test::openProblem(12.0);
+  problem.workspace.obstacles = {wall(5.6, 0.0, 6.4, 5.5), wall(5.6, 6.5, 6.4, 10.4),
+                                 wall(5.6, 11.4, 6.4, 12.0)};
+  problem.robots = {test::diskRobot(3.0, 6.0, 9.0, 6.0), test::diskRobot(7.0, 7.8, 7.0, 6.0)};
+  const lattice::Result result = lattice::plan(problem, {}, StopCondition::after(30.0));
+  expectValid(problem, result);
+  EXPECT_GE(result.repairs, 1);
+  EXPECT_EQ(result.restarts, 0);
+  double highest = 0.0;
+  for (const Eigen::VectorXd& state : result.trajectories[0].states) highest = std::max(highest, state.y());
+  EXPECT_GT(highest, 10.0);  // through the far door
+}
+
 TEST(Lattice, AGoalWalledOffFromTheLatticeIsRefusedNamingTheRobot) {
   Problem problem = test::sealedGoalWorkspace(0.0);
   problem.robots = {test::diskRobot(2.0, 2.0, 3.0, 3.0), test::diskRobot(2.0, 10.0, 15.0, 10.0)};

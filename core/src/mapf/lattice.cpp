@@ -112,6 +112,8 @@ struct Move {
   Vec to;
   double radius = 0.0;
   int step = 0;
+  int robot = -1;
+  int generation = 0;  ///< the robot's plan it belongs to (Reservations::retire drops a plan)
 };
 
 /// A disk that stays put: a planned robot resting on its goal from step `from` on, or an
@@ -127,7 +129,8 @@ struct Disk {
 /// The moves and disks of the robots planned so far, bucketed by lattice cell (and step).
 class Reservations {
  public:
-  Reservations(const Grid& grid, double clearance) : grid_(&grid), clearance_(clearance) {}
+  Reservations(const Grid& grid, double clearance, std::size_t robots)
+      : grid_(&grid), clearance_(clearance), generation_(robots, 0) {}
 
   void reset() {
     latest_ = 0;
@@ -138,7 +141,9 @@ class Reservations {
     diskBuckets_.clear();
   }
 
-  void addMove(const Move& m) {
+  /// Adds a move of `m.robot`'s current plan.
+  void addMove(Move m) {
+    m.generation = generation_[static_cast<std::size_t>(m.robot)];
     const int index = static_cast<int>(moves_.size());
     moves_.push_back(m);
     latest_ = std::max(latest_, m.step);
@@ -156,6 +161,8 @@ class Reservations {
     return index;
   }
   Disk& disk(int index) { return disks_[static_cast<std::size_t>(index)]; }
+  /// The robot's moves added so far no longer count.
+  void retire(int robot) { ++generation_[static_cast<std::size_t>(robot)]; }
 
   /// Whether a robot of `radius` moving from `a` to `b` in `step` keeps clear of every reserved
   /// move of that step and every disk there then (start disks of the robots flagged in
@@ -167,7 +174,8 @@ class Reservations {
       if (auto it = atStep_.find(bucketKey(bx, by, step)); it != atStep_.end()) {
         for (int index : it->second) {
           const Move& m = moves_[static_cast<std::size_t>(index)];
-          if (geometry::closestApproach(a, b, m.from, m.to).distance < radius + m.radius + clearance_) {
+          if (alive(m) &&
+              geometry::closestApproach(a, b, m.from, m.to).distance < radius + m.radius + clearance_) {
             ok = false;
             return;
           }
@@ -230,10 +238,53 @@ class Reservations {
     });
   }
 
+  /// The planned robots a robot of `radius` moving from `a` to `b` in `step` would meet (their
+  /// moves then, or their resting disks), appended to `out` once each.
+  void robotsMet(const Vec& a, const Vec& b, double radius, int step, std::vector<int>& out) const {
+    const auto note = [&out](int robot) {
+      if (std::find(out.begin(), out.end(), robot) == out.end()) out.push_back(robot);
+    };
+    forBuckets(a, b, radius + 0.5 * clearance_, [&](int bx, int by) {
+      if (auto it = atStep_.find(bucketKey(bx, by, step)); it != atStep_.end()) {
+        for (int index : it->second) {
+          const Move& m = moves_[static_cast<std::size_t>(index)];
+          if (alive(m) &&
+              geometry::closestApproach(a, b, m.from, m.to).distance < radius + m.radius + clearance_)
+            note(m.robot);
+        }
+      }
+      if (auto it = diskBuckets_.find(bucketKey(bx, by)); it != diskBuckets_.end()) {
+        for (int index : it->second) {
+          const Disk& d = disks_[static_cast<std::size_t>(index)];
+          if (!d.start && d.from >= 0 && d.from <= step &&
+              geometry::pointSegmentDistance(d.position, a, b) < radius + d.radius + clearance_)
+            note(d.robot);
+        }
+      }
+    });
+  }
+
+  /// The planned robots whose moves from `step` on pass a robot of `radius` resting at `p`.
+  void robotsPassing(const Vec& p, double radius, int step, std::vector<int>& out) const {
+    forBuckets(p, p, radius + 0.5 * clearance_, [&](int bx, int by) {
+      if (auto it = anyStep_.find(bucketKey(bx, by)); it != anyStep_.end()) {
+        for (int index : it->second) {
+          const Move& m = moves_[static_cast<std::size_t>(index)];
+          if (m.step >= step && alive(m) &&
+              geometry::pointSegmentDistance(p, m.from, m.to) < radius + m.radius + clearance_ &&
+              std::find(out.begin(), out.end(), m.robot) == out.end())
+            out.push_back(m.robot);
+        }
+      }
+    });
+  }
+
   /// The last step of any reserved move.
   int latest() const { return latest_; }
 
  private:
+  bool alive(const Move& m) const { return m.generation == generation_[static_cast<std::size_t>(m.robot)]; }
+
   template <class F>
   void forBuckets(const Vec& a, const Vec& b, double pad, F&& f) const {
     const int x0 = grid_->bucketX(std::min(a.x(), b.x()) - pad);
@@ -247,6 +298,7 @@ class Reservations {
 
   const Grid* grid_;
   double clearance_;
+  std::vector<int> generation_;  ///< per robot: the generation of its current plan
   int latest_ = 0;
   std::vector<Move> moves_;
   std::unordered_map<std::uint64_t, std::vector<int>> atStep_;
@@ -366,19 +418,91 @@ class LatticePlanner {
 
     std::vector<int> order = initialOrder();
     const int maxRestarts = settings_.maxRestarts < 0 ? static_cast<int>(n) : settings_.maxRestarts;
-    Reservations reserved(grid_, settings_.clearance);
+    Reservations reserved(grid_, settings_.clearance, n);
     std::vector<std::vector<Vec>> paths(n);
     std::vector<int> failures(n, 0);
+    std::vector<int> startDisk(n, -1);
+    std::vector<int> restDisk(n, -1);
+    std::vector<int> rank(n, 0);
+    // A robot about to be planned: its start no longer counts as an obstacle (its moves do), nor
+    // its goal as somebody else's.
+    const auto begin = [&](int robot) {
+      reserved.disk(startDisk[static_cast<std::size_t>(robot)]).from = -1;
+      for (int v : goalCells_[static_cast<std::size_t>(robot)]) --goalCover_[static_cast<std::size_t>(v)];
+    };
+    const auto commit = [&](int robot, std::vector<Vec> path) {
+      const double radius = problem_.robots[static_cast<std::size_t>(robot)].radius();
+      for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+        reserved.addMove({path[k], path[k + 1], radius, static_cast<int>(k), robot, 0});
+      }
+      restDisk[static_cast<std::size_t>(robot)] =
+          reserved.addDisk({path.back(), radius, static_cast<int>(path.size()) - 1, robot, false});
+      paths[static_cast<std::size_t>(robot)] = std::move(path);
+    };
+    // The inverse of begin + commit: the robot is back on its start, unplanned.
+    const auto unplan = [&](int robot) {
+      reserved.retire(robot);
+      reserved.disk(restDisk[static_cast<std::size_t>(robot)]).from = -1;
+      reserved.disk(startDisk[static_cast<std::size_t>(robot)]).from = 0;
+      for (int v : goalCells_[static_cast<std::size_t>(robot)]) ++goalCover_[static_cast<std::size_t>(v)];
+    };
+    const auto plan = [&](int robot) {
+      return search(robot, reserved, out.expansions, failures[static_cast<std::size_t>(robot)] >= 2);
+    };
+    // Takes `others` (planned robots) out, plans `robot` (begun, unplanned), then plans them again
+    // in their order. If any of that fails, everything is put back as it was and false returned.
+    const auto displace = [&](int robot, std::vector<int> others) {
+      if (others.empty() || others.size() > kMaxCulprits) return false;
+      std::sort(others.begin(), others.end(), [&rank](int a, int b) {
+        return rank[static_cast<std::size_t>(a)] < rank[static_cast<std::size_t>(b)];
+      });
+      std::vector<std::vector<Vec>> old;
+      for (int c : others) {
+        old.push_back(paths[static_cast<std::size_t>(c)]);
+        unplan(c);
+      }
+      std::size_t replanned = 0;
+      bool ok = false;
+      if (std::optional<std::vector<Vec>> path = plan(robot)) {
+        commit(robot, std::move(*path));
+        ok = true;
+        for (; replanned < others.size() && ok; ++replanned) {
+          const int c = others[replanned];
+          begin(c);
+          std::optional<std::vector<Vec>> again = plan(c);
+          if (again) {
+            commit(c, std::move(*again));
+          } else {
+            unplan(c);
+            ok = false;
+          }
+        }
+        if (!ok) {
+          unplan(robot);
+          begin(robot);
+          for (std::size_t k = 0; k + 1 < replanned; ++k) unplan(others[k]);
+        }
+      }
+      if (!ok) {
+        for (std::size_t k = 0; k < others.size(); ++k) {
+          begin(others[k]);
+          commit(others[k], std::move(old[k]));
+        }
+        return false;
+      }
+      ++out.repairs;
+      return true;
+    };
     for (int attempt = 0;; ++attempt) {
       reserved.reset();
       goalCover_.assign(grid_.usable.size(), 0);
       for (const std::vector<int>& covered : goalCells_) {
         for (int v : covered) ++goalCover_[static_cast<std::size_t>(v)];
       }
-      std::vector<int> startDisk(n);
       for (std::size_t i = 0; i < n; ++i) {
         startDisk[i] = reserved.addDisk(
             {problem_.robots[i].startPosition(), problem_.robots[i].radius(), 0, static_cast<int>(i), true});
+        rank[static_cast<std::size_t>(order[i])] = static_cast<int>(i);
       }
       int failed = -1;
       for (int robot : order) {
@@ -386,22 +510,24 @@ class LatticePlanner {
           out.reason = "stopped";
           return out;
         }
-        // This robot's own start no longer counts as an obstacle (its moves do), nor its goal as
-        // somebody else's.
-        reserved.disk(startDisk[static_cast<std::size_t>(robot)]).from = -1;
-        for (int v : goalCells_[static_cast<std::size_t>(robot)]) --goalCover_[static_cast<std::size_t>(v)];
-        std::optional<std::vector<Vec>> path =
-            search(robot, reserved, out.expansions, failures[static_cast<std::size_t>(robot)] >= 2);
-        if (!path) {
+        begin(robot);
+        // Robots planned before that pass its goal after it could be there are planned again
+        // after it (around it resting there) where that works: a late pass would make it wait
+        // for it, or find no time at all to arrive.
+        const Robot& r = problem_.robots[static_cast<std::size_t>(robot)];
+        std::vector<int> passers;
+        reserved.robotsPassing(r.goalPosition(), r.radius(), startHops(robot), passers);
+        if (displace(robot, std::move(passers))) continue;
+        // Otherwise it is planned around them; if that fails, the planned robots on its
+        // shortest way (at the steps it would pass there) and across its goal after it would
+        // arrive are planned again after it.
+        std::optional<std::vector<Vec>> path = plan(robot);
+        if (path) {
+          commit(robot, std::move(*path));
+        } else if (!displace(robot, culpritsOf(robot, reserved))) {
           failed = robot;
           break;
         }
-        const double radius = problem_.robots[static_cast<std::size_t>(robot)].radius();
-        for (std::size_t k = 0; k + 1 < path->size(); ++k) {
-          reserved.addMove({(*path)[k], (*path)[k + 1], radius, static_cast<int>(k)});
-        }
-        reserved.addDisk({path->back(), radius, static_cast<int>(path->size()) - 1, robot, false});
-        paths[static_cast<std::size_t>(robot)] = std::move(*path);
       }
       if (failed < 0) break;
       // The robots on whose starts its way would run (found by a search that ignores the
@@ -446,6 +572,41 @@ class LatticePlanner {
       if (h >= 0 && (best < 0 || h + 1 < best)) best = h + 1;
     }
     return best;
+  }
+
+  /// The planned robots on `robot`'s shortest way on the lattice (at the steps it would pass
+  /// there without waiting) and those passing its goal after it would arrive.
+  std::vector<int> culpritsOf(int robot, const Reservations& reserved) const {
+    std::vector<int> culprits;
+    const Robot& r = problem_.robots[static_cast<std::size_t>(robot)];
+    const Attachment& att = attachments_[static_cast<std::size_t>(robot)];
+    const std::vector<int>& hops = hops_[static_cast<std::size_t>(robot)];
+    std::vector<Vec> way{r.startPosition()};
+    if (!att.direct) {
+      int v = -1;
+      for (int a : att.fromStart) {
+        if (hops[static_cast<std::size_t>(a)] >= 0 &&
+            (v < 0 || hops[static_cast<std::size_t>(a)] < hops[static_cast<std::size_t>(v)]))
+          v = a;
+      }
+      while (v >= 0 && hops[static_cast<std::size_t>(v)] > 1) {
+        way.push_back(grid_.centre(v));
+        int next = -1;
+        grid_.forNeighbours(v, [&](int w) {
+          if (next < 0 && hops[static_cast<std::size_t>(w)] == hops[static_cast<std::size_t>(v)] - 1)
+            next = w;
+        });
+        v = next;
+      }
+      if (v >= 0) way.push_back(grid_.centre(v));
+    }
+    way.push_back(r.goalPosition());
+    for (std::size_t k = 0; k + 1 < way.size(); ++k) {
+      reserved.robotsMet(way[k], way[k + 1], r.radius(), static_cast<int>(k), culprits);
+    }
+    reserved.robotsPassing(r.goalPosition(), r.radius(), static_cast<int>(way.size()) - 1, culprits);
+    culprits.erase(std::remove(culprits.begin(), culprits.end(), robot), culprits.end());
+    return culprits;
   }
 
   /// The unplanned robots whose starts the failed robot's way runs into, by a search that ignores
@@ -534,6 +695,8 @@ class LatticePlanner {
     const std::optional<int> restFrom = reserved.restableFrom(r.goalPosition(), radius, ignoreStart);
     if (!restFrom) return std::nullopt;
     const int h0 = startHops(robot);
+    const std::size_t budget =
+        std::max(settings_.maxExpansions, settings_.expansionsPerHop * static_cast<std::size_t>(h0));
     const int horizon = std::max(*restFrom, reserved.latest()) + 2 * h0 + 64;
 
     auto position = [&](int v) {
@@ -577,7 +740,7 @@ class LatticePlanner {
         found = index;
         break;
       }
-      if (++expanded > settings_.maxExpansions || ((expanded & 1023) == 0 && stop_.shouldStop())) break;
+      if (++expanded > budget || ((expanded & 1023) == 0 && stop_.shouldStop())) break;
       if (node.step >= horizon) continue;
       const Vec from = position(node.vertex);
       const int t = node.step;
@@ -642,6 +805,8 @@ class LatticePlanner {
 
   /// Steps an entry into a centre next to the goal of a robot still to be planned costs.
   static constexpr int kGoalPenalty = 4;
+  /// Planned robots a repair (or a late pass of a goal) takes out at most.
+  static constexpr std::size_t kMaxCulprits = 8;
 
   const Problem& problem_;
   Settings settings_;

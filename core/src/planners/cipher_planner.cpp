@@ -83,7 +83,8 @@ CipherPlanner::CipherPlanner(Motion motion) : motion_(motion) {
                   "over the whole workspace and solves the MAPF there (prioritized space-time A*); its "
                   "solution is the plan");
   params_.declare("lattice_expansions", latticeExpansions_, 1000, 1000000000,
-                  "search states at most for one robot on the lattice");
+                  "search states at most for one robot on the lattice (or 1000 per hop of its shortest way "
+                  "if that is more)");
   params_.declare("avoid_endpoints", avoidEndpoints_,
                   "phase 3 paths keep off the other robots' starts and goals where they can (a short "
                   "attempt first, then without)");
@@ -530,6 +531,7 @@ std::optional<std::vector<Trajectory>> CipherPlanner::planOnLattice(const Proble
   lattice::Result result = lattice::plan(
       problem, settings, context.stop.withBudget(resolutionShare_ * context.stop.secondsLeft()));
   out.stats["lattice_restarts"] = result.restarts;
+  out.stats["lattice_repairs"] = result.repairs;
   out.stats["lattice_expansions"] = static_cast<double>(result.expansions);
   if (!result.solved) {
     context.emit(events::Message{fmt::format("refinement to robot resolution ({:.3f} m cells, {} usable): {}",
@@ -549,9 +551,9 @@ std::optional<std::vector<Trajectory>> CipherPlanner::planOnLattice(const Proble
   out.stats["lattice"] = 1.0;
   context.emit(events::Message{
       fmt::format("refinement to robot resolution over the whole workspace: {} usable {:.3f} m cells, MAPF "
-                  "solved for {} robots in {:.3f} s ({} restart(s), {} states expanded)",
-                  result.cells, result.side, problem.robots.size(), secondsSince(started), result.restarts,
-                  result.expansions)});
+                  "solved for {} robots in {:.3f} s ({} repair(s), {} restart(s), {} states expanded)",
+                  result.cells, result.side, problem.robots.size(), secondsSince(started), result.repairs,
+                  result.restarts, result.expansions)});
   return std::move(result.trajectories);
 }
 

@@ -25,7 +25,8 @@ void RegionSettings::declare(ParameterSet& params) {
   params.declare("cell_capacity", cellCapacity, 1, 1000, "robots per cell per MAPF step");
   params.declare("mapf_share", mapfShare, 0.01, 1.0, "share of the time limit for MAPF");
   params.declare("mapf_ecbs_nodes", ecbsNodes, 0, 100000000,
-                 "ECBS constraint-tree nodes before prioritized MAPF takes over (0 = only the time share)");
+                 "ECBS constraint-tree nodes before prioritized MAPF takes over, for up to 32 agents "
+                 "(nodes x 32 / agents beyond; 0 = only the time share)");
   params.declare("mapf_suboptimality", mapfSuboptimality, 1.0, 10.0, "ECBS suboptimality bound");
   params.declare("guide_bias", guideBias, 0.0, 1.0, "probability of sampling inside the region path");
 }
@@ -127,7 +128,13 @@ RegionPlan planRegions(const Problem& problem, const RegionSettings& settings,
   if (!mp.agents.empty()) {
     mapf::Options options;
     options.suboptimality = settings.mapfSuboptimality;
-    options.ecbsMaxNodes = settings.ecbsNodes;
+    // Each constraint-tree node scans every agent's path: the budget is for 32 agents and shrinks
+    // in proportion beyond (a large fleet hands over to prioritized MAPF sooner).
+    constexpr long long kBudgetAgents = 32;
+    const auto agents = static_cast<long long>(mp.agents.size());
+    options.ecbsMaxNodes = settings.ecbsNodes <= 0 || agents <= kBudgetAgents
+                               ? settings.ecbsNodes
+                               : std::max(1LL, settings.ecbsNodes * kBudgetAgents / agents);
     options.seed = context.seed;
     plan.mapf = mapf::solve(graph, mp, options,
                             context.stop.withBudget(settings.mapfShare * context.stop.secondsLeft()));

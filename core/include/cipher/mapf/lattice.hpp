@@ -14,11 +14,15 @@
 // straight moves in the same step come closer than the sum of their radii plus the clearance
 // (exactly: the closest approach of two linear motions), so a plan without conflicts is
 // collision-free at every instant; a robot that has arrived rests on its goal for ever and
-// counts there. Robots are planned one after another (prioritized planning) with a space-time
-// A* (earliest arrival; BFS hop distances as the heuristic) against the moves of the robots before
+// counts there. Robots are planned one after another (prioritized planning), longest way first,
+// with a space-time A* (earliest arrival; BFS hop distances as the heuristic; entering a centre
+// next to the goal of a robot planned later costs 4 steps) against the moves of the robots before
 // them, their resting disks and the starts of the robots after them. A robot whose goal lies on
-// another's start goes after it. A robot that finds no path is moved to the front and the
-// robots are planned again (a bounded number of restarts). Every budget is a count, so the
+// another's start goes after it. Robots planned before that pass a robot's goal after it could
+// be there are planned again after it; a robot that finds no path has the planned robots on its
+// shortest way planned again after it (at most 8 robots either way, undone if any of them then
+// fails). If that fails too, the robots on its way (their starts) and then it go first and all
+// are planned again (a bounded number of restarts). Every budget is a count, so the
 // result does not depend on the machine.
 
 #include <cstddef>
@@ -34,8 +38,10 @@ namespace cipher::lattice {
 struct Settings {
   double dt = 0.1;          ///< plan time step; a lattice step is a whole number of them
   double clearance = 0.02;  ///< distance kept between robots beyond the sum of their radii (m)
-  /// Space-time states one robot's search may expand before it gives up.
-  std::size_t maxExpansions = 200000;
+  /// Space-time states one robot's search may expand before it gives up: this many, or
+  /// `expansionsPerHop` per lattice hop of its shortest way if that is more.
+  std::size_t maxExpansions = 20000;
+  std::size_t expansionsPerHop = 1000;
   int maxRestarts = -1;            ///< restarts with a failed robot first; -1 = as many as robots
   std::size_t maxCells = 4000000;  ///< larger lattices are refused
 };
@@ -47,6 +53,7 @@ struct Result {
   double side = 0.0;      ///< distance between neighbouring cell centres (m)
   std::size_t cells = 0;  ///< usable cell centres
   int restarts = 0;
+  int repairs = 0;             ///< failed robots planned by taking out the robots in their way
   std::size_t expansions = 0;  ///< over every search
 };
 

@@ -90,7 +90,7 @@ class CipherPlanner : public Planner {
   double crowdDensity_ = 0.02;        ///< robot density from which wide re-timing goes first
   int crowdPairs_ = 64;               ///< conflicting pairs from which it goes first
   bool lattice_ = true;               ///< in a crowd, phase 5 first plans on a robot-wide lattice
-  int latticeExpansions_ = 200000;    ///< search states for one robot on it
+  int latticeExpansions_ = 20000;     ///< search states for one robot on it (more for long ways)
   bool avoidEndpoints_ = true;        ///< phase 3 paths keep off the other robots' starts and goals
   int threads_ = 1;                   ///< threads for one plan (phase 3 in parallel)
   int maxAttempts_ = 1000000;         ///< attempts (each with its own seed) while the deadline allows
