@@ -85,7 +85,7 @@ bool isSuccess(const RunResult& run, double timeLimitS) {
 std::string formatResultsCsv(const std::vector<Instance>& instances, const std::vector<RunResult>& runs) {
   std::string out =
       "family,robots,seed,planner,status,valid,planning_time_s,makespan_s,sum_of_costs,cost_ratio,conflicts,"
-      "refinements,expansions,fallback\n";
+      "refinements,expansions,fallback,max_rss_mb\n";
   for (const RunResult& run : runs) {
     const Instance& instance = instances.at(run.instance);
     std::vector<std::string> fields = {csvField(instance.family),
@@ -102,6 +102,7 @@ std::string formatResultsCsv(const std::vector<Instance>& instances, const std::
       const auto it = run.stats.find(key);
       fields.push_back(it != run.stats.end() ? fmt::format("{}", it->second) : std::string());
     }
+    fields.push_back(optionalNumber(run.maxRssMb, "{:.1f}"));
     out += fmt::format("{}\n", fmt::join(fields, ","));
   }
   return out;

@@ -22,6 +22,7 @@ struct RunResult {
   std::optional<double> makespanS;  ///< valid plans only
   std::optional<double> sumOfCosts;
   std::optional<double> costRatio;
+  std::optional<double> maxRssMb;       ///< peak resident memory of the run's process (MiB)
   std::map<std::string, double> stats;  ///< Plan::stats reported by the child
   std::string reason;                   ///< why it is not a success (empty when it is)
 };
@@ -43,7 +44,7 @@ bool isSuccess(const RunResult& run, double timeLimitS);
 
 /// results.csv: one row per run, columns
 /// family,robots,seed,planner,status,valid,planning_time_s,makespan_s,sum_of_costs,cost_ratio,
-/// conflicts,refinements,expansions,fallback.
+/// conflicts,refinements,expansions,fallback,max_rss_mb.
 std::string formatResultsCsv(const std::vector<Instance>& instances, const std::vector<RunResult>& runs);
 
 /// Per (family, robot count, planner) aggregates.

@@ -6,6 +6,7 @@
 #include <spawn.h>
 #include <spdlog/spdlog.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -238,10 +239,11 @@ void readChildOutput(const Instance& instance, const Running& child,
 }
 
 RunResult finishRun(const Instance& instance, const Job& job, const Running& child, int waitStatus,
-                    const RunSettings& settings) {
+                    const rusage& usage, const RunSettings& settings) {
   RunResult result;
   result.instance = job.instance;
   result.planner = job.planner;
+  result.maxRssMb = static_cast<double>(usage.ru_maxrss) / 1024.0;  // Linux reports KiB
   const double wall = secondsSince(child.started);
   const std::string stderrLine = lastLine(child.dir / "stderr.txt");
   const std::string detail =
@@ -371,7 +373,8 @@ std::vector<RunResult> runBenchmark(const std::vector<Instance>& instances, cons
     bool reaped = false;
     while (true) {
       int waitStatus = 0;
-      const pid_t pid = waitpid(-1, &waitStatus, WNOHANG);
+      rusage usage{};
+      const pid_t pid = wait4(-1, &waitStatus, WNOHANG, &usage);
       if (pid <= 0) break;
       const auto it =
           std::find_if(running.begin(), running.end(), [pid](const Running& c) { return c.pid == pid; });
@@ -381,7 +384,7 @@ std::vector<RunResult> runBenchmark(const std::vector<Instance>& instances, cons
       running.erase(it);
       if (!stopping) {
         const Job& job = jobs[child.job];
-        RunResult r = finishRun(instances[job.instance], job, child, waitStatus, settings);
+        RunResult r = finishRun(instances[job.instance], job, child, waitStatus, usage, settings);
         logFinished(++done, jobs.size(), instances[job.instance], r);
         results[child.job] = std::move(r);
       }

@@ -8,7 +8,7 @@ instances=$2
 # shellcheck source=checks.sh
 source "$(dirname "${BASH_SOURCE[0]}")/checks.sh"
 
-header="family,robots,seed,planner,status,valid,planning_time_s,makespan_s,sum_of_costs,cost_ratio,conflicts,refinements,expansions,fallback"
+header="family,robots,seed,planner,status,valid,planning_time_s,makespan_s,sum_of_costs,cost_ratio,conflicts,refinements,expansions,fallback,max_rss_mb"
 rows() { tail -n +2 "$1" | grep -c .; }
 # Rows whose status is not solved or whose validator verdict is not yes.
 unsolved() { tail -n +2 "$1" | awk -F, '$5 != "solved" || $6 != "yes"' | grep -c .; }
@@ -26,6 +26,8 @@ check csv_header test "$(head -n 1 "$out/results.csv")" = "$header"
 check csv_row_count test "$(rows "$out/results.csv")" -eq "$expected"
 check csv_all_solved_and_valid test "$(unsolved "$out/results.csv")" -eq 0
 check csv_metrics_filled awk -F, 'NR > 1 && ($7 == "" || $8 == "" || $9 == "" || $10 == "") { exit 1 }' "$out/results.csv"
+# Peak memory of every run's process: a number of MiB, more than a megabyte and less than 24 GiB.
+check csv_max_rss_filled awk -F, 'NR > 1 && !($15 > 1 && $15 < 24576) { exit 1 }' "$out/results.csv"
 check progress_lines test "$(grep -c "valid=yes" "$work/run.stderr")" -eq "$expected"
 check summary_exists test -s "$out/summary.md"
 check summary_table grep -q "^| family .*| robots .*| planner .*| *success |" "$out/summary.md"
