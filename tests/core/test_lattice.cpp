@@ -132,6 +132,17 @@ TEST(Lattice, ARobotPlannedEarlierThatWouldPassAGoalLateIsPlannedAgainAroundIt) 
   EXPECT_GT(highest, 10.0);  // through the far door
 }
 
+TEST(Lattice, ANarrowPassageTheCentredLatticeMissesIsFoundByAShiftedOne) {
+  // A passage through a wall at x 4-6 whose free band of centres (y 5.38-5.44) holds no row of
+  // the centred lattice (rows at 0.08 + 0.82 k: 5.00 is in the wall) but one of the lattice moved
+  // by half a cell (5.41).
+  Problem problem = test::openProblem(10.0);
+  problem.workspace.obstacles = {wall(4.0, 0.0, 6.0, 4.98), wall(4.0, 5.84, 6.0, 10.0)};
+  problem.robots = {test::diskRobot(2.0, 5.41, 8.0, 5.41)};
+  const lattice::Result result = lattice::plan(problem, {}, StopCondition::after(30.0));
+  expectValid(problem, result);
+}
+
 TEST(Lattice, AGoalWalledOffFromTheLatticeIsRefusedNamingTheRobot) {
   Problem problem = test::sealedGoalWorkspace(0.0);
   problem.robots = {test::diskRobot(2.0, 2.0, 3.0, 3.0), test::diskRobot(2.0, 10.0, 15.0, 10.0)};

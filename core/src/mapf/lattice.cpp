@@ -57,14 +57,19 @@ struct Grid {
   }
 };
 
-Grid buildGrid(const Workspace& ws, double side, double radius) {
+Grid buildGrid(const Workspace& ws, double side, double radius, const Vec& shift) {
   Grid g;
   g.side = side;
   const Vec size = ws.max - ws.min;
-  g.nx = std::max(1, static_cast<int>(std::floor(size.x() / side)) + 1);
-  g.ny = std::max(1, static_cast<int>(std::floor(size.y() / side)) + 1);
-  // Centred in the workspace; a centre must lie inside it.
-  g.origin = ws.min + 0.5 * (size - side * Vec(g.nx - 1, g.ny - 1));
+  // Centred in the workspace, moved by `shift` cells, as many centres as fit inside it.
+  const int fitX = static_cast<int>(std::floor(size.x() / side));
+  const int fitY = static_cast<int>(std::floor(size.y() / side));
+  Vec first = ws.min + 0.5 * (size - side * Vec(fitX, fitY)) + side * shift;
+  first.x() -= side * std::floor((first.x() - ws.min.x()) / side);
+  first.y() -= side * std::floor((first.y() - ws.min.y()) / side);
+  g.origin = first;
+  g.nx = std::max(1, static_cast<int>(std::floor((ws.max.x() - first.x()) / side)) + 1);
+  g.ny = std::max(1, static_cast<int>(std::floor((ws.max.y() - first.y()) / side)) + 1);
   const std::size_t n = static_cast<std::size_t>(g.nx) * static_cast<std::size_t>(g.ny);
   g.usable.assign(n, 1);
   g.right.assign(n, 1);
@@ -355,8 +360,9 @@ std::vector<int> hopsToGoal(const Grid& g, const Attachment& att) {
 
 class LatticePlanner {
  public:
-  LatticePlanner(const Problem& problem, const Settings& settings, const StopCondition& stop)
-      : problem_(problem), settings_(settings), stop_(stop) {}
+  LatticePlanner(const Problem& problem, const Settings& settings, const StopCondition& stop,
+                 const Vec& shift)
+      : problem_(problem), settings_(settings), stop_(stop), shift_(shift) {}
 
   Result run() {
     Result out;
@@ -375,7 +381,7 @@ class LatticePlanner {
                                out.side, settings_.maxCells);
       return out;
     }
-    grid_ = buildGrid(problem_.workspace, out.side, largest);
+    grid_ = buildGrid(problem_.workspace, out.side, largest, shift_);
     out.cells = static_cast<std::size_t>(std::count(grid_.usable.begin(), grid_.usable.end(), 1));
     substeps_ = std::max(1, static_cast<int>(std::ceil(out.side / (slowest * settings_.dt) - 1e-9)));
 
@@ -392,11 +398,13 @@ class LatticePlanner {
       if (!a.direct && (a.fromStart.empty() || a.toGoal.empty())) {
         out.reason = fmt::format("robot {}: its {} is not within {:.3f} m of a lattice cell it can reach", i,
                                  a.fromStart.empty() ? "start" : "goal", grid_.side);
+        out.offLattice = true;
         return out;
       }
       hops_[i] = hopsToGoal(grid_, a);
       if (!a.direct && startHops(static_cast<int>(i)) < 0) {
         out.reason = fmt::format("robot {}: its goal cannot be reached on the lattice", i);
+        out.offLattice = true;
         return out;
       }
     }
@@ -811,6 +819,7 @@ class LatticePlanner {
   const Problem& problem_;
   Settings settings_;
   const StopCondition& stop_;
+  Vec shift_;  ///< of the lattice from its centred position, in cells
   Grid grid_;
   int substeps_ = 1;
   std::vector<Attachment> attachments_;
@@ -838,7 +847,14 @@ Result plan(const Problem& problem, const Settings& settings, const StopConditio
     out.reason = std::move(why);
     return out;
   }
-  return LatticePlanner(problem, settings, stop).run();
+  // A lattice that misses a start, a goal or a narrow way between them is moved by half a cell
+  // (three more placements): narrow gaps let a robot through at some offsets only.
+  Result out;
+  for (const Vec& shift : {Vec(0.0, 0.0), Vec(0.5, 0.0), Vec(0.0, 0.5), Vec(0.5, 0.5)}) {
+    out = LatticePlanner(problem, settings, stop, shift).run();
+    if (out.solved || !out.offLattice || stop.shouldStop()) break;
+  }
+  return out;
 }
 
 }  // namespace cipher::lattice

@@ -369,6 +369,23 @@ PlannerOutput CipherPlanner::solveOnce(const Problem& problem, const PlanningCon
   const std::size_t n = problem.robots.size();
   PlannerOutput out;
   out.dt = prioritized_.motion.dt;
+  // Robots covering crowd_density of the free area or more (crowds, tight rooms): coarse cells
+  // of five robot diameters hold few of them, so the refinement goes straight to its end point,
+  // cells one robot wide over the whole workspace, and solves the MAPF there. The pipeline
+  // runs if that fails.
+  const bool dense = lattice_ && motion_ == Motion::Geometric && robotDensity(problem) >= crowdDensity_;
+  if (dense) {
+    const auto started = Clock::now();
+    context.emit(events::PhaseStarted{"robot-resolution"});
+    std::optional<std::vector<Trajectory>> planned = planOnLattice(problem, context, out);
+    context.emit(events::PhaseFinished{"robot-resolution", secondsSince(started), planned.has_value()});
+    if (planned) {
+      out.stats["fallback"] = 0;
+      out.status = PlanStatus::Solved;
+      out.trajectories = std::move(*planned);
+      return out;
+    }
+  }
   RegionPlan regions = planRegions(problem, regions_, context);
   out.stats["mapf_solved"] = regions.mapf.solved ? 1.0 : 0.0;
   out.stats["cells"] = regions.decomposition->leafCount();
@@ -423,7 +440,9 @@ PlannerOutput CipherPlanner::solveOnce(const Problem& problem, const PlanningCon
           {conflicts[k].robotA, conflicts[k].robotB, conflicts[k].time, conflicts[k].position});
     }
     context.emit(found);
-    if (lattice_ && motion_ == Motion::Geometric && !conflicts.empty() &&
+    // In a crowd of robots that are not dense (many conflicting pairs on a large map), phase 5
+    // starts at robot resolution too.
+    if (lattice_ && !dense && motion_ == Motion::Geometric && !conflicts.empty() &&
         isCrowd(problem, conflicts.size(), resolution)) {
       if (std::optional<std::vector<Trajectory>> planned = planOnLattice(problem, context, out)) {
         context.emit(events::PhaseFinished{"conflict-resolution", secondsSince(started), true});

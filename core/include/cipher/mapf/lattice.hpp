@@ -7,7 +7,8 @@
 // apart (r_max: the largest robot radius); a centre is usable when the largest robot fits there,
 // and two neighbouring centres (4-connected) are joined when it can move between them. Each
 // robot's start is joined to the usable centres within `side` of it, and so is its goal; a start
-// within `side` of its goal is joined to it directly.
+// within `side` of its goal is joined to it directly. A lattice that misses a start, a goal or
+// the way between them is moved by half a cell (in x, y, both) and tried again.
 //
 // Time is discrete: in each step of tau = ceil(side / (v_min dt)) * dt every robot moves along
 // one edge, at constant speed and all robots together, or waits. Two robots conflict when their
@@ -53,7 +54,10 @@ struct Result {
   double side = 0.0;      ///< distance between neighbouring cell centres (m)
   std::size_t cells = 0;  ///< usable cell centres
   int restarts = 0;
-  int repairs = 0;             ///< failed robots planned by taking out the robots in their way
+  int repairs = 0;  ///< failed robots planned by taking out the robots in their way
+  /// A start or goal is not joined to the lattice, or a goal not reachable on it (at each of the
+  /// four placements tried).
+  bool offLattice = false;
   std::size_t expansions = 0;  ///< over every search
 };
 
