@@ -561,7 +561,7 @@ std::optional<std::vector<Trajectory>> CipherPlanner::planOnLattice(const Proble
   Plan plan;
   plan.status = PlanStatus::Solved;
   plan.dt = settings.dt;
-  plan.result = result.trajectories;
+  plan.result = std::move(result.trajectories);
   const ValidationReport report = validatePlan(problem, plan);
   if (!report.valid()) {
     spdlog::warn("lattice plan rejected by the validator: {}", report.violations.front().message);
@@ -573,7 +573,7 @@ std::optional<std::vector<Trajectory>> CipherPlanner::planOnLattice(const Proble
                   "solved for {} robots in {:.3f} s ({} repair(s), {} restart(s), {} states expanded)",
                   result.cells, result.side, problem.robots.size(), secondsSince(started), result.repairs,
                   result.restarts, result.expansions)});
-  return std::move(result.trajectories);
+  return std::move(plan.result);
 }
 
 bool CipherPlanner::localComposite(const Problem& problem, const PlanningContext& context,
