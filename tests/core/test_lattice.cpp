@@ -188,8 +188,10 @@ TEST(Lattice, CipherPlansACrowdOnTheLatticeAndSaysSo) {
   request.seed = 3;
   struct Messages : ProgressObserver {
     std::vector<std::string> texts;
+    std::vector<std::string> phases;
     void onEvent(const ProgressEvent& e) override {
       if (const auto* m = std::get_if<events::Message>(&e)) texts.push_back(m->text);
+      if (const auto* p = std::get_if<events::PhaseStarted>(&e)) phases.push_back(p->phase);
     }
   } messages;
   const Plan plan = runPlanner(problem, request, &messages);
@@ -200,6 +202,28 @@ TEST(Lattice, CipherPlansACrowdOnTheLatticeAndSaysSo) {
   bool said = false;
   for (const std::string& m : messages.texts) said = said || test::contains(m, "robot resolution");
   EXPECT_TRUE(said);
+  // Dense (the disks cover more than 2 % of the free area): robot resolution comes first and
+  // solves it, so phases 2-5 never start.
+  EXPECT_EQ(messages.phases, std::vector<std::string>{"robot-resolution"});
+}
+
+TEST(Lattice, WhenTheLatticeCannotSolveADenseProblemThePipelineDoes) {
+  // A swap in a corridor with an alcove: prioritized planning on the lattice cannot time it
+  // (whoever goes first arrives at the alcove before the other can step into it).
+  Problem problem = test::openProblem(12.0);
+  problem.workspace.max = Eigen::Vector2d(12.0, 4.0);
+  problem.workspace.obstacles = {wall(0.0, 0.0, 12.0, 1.0), wall(0.0, 2.0, 5.4, 4.0),
+                                 wall(6.6, 2.0, 12.0, 4.0), wall(5.4, 3.4, 6.6, 4.0)};
+  problem.robots = {test::diskRobot(0.6, 1.5, 11.4, 1.5), test::diskRobot(11.4, 1.5, 0.6, 1.5)};
+  ASSERT_FALSE(lattice::plan(problem, {}, StopCondition::after(10.0)).solved);
+  PlanRequest request;
+  request.planner = "cipher";
+  request.timeLimitS = 60.0;
+  request.seed = 3;
+  const Plan plan = runPlanner(problem, request);
+  ASSERT_EQ(plan.status, PlanStatus::Solved) << plan.reason;
+  EXPECT_TRUE(validatePlan(problem, plan).valid());
+  EXPECT_EQ(plan.stats.count("lattice"), 0u);
 }
 
 }  // namespace
