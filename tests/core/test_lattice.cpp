@@ -207,7 +207,7 @@ TEST(Lattice, CipherPlansACrowdOnTheLatticeAndSaysSo) {
   EXPECT_EQ(messages.phases, std::vector<std::string>{"robot-resolution"});
 }
 
-TEST(Lattice, WhenTheLatticeCannotSolveADenseProblemThePipelineDoes) {
+TEST(Lattice, WhenTheLatticeCannotSolveADenseProblemAJointPlanDoes) {
   // A swap in a corridor with an alcove: prioritized planning on the lattice cannot time it
   // (whoever goes first arrives at the alcove before the other can step into it).
   Problem problem = test::openProblem(12.0);
@@ -224,6 +224,8 @@ TEST(Lattice, WhenTheLatticeCannotSolveADenseProblemThePipelineDoes) {
   ASSERT_EQ(plan.status, PlanStatus::Solved) << plan.reason;
   EXPECT_TRUE(validatePlan(problem, plan).valid());
   EXPECT_EQ(plan.stats.count("lattice"), 0u);
+  // Two robots: a joint plan of both (right after the lattice, or after phase 4) solves it.
+  EXPECT_EQ(plan.stats.at("local_composite"), 1.0);
 }
 
 }  // namespace

@@ -385,6 +385,24 @@ PlannerOutput CipherPlanner::solveOnce(const Problem& problem, const PlanningCon
       out.trajectories = std::move(*planned);
       return out;
     }
+    // A few robots in a tight room that the lattice cannot time (someone must wait for a robot
+    // planned after it): a short joint plan of them all (an iteration budget) first.
+    if (n >= 2 && n <= static_cast<std::size_t>(earlyCompositeGroup_)) {
+      const auto joint = Clock::now();
+      context.emit(events::PhaseStarted{"local-composite"});
+      PlannerOutput all =
+          compositePlan(problem, context, kEarlyCompositeIterations, 0,
+                        context.stop.withBudget(compositeShare_ * context.stop.secondsLeft()));
+      const bool solved = all.status == PlanStatus::Solved;
+      context.emit(events::PhaseFinished{"local-composite", secondsSince(joint), solved});
+      if (solved) {
+        out.stats["fallback"] = 0;
+        out.stats["local_composite"] = 1.0;
+        out.status = PlanStatus::Solved;
+        out.trajectories = std::move(all.trajectories);
+        return out;
+      }
+    }
   }
   RegionPlan regions = planRegions(problem, regions_, context);
   out.stats["mapf_solved"] = regions.mapf.solved ? 1.0 : 0.0;
@@ -576,6 +594,20 @@ std::optional<std::vector<Trajectory>> CipherPlanner::planOnLattice(const Proble
   return std::move(plan.result);
 }
 
+PlannerOutput CipherPlanner::compositePlan(const Problem& robots, const PlanningContext& context,
+                                           int iterations, std::size_t salt,
+                                           const StopCondition& stop) const {
+  CoupledRrtPlanner composite;
+  composite.params().set("dt", fmt::format("{:.17g}", prioritized_.motion.dt));
+  composite.params().set("clearance", fmt::format("{:.17g}", prioritized_.clearance));
+  composite.params().set("simplify_time", "0.1");
+  composite.params().set("max_iterations", std::to_string(iterations));
+  PlanningContext share = context;
+  share.seed = deriveSeed(context.seed, {seeds::kLocalComposite, static_cast<std::uint64_t>(salt)});
+  share.stop = stop;
+  return composite.solve(robots, share);
+}
+
 bool CipherPlanner::localComposite(const Problem& problem, const PlanningContext& context,
                                    ConflictResolver& resolver, std::vector<Conflict>& conflicts,
                                    int iterations) const {
@@ -605,15 +637,7 @@ bool CipherPlanner::localComposite(const Problem& problem, const PlanningContext
     Problem sub = problem;
     sub.robots.clear();
     for (const int robot : group) sub.robots.push_back(problem.robots[static_cast<std::size_t>(robot)]);
-    CoupledRrtPlanner composite;
-    composite.params().set("dt", fmt::format("{:.17g}", prioritized_.motion.dt));
-    composite.params().set("clearance", fmt::format("{:.17g}", prioritized_.clearance));
-    composite.params().set("simplify_time", "0.1");
-    composite.params().set("max_iterations", std::to_string(iterations));
-    PlanningContext share = context;
-    share.seed = deriveSeed(context.seed, {seeds::kLocalComposite, static_cast<std::uint64_t>(size)});
-    share.stop = phase;
-    PlannerOutput joint = composite.solve(sub, share);
+    PlannerOutput joint = compositePlan(sub, context, iterations, size, phase);
     if (joint.status != PlanStatus::Solved) {
       context.emit(events::Message{
           fmt::format("local composite of robots {}: {}", fmt::join(group, ", "), joint.reason)});

@@ -63,6 +63,9 @@ class CipherPlanner : public Planner {
   /// After phase 5: the robots in `conflicts`, if few, planned jointly by composite RRT-Connect and
   /// the others re-timed around them; true when no conflict remains (`conflicts` updated).
   /// `iterations` bounds each composite RRT-Connect (0 = its share of the time only).
+  /// Composite RRT-Connect of `robots`' robots (iteration and time bounded; `salt` derives its seed).
+  PlannerOutput compositePlan(const Problem& robots, const PlanningContext& context, int iterations,
+                              std::size_t salt, const StopCondition& stop) const;
   bool localComposite(const Problem& problem, const PlanningContext& context, ConflictResolver& resolver,
                       std::vector<Conflict>& conflicts, int iterations) const;
   /// In a crowd: every robot planned on a lattice of cells one robot wide (lattice::plan) and the
