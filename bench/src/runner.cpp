@@ -6,7 +6,6 @@
 #include <spawn.h>
 #include <spdlog/spdlog.h>
 #include <sys/prctl.h>
-#include <sys/resource.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -195,6 +194,8 @@ void readChildOutput(const Instance& instance, const Running& child,
   if (const auto it = sidecar.find("planning_time_s"); it != sidecar.end())
     result.planningTimeS = parseDouble(it->second);
   if (const auto it = sidecar.find("reason"); it != sidecar.end()) result.reason = it->second;
+  if (const auto it = sidecar.find("max_rss_mb"); it != sidecar.end())
+    result.maxRssMb = parseDouble(it->second);
   for (const auto& [key, value] : sidecar) {
     if (key.rfind("stats.", 0) != 0) continue;
     if (const auto number = parseDouble(value)) result.stats[key.substr(6)] = *number;
@@ -239,11 +240,10 @@ void readChildOutput(const Instance& instance, const Running& child,
 }
 
 RunResult finishRun(const Instance& instance, const Job& job, const Running& child, int waitStatus,
-                    const rusage& usage, const RunSettings& settings) {
+                    const RunSettings& settings) {
   RunResult result;
   result.instance = job.instance;
   result.planner = job.planner;
-  result.maxRssMb = static_cast<double>(usage.ru_maxrss) / 1024.0;  // Linux reports KiB
   const double wall = secondsSince(child.started);
   const std::string stderrLine = lastLine(child.dir / "stderr.txt");
   const std::string detail =
@@ -373,8 +373,7 @@ std::vector<RunResult> runBenchmark(const std::vector<Instance>& instances, cons
     bool reaped = false;
     while (true) {
       int waitStatus = 0;
-      rusage usage{};
-      const pid_t pid = wait4(-1, &waitStatus, WNOHANG, &usage);
+      const pid_t pid = waitpid(-1, &waitStatus, WNOHANG);
       if (pid <= 0) break;
       const auto it =
           std::find_if(running.begin(), running.end(), [pid](const Running& c) { return c.pid == pid; });
@@ -384,7 +383,7 @@ std::vector<RunResult> runBenchmark(const std::vector<Instance>& instances, cons
       running.erase(it);
       if (!stopping) {
         const Job& job = jobs[child.job];
-        RunResult r = finishRun(instances[job.instance], job, child, waitStatus, usage, settings);
+        RunResult r = finishRun(instances[job.instance], job, child, waitStatus, settings);
         logFinished(++done, jobs.size(), instances[job.instance], r);
         results[child.job] = std::move(r);
       }
@@ -408,6 +407,22 @@ std::vector<RunResult> runBenchmark(const std::vector<Instance>& instances, cons
     if (r) finished.push_back(std::move(*r));
   }
   return finished;
+}
+
+/// This process's peak resident memory (MiB) since it was started: VmHWM of /proc/self/status,
+/// which counts this program's own memory only. (getrusage and wait4 report the largest of the
+/// process's address spaces, the benchmark's own, copied at spawn, included.)
+std::optional<double> peakResidentMb() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("VmHWM:", 0) == 0) {
+      std::istringstream fields(line.substr(6));
+      double kib = 0.0;
+      if (fields >> kib) return kib / 1024.0;
+    }
+  }
+  return std::nullopt;
 }
 
 int runOne(const std::string& instancePath, const std::string& planner, double timeLimitS, std::uint64_t seed,
@@ -439,6 +454,7 @@ int runOne(const std::string& instancePath, const std::string& planner, double t
     std::replace(reason.begin(), reason.end(), '\n', ' ');
     sidecar = fmt::format("status: invalid_request\nplanner: {}\nreason: {}\n", planner, reason);
   }
+  if (const std::optional<double> peak = peakResidentMb()) sidecar += fmt::format("max_rss_mb: {}\n", *peak);
   // Written under a temporary name and renamed, so the parent never reads half a file.
   const fs::path tmp = dir / "stats.txt.tmp";
   {
