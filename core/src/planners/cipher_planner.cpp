@@ -79,9 +79,9 @@ CipherPlanner::CipherPlanner(Motion motion) : motion_(motion) {
   params_.declare("crowd_pairs", crowdPairs_, 1, 100000000,
                   "... or when conflicting pairs outnumber robots and are at least this many");
   params_.declare("lattice", lattice_,
-                  "in a crowd (geometric disks), phase 5 first refines all the way to cells one robot wide "
-                  "over the whole workspace and solves the MAPF there (prioritized space-time A*); its "
-                  "solution is the plan");
+                  "geometric disks covering crowd_density of the free area (before phase 2), or a crowd "
+                  "(after phase 4): refine all the way to cells one robot wide over the whole workspace and "
+                  "solve the MAPF there (prioritized space-time A*); its solution is the plan");
   params_.declare("lattice_expansions", latticeExpansions_, 1000, 1000000000,
                   "search states at most for one robot on the lattice (or 1000 per hop of its shortest way "
                   "if that is more)");
