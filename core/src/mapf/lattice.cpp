@@ -338,9 +338,22 @@ std::vector<int> centresNear(const Grid& g, const Vec& p, double radius, const W
   return out;
 }
 
-/// Hops from every centre to the goal (the goal edge counts one); -1 where it cannot be reached.
-std::vector<int> hopsToGoal(const Grid& g, const Attachment& att) {
-  std::vector<int> hops(g.usable.size(), -1);
+/// Hop counts from every centre to one goal, two bytes each (1000 robots on a 230 m map: 140 MB
+/// instead of 280): kUnreached where the goal cannot be reached, at most kFar (a lower bound, so
+/// still an admissible heuristic, beyond that).
+using Hops = std::vector<std::uint16_t>;
+constexpr std::uint16_t kUnreached = 0xFFFF;
+constexpr std::uint16_t kFar = 0xFFFE;
+
+/// The hops at `v`, -1 where the goal cannot be reached.
+int hopsAt(const Hops& hops, int v) {
+  const std::uint16_t h = hops[static_cast<std::size_t>(v)];
+  return h == kUnreached ? -1 : h;
+}
+
+/// Hops from every centre to the goal (the goal edge counts one).
+Hops hopsToGoal(const Grid& g, const Attachment& att) {
+  Hops hops(g.usable.size(), kUnreached);
   std::vector<int> queue;
   for (int v : att.toGoal) {
     hops[static_cast<std::size_t>(v)] = 1;
@@ -349,8 +362,9 @@ std::vector<int> hopsToGoal(const Grid& g, const Attachment& att) {
   for (std::size_t head = 0; head < queue.size(); ++head) {
     const int v = queue[head];
     g.forNeighbours(v, [&](int w) {
-      if (hops[static_cast<std::size_t>(w)] < 0) {
-        hops[static_cast<std::size_t>(w)] = hops[static_cast<std::size_t>(v)] + 1;
+      if (hops[static_cast<std::size_t>(w)] == kUnreached) {
+        hops[static_cast<std::size_t>(w)] =
+            static_cast<std::uint16_t>(std::min<int>(hops[static_cast<std::size_t>(v)] + 1, kFar));
         queue.push_back(w);
       }
     });
@@ -576,7 +590,7 @@ class LatticePlanner {
     if (a.direct) return 1;
     int best = -1;
     for (int v : a.fromStart) {
-      const int h = hops_[static_cast<std::size_t>(robot)][static_cast<std::size_t>(v)];
+      const int h = hopsAt(hops_[static_cast<std::size_t>(robot)], v);
       if (h >= 0 && (best < 0 || h + 1 < best)) best = h + 1;
     }
     return best;
@@ -588,21 +602,18 @@ class LatticePlanner {
     std::vector<int> culprits;
     const Robot& r = problem_.robots[static_cast<std::size_t>(robot)];
     const Attachment& att = attachments_[static_cast<std::size_t>(robot)];
-    const std::vector<int>& hops = hops_[static_cast<std::size_t>(robot)];
+    const Hops& hops = hops_[static_cast<std::size_t>(robot)];
     std::vector<Vec> way{r.startPosition()};
     if (!att.direct) {
       int v = -1;
       for (int a : att.fromStart) {
-        if (hops[static_cast<std::size_t>(a)] >= 0 &&
-            (v < 0 || hops[static_cast<std::size_t>(a)] < hops[static_cast<std::size_t>(v)]))
-          v = a;
+        if (hopsAt(hops, a) >= 0 && (v < 0 || hopsAt(hops, a) < hopsAt(hops, v))) v = a;
       }
-      while (v >= 0 && hops[static_cast<std::size_t>(v)] > 1) {
+      while (v >= 0 && hopsAt(hops, v) > 1) {
         way.push_back(grid_.centre(v));
         int next = -1;
         grid_.forNeighbours(v, [&](int w) {
-          if (next < 0 && hops[static_cast<std::size_t>(w)] == hops[static_cast<std::size_t>(v)] - 1)
-            next = w;
+          if (next < 0 && hopsAt(hops, w) == hopsAt(hops, v) - 1) next = w;
         });
         v = next;
       }
@@ -687,7 +698,7 @@ class LatticePlanner {
                                          bool ignoreStarts = false) const {
     const Robot& r = problem_.robots[static_cast<std::size_t>(robot)];
     const Attachment& att = attachments_[static_cast<std::size_t>(robot)];
-    const std::vector<int>& hops = hops_[static_cast<std::size_t>(robot)];
+    const Hops& hops = hops_[static_cast<std::size_t>(robot)];
     const double radius = r.radius();
     const int cells = static_cast<int>(grid_.usable.size());
     const int kStart = cells;
@@ -715,7 +726,7 @@ class LatticePlanner {
     auto h = [&](int v) {
       if (v == kGoal) return 0;
       if (v == kStart) return h0;
-      return hops[static_cast<std::size_t>(v)];
+      return hopsAt(hops, v);
     };
     struct Node {
       int vertex;
@@ -823,7 +834,7 @@ class LatticePlanner {
   Grid grid_;
   int substeps_ = 1;
   std::vector<Attachment> attachments_;
-  std::vector<std::vector<int>> hops_;
+  std::vector<Hops> hops_;
   std::vector<std::vector<int>> goalCells_;  ///< per robot: centres its resting disk blocks
   std::vector<int> goalCover_;               ///< per centre: goals of robots not yet planned there
 };
