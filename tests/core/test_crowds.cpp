@@ -98,15 +98,9 @@ TEST(Crowds, ThreadsIsAPlannerParameterWithBounds) {
 Problem alcoveSwap() {
   Problem problem = test::openProblem(12.0);
   problem.workspace.max = Eigen::Vector2d(12.0, 4.0);
-  const auto wall = [](double x0, double y0, double x1, double y1) {
-    Box b;
-    b.center = Eigen::Vector2d(0.5 * (x0 + x1), 0.5 * (y0 + y1));
-    b.size = Eigen::Vector2d(x1 - x0, y1 - y0);
-    return b;
-  };
   // Corridor y in [1.0, 2.0]; alcove x in [5.4, 6.6], y in [2.0, 3.4].
-  problem.workspace.obstacles = {wall(0.0, 0.0, 12.0, 1.0), wall(0.0, 2.0, 5.4, 4.0),
-                                 wall(6.6, 2.0, 12.0, 4.0), wall(5.4, 3.4, 6.6, 4.0)};
+  problem.workspace.obstacles = {test::wall(0.0, 0.0, 12.0, 1.0), test::wall(0.0, 2.0, 5.4, 4.0),
+                                 test::wall(6.6, 2.0, 12.0, 4.0), test::wall(5.4, 3.4, 6.6, 4.0)};
   problem.robots = {test::diskRobot(0.6, 1.5, 11.4, 1.5), test::diskRobot(11.4, 1.5, 0.6, 1.5)};
   return problem;
 }

@@ -71,6 +71,14 @@ inline void expectActionsReproduceStates(const Problem& problem, const Plan& pla
   }
 }
 
+/// The box [x0, x1] x [y0, y1].
+inline Box wall(double x0, double y0, double x1, double y1) {
+  Box b;
+  b.center = Eigen::Vector2d(0.5 * (x0 + x1), 0.5 * (y0 + y1));
+  b.size = Eigen::Vector2d(x1 - x0, y1 - y0);
+  return b;
+}
+
 inline Problem openProblem(double size) {
   Problem p;
   p.workspace.min = Eigen::Vector2d(0.0, 0.0);
@@ -88,12 +96,6 @@ inline Problem sealedGoalWorkspace(double door = 0.76) {
   Problem problem;
   problem.workspace.min = Eigen::Vector2d(0.0, 0.0);
   problem.workspace.max = Eigen::Vector2d(20.0, 20.0);
-  auto wall = [](double x0, double y0, double x1, double y1) {
-    Box b;
-    b.center = Eigen::Vector2d(0.5 * (x0 + x1), 0.5 * (y0 + y1));
-    b.size = Eigen::Vector2d(x1 - x0, y1 - y0);
-    return b;
-  };
   problem.workspace.obstacles = {wall(10, 12, 20, 13), wall(10, 7, 20, 8), wall(10, 10 + 0.5 * door, 11, 13),
                                  wall(10, 7, 11, 10 - 0.5 * door), wall(19, 7, 20, 13)};
   return problem;

@@ -16,13 +16,6 @@
 namespace cipher {
 namespace {
 
-Box wall(double x0, double y0, double x1, double y1) {
-  Box b;
-  b.center = Eigen::Vector2d(0.5 * (x0 + x1), 0.5 * (y0 + y1));
-  b.size = Eigen::Vector2d(x1 - x0, y1 - y0);
-  return b;
-}
-
 Plan asPlan(const lattice::Result& result, double dt) {
   Plan plan;
   plan.status = result.solved ? PlanStatus::Solved : PlanStatus::Failed;
@@ -75,7 +68,7 @@ TEST(Lattice, TheSameProblemGivesTheSamePlan) {
 
 TEST(Lattice, ObstaclesMixedRadiiAndSpeedsStayValid) {
   Problem problem = denseCrowd();
-  problem.workspace.obstacles = {wall(5.6, 5.6, 6.4, 6.4)};
+  problem.workspace.obstacles = {test::wall(5.6, 5.6, 6.4, 6.4)};
   // The robots whose start or goal the box covers are left out; two are made smaller.
   std::vector<Robot> kept;
   for (const Robot& r : problem.robots) {
@@ -91,7 +84,7 @@ TEST(Lattice, ObstaclesMixedRadiiAndSpeedsStayValid) {
 TEST(Lattice, ARobotParkedInADoorwayStepsAsideAndComesBack) {
   // A wall at x = 5 with a door one robot wide; robot 0 rests in the door, robot 1 crosses.
   Problem problem = test::openProblem(10.0);
-  problem.workspace.obstacles = {wall(4.6, 0.0, 5.4, 4.5), wall(4.6, 5.5, 5.4, 10.0)};
+  problem.workspace.obstacles = {test::wall(4.6, 0.0, 5.4, 4.5), test::wall(4.6, 5.5, 5.4, 10.0)};
   problem.robots = {test::diskRobot(5.0, 5.0, 5.0, 5.0), test::diskRobot(1.0, 5.0, 9.0, 5.0)};
   const lattice::Result result = lattice::plan(problem, {}, StopCondition::after(30.0));
   expectValid(problem, result);
@@ -120,8 +113,8 @@ TEST(Lattice, ARobotPlannedEarlierThatWouldPassAGoalLateIsPlannedAgainAroundIt) 
   // behind it, later than robot 1 could be there: robot 0 is planned again, through the far door,
   // around robot 1 resting on its goal.
   Problem problem = test::openProblem(12.0);
-  problem.workspace.obstacles = {wall(5.6, 0.0, 6.4, 5.5), wall(5.6, 6.5, 6.4, 10.4),
-                                 wall(5.6, 11.4, 6.4, 12.0)};
+  problem.workspace.obstacles = {test::wall(5.6, 0.0, 6.4, 5.5), test::wall(5.6, 6.5, 6.4, 10.4),
+                                 test::wall(5.6, 11.4, 6.4, 12.0)};
   problem.robots = {test::diskRobot(3.0, 6.0, 9.0, 6.0), test::diskRobot(7.0, 7.8, 7.0, 6.0)};
   const lattice::Result result = lattice::plan(problem, {}, StopCondition::after(30.0));
   expectValid(problem, result);
@@ -137,7 +130,7 @@ TEST(Lattice, ANarrowPassageTheCentredLatticeMissesIsFoundByAShiftedOne) {
   // the centred lattice (rows at 0.08 + 0.82 k: 5.00 is in the wall) but one of the lattice moved
   // by half a cell (5.41).
   Problem problem = test::openProblem(10.0);
-  problem.workspace.obstacles = {wall(4.0, 0.0, 6.0, 4.98), wall(4.0, 5.84, 6.0, 10.0)};
+  problem.workspace.obstacles = {test::wall(4.0, 0.0, 6.0, 4.98), test::wall(4.0, 5.84, 6.0, 10.0)};
   problem.robots = {test::diskRobot(2.0, 5.41, 8.0, 5.41)};
   const lattice::Result result = lattice::plan(problem, {}, StopCondition::after(30.0));
   expectValid(problem, result);
@@ -212,8 +205,8 @@ TEST(Lattice, WhenTheLatticeCannotSolveADenseProblemAJointPlanDoes) {
   // (whoever goes first arrives at the alcove before the other can step into it).
   Problem problem = test::openProblem(12.0);
   problem.workspace.max = Eigen::Vector2d(12.0, 4.0);
-  problem.workspace.obstacles = {wall(0.0, 0.0, 12.0, 1.0), wall(0.0, 2.0, 5.4, 4.0),
-                                 wall(6.6, 2.0, 12.0, 4.0), wall(5.4, 3.4, 6.6, 4.0)};
+  problem.workspace.obstacles = {test::wall(0.0, 0.0, 12.0, 1.0), test::wall(0.0, 2.0, 5.4, 4.0),
+                                 test::wall(6.6, 2.0, 12.0, 4.0), test::wall(5.4, 3.4, 6.6, 4.0)};
   problem.robots = {test::diskRobot(0.6, 1.5, 11.4, 1.5), test::diskRobot(11.4, 1.5, 0.6, 1.5)};
   ASSERT_FALSE(lattice::plan(problem, {}, StopCondition::after(10.0)).solved);
   PlanRequest request;

@@ -13,20 +13,13 @@
 namespace cipher {
 namespace {
 
-Box wall(double x0, double y0, double x1, double y1) {
-  Box b;
-  b.center = Eigen::Vector2d(0.5 * (x0 + x1), 0.5 * (y0 + y1));
-  b.size = Eigen::Vector2d(x1 - x0, y1 - y0);
-  return b;
-}
-
 // A 20 x 10 m workspace split at x in [9, 10] by a wall with a gap of `gap` m around y = 5, and one
 // robot of `type` from the west half to the east half.
 Problem throughGap(double gap, const RobotTypePtr& type) {
   Problem p;
   p.workspace.min = Eigen::Vector2d(0.0, 0.0);
   p.workspace.max = Eigen::Vector2d(20.0, 10.0);
-  p.workspace.obstacles = {wall(9, 0, 10, 5 - 0.5 * gap), wall(9, 5 + 0.5 * gap, 10, 10)};
+  p.workspace.obstacles = {test::wall(9, 0, 10, 5 - 0.5 * gap), test::wall(9, 5 + 0.5 * gap, 10, 10)};
   Robot r;
   r.type = type;
   r.start = Eigen::VectorXd::Zero(type->stateDim);
