@@ -174,29 +174,9 @@ class Reservations {
   /// `ignoreStart` do not count).
   bool free(const Vec& a, const Vec& b, double radius, int step, const std::vector<char>& ignoreStart) const {
     bool ok = true;
-    forBuckets(a, b, radius + 0.5 * clearance_, [&](int bx, int by) {
-      if (!ok) return;
-      if (auto it = atStep_.find(bucketKey(bx, by, step)); it != atStep_.end()) {
-        for (int index : it->second) {
-          const Move& m = moves_[static_cast<std::size_t>(index)];
-          if (alive(m) &&
-              geometry::closestApproach(a, b, m.from, m.to).distance < radius + m.radius + clearance_) {
-            ok = false;
-            return;
-          }
-        }
-      }
-      if (auto it = diskBuckets_.find(bucketKey(bx, by)); it != diskBuckets_.end()) {
-        for (int index : it->second) {
-          const Disk& d = disks_[static_cast<std::size_t>(index)];
-          if (d.from < 0 || d.from > step) continue;
-          if (d.start && ignoreStart[static_cast<std::size_t>(d.robot)]) continue;
-          if (geometry::pointSegmentDistance(d.position, a, b) < radius + d.radius + clearance_) {
-            ok = false;
-            return;
-          }
-        }
-      }
+    forEachMet(a, b, radius, step, &ignoreStart, [&ok](int) {
+      ok = false;
+      return false;  // one is enough
     });
     return ok;
   }
@@ -205,23 +185,10 @@ class Reservations {
   /// reserved moves go; nothing if a resting disk is in the way for ever.
   std::optional<int> restableFrom(const Vec& p, double radius, const std::vector<char>& ignoreStart) const {
     int from = 0;
+    forEachPassing(p, radius, [&from](const Move& m) { from = std::max(from, m.step + 1); });
     bool blocked = false;
-    forBuckets(p, p, radius + 0.5 * clearance_, [&](int bx, int by) {
-      if (auto it = anyStep_.find(bucketKey(bx, by)); it != anyStep_.end()) {
-        for (int index : it->second) {
-          const Move& m = moves_[static_cast<std::size_t>(index)];
-          if (m.step + 1 > from &&
-              geometry::pointSegmentDistance(p, m.from, m.to) < radius + m.radius + clearance_)
-            from = m.step + 1;
-        }
-      }
-      if (auto it = diskBuckets_.find(bucketKey(bx, by)); it != diskBuckets_.end()) {
-        for (int index : it->second) {
-          const Disk& d = disks_[static_cast<std::size_t>(index)];
-          if (d.from < 0 || (d.start && ignoreStart[static_cast<std::size_t>(d.robot)])) continue;
-          if ((p - d.position).norm() < radius + d.radius + clearance_) blocked = true;
-        }
-      }
+    forEachDisk(p, p, radius, [&](const Disk& d) {
+      if (!(d.start && ignoreStart[static_cast<std::size_t>(d.robot)])) blocked = true;
     });
     if (blocked) return std::nullopt;
     return from;
@@ -230,57 +197,24 @@ class Reservations {
   /// The robots whose start disks (still counted) a robot of `radius` moving from `a` to `b`
   /// comes too close to, appended to `out`.
   void startsHit(const Vec& a, const Vec& b, double radius, std::vector<int>& out) const {
-    forBuckets(a, b, radius + 0.5 * clearance_, [&](int bx, int by) {
-      if (auto it = diskBuckets_.find(bucketKey(bx, by)); it != diskBuckets_.end()) {
-        for (int index : it->second) {
-          const Disk& d = disks_[static_cast<std::size_t>(index)];
-          if (d.start && d.from >= 0 &&
-              geometry::pointSegmentDistance(d.position, a, b) < radius + d.radius + clearance_ &&
-              std::find(out.begin(), out.end(), d.robot) == out.end())
-            out.push_back(d.robot);
-        }
-      }
+    forEachDisk(a, b, radius, [&](const Disk& d) {
+      if (d.start) note(d.robot, out);
     });
   }
 
   /// The planned robots a robot of `radius` moving from `a` to `b` in `step` would meet (their
   /// moves then, or their resting disks), appended to `out` once each.
   void robotsMet(const Vec& a, const Vec& b, double radius, int step, std::vector<int>& out) const {
-    const auto note = [&out](int robot) {
-      if (std::find(out.begin(), out.end(), robot) == out.end()) out.push_back(robot);
-    };
-    forBuckets(a, b, radius + 0.5 * clearance_, [&](int bx, int by) {
-      if (auto it = atStep_.find(bucketKey(bx, by, step)); it != atStep_.end()) {
-        for (int index : it->second) {
-          const Move& m = moves_[static_cast<std::size_t>(index)];
-          if (alive(m) &&
-              geometry::closestApproach(a, b, m.from, m.to).distance < radius + m.radius + clearance_)
-            note(m.robot);
-        }
-      }
-      if (auto it = diskBuckets_.find(bucketKey(bx, by)); it != diskBuckets_.end()) {
-        for (int index : it->second) {
-          const Disk& d = disks_[static_cast<std::size_t>(index)];
-          if (!d.start && d.from >= 0 && d.from <= step &&
-              geometry::pointSegmentDistance(d.position, a, b) < radius + d.radius + clearance_)
-            note(d.robot);
-        }
-      }
+    forEachMet(a, b, radius, step, nullptr, [&out](int robot) {
+      note(robot, out);
+      return true;
     });
   }
 
   /// The planned robots whose moves from `step` on pass a robot of `radius` resting at `p`.
   void robotsPassing(const Vec& p, double radius, int step, std::vector<int>& out) const {
-    forBuckets(p, p, radius + 0.5 * clearance_, [&](int bx, int by) {
-      if (auto it = anyStep_.find(bucketKey(bx, by)); it != anyStep_.end()) {
-        for (int index : it->second) {
-          const Move& m = moves_[static_cast<std::size_t>(index)];
-          if (m.step >= step && alive(m) &&
-              geometry::pointSegmentDistance(p, m.from, m.to) < radius + m.radius + clearance_ &&
-              std::find(out.begin(), out.end(), m.robot) == out.end())
-            out.push_back(m.robot);
-        }
-      }
+    forEachPassing(p, radius, [&](const Move& m) {
+      if (m.step >= step && alive(m)) note(m.robot, out);
     });
   }
 
@@ -289,6 +223,66 @@ class Reservations {
 
  private:
   bool alive(const Move& m) const { return m.generation == generation_[static_cast<std::size_t>(m.robot)]; }
+
+  static void note(int robot, std::vector<int>& out) {
+    if (std::find(out.begin(), out.end(), robot) == out.end()) out.push_back(robot);
+  }
+
+  /// Calls f(robot) for each move of `step` of a current plan and each disk counted then (a rest
+  /// from its step on; a start unless flagged in `ignoreStart`, never when it is null) that a
+  /// robot of `radius` moving from `a` to `b` comes too close to, until f returns false.
+  template <class F>
+  void forEachMet(const Vec& a, const Vec& b, double radius, int step, const std::vector<char>* ignoreStart,
+                  F&& f) const {
+    bool going = true;
+    forBuckets(a, b, radius + 0.5 * clearance_, [&](int bx, int by) {
+      if (!going) return;
+      if (auto it = atStep_.find(bucketKey(bx, by, step)); it != atStep_.end()) {
+        for (int index : it->second) {
+          const Move& m = moves_[static_cast<std::size_t>(index)];
+          if (alive(m) &&
+              geometry::closestApproach(a, b, m.from, m.to).distance < radius + m.radius + clearance_ &&
+              !(going = f(m.robot)))
+            return;
+        }
+      }
+    });
+    forEachDisk(a, b, radius, [&](const Disk& d) {
+      if (!going || d.from > step) return;
+      if (d.start && (!ignoreStart || (*ignoreStart)[static_cast<std::size_t>(d.robot)])) return;
+      going = f(d.robot);
+    });
+  }
+
+  /// Calls f(move) for each move, at any step, that passes a robot of `radius` resting at `p` too
+  /// closely.
+  template <class F>
+  void forEachPassing(const Vec& p, double radius, F&& f) const {
+    forBuckets(p, p, radius + 0.5 * clearance_, [&](int bx, int by) {
+      if (auto it = anyStep_.find(bucketKey(bx, by)); it != anyStep_.end()) {
+        for (int index : it->second) {
+          const Move& m = moves_[static_cast<std::size_t>(index)];
+          if (geometry::pointSegmentDistance(p, m.from, m.to) < radius + m.radius + clearance_) f(m);
+        }
+      }
+    });
+  }
+
+  /// Calls f(disk) for each counted disk (from >= 0) a robot of `radius` moving from `a` to `b`
+  /// comes too close to.
+  template <class F>
+  void forEachDisk(const Vec& a, const Vec& b, double radius, F&& f) const {
+    forBuckets(a, b, radius + 0.5 * clearance_, [&](int bx, int by) {
+      if (auto it = diskBuckets_.find(bucketKey(bx, by)); it != diskBuckets_.end()) {
+        for (int index : it->second) {
+          const Disk& d = disks_[static_cast<std::size_t>(index)];
+          if (d.from >= 0 &&
+              geometry::pointSegmentDistance(d.position, a, b) < radius + d.radius + clearance_)
+            f(d);
+        }
+      }
+    });
+  }
 
   template <class F>
   void forBuckets(const Vec& a, const Vec& b, double pad, F&& f) const {
