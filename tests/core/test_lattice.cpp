@@ -123,6 +123,12 @@ TEST(Lattice, ARobotPlannedEarlierThatWouldPassAGoalLateIsPlannedAgainAroundIt) 
   double highest = 0.0;
   for (const Eigen::VectorXd& state : result.trajectories[0].states) highest = std::max(highest, state.y());
   EXPECT_GT(highest, 10.0);  // through the far door
+  // Robot 1, planned first after robot 0 is taken out, does not wait for robot 0's old (taken
+  // out) pass of its goal: it moves at every step until it arrives.
+  const std::vector<Eigen::VectorXd>& states = result.trajectories[1].states;
+  for (std::size_t k = 0; k + 1 < states.size(); ++k) {
+    EXPECT_GT((states[k + 1].head<2>() - states[k].head<2>()).norm(), 1e-9) << "robot 1 waits at state " << k;
+  }
 }
 
 TEST(Lattice, ANarrowPassageTheCentredLatticeMissesIsFoundByAShiftedOne) {

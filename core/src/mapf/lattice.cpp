@@ -214,7 +214,7 @@ class Reservations {
   /// The planned robots whose moves from `step` on pass a robot of `radius` resting at `p`.
   void robotsPassing(const Vec& p, double radius, int step, std::vector<int>& out) const {
     forEachPassing(p, radius, [&](const Move& m) {
-      if (m.step >= step && alive(m)) note(m.robot, out);
+      if (m.step >= step) note(m.robot, out);
     });
   }
 
@@ -254,15 +254,16 @@ class Reservations {
     });
   }
 
-  /// Calls f(move) for each move, at any step, that passes a robot of `radius` resting at `p` too
-  /// closely.
+  /// Calls f(move) for each move of a current plan, at any step, that passes a robot of `radius`
+  /// resting at `p` too closely.
   template <class F>
   void forEachPassing(const Vec& p, double radius, F&& f) const {
     forBuckets(p, p, radius + 0.5 * clearance_, [&](int bx, int by) {
       if (auto it = anyStep_.find(bucketKey(bx, by)); it != anyStep_.end()) {
         for (int index : it->second) {
           const Move& m = moves_[static_cast<std::size_t>(index)];
-          if (geometry::pointSegmentDistance(p, m.from, m.to) < radius + m.radius + clearance_) f(m);
+          if (alive(m) && geometry::pointSegmentDistance(p, m.from, m.to) < radius + m.radius + clearance_)
+            f(m);
         }
       }
     });
