@@ -448,6 +448,42 @@ TEST(MapfFindPath, ConstraintsAndReservationsAreHard) {
   EXPECT_EQ(result.cost, 6);
 }
 
+TEST(MapfReservationTable, CountsOccupancyMovesAndRestsPerStep) {
+  ReservationTable table;
+  EXPECT_TRUE(table.empty());
+  EXPECT_EQ(table.occupancy(3, 0), 0);
+  table.reserve(0, {1, 2, 2, 3});      // rests at 3 from t = 3
+  table.reserve(1, {2, 3, 4}, false);  // passes 3 at t = 2 and leaves at 4 after t = 3
+  table.reserve(2, {2, 2});            // rests at 2 from t = 3
+  EXPECT_EQ(table.latestTime(), 3);
+  EXPECT_EQ(table.occupancy(1, 0), 1);
+  EXPECT_EQ(table.occupancy(1, 1), 0);
+  EXPECT_EQ(table.occupancy(2, 1), 2);  // robot 0 arrives while robot 1 starts there
+  EXPECT_EQ(table.occupancy(2, 2), 2);  // robot 0 waits, robot 2 starts
+  EXPECT_EQ(table.occupancy(2, 3), 1);  // robot 2 rests
+  EXPECT_EQ(table.occupancy(2, 100), 1);
+  EXPECT_EQ(table.occupancy(3, 2), 1);
+  EXPECT_EQ(table.occupancy(3, 3), 1);
+  EXPECT_EQ(table.occupancy(3, 50), 1);
+  EXPECT_EQ(table.occupancy(4, 3), 1);
+  EXPECT_EQ(table.occupancy(4, 4), 0);
+  EXPECT_TRUE(table.moveTaken(1, 2, 0));
+  EXPECT_FALSE(table.moveTaken(2, 1, 0));
+  EXPECT_FALSE(table.moveTaken(1, 2, 1));
+  EXPECT_TRUE(table.moveTaken(2, 3, 1));
+  EXPECT_TRUE(table.moveTaken(2, 3, 2));
+  EXPECT_TRUE(table.moveTaken(3, 4, 2));
+  EXPECT_FALSE(table.moveTaken(2, 2, 1));  // waits are no moves
+  EXPECT_EQ(table.restingCount(3), 1);
+  EXPECT_EQ(table.restingCount(4), 0);
+  EXPECT_EQ(table.lastTimeAtLeast(2, 2), 2);
+  EXPECT_EQ(table.lastTimeAtLeast(4, 1), 3);
+  EXPECT_EQ(table.lastTimeAtLeast(7, 1), -1);
+  EXPECT_EQ(table.futureOverloads(2, 0, 2), 2);  // t = 1 and 2
+  EXPECT_EQ(table.futureOverloads(2, 1, 2), 1);
+  EXPECT_EQ(table.futureOverloads(3, 0, 1), 2);  // resting for ever: every transient step + 1
+}
+
 TEST(MapfDeadline, HardInstanceStopsAtTheDeadline) {
   // Three agents on each side of a corridor with no room to pass: unsolvable, and nothing short
   // of searching reveals it.

@@ -27,6 +27,7 @@
 #include <memory>
 
 #include "cipher/geometry/geometry.hpp"
+#include "cipher/geometry/obstacle_index.hpp"
 #include "cipher/kinodynamic/steering.hpp"
 #include "cipher/ompl/ompl_support.hpp"
 #include "cipher/planning/seeds.hpp"
@@ -108,7 +109,7 @@ class Model {
  public:
   Model(const Workspace& ws, const std::vector<Robot>& robots, const std::vector<MovingDisk>& others,
         const ControlPlanningOptions& options)
-      : ws_(ws), options_(options) {
+      : ws_(ws), obstacles_(ws), options_(options) {
     unsigned sub = 0;
     Eigen::Index actionOffset = 0;
     for (const Robot& r : robots) {
@@ -237,7 +238,7 @@ class Model {
       const Eigen::Vector2d p = q[i].head<2>();
       if (!ws_.contains(p) || !extrasInBounds(m, q[i])) return false;
       const double r = m.radius + clearance;
-      if (!geometry::diskClearOfObstacles(p, r, ws_)) return false;
+      if (!obstacles_.diskClear(p, r)) return false;
       for (const OtherTrack& o : others_) {
         if ((p - o.at(k)).norm() < r + o.radius) return false;
       }
@@ -259,7 +260,7 @@ class Model {
       // The workspace is convex: a segment with both ends inside stays inside.
       if (!ws_.contains(b) || !extrasInBounds(m, to[i])) return false;
       const double r = m.radius + clearance;
-      if (!geometry::sweptDiskClearOfObstacles(a, b, r, ws_)) return false;
+      if (!obstacles_.sweptDiskClear(a, b, r)) return false;
       const double move = (b - a).norm();
       for (const OtherTrack& o : others_) {
         const Eigen::Vector2d& q0 = o.at(k);
@@ -491,6 +492,7 @@ class Model {
   }
 
   const Workspace& ws_;
+  geometry::ObstacleIndex obstacles_;
   ControlPlanningOptions options_;
   std::vector<RobotModel> robots_;
   std::vector<OtherTrack> others_;

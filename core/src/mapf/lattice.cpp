@@ -10,7 +10,6 @@
 #include <limits>
 #include <optional>
 #include <queue>
-#include <unordered_map>
 #include <unordered_set>
 #include <utility>
 
@@ -21,14 +20,6 @@ namespace cipher::lattice {
 namespace {
 
 using Vec = Eigen::Vector2d;
-
-/// Key of a bucket (and optionally a step) in the hash maps: 24 bits of step, 20 of each index.
-std::uint64_t bucketKey(int bx, int by, int step = 0) {
-  constexpr std::uint64_t kMask = (1ULL << 20) - 1;
-  const auto x = static_cast<std::uint64_t>(bx + (1 << 19)) & kMask;
-  const auto y = static_cast<std::uint64_t>(by + (1 << 19)) & kMask;
-  return (static_cast<std::uint64_t>(step) << 40) | (x << 20) | y;
-}
 
 /// The lattice: usable centres and the edges between them, for the largest robot.
 struct Grid {
@@ -135,15 +126,24 @@ struct Disk {
 class Reservations {
  public:
   Reservations(const Grid& grid, double clearance, std::size_t robots)
-      : grid_(&grid), clearance_(clearance), generation_(robots, 0) {}
+      : grid_(&grid),
+        clearance_(clearance),
+        generation_(robots, 0),
+        bucketsX_(grid.nx + 2 * kBorder),
+        bucketsY_(grid.ny + 2 * kBorder) {
+    const auto buckets = static_cast<std::size_t>(bucketsX_) * static_cast<std::size_t>(bucketsY_);
+    atStep_.resize(buckets);
+    anyStep_.resize(buckets);
+    diskBuckets_.resize(buckets);
+  }
 
   void reset() {
     latest_ = 0;
     moves_.clear();
-    atStep_.clear();
-    anyStep_.clear();
+    for (auto& list : atStep_) list.clear();
+    for (auto& list : anyStep_) list.clear();
     disks_.clear();
-    diskBuckets_.clear();
+    for (auto& list : diskBuckets_) list.clear();
   }
 
   /// Adds a move of `m.robot`'s current plan.
@@ -152,9 +152,13 @@ class Reservations {
     const int index = static_cast<int>(moves_.size());
     moves_.push_back(m);
     latest_ = std::max(latest_, m.step);
-    forBuckets(m.from, m.to, m.radius + 0.5 * clearance_, [&](int bx, int by) {
-      atStep_[bucketKey(bx, by, m.step)].push_back(index);
-      anyStep_[bucketKey(bx, by)].push_back(index);
+    forBuckets(m.from, m.to, m.radius + 0.5 * clearance_, [&](std::size_t bucket) {
+      auto& list = atStep_[bucket];  // sorted by step; same steps in the order added
+      const std::pair<int, int> entry{m.step, index};
+      list.insert(std::upper_bound(list.begin(), list.end(), entry,
+                                   [](const auto& x, const auto& y) { return x.first < y.first; }),
+                  entry);
+      anyStep_[bucket].push_back(index);
     });
   }
 
@@ -162,7 +166,7 @@ class Reservations {
     const int index = static_cast<int>(disks_.size());
     disks_.push_back(d);
     forBuckets(d.position, d.position, d.radius + 0.5 * clearance_,
-               [&](int bx, int by) { diskBuckets_[bucketKey(bx, by)].push_back(index); });
+               [&](std::size_t bucket) { diskBuckets_[bucket].push_back(index); });
     return index;
   }
   Disk& disk(int index) { return disks_[static_cast<std::size_t>(index)]; }
@@ -235,16 +239,17 @@ class Reservations {
   void forEachMet(const Vec& a, const Vec& b, double radius, int step, const std::vector<char>* ignoreStart,
                   F&& f) const {
     bool going = true;
-    forBuckets(a, b, radius + 0.5 * clearance_, [&](int bx, int by) {
+    forBuckets(a, b, radius + 0.5 * clearance_, [&](std::size_t bucket) {
       if (!going) return;
-      if (auto it = atStep_.find(bucketKey(bx, by, step)); it != atStep_.end()) {
-        for (int index : it->second) {
-          const Move& m = moves_[static_cast<std::size_t>(index)];
-          if (alive(m) &&
-              geometry::closestApproach(a, b, m.from, m.to).distance < radius + m.radius + clearance_ &&
-              !(going = f(m.robot)))
-            return;
-        }
+      const auto& list = atStep_[bucket];
+      auto it = std::lower_bound(list.begin(), list.end(), step,
+                                 [](const std::pair<int, int>& x, int t) { return x.first < t; });
+      for (; it != list.end() && it->first == step; ++it) {
+        const Move& m = moves_[static_cast<std::size_t>(it->second)];
+        if (alive(m) &&
+            geometry::closestApproach(a, b, m.from, m.to).distance < radius + m.radius + clearance_ &&
+            !(going = f(m.robot)))
+          return;
       }
     });
     forEachDisk(a, b, radius, [&](const Disk& d) {
@@ -258,13 +263,11 @@ class Reservations {
   /// resting at `p` too closely.
   template <class F>
   void forEachPassing(const Vec& p, double radius, F&& f) const {
-    forBuckets(p, p, radius + 0.5 * clearance_, [&](int bx, int by) {
-      if (auto it = anyStep_.find(bucketKey(bx, by)); it != anyStep_.end()) {
-        for (int index : it->second) {
-          const Move& m = moves_[static_cast<std::size_t>(index)];
-          if (alive(m) && geometry::pointSegmentDistance(p, m.from, m.to) < radius + m.radius + clearance_)
-            f(m);
-        }
+    forBuckets(p, p, radius + 0.5 * clearance_, [&](std::size_t bucket) {
+      for (int index : anyStep_[bucket]) {
+        const Move& m = moves_[static_cast<std::size_t>(index)];
+        if (alive(m) && geometry::pointSegmentDistance(p, m.from, m.to) < radius + m.radius + clearance_)
+          f(m);
       }
     });
   }
@@ -273,38 +276,46 @@ class Reservations {
   /// comes too close to.
   template <class F>
   void forEachDisk(const Vec& a, const Vec& b, double radius, F&& f) const {
-    forBuckets(a, b, radius + 0.5 * clearance_, [&](int bx, int by) {
-      if (auto it = diskBuckets_.find(bucketKey(bx, by)); it != diskBuckets_.end()) {
-        for (int index : it->second) {
-          const Disk& d = disks_[static_cast<std::size_t>(index)];
-          if (d.from >= 0 &&
-              geometry::pointSegmentDistance(d.position, a, b) < radius + d.radius + clearance_)
-            f(d);
-        }
+    forBuckets(a, b, radius + 0.5 * clearance_, [&](std::size_t bucket) {
+      for (int index : diskBuckets_[bucket]) {
+        const Disk& d = disks_[static_cast<std::size_t>(index)];
+        if (d.from >= 0 && geometry::pointSegmentDistance(d.position, a, b) < radius + d.radius + clearance_)
+          f(d);
       }
     });
   }
 
+  /// Calls f(bucket) for each bucket the box around [a, b] grown by `pad` overlaps. Buckets are
+  /// the lattice cells plus a border of kBorder (pads stay below a cell); anything farther out
+  /// falls into the outermost ones, which only adds candidates.
   template <class F>
   void forBuckets(const Vec& a, const Vec& b, double pad, F&& f) const {
-    const int x0 = grid_->bucketX(std::min(a.x(), b.x()) - pad);
-    const int x1 = grid_->bucketX(std::max(a.x(), b.x()) + pad);
-    const int y0 = grid_->bucketY(std::min(a.y(), b.y()) - pad);
-    const int y1 = grid_->bucketY(std::max(a.y(), b.y()) + pad);
+    const auto clampX = [this](int x) { return std::clamp(x + kBorder, 0, bucketsX_ - 1); };
+    const auto clampY = [this](int y) { return std::clamp(y + kBorder, 0, bucketsY_ - 1); };
+    const int x0 = clampX(grid_->bucketX(std::min(a.x(), b.x()) - pad));
+    const int x1 = clampX(grid_->bucketX(std::max(a.x(), b.x()) + pad));
+    const int y0 = clampY(grid_->bucketY(std::min(a.y(), b.y()) - pad));
+    const int y1 = clampY(grid_->bucketY(std::max(a.y(), b.y()) + pad));
     for (int by = y0; by <= y1; ++by) {
-      for (int bx = x0; bx <= x1; ++bx) f(bx, by);
+      for (int bx = x0; bx <= x1; ++bx) {
+        f(static_cast<std::size_t>(by) * static_cast<std::size_t>(bucketsX_) + static_cast<std::size_t>(bx));
+      }
     }
   }
+
+  static constexpr int kBorder = 2;
 
   const Grid* grid_;
   double clearance_;
   std::vector<int> generation_;  ///< per robot: the generation of its current plan
   int latest_ = 0;
+  int bucketsX_;
+  int bucketsY_;
   std::vector<Move> moves_;
-  std::unordered_map<std::uint64_t, std::vector<int>> atStep_;
-  std::unordered_map<std::uint64_t, std::vector<int>> anyStep_;
+  std::vector<std::vector<std::pair<int, int>>> atStep_;  ///< per bucket: (step, move), by step
+  std::vector<std::vector<int>> anyStep_;                 ///< per bucket: moves, in the order added
   std::vector<Disk> disks_;
-  std::unordered_map<std::uint64_t, std::vector<int>> diskBuckets_;
+  std::vector<std::vector<int>> diskBuckets_;
 };
 
 /// One robot's connections to the lattice.

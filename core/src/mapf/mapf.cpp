@@ -85,71 +85,83 @@ void ReservationTable::reserve(int startTime, const Path& vertices, bool restsAt
     if (v < 0) continue;
     const int t = startTime + static_cast<int>(k);
     const std::size_t slot = static_cast<std::size_t>(v);
-    if (slot >= restFrom_.size()) {
-      restFrom_.resize(slot + 1);
-      transientTimes_.resize(slot + 1);
-    }
+    if (slot >= visits_.size()) visits_.resize(slot + 1);
+    Visits& here = visits_[slot];
     if (k < transientCount) {
-      ++transient_[detail::vertexTimeKey(v, t)];
-      auto& times = transientTimes_[slot];
-      const auto at = std::lower_bound(times.begin(), times.end(), t);
-      if (at == times.end() || *at != t) times.insert(at, t);
+      auto& list = here.transient;
+      const auto at = std::lower_bound(list.begin(), list.end(), std::make_pair(t, 0));
+      if (at != list.end() && at->first == t) {
+        ++at->second;
+      } else {
+        list.insert(at, {t, 1});
+      }
     } else {
-      restFrom_[slot].push_back(t);
+      here.restFrom.push_back(t);
     }
-    if (k + 1 < count && vertices[k + 1] != v) ++moves_[detail::MoveKey{v, vertices[k + 1], t}];
+    if (k + 1 < count && vertices[k + 1] != v) {
+      const std::pair<int, int> move{t, vertices[k + 1]};
+      auto& list = here.movesOut;
+      list.insert(std::upper_bound(list.begin(), list.end(), move), move);
+    }
     latest_ = std::max(latest_, t);
   }
 }
 
 int ReservationTable::restingAt(int vertex, int time) const {
   const std::size_t slot = static_cast<std::size_t>(vertex);
-  if (vertex < 0 || slot >= restFrom_.size()) return 0;
+  if (vertex < 0 || slot >= visits_.size()) return 0;
   int resting = 0;
-  for (const int from : restFrom_[slot]) resting += from <= time ? 1 : 0;
+  for (const int from : visits_[slot].restFrom) resting += from <= time ? 1 : 0;
   return resting;
 }
 
+int ReservationTable::transientAt(std::size_t slot, int time) const {
+  const auto& list = visits_[slot].transient;
+  const auto at = std::lower_bound(list.begin(), list.end(), std::make_pair(time, 0));
+  return at != list.end() && at->first == time ? at->second : 0;
+}
+
 int ReservationTable::occupancy(int vertex, int time) const {
-  if (latest_ < 0) return 0;
-  int count = restingAt(vertex, time);
-  if (!transient_.empty()) {
-    const auto it = transient_.find(detail::vertexTimeKey(vertex, time));
-    if (it != transient_.end()) count += it->second;
-  }
-  return count;
+  const std::size_t slot = static_cast<std::size_t>(vertex);
+  if (latest_ < 0 || vertex < 0 || slot >= visits_.size()) return 0;
+  return restingAt(vertex, time) + transientAt(slot, time);
 }
 
 bool ReservationTable::moveTaken(int from, int to, int time) const {
-  return !moves_.empty() && moves_.count(detail::MoveKey{from, to, time}) > 0;
+  const std::size_t slot = static_cast<std::size_t>(from);
+  if (from < 0 || slot >= visits_.size()) return false;
+  const auto& list = visits_[slot].movesOut;
+  return std::binary_search(list.begin(), list.end(), std::make_pair(time, to));
 }
 
 int ReservationTable::restingCount(int vertex) const {
   const std::size_t slot = static_cast<std::size_t>(vertex);
-  if (vertex < 0 || slot >= restFrom_.size()) return 0;
-  return static_cast<int>(restFrom_[slot].size());
+  if (vertex < 0 || slot >= visits_.size()) return 0;
+  return static_cast<int>(visits_[slot].restFrom.size());
 }
 
 int ReservationTable::lastTimeAtLeast(int vertex, int count) const {
   const std::size_t slot = static_cast<std::size_t>(vertex);
-  if (vertex < 0 || slot >= transientTimes_.size()) return -1;
+  if (vertex < 0 || slot >= visits_.size()) return -1;
   if (count <= 0) return std::numeric_limits<int>::max();
   // Between transient steps the occupancy is the resting count, below `count` by precondition.
-  const auto& times = transientTimes_[slot];
-  for (auto it = times.rbegin(); it != times.rend(); ++it) {
-    if (occupancy(vertex, *it) >= count) return *it;
+  const auto& list = visits_[slot].transient;
+  for (auto it = list.rbegin(); it != list.rend(); ++it) {
+    if (restingAt(vertex, it->first) + it->second >= count) return it->first;
   }
   return -1;
 }
 
 int ReservationTable::futureOverloads(int vertex, int after, int count) const {
   const std::size_t slot = static_cast<std::size_t>(vertex);
-  if (vertex < 0 || slot >= transientTimes_.size()) return 0;
-  if (restingCount(vertex) >= count) return 1 + static_cast<int>(transientTimes_[slot].size());
-  const auto& times = transientTimes_[slot];
+  if (vertex < 0 || slot >= visits_.size()) return 0;
+  const auto& list = visits_[slot].transient;
+  if (restingCount(vertex) >= count) return 1 + static_cast<int>(list.size());
   int overloads = 0;
-  for (auto it = std::upper_bound(times.begin(), times.end(), after); it != times.end(); ++it) {
-    overloads += occupancy(vertex, *it) >= count ? 1 : 0;
+  for (auto it =
+           std::upper_bound(list.begin(), list.end(), std::make_pair(after, std::numeric_limits<int>::max()));
+       it != list.end(); ++it) {
+    overloads += restingAt(vertex, it->first) + it->second >= count ? 1 : 0;
   }
   return overloads;
 }

@@ -162,7 +162,7 @@ SeededPathSimplifier::SeededPathSimplifier(const ob::SpaceInformationPtr& si, st
 }
 
 DiskSet::DiskSet(const Workspace& ws, std::vector<double> radii, double clearance)
-    : ws_(ws), radii_(std::move(radii)), clearance_(clearance) {}
+    : ws_(ws), obstacles_(ws), radii_(std::move(radii)), clearance_(clearance) {}
 
 void DiskSet::setStaticDisks(std::vector<StaticDisk> disks) {
   staticDisks_ = std::move(disks);
@@ -230,7 +230,7 @@ bool DiskSet::valid(const double* q) const {
     const Eigen::Vector2d p(q[2 * i], q[2 * i + 1]);
     if (!ws_.contains(p)) return false;
     const double r = radii_[static_cast<std::size_t>(i)] + clearance_;
-    if (!geometry::diskClearOfObstacles(p, r, ws_)) return false;
+    if (!obstacles_.diskClear(p, r)) return false;
     const bool clear = forStaticDisksNear(p, p, r, [&p, r](const StaticDisk& d) {
       return (p - d.center).squaredNorm() >= (r + d.radius) * (r + d.radius);
     });
@@ -251,7 +251,7 @@ bool DiskSet::motionValid(const double* a, const double* b) const {
     // The workspace is convex, so a segment with both ends inside stays inside.
     if (!ws_.contains(a0) || !ws_.contains(a1)) return false;
     const double r = radii_[static_cast<std::size_t>(i)] + clearance_;
-    if (!geometry::sweptDiskClearOfObstacles(a0, a1, r, ws_)) return false;
+    if (!obstacles_.sweptDiskClear(a0, a1, r)) return false;
     const bool clear =
         forStaticDisksNear(a0.cwiseMin(a1), a0.cwiseMax(a1), r, [&a0, &a1, r](const StaticDisk& d) {
           return geometry::pointSegmentDistance(d.center, a0, a1) >= r + d.radius;

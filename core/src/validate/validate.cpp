@@ -11,6 +11,7 @@
 
 #include "cipher/geometry/footprint.hpp"
 #include "cipher/geometry/geometry.hpp"
+#include "cipher/geometry/obstacle_index.hpp"
 
 namespace cipher {
 
@@ -325,6 +326,7 @@ class Validator {
   ValidationReport run() {
     checkPlanHeader();
     if (full() || plan_.result.size() != problem_.robots.size()) return std::move(report_);
+    obstacleIndex_ = geometry::ObstacleIndex(problem_.workspace);
     obstacleBoxes_.reserve(problem_.workspace.obstacles.size());
     for (const Box& box : problem_.workspace.obstacles) {
       obstacleBoxes_.push_back(geometry::OrientedBox::fromAxisAligned(box));
@@ -719,30 +721,34 @@ class Validator {
       }
       return;
     }
-    std::vector<char> inContact(obstacles.size(), 0);  // contact at the end of the previous step
+    // contactUntil[o] = k + 1: the robot is in contact with obstacle o at the end of step k (so
+    // a contact that goes on into step k + 1 is the same episode, reported once).
+    std::vector<std::size_t> contactUntil(obstacles.size(), 0);
+    std::vector<std::size_t> near;
     for (std::size_t k = 0; k + 1 < states.size() && !full(); ++k) {
       const Eigen::Vector2d a = states[k].head<2>();
       const Eigen::Vector2d b = states[k + 1].head<2>();
       const Eigen::Vector2d sweptLo = a.cwiseMin(b).array() - radius;
       const Eigen::Vector2d sweptHi = a.cwiseMax(b).array() + radius;
-      for (std::size_t o = 0; o < obstacles.size(); ++o) {
+      near.clear();
+      obstacleIndex_.forEachNear(sweptLo, sweptHi, [&near](std::size_t o) {
+        near.push_back(o);
+        return true;
+      });
+      std::sort(near.begin(), near.end());  // reports in obstacle order, as a scan of all would
+      for (const std::size_t o : near) {
         const Box& box = obstacles[o];
         const Eigen::Vector2d lo = box.lower();
         const Eigen::Vector2d hi = box.upper();
-        if (lo.x() > sweptHi.x() || hi.x() < sweptLo.x() || lo.y() > sweptHi.y() || hi.y() < sweptLo.y()) {
-          inContact[o] = 0;
+        if (lo.x() > sweptHi.x() || hi.x() < sweptLo.x() || lo.y() > sweptHi.y() || hi.y() < sweptLo.y())
           continue;
-        }
-        if (!(geometry::segmentBoxDistance(a, b, box) < threshold)) {
-          inContact[o] = 0;
-          continue;
-        }
-        if (inContact[o] == 0) {
+        if (!(geometry::segmentBoxDistance(a, b, box) < threshold)) continue;
+        if (contactUntil[o] != k + 1) {
           const double s =
               geometry::firstContactSegmentBox(a, b, box, threshold).value_or(closestOnSegment(a, b, box));
           reportObstacle(robot, o, (static_cast<double>(k) + s) * plan_.dt, a + s * (b - a));
         }
-        inContact[o] = geometry::pointBoxDistance(b, box) < threshold ? 1 : 0;
+        if (geometry::pointBoxDistance(b, box) < threshold) contactUntil[o] = k + 2;
       }
     }
   }
@@ -1134,6 +1140,7 @@ class Validator {
   const ValidationOptions& options_;
   std::size_t limit_;
   bool dtOk_ = false;
+  geometry::ObstacleIndex obstacleIndex_;
   std::vector<geometry::OrientedBox> obstacleBoxes_;
   ValidationReport report_;
 };

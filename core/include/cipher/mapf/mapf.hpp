@@ -215,11 +215,16 @@ class ReservationTable {
 
  private:
   int restingAt(int vertex, int time) const;
+  int transientAt(std::size_t slot, int time) const;
 
-  std::unordered_map<std::uint64_t, int> transient_;  // (vertex, time) -> count, resting excluded
-  std::unordered_map<detail::MoveKey, int, detail::MoveKeyHash> moves_;
-  std::vector<std::vector<int>> restFrom_;        // per vertex: steps from which agents rest there
-  std::vector<std::vector<int>> transientTimes_;  // per vertex: sorted distinct transient steps
+  // Per vertex, sorted by step: the searches look a vertex up at one step at a time, so a short
+  // sorted list per vertex answers without hashing.
+  struct Visits {
+    std::vector<int> restFrom;                   ///< steps from which agents rest here
+    std::vector<std::pair<int, int>> transient;  ///< (step, count), resting excluded
+    std::vector<std::pair<int, int>> movesOut;   ///< (step, head) of every move leaving here
+  };
+  std::vector<Visits> visits_;
   int latest_ = -1;
 };
 

@@ -17,6 +17,7 @@
 #include <memory>
 #include <vector>
 
+#include "cipher/geometry/obstacle_index.hpp"
 #include "cipher/model/problem.hpp"
 #include "cipher/planning/stop_condition.hpp"
 
@@ -80,6 +81,7 @@ class DiskSet {
 
  private:
   const Workspace& ws_;
+  geometry::ObstacleIndex obstacles_;
   std::vector<double> radii_;
   double clearance_;
   /// Calls f(disk) for every static disk whose centre lies within `reach` of the box [lo, hi]
