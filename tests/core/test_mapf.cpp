@@ -378,6 +378,26 @@ TEST(MapfPrioritized, ReordersWhenAnEarlierAgentBlocks) {
   EXPECT_TRUE(checkSolution(grid, problem, result.paths));
 }
 
+TEST(MapfPrioritized, CapsAFailingSearchAndReorders) {
+  // A wall with one door; the agent planned first rests in the door for ever, so the second
+  // cannot reach its goal behind it. Uncapped, its search would try every vertex left of the
+  // wall at every step up to the horizon (millions of states) before the order is changed.
+  Grid grid(60, 50);
+  for (int y = 0; y < 50; ++y) {
+    if (y != 25) grid.block(50, y);
+  }
+  Problem problem;
+  problem.agents.push_back(agent(grid.id(40, 25), grid.id(50, 25)));
+  problem.agents.push_back(agent(grid.id(0, 0), grid.id(55, 25)));
+  Options o = options(Solver::Prioritized);
+  const Result result = run(grid, problem, o);
+  ASSERT_TRUE(result.solved) << result.message;
+  EXPECT_GE(result.stats.restarts, 1);
+  const long long cap = std::max(o.prioritizedSearchCap, 64LL * grid.vertexCount());
+  EXPECT_LE(result.stats.lowLevelExpansions, cap + 20000);
+  EXPECT_TRUE(checkSolution(grid, problem, result.paths));
+}
+
 TEST(MapfStartTime, LateAgentIsAbsentUntilItsStartTime) {
   const Grid grid(3, 3);
   Problem problem;

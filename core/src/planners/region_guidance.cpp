@@ -149,12 +149,12 @@ RegionPlan planRegions(const Problem& problem, const RegionSettings& settings,
   }
   context.emit(events::PhaseFinished{"mapf", secondsSince(started), plan.mapf.solved});
   if (plan.mapf.solved) {
-    context.emit(events::Message{
-        fmt::format("region MAPF solved by {} in {:.3f} s: sum of costs {}, makespan {}, {} high-level "
-                    "nodes, {} reordering(s)",
-                    plan.mapf.stats.solvedBy ? mapf::toString(*plan.mapf.stats.solvedBy) : "none",
-                    plan.mapf.stats.seconds, plan.mapf.sumOfCosts, plan.mapf.makespan,
-                    plan.mapf.stats.highLevelExpanded, plan.mapf.stats.restarts)});
+    context.emit(events::Message{fmt::format(
+        "region MAPF solved by {} in {:.3f} s: sum of costs {}, makespan {}, {} high-level "
+        "nodes, {} reordering(s), {} low-level expansions",
+        plan.mapf.stats.solvedBy ? mapf::toString(*plan.mapf.stats.solvedBy) : "none",
+        plan.mapf.stats.seconds, plan.mapf.sumOfCosts, plan.mapf.makespan, plan.mapf.stats.highLevelExpanded,
+        plan.mapf.stats.restarts, plan.mapf.stats.lowLevelExpansions)});
   } else {
     context.emit(events::Message{
         fmt::format("region MAPF not solved ({}); robots sample unguided", plan.mapf.message)});

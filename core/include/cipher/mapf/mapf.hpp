@@ -101,6 +101,12 @@ struct Options {
   /// Auto: ECBS constraint-tree nodes expanded before prioritized planning takes over; 0 = no
   /// limit (only the time share). A count: the same hand-over on every machine.
   long long ecbsMaxNodes = 0;
+  /// Prioritized planning: expansions one agent's search may use before the order counts as
+  /// failed (and is changed): this many or 64 per vertex, whichever is more; 0 = no cap (each
+  /// search complete). A failing search is otherwise exhaustive up to its horizon (last change +
+  /// vertex count): on a 3400-cell graph with 1000 agents one such search took 9.3 million
+  /// states, three quarters of the whole solve, where no successful search needed 22000.
+  long long prioritizedSearchCap = 100000;
 };
 
 struct Statistics {
@@ -241,6 +247,7 @@ struct PathRequest {
 struct PathResult {
   bool found = false;
   bool stopped = false;  ///< the stop condition fired, or the expansion budget ran out
+  bool capped = false;   ///< not found within the per-search cap (no proof that none exists)
   Path path;
   int cost = 0;        ///< path.size() - 1
   int lowerBound = 0;  ///< proven lower bound on the optimal cost (min f of the open list)
@@ -685,8 +692,10 @@ struct Context {
     return *dists_[i];
   }
 
+  /// `cap` > 0: at most that many expansions for this search; running out of them is a failure
+  /// marked `capped`, not a stop.
   PathResult plan(std::size_t agent, const Constraints* constraints, const ReservationTable* reserved,
-                  const ReservationTable* avoid, double w, const StopCondition& stop) {
+                  const ReservationTable* avoid, double w, const StopCondition& stop, long long cap = 0) {
     PathRequest request;
     request.constraints = constraints;
     request.reserved = reserved;
@@ -701,10 +710,16 @@ struct Context {
         return spent;
       }
     }
+    const bool capBinds = cap > 0 && (request.maxExpansions <= 0 || cap < request.maxExpansions);
+    if (capBinds) request.maxExpansions = cap;
     PathResult result =
         searchPath(graph, problem.agents[agent], masks[agent], distances(agent), request, stop);
     ++stats.lowLevelSearches;
     stats.lowLevelExpansions += result.expansions;
+    if (capBinds && result.stopped && !result.found && result.expansions >= cap && !stop.shouldStop()) {
+      result.stopped = false;
+      result.capped = true;
+    }
     return result;
   }
 
@@ -807,6 +822,10 @@ Attempt solvePrioritized(Context<Graph>& ctx, const StopCondition& stop) {
   std::vector<std::size_t> order(count);
   for (std::size_t i = 0; i < count; ++i) order[i] = i;
   std::mt19937_64 rng(ctx.options.seed);
+  const long long cap =
+      ctx.options.prioritizedSearchCap > 0
+          ? std::max(ctx.options.prioritizedSearchCap, 64LL * static_cast<long long>(ctx.graph.vertexCount()))
+          : 0;
   for (int attempt = 0;; ++attempt) {
     if (stop.shouldStop()) {
       out.reason = stopReason(stop);
@@ -816,9 +835,10 @@ Attempt solvePrioritized(Context<Graph>& ctx, const StopCondition& stop) {
     ReservationTable reserved = ctx.background;
     std::vector<Path> paths(count);
     std::optional<std::size_t> failedAt;
+    bool capped = false;
     for (std::size_t k = 0; k < count; ++k) {
       const std::size_t agent = order[k];
-      PathResult result = ctx.plan(agent, nullptr, &reserved, nullptr, 1.0, stop);
+      PathResult result = ctx.plan(agent, nullptr, &reserved, nullptr, 1.0, stop, cap);
       if (result.stopped) {
         out.reason = ctx.stoppedReason(stop);
         out.message = "prioritized planning stopped after " + std::to_string(attempt) + " order(s)";
@@ -826,6 +846,7 @@ Attempt solvePrioritized(Context<Graph>& ctx, const StopCondition& stop) {
       }
       if (!result.found) {
         failedAt = k;
+        capped = result.capped;
         break;
       }
       reserved.reserve(ctx.problem.agents[agent].startTime, result.path);
@@ -837,7 +858,7 @@ Attempt solvePrioritized(Context<Graph>& ctx, const StopCondition& stop) {
       return out;
     }
     const std::size_t failed = order[*failedAt];
-    if (*failedAt == 0) {
+    if (*failedAt == 0 && !capped) {
       // It failed with only the background around: no order can help.
       out.reason = FailureReason::NoSolution;
       out.proven = true;
