@@ -108,7 +108,9 @@ Problem alcoveSwap() {
 // Phase 5 cannot repair the swap pair by pair; the two robots planned jointly can.
 TEST(Crowds, TheLocalCompositePlanLetsOneRobotStepAside) {
   const Problem problem = alcoveSwap();
-  const Plan plan = runPlanner(problem, cipherRequest(30.0));
+  PlanRequest request = cipherRequest(30.0);
+  request.options["lattice_joint"] = "false";  // the lattice's joint search would solve it first
+  const Plan plan = runPlanner(problem, request);
   ASSERT_EQ(plan.status, PlanStatus::Solved) << plan.reason;
   EXPECT_TRUE(validatePlan(problem, plan).valid());
   EXPECT_EQ(plan.stats.at("local_composite"), 1.0);

@@ -206,7 +206,7 @@ TEST(Lattice, CipherPlansACrowdOnTheLatticeAndSaysSo) {
   EXPECT_EQ(messages.phases, std::vector<std::string>{"robot-resolution"});
 }
 
-TEST(Lattice, WhenTheLatticeCannotSolveADenseProblemAJointPlanDoes) {
+TEST(Lattice, WhenRobotsPlannedOneByOneCannotSolveADenseProblemTheJointSearchDoes) {
   // A swap in a corridor with an alcove: prioritized planning on the lattice cannot time it
   // (whoever goes first arrives at the alcove before the other can step into it).
   Problem problem = test::openProblem(12.0);
@@ -214,17 +214,75 @@ TEST(Lattice, WhenTheLatticeCannotSolveADenseProblemAJointPlanDoes) {
   problem.workspace.obstacles = {test::wall(0.0, 0.0, 12.0, 1.0), test::wall(0.0, 2.0, 5.4, 4.0),
                                  test::wall(6.6, 2.0, 12.0, 4.0), test::wall(5.4, 3.4, 6.6, 4.0)};
   problem.robots = {test::diskRobot(0.6, 1.5, 11.4, 1.5), test::diskRobot(11.4, 1.5, 0.6, 1.5)};
-  ASSERT_FALSE(lattice::plan(problem, {}, StopCondition::after(10.0)).solved);
+  lattice::Settings oneByOne;
+  oneByOne.finePrioritized = false;
+  oneByOne.joint = false;
+  ASSERT_FALSE(lattice::plan(problem, oneByOne, StopCondition::after(10.0)).solved);
   PlanRequest request;
   request.planner = "cipher";
   request.timeLimitS = 60.0;
   request.seed = 3;
-  const Plan plan = runPlanner(problem, request);
+  struct Phases : ProgressObserver {
+    std::vector<std::string> started;
+    void onEvent(const ProgressEvent& e) override {
+      if (const auto* p = std::get_if<events::PhaseStarted>(&e)) started.push_back(p->phase);
+    }
+  } phases;
+  const Plan plan = runPlanner(problem, request, &phases);
   ASSERT_EQ(plan.status, PlanStatus::Solved) << plan.reason;
   EXPECT_TRUE(validatePlan(problem, plan).valid());
-  EXPECT_EQ(plan.stats.count("lattice"), 0u);
-  // Two robots: a joint plan of both (right after the lattice, or after phase 4) solves it.
-  EXPECT_EQ(plan.stats.at("local_composite"), 1.0);
+  // The robot-wide lattice one robot after another fails, the early joint plan (composite RRT,
+  // an iteration budget) too, and the joint search on the lattice solves it: phases 1-6 never
+  // start.
+  EXPECT_EQ(plan.stats.at("lattice"), 1.0);
+  EXPECT_GT(plan.stats.at("lattice_joint_nodes"), 1.0);
+  EXPECT_EQ(plan.stats.count("local_composite"), 0u);
+  EXPECT_EQ(phases.started.front(), "robot-resolution");
+  EXPECT_EQ(phases.started.back(), "robot-resolution-joint");
+  EXPECT_EQ(std::count(phases.started.begin(), phases.started.end(), "decomposition"), 0);
+}
+
+// The corridor with an alcove of the test above.
+Problem alcoveSwap() {
+  Problem problem = test::openProblem(12.0);
+  problem.workspace.max = Eigen::Vector2d(12.0, 4.0);
+  problem.workspace.obstacles = {test::wall(0.0, 0.0, 12.0, 1.0), test::wall(0.0, 2.0, 5.4, 4.0),
+                                 test::wall(6.6, 2.0, 12.0, 4.0), test::wall(5.4, 3.4, 6.6, 4.0)};
+  problem.robots = {test::diskRobot(0.6, 1.5, 11.4, 1.5), test::diskRobot(11.4, 1.5, 0.6, 1.5)};
+  return problem;
+}
+
+TEST(Lattice, TheJointSearchLetsOneRobotWaitInTheAlcoveForTheOther) {
+  const Problem problem = alcoveSwap();
+  lattice::Settings jointOnly;
+  jointOnly.prioritized = false;
+  jointOnly.finePrioritized = false;
+  const lattice::Result result = lattice::plan(problem, jointOnly, StopCondition::after(30.0));
+  expectValid(problem, result);
+  EXPECT_TRUE(result.joint);
+  EXPECT_GT(result.jointNodes, 1);  // the first paths collide head on
+  // One of them went into the alcove (above the corridor) while the other passed.
+  double highest = 0.0;
+  for (const Trajectory& t : result.trajectories) {
+    for (const Eigen::VectorXd& s : t.states) highest = std::max(highest, s[1]);
+  }
+  EXPECT_GT(highest, 2.2);
+  // Same problem, same plan.
+  const lattice::Result again = lattice::plan(problem, jointOnly, StopCondition::after(30.0));
+  ASSERT_TRUE(again.solved);
+  EXPECT_EQ(again.trajectories[0].states, result.trajectories[0].states);
+  EXPECT_EQ(again.jointNodes, result.jointNodes);
+}
+
+TEST(Lattice, TheJointSearchIsOnlyForAFewRobots) {
+  const Problem problem = denseCrowd();  // 36 robots
+  lattice::Settings jointOnly;
+  jointOnly.prioritized = false;
+  jointOnly.finePrioritized = false;
+  const lattice::Result result = lattice::plan(problem, jointOnly, StopCondition::after(30.0));
+  EXPECT_FALSE(result.solved);
+  EXPECT_FALSE(result.reason.empty());
+  EXPECT_TRUE(result.trajectories.empty());
 }
 
 }  // namespace

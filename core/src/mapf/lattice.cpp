@@ -21,6 +21,9 @@ namespace {
 
 using Vec = Eigen::Vector2d;
 
+/// Problems of at most this many robots try every lattice placement and the finer lattice.
+constexpr std::size_t kFewRobots = 8;
+
 /// The lattice: usable centres and the edges between them, for the largest robot.
 struct Grid {
   Vec origin = Vec::Zero();  ///< centre of cell (0, 0)
@@ -378,11 +381,36 @@ Hops hopsToGoal(const Grid& g, const Attachment& att) {
   return hops;
 }
 
+/// What the joint search forbids one robot: moves (from, to) at given steps, and arriving on its
+/// goal before `arriveFrom` (it would rest there while another passes).
+struct MoveConstraints {
+  std::vector<std::tuple<int, int, int>> moves;  ///< (step, from, to), sorted
+  int arriveFrom = 0;
+  int latest = 0;  ///< the largest step constrained
+  /// The other robots' positions per step (resting after their last): among moves of equal
+  /// cost, the search prefers those that meet fewer of them.
+  const std::vector<std::vector<Vec>>* others = nullptr;
+  const std::vector<double>* otherRadii = nullptr;
+
+  bool forbids(int from, int to, int step) const {
+    return !moves.empty() && std::binary_search(moves.begin(), moves.end(), std::make_tuple(step, from, to));
+  }
+  void forbid(int from, int to, int step) {
+    const auto entry = std::make_tuple(step, from, to);
+    moves.insert(std::lower_bound(moves.begin(), moves.end(), entry), entry);
+    latest = std::max(latest, step);
+  }
+  void arriveNoEarlierThan(int step) {
+    arriveFrom = std::max(arriveFrom, step);
+    latest = std::max(latest, step);
+  }
+};
+
 class LatticePlanner {
  public:
   LatticePlanner(const Problem& problem, const Settings& settings, const StopCondition& stop,
-                 const Vec& shift)
-      : problem_(problem), settings_(settings), stop_(stop), shift_(shift) {}
+                 const Vec& shift, double scale = 1.0, bool joint = false)
+      : problem_(problem), settings_(settings), stop_(stop), shift_(shift), scale_(scale), joint_(joint) {}
 
   Result run() {
     Result out;
@@ -393,7 +421,7 @@ class LatticePlanner {
       largest = std::max(largest, r.radius());
       slowest = std::min(slowest, r.type->maxSpeed);
     }
-    out.side = 2.0 * largest + settings_.clearance;
+    out.side = (2.0 * largest + settings_.clearance) * scale_;
     const Vec size = problem_.workspace.max - problem_.workspace.min;
     const double cells = (std::floor(size.x() / out.side) + 1.0) * (std::floor(size.y() / out.side) + 1.0);
     if (n == 0 || cells > static_cast<double>(settings_.maxCells)) {
@@ -444,10 +472,20 @@ class LatticePlanner {
       }
     }
 
+    std::vector<std::vector<Vec>> paths(n);
+    if (joint_) {
+      // A few robots that no order lets through one after another (a swap through a door): a
+      // joint search, in which any robot may wait or step aside for any other.
+      if (!jointPlan(out, paths)) {
+        out.reason =
+            fmt::format("no joint plan of the {} robots within {} constraint-tree nodes", n, kJointNodes);
+        return out;
+      }
+      return finish(out, paths);
+    }
     std::vector<int> order = initialOrder();
     const int maxRestarts = settings_.maxRestarts < 0 ? static_cast<int>(n) : settings_.maxRestarts;
     Reservations reserved(grid_, settings_.clearance, n);
-    std::vector<std::vector<Vec>> paths(n);
     std::vector<int> failures(n, 0);
     std::vector<int> startDisk(n, -1);
     std::vector<int> restDisk(n, -1);
@@ -584,10 +622,143 @@ class LatticePlanner {
       out.restarts = attempt + 1;
     }
 
-    out.trajectories.resize(n);
-    for (std::size_t i = 0; i < n; ++i) out.trajectories[i] = sample(problem_.robots[i], paths[i]);
+    return finish(out, paths);
+  }
+
+  Result& finish(Result& out, const std::vector<std::vector<Vec>>& paths) const {
+    out.trajectories.resize(paths.size());
+    for (std::size_t i = 0; i < paths.size(); ++i) out.trajectories[i] = sample(problem_.robots[i], paths[i]);
     out.solved = true;
+    out.reason.clear();
     return out;
+  }
+
+  /// Conflict-based search over every robot on the lattice (constraints on single moves, and on
+  /// arriving while another would still pass the goal), the constraint tree ordered by sum of
+  /// arrival steps, then by the number of conflicts. At most kJointNodes nodes are expanded.
+  bool jointPlan(Result& out, std::vector<std::vector<Vec>>& paths) {
+    const std::size_t n = problem_.robots.size();
+    const Reservations none(grid_, settings_.clearance, n);
+    goalCover_.assign(grid_.usable.size(), 0);  // everybody is planned at once: no goal to keep clear
+    struct Node {
+      std::vector<MoveConstraints> constraints;
+      std::vector<std::vector<int>> paths;
+      int cost = 0;
+      int conflicts = 0;
+    };
+    std::vector<Node> tree;
+    const auto cost = [](const std::vector<std::vector<int>>& p) {
+      int sum = 0;
+      for (const auto& path : p) sum += static_cast<int>(path.size()) - 1;
+      return sum;
+    };
+    std::vector<double> radii;
+    for (const Robot& r : problem_.robots) radii.push_back(r.radius());
+    std::vector<std::vector<Vec>> positions(n);
+    const auto positionsOf = [&](const std::vector<std::vector<int>>& vertexPaths) {
+      for (std::size_t i = 0; i < n; ++i) {
+        positions[i].clear();
+        for (int v : vertexPaths[i]) positions[i].push_back(position(static_cast<int>(i), v));
+      }
+    };
+    // The robot's own path stays out of what it avoids.
+    const auto replan = [&](int robot, MoveConstraints& c, const std::vector<std::vector<int>>& current) {
+      positionsOf(current);
+      positions[static_cast<std::size_t>(robot)].clear();
+      c.others = &positions;
+      c.otherRadii = &radii;
+      auto path = searchVertices(robot, none, out.expansions, true, &c);
+      c.others = nullptr;
+      c.otherRadii = nullptr;
+      return path;
+    };
+    Node root;
+    root.constraints.resize(n);
+    root.paths.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      auto path = replan(static_cast<int>(i), root.constraints[i], root.paths);
+      if (!path) return false;
+      root.paths[i] = std::move(*path);
+    }
+    root.cost = cost(root.paths);
+    root.conflicts = countConflicts(root.paths, nullptr);
+    tree.push_back(std::move(root));
+    using Entry = std::tuple<int, int, int>;  // cost, conflicts, node
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+    open.emplace(tree[0].cost, tree[0].conflicts, 0);
+    for (int expanded = 0; !open.empty() && expanded < kJointNodes; ++expanded) {
+      if (stop_.shouldStop()) return false;
+      const int id = std::get<2>(open.top());
+      open.pop();
+      JointConflict first;
+      if (countConflicts(tree[static_cast<std::size_t>(id)].paths, &first) == 0) {
+        for (std::size_t i = 0; i < n; ++i) {
+          paths[i].clear();
+          for (int v : tree[static_cast<std::size_t>(id)].paths[i])
+            paths[i].push_back(position(static_cast<int>(i), v));
+        }
+        out.joint = true;
+        out.jointNodes = expanded + 1;
+        return true;
+      }
+      for (const int robot : {first.a, first.b}) {
+        Node child = tree[static_cast<std::size_t>(id)];
+        const auto& mine = child.paths[static_cast<std::size_t>(robot)];
+        MoveConstraints& c = child.constraints[static_cast<std::size_t>(robot)];
+        const int last = static_cast<int>(mine.size()) - 1;
+        if (first.step >= last) {
+          c.arriveNoEarlierThan(first.step + 1);  // it was resting on its goal
+        } else {
+          c.forbid(mine[static_cast<std::size_t>(first.step)], mine[static_cast<std::size_t>(first.step) + 1],
+                   first.step);
+        }
+        auto path = replan(robot, c, child.paths);
+        if (!path) continue;
+        child.paths[static_cast<std::size_t>(robot)] = std::move(*path);
+        child.cost = cost(child.paths);
+        child.conflicts = countConflicts(child.paths, nullptr);
+        tree.push_back(std::move(child));
+        open.emplace(tree.back().cost, tree.back().conflicts, static_cast<int>(tree.size()) - 1);
+      }
+    }
+    spdlog::debug("lattice: joint search of {} robots gave up after {} constraint-tree nodes", n,
+                  tree.size());
+    return false;
+  }
+
+  struct JointConflict {
+    int a = -1;
+    int b = -1;
+    int step = -1;
+  };
+
+  /// Conflicting (pair, step)s among the robots' lattice paths (a robot rests on its goal after
+  /// its last step); the earliest one in `first`.
+  int countConflicts(const std::vector<std::vector<int>>& vertexPaths, JointConflict* first) const {
+    const std::size_t n = vertexPaths.size();
+    std::size_t steps = 0;
+    for (const auto& p : vertexPaths) steps = std::max(steps, p.size());
+    const auto at = [&](std::size_t i, std::size_t k) {
+      const auto& p = vertexPaths[i];
+      return position(static_cast<int>(i), p[std::min(k, p.size() - 1)]);
+    };
+    int count = 0;
+    for (std::size_t k = 0; k < steps; ++k) {
+      for (std::size_t i = 0; i < n; ++i) {
+        const Vec a0 = at(i, k);
+        const Vec a1 = at(i, k + 1);
+        const double ri = problem_.robots[i].radius();
+        for (std::size_t j = i + 1; j < n; ++j) {
+          // Both resting for ever from here: only a step where one of them still moves counts.
+          if (k + 1 >= vertexPaths[i].size() && k + 1 >= vertexPaths[j].size() && k + 1 < steps) continue;
+          const double reach = ri + problem_.robots[j].radius() + settings_.clearance;
+          if (geometry::closestApproach(a0, a1, at(j, k), at(j, k + 1)).distance >= reach) continue;
+          if (count++ == 0 && first != nullptr)
+            *first = {static_cast<int>(i), static_cast<int>(j), static_cast<int>(k)};
+        }
+      }
+    }
+    return count;
   }
 
  private:
@@ -702,6 +873,28 @@ class LatticePlanner {
   /// `ignoreStarts`: the unplanned robots' starts are no obstacles.
   std::optional<std::vector<Vec>> search(int robot, const Reservations& reserved, std::size_t& expansions,
                                          bool ignoreStarts = false) const {
+    std::optional<std::vector<int>> vertices =
+        searchVertices(robot, reserved, expansions, ignoreStarts, nullptr);
+    if (!vertices) return std::nullopt;
+    std::vector<Vec> path;
+    path.reserve(vertices->size());
+    for (int v : *vertices) path.push_back(position(robot, v));
+    return path;
+  }
+
+  /// The position of lattice vertex `v` for `robot` (its start and goal are two extra vertices).
+  Vec position(int robot, int v) const {
+    const int cells = static_cast<int>(grid_.usable.size());
+    if (v == cells) return problem_.robots[static_cast<std::size_t>(robot)].startPosition();
+    if (v == cells + 1) return problem_.robots[static_cast<std::size_t>(robot)].goalPosition();
+    return grid_.centre(v);
+  }
+
+  /// The search behind search(): vertex ids per step. With `constraints` (the joint search), the
+  /// moves they forbid are not taken and the goal is not entered before their `arriveFrom`.
+  std::optional<std::vector<int>> searchVertices(int robot, const Reservations& reserved,
+                                                 std::size_t& expansions, bool ignoreStarts,
+                                                 const MoveConstraints* constraints) const {
     const Robot& r = problem_.robots[static_cast<std::size_t>(robot)];
     const Attachment& att = attachments_[static_cast<std::size_t>(robot)];
     const Hops& hops = hops_[static_cast<std::size_t>(robot)];
@@ -717,18 +910,16 @@ class LatticePlanner {
       if ((r.goalPosition() - o.startPosition()).norm() < radius + o.radius() + settings_.clearance)
         ignoreStart[j] = 1;
     }
-    const std::optional<int> restFrom = reserved.restableFrom(r.goalPosition(), radius, ignoreStart);
+    std::optional<int> restFrom = reserved.restableFrom(r.goalPosition(), radius, ignoreStart);
     if (!restFrom) return std::nullopt;
+    if (constraints != nullptr) restFrom = std::max(*restFrom, constraints->arriveFrom);
     const int h0 = startHops(robot);
     const std::size_t budget =
         std::max(settings_.maxExpansions, settings_.expansionsPerHop * static_cast<std::size_t>(h0));
-    const int horizon = std::max(*restFrom, reserved.latest()) + 2 * h0 + 64;
+    const int horizon = std::max(*restFrom, reserved.latest()) + 2 * h0 + 64 +
+                        (constraints != nullptr ? constraints->latest : 0);
 
-    auto position = [&](int v) {
-      if (v == kStart) return r.startPosition();
-      if (v == kGoal) return r.goalPosition();
-      return grid_.centre(v);
-    };
+    auto position = [&](int v) { return this->position(robot, v); };
     auto h = [&](int v) {
       if (v == kGoal) return 0;
       if (v == kStart) return h0;
@@ -739,6 +930,7 @@ class LatticePlanner {
       int step;
       int parent;
       int penalty;  ///< kGoalPenalty for every entry into a centre next to a goal still to come
+      int met;      ///< joint search: moves so far that meet another robot's current path
     };
     std::vector<Node> nodes;
     std::unordered_set<std::uint64_t> seen;
@@ -750,15 +942,31 @@ class LatticePlanner {
     // arrive late heads for its goal and waits there instead of trying every detour that arrives
     // no later. Passing next to the goal of a robot planned later costs kGoalPenalty steps: that
     // robot would have to arrive after it, which a late pass can make impossible.
-    using Entry = std::tuple<int, int, int>;  // f, h, node
+    using Entry = std::tuple<int, int, int, int>;  // f, met, h, node
     std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-    nodes.push_back({kStart, 0, -1, 0});
+    nodes.push_back({kStart, 0, -1, 0, 0});
     seen.insert(key(kStart, 0));
-    open.emplace(std::max(h0, *restFrom), h0, 0);
+    open.emplace(std::max(h0, *restFrom), 0, h0, 0);
+    const auto meets = [&](const Vec& a, const Vec& b, int t) {
+      if (constraints == nullptr || constraints->others == nullptr) return 0;
+      int count = 0;
+      const auto& others = *constraints->others;
+      for (std::size_t j = 0; j < others.size(); ++j) {
+        const auto& p = others[j];
+        if (p.empty() || static_cast<int>(j) == robot) continue;
+        const auto k = static_cast<std::size_t>(t);
+        const Vec& o0 = p[std::min(k, p.size() - 1)];
+        const Vec& o1 = p[std::min(k + 1, p.size() - 1)];
+        if (geometry::closestApproach(a, b, o0, o1).distance <
+            radius + (*constraints->otherRadii)[j] + settings_.clearance)
+          ++count;
+      }
+      return count;
+    };
     std::size_t expanded = 0;
     int found = -1;
     while (!open.empty()) {
-      const int index = std::get<2>(open.top());
+      const int index = std::get<3>(open.top());
       open.pop();
       const Node node = nodes[static_cast<std::size_t>(index)];
       if (node.vertex == kGoal) {
@@ -777,7 +985,8 @@ class LatticePlanner {
           seen.erase(key(to, t + 1));
           return;
         }
-        if (!reserved.free(from, p, radius, t, ignoreStart)) {
+        if (!reserved.free(from, p, radius, t, ignoreStart) ||
+            (constraints != nullptr && constraints->forbids(node.vertex, to, t))) {
           seen.erase(key(to, t + 1));
           return;
         }
@@ -785,8 +994,9 @@ class LatticePlanner {
             node.penalty + (to < cells && to != node.vertex && goalCover_[static_cast<std::size_t>(to)] > 0
                                 ? kGoalPenalty
                                 : 0);
-        nodes.push_back({to, t + 1, index, penalty});
-        open.emplace(std::max(t + 1 + hv, *restFrom) + penalty, hv, static_cast<int>(nodes.size()) - 1);
+        const int met = node.met + meets(from, p, t);
+        nodes.push_back({to, t + 1, index, penalty, met});
+        open.emplace(std::max(t + 1 + hv, *restFrom) + penalty, met, hv, static_cast<int>(nodes.size()) - 1);
       };
       tryMove(node.vertex);  // wait
       if (node.vertex == kStart) {
@@ -803,9 +1013,9 @@ class LatticePlanner {
           "lattice: robot {} search ended after {} expansions (h0 {}, rest from {}, horizon {}, open {})",
           robot, expanded, h0, *restFrom, horizon, open.size());
     if (found < 0) return std::nullopt;
-    std::vector<Vec> path;
+    std::vector<int> path;
     for (int k = found; k >= 0; k = nodes[static_cast<std::size_t>(k)].parent) {
-      path.push_back(position(nodes[static_cast<std::size_t>(k)].vertex));
+      path.push_back(nodes[static_cast<std::size_t>(k)].vertex);
     }
     std::reverse(path.begin(), path.end());
     return path;
@@ -832,11 +1042,15 @@ class LatticePlanner {
   static constexpr int kGoalPenalty = 4;
   /// Planned robots a repair (or a late pass of a goal) takes out at most.
   static constexpr std::size_t kMaxCulprits = 8;
+  /// The joint search (for at most kFewRobots robots): constraint-tree nodes at most.
+  static constexpr int kJointNodes = 2000;
 
   const Problem& problem_;
   Settings settings_;
   const StopCondition& stop_;
-  Vec shift_;  ///< of the lattice from its centred position, in cells
+  Vec shift_;     ///< of the lattice from its centred position, in cells
+  double scale_;  ///< cell side in units of the largest robot's diameter plus the clearance
+  bool joint_;    ///< plan all robots jointly instead of one after another
   Grid grid_;
   int substeps_ = 1;
   std::vector<Attachment> attachments_;
@@ -865,13 +1079,36 @@ Result plan(const Problem& problem, const Settings& settings, const StopConditio
     return out;
   }
   // A lattice that misses a start, a goal or a narrow way between them is moved by half a cell
-  // (three more placements): narrow gaps let a robot through at some offsets only.
+  // (three more placements): narrow gaps let a robot through at some offsets only. At most
+  // kFewRobots robots in a tight room (an alcove or a door the lattice does not hold) then try
+  // a lattice of half the cell side at each placement, and last the joint search on all eight.
+  const bool few = problem.robots.size() <= kFewRobots;
   Result out;
-  for (const Vec& shift : {Vec(0.0, 0.0), Vec(0.5, 0.0), Vec(0.0, 0.5), Vec(0.5, 0.5)}) {
-    out = LatticePlanner(problem, settings, stop, shift).run();
-    if (out.solved || !out.offLattice || stop.shouldStop()) break;
+  Result first;
+  std::size_t expansions = 0;
+  for (const bool joint : {false, true}) {
+    if (joint && (!settings.joint || !few)) continue;
+    for (const double scale : {1.0, 0.5}) {
+      const bool wanted = joint || (scale == 1.0 ? settings.prioritized : settings.finePrioritized && few);
+      if (!wanted) continue;
+      for (const Vec& shift : {Vec(0.0, 0.0), Vec(0.5, 0.0), Vec(0.0, 0.5), Vec(0.5, 0.5)}) {
+        out = LatticePlanner(problem, settings, stop, shift, scale, joint).run();
+        expansions += out.expansions;
+        out.expansions = expansions;
+        if (!joint && shift == Vec(0.0, 0.0) && first.reason.empty()) first = out;
+        if (out.solved || stop.shouldStop()) return out;
+        // On the robot-wide lattice, robots planned one after another try another placement
+        // only when this one misses a start, a goal or the way between them.
+        if (!out.offLattice && !joint && scale == 1.0) break;
+      }
+      if (!few) break;
+    }
   }
-  return out;
+  // The first failure says the most (the coarse lattice at its first placement).
+  if (first.reason.empty()) first = out;
+  if (first.reason.empty()) first.reason = "nothing to try for more than 8 robots";
+  first.expansions = expansions;
+  return first;
 }
 
 }  // namespace cipher::lattice

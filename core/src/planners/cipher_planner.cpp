@@ -82,6 +82,10 @@ CipherPlanner::CipherPlanner(Motion motion) : motion_(motion) {
                   "geometric disks covering crowd_density of the free area (before phase 2), or a crowd "
                   "(after phase 4): refine all the way to cells one robot wide over the whole workspace and "
                   "solve the MAPF there (prioritized space-time A*); its solution is the plan");
+  params_.declare("lattice_joint", latticeJoint_,
+                  "dense problems of at most 8 robots that robots planned one by one on the lattice and "
+                  "the early joint plan do not solve: a lattice of half the cell side, then a joint "
+                  "conflict-based search on the lattices");
   params_.declare("lattice_expansions", latticeExpansions_, 1000, 1000000000,
                   "search states at most for one robot on the lattice (or 1000 per hop of its shortest way "
                   "if that is more)");
@@ -111,6 +115,8 @@ using Clock = std::chrono::steady_clock;
 constexpr std::size_t kEndpointIterations = 1000;
 /// Composite RRT-Connect iterations of the joint plan tried before the pairwise repairs.
 constexpr int kEarlyCompositeIterations = 50000;
+/// The lattice's joint search takes problems of at most this many robots (lattice::Settings).
+constexpr std::size_t kJointLatticeRobots = 8;
 
 /// The robots in `conflicts`, sorted, each once.
 std::vector<int> robotsIn(const std::vector<Conflict>& conflicts) {
@@ -403,6 +409,22 @@ PlannerOutput CipherPlanner::solveOnce(const Problem& problem, const PlanningCon
         return out;
       }
     }
+    // Then at most 8 robots on a finer lattice, and jointly on every lattice: any of them may
+    // wait or step aside for any other (a swap through a door that no order of robots planned
+    // one by one gets through).
+    if (latticeJoint_ && n >= 2 && n <= kJointLatticeRobots && !context.stop.shouldStop()) {
+      const auto joint = Clock::now();
+      context.emit(events::PhaseStarted{"robot-resolution-joint"});
+      std::optional<std::vector<Trajectory>> together = planOnLattice(problem, context, out, true);
+      context.emit(
+          events::PhaseFinished{"robot-resolution-joint", secondsSince(joint), together.has_value()});
+      if (together) {
+        out.stats["fallback"] = 0;
+        out.status = PlanStatus::Solved;
+        out.trajectories = std::move(*together);
+        return out;
+      }
+    }
   }
   RegionPlan regions = planRegions(problem, regions_, context);
   out.stats["mapf_solved"] = regions.mapf.solved ? 1.0 : 0.0;
@@ -560,8 +582,11 @@ PlannerOutput CipherPlanner::solveOnce(const Problem& problem, const PlanningCon
 
 std::optional<std::vector<Trajectory>> CipherPlanner::planOnLattice(const Problem& problem,
                                                                     const PlanningContext& context,
-                                                                    PlannerOutput& out) const {
+                                                                    PlannerOutput& out, bool joint) const {
   lattice::Settings settings;
+  settings.prioritized = !joint;
+  settings.finePrioritized = joint;
+  settings.joint = joint;
   settings.dt = prioritized_.motion.dt;
   settings.maxExpansions = static_cast<std::size_t>(latticeExpansions_);
   const auto started = Clock::now();
@@ -586,11 +611,14 @@ std::optional<std::vector<Trajectory>> CipherPlanner::planOnLattice(const Proble
     return std::nullopt;
   }
   out.stats["lattice"] = 1.0;
-  context.emit(events::Message{
-      fmt::format("refinement to robot resolution over the whole workspace: {} usable {:.3f} m cells, MAPF "
-                  "solved for {} robots in {:.3f} s ({} repair(s), {} restart(s), {} states expanded)",
-                  result.cells, result.side, problem.robots.size(), secondsSince(started), result.repairs,
-                  result.restarts, result.expansions)});
+  out.stats["lattice_joint_nodes"] = result.jointNodes;
+  const std::string how = result.joint
+                              ? fmt::format("jointly, {} constraint-tree node(s)", result.jointNodes)
+                              : fmt::format("{} repair(s), {} restart(s)", result.repairs, result.restarts);
+  context.emit(events::Message{fmt::format(
+      "refinement to robot resolution over the whole workspace: {} usable {:.3f} m cells, MAPF "
+      "solved for {} robots in {:.3f} s ({}, {} states expanded)",
+      result.cells, result.side, problem.robots.size(), secondsSince(started), how, result.expansions)});
   return std::move(plan.result);
 }
 

@@ -23,8 +23,14 @@
 // be there are planned again after it; a robot that finds no path has the planned robots on its
 // shortest way planned again after it (at most 8 robots either way, undone if any of them then
 // fails). If that fails too, the robots on its way (their starts) and then it go first and all
-// are planned again (a bounded number of restarts). Every budget is a count, so the
-// result does not depend on the machine.
+// are planned again (a bounded number of restarts). At most 8 robots that this does not solve
+// (a swap through a door, an alcove the lattice misses) try a lattice of half the cell side at
+// each placement, and then a joint conflict-based search on each of the eight lattices: the
+// earliest conflict (exact closest approach, as above) splits the constraint tree into "this
+// robot may not make this move at this step" for either robot, or "may not rest on its goal
+// yet" for one that was resting; each robot's search prefers, among moves of equal cost, those
+// meeting fewer of the others' current paths. Every budget is a count, so the result does not
+// depend on the machine.
 
 #include <cstddef>
 #include <string>
@@ -43,7 +49,15 @@ struct Settings {
   /// `expansionsPerHop` per lattice hop of its shortest way if that is more.
   std::size_t maxExpansions = 20000;
   std::size_t expansionsPerHop = 1000;
-  int maxRestarts = -1;            ///< restarts with a failed robot first; -1 = as many as robots
+  int maxRestarts = -1;  ///< restarts with a failed robot first; -1 = as many as robots
+  /// What is tried, in this order, until a plan is found: robots planned one after another
+  /// (above) on the lattice; for at most 8 robots, the same on every placement of a lattice of
+  /// half the cell side (narrow places are represented; neighbouring centres cannot both be
+  /// taken); then, for at most 8 robots, a joint conflict-based search on each of the eight
+  /// lattices, in which any robot may wait or step aside for any other.
+  bool prioritized = true;
+  bool finePrioritized = true;
+  bool joint = true;
   std::size_t maxCells = 4000000;  ///< larger lattices are refused
 };
 
@@ -59,6 +73,8 @@ struct Result {
   /// four placements tried).
   bool offLattice = false;
   std::size_t expansions = 0;  ///< over every search
+  bool joint = false;          ///< solved by the joint search (prioritized planning failed)
+  int jointNodes = 0;          ///< constraint-tree nodes the joint search expanded
 };
 
 /// Empty if the lattice can move every robot (geometric disks), else why not, naming the robot.

@@ -70,8 +70,10 @@ class CipherPlanner : public Planner {
                       std::vector<Conflict>& conflicts, int iterations) const;
   /// In a crowd: every robot planned on a lattice of cells one robot wide (lattice::plan) and the
   /// plan validated; nothing if that fails. Statistics go to `out`.
+  /// `joint`: the lattice's second stage for at most 8 robots (the finer lattice, then the joint
+  /// search) instead of prioritized planning on the robot-wide lattice.
   std::optional<std::vector<Trajectory>> planOnLattice(const Problem& problem, const PlanningContext& context,
-                                                       PlannerOutput& out) const;
+                                                       PlannerOutput& out, bool joint = false) const;
   /// Kinodynamic problems with a robot (`robot`, the first) whose type has no motion primitives:
   /// phases 1-2, then phase 6 with the OMPL control planners.
   PlannerOutput solveWithControls(const Problem& problem, const PlanningContext& context, int robot) const;
@@ -94,6 +96,7 @@ class CipherPlanner : public Planner {
   int crowdPairs_ = 64;               ///< conflicting pairs from which it goes first
   bool lattice_ = true;               ///< in a crowd, phase 5 first plans on a robot-wide lattice
   int latticeExpansions_ = 20000;     ///< search states for one robot on it (more for long ways)
+  bool latticeJoint_ = true;          ///< at most 8 dense robots: finer lattice, then joint search
   bool avoidEndpoints_ = true;        ///< phase 3 paths keep off the other robots' starts and goals
   int threads_ = 1;                   ///< threads for one plan (phase 3 in parallel)
   int maxAttempts_ = 1000000;         ///< attempts (each with its own seed) while the deadline allows
