@@ -1,5 +1,5 @@
 # DDS service tests: each test on its own domain id (110+), so ctest -j runs them in parallel.
-add_executable(cipher_dds_tests test_dds.cpp test_hardening.cpp test_robot_types_dds.cpp)
+add_executable(cipher_dds_tests test_dds.cpp test_hardening.cpp test_robot_types_dds.cpp test_threads_dds.cpp)
 target_link_libraries(cipher_dds_tests PRIVATE cipher_server cipher_client GTest::gtest GTest::gtest_main)
 target_compile_definitions(cipher_dds_tests PRIVATE CIPHER_INSTANCES_DIR="${CIPHER_INSTANCES_DIR}"
                            CIPHER_TEST_DATA_DIR="${CIPHER_TEST_DATA_DIR}"

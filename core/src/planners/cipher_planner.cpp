@@ -361,6 +361,7 @@ PlannerOutput CipherPlanner::solve(const Problem& problem, const PlanningContext
     out = withoutPrimitives >= 0 ? solveWithControls(problem, attempt, withoutPrimitives)
                                  : solveOnce(problem, attempt);
     out.stats["attempts"] = k + 1;
+    out.stats["threads"] = threads_;  // what this goal was given (a server caps it to its idle cores)
     if (out.status != PlanStatus::Failed || context.stop.shouldStop() || context.stop.secondsLeft() < 1e-3 ||
         k + 1 >= maxAttempts_) {
       return out;
