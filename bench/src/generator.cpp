@@ -633,7 +633,9 @@ std::string generateCrowdedInstance(const CrowdedOptions& options) {
   const double side = crowdedSide(options);
   const ClutterLayout layout = clutterLayout(side, options.clutter, options.radius);
   FleetSpec spec;
-  if (options.radius == kDiskRadius) {
+  if (!options.type.empty()) {
+    spec.types = {options.type};
+  } else if (options.radius == kDiskRadius) {
     spec.types = {kSphereType};
   } else {
     cipher::RobotTypeRow row;
@@ -645,6 +647,10 @@ std::string generateCrowdedInstance(const CrowdedOptions& options) {
   }
   const cipher::RobotTypePtr type = fleetTypes(spec).front();
   const double radius = type->footprint.boundingRadius();
+  if (std::abs(radius - options.radius) > 1e-9) {
+    throw std::invalid_argument(fmt::format("robot type {} has bounding radius {}, not the radius {} given",
+                                            type->name, radius, options.radius));
+  }
 
   // One stream per (seed, robots, clutter, side, radius): the side, not the density that gave
   // it, so --size and the --density that derives the same side give the same file.
@@ -679,8 +685,17 @@ std::string generateCrowdedInstance(const CrowdedOptions& options) {
     for (std::size_t i = 0; i < starts->size(); ++i) {
       cipher::Robot robot;
       robot.type = type;
-      robot.start = Eigen::Vector3d((*starts)[i].x(), (*starts)[i].y(), random.uniform(-kPi, kPi));
-      robot.goal = Eigen::Vector3d((*goals)[i].x(), (*goals)[i].y(), random.uniform(-kPi, kPi));
+      // At rest: position, a random heading where the type has one (a trailer along it).
+      const auto state = [&](const Eigen::Vector2d& p) {
+        Eigen::VectorXd x = Eigen::VectorXd::Zero(type->stateDim);
+        x.head<2>() = p;
+        const double yaw = random.uniform(-kPi, kPi);
+        if (type->yawIndex >= 0) x[type->yawIndex] = yaw;
+        if (type->footprint.trailer) x[type->footprint.trailer->yawIndex] = yaw;
+        return x;
+      };
+      robot.start = state((*starts)[i]);
+      robot.goal = state((*goals)[i]);
       problem.robots.push_back(std::move(robot));
     }
     try {

@@ -109,6 +109,10 @@ struct CrowdedOptions {
   double radius = 0.4;    ///< disk radius (m); 0.4 is the built-in unicycle_first_order_0_sphere
   double density = 0.08;  ///< total robot disk area / free area, in (0, 0.10]; used when size is 0
   Clutter clutter = Clutter::None;
+  /// A built-in robot type for every robot instead of a disk of `radius` (its bounding radius is
+  /// then the radius: set `radius` to it, crowdedSide and the density use it); states at rest,
+  /// a random heading where the type has one.
+  std::string type;
   std::uint64_t seed = 1;
   int maxAttempts = 200;  ///< draws tried before giving up
 };

@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "cipher/model/errors.hpp"
+#include "cipher/model/robot_types.hpp"
 #include "cipher/planning/registry.hpp"
 #include "generator.hpp"
 #include "instances.hpp"
@@ -90,6 +91,7 @@ struct CrowdedSetArgs {
   double size = 0.0;
   std::vector<int> robots = {40, 60, 80, 100};
   double radius = 0.4;
+  std::string type;
   double density = 0.08;
   std::vector<std::string> clutters = {"none", "light", "heavy"};
   int seeds = 5;
@@ -353,6 +355,13 @@ int generateCrowdedSetCommand(const CrowdedSetArgs& args, bool densityGiven) {
         options.size = args.size;
         options.robots = robots;
         options.radius = args.radius;
+        options.type = args.type;
+        if (!args.type.empty()) {
+          const cipher::RobotTypePtr type = cipher::findRobotType(args.type);
+          if (type == nullptr)
+            throw UsageError(fmt::format("--type: no built-in robot type '{}'", args.type));
+          options.radius = type->footprint.boundingRadius();
+        }
         options.density = args.density;
         options.clutter = clutter;
         options.seed = static_cast<std::uint64_t>(seed);
@@ -364,9 +373,10 @@ int generateCrowdedSetCommand(const CrowdedSetArgs& args, bool densityGiven) {
   for (const bench::CrowdedOptions& options : all) {
     // crowded_<S>x<S>_<clutter> for a fixed side, crowded_d<percent>_<clutter> for a density.
     const std::string family =
-        args.size != 0.0
-            ? fmt::format("crowded_{:g}x{:g}_{}", args.size, args.size, bench::toString(options.clutter))
-            : fmt::format("crowded_d{:g}_{}", args.density * 100.0, bench::toString(options.clutter));
+        (args.size != 0.0
+             ? fmt::format("crowded_{:g}x{:g}_{}", args.size, args.size, bench::toString(options.clutter))
+             : fmt::format("crowded_d{:g}_{}", args.density * 100.0, bench::toString(options.clutter))) +
+        (args.type.empty() ? std::string() : "_" + args.type);
     const fs::path path = fs::path(args.out) / family / "seeds" / std::to_string(options.robots) /
                           fmt::format("{}.yaml", options.seed);
     writeText(path, bench::generateCrowdedInstance(options));
@@ -510,6 +520,9 @@ int main(int argc, char** argv) {
       ->delimiter(',')
       ->capture_default_str();
   crowdedSet->add_option("--radius", crowdedSetArgs.radius, "disk radius (m)")->capture_default_str();
+  crowdedSet->add_option("--type", crowdedSetArgs.type,
+                         "a built-in robot type for every robot instead of a disk (its bounding radius "
+                         "replaces --radius; the family name gets _<type>)");
   CLI::Option* crowdedSetDensity =
       crowdedSet
           ->add_option("--density", crowdedSetArgs.density,

@@ -11,6 +11,7 @@
 
 #include "cipher/io/instance_io.hpp"
 #include "cipher/model/problem.hpp"
+#include "cipher/model/robot_types.hpp"
 #include "cipher/planning/admission.hpp"
 #include "cipher/planning/registry.hpp"
 #include "cipher/planning/run.hpp"
@@ -163,6 +164,35 @@ TEST(GeneratorCrowded, FixedSideAndOtherRadiiWork) {
   EXPECT_EQ(p.robots.front().type->name, "crowded_disk");
   EXPECT_DOUBLE_EQ(p.robots.front().radius(), 0.25);
   EXPECT_NEAR(bench::crowdedDensity(p), 0.08, 0.0008);
+}
+
+TEST(GeneratorCrowded, ABuiltInTypeGivesItsStatesAtRestAndItsBoundingRadius) {
+  const cipher::RobotTypePtr type = cipher::findRobotType("unicycle_second_order_0");
+  ASSERT_NE(type, nullptr);
+  CrowdedOptions o = crowded(30, Clutter::Light, 2, 0.04);
+  o.type = type->name;
+  o.radius = type->footprint.boundingRadius();
+  const cipher::Problem p = cipher::parseInstance(bench::generateCrowdedInstance(o), "<generated>");
+  EXPECT_NO_THROW(cipher::checkProblem(p));
+  cipher::PlanRequest request;
+  request.planner = "kino-decoupled-rrt";
+  EXPECT_NO_THROW(cipher::admitRequest(p, request, cipher::PlannerRegistry::builtin()));
+  ASSERT_EQ(p.robots.size(), 30u);
+  for (const cipher::Robot& r : p.robots) {
+    EXPECT_EQ(r.type->name, type->name);
+    ASSERT_EQ(r.start.size(), type->stateDim);
+    ASSERT_EQ(r.goal.size(), type->stateDim);
+    for (Eigen::Index k = 2; k < type->stateDim; ++k) {
+      if (k == type->yawIndex) continue;
+      EXPECT_EQ(r.start[k], 0.0);  // at rest
+      EXPECT_EQ(r.goal[k], 0.0);
+    }
+  }
+  EXPECT_NEAR(bench::crowdedDensity(p), 0.04, 0.0008);
+  // Same options, same bytes; a radius that is not the type's is refused.
+  EXPECT_EQ(bench::generateCrowdedInstance(o), bench::generateCrowdedInstance(o));
+  o.radius = 0.4;
+  EXPECT_THROW(bench::generateCrowdedInstance(o), std::invalid_argument);
 }
 
 TEST(GeneratorCrowded, BadOptionsAreRefused) {
