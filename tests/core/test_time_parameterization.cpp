@@ -288,6 +288,87 @@ TEST(TuneVelocity, MatchesTheReferenceSearchExactly) {
   EXPECT_GE(waited, 4);  // the scenes do make robots wait, so the comparison means something
 }
 
+TEST(TuneVelocity, WithAScheduleToFollowTheArrivalIsStillTheEarliestPossible) {
+  // Phase 3 follows the region schedule (notBefore), which the search bounds from below by the
+  // schedule alone. Against wandering robots, the arrival must still be the earliest any
+  // schedule allows: checked by a breadth-first sweep over (sample, step).
+  std::mt19937 rng(777);
+  std::uniform_real_distribution<double> coordinate(0.0, 8.0);
+  int checked = 0;
+  for (int scene = 0; scene < 16; ++scene) {
+    std::vector<Trajectory> trajectories;
+    for (int o = 0; o < 4; ++o) trajectories.push_back(wanderer(rng, 8.0));
+    std::vector<MovingDisk> others;
+    for (const Trajectory& t : trajectories) others.push_back({&t, kRadius * 0.5});
+    const std::vector<Eigen::Vector2d> polyline = {{coordinate(rng), coordinate(rng)},
+                                                   {coordinate(rng), coordinate(rng)}};
+    const auto samples = discretizePolyline(polyline, kStep);
+    const std::size_t m = samples.size();
+    VelocityTuningOptions options;
+    options.horizonFactor = 2;
+    options.notBefore.assign(m, 0);
+    // Three stretches that open late, non-decreasing along the path.
+    std::size_t opens = 0;
+    for (std::size_t i = 0; i < m; ++i) {
+      if (i == m / 4 || i == m / 2 || i == 3 * m / 4) opens += 20 + static_cast<std::size_t>(scene);
+      options.notBefore[i] = opens;
+    }
+    const auto t = tuneSchedule(samples, kRadius * 0.5, others, options, StopCondition::after(30.0));
+    // The sweep: which samples can be occupied at each step.
+    const auto at = [](const Trajectory& tr, std::size_t k) -> Eigen::Vector2d {
+      return tr.states[std::min(k, tr.states.size() - 1)].head<2>();
+    };
+    const auto safe = [&](std::size_t a, std::size_t b, std::size_t k) {
+      for (const MovingDisk& o : others) {
+        // The search's rule: clear by the clearance, or at least touching-free and separating.
+        const double contact = kRadius * 0.5 + o.radius;
+        const Eigen::Vector2d o0 = at(*o.trajectory, k);
+        const auto c = geometry::closestApproach(samples[a], samples[b], o0, at(*o.trajectory, k + 1));
+        if (c.distance >= contact + options.clearance) continue;
+        if (c.distance >= contact + 1e-9 && c.distance >= (samples[a] - o0).norm() - 1e-12) continue;
+        return false;
+      }
+      return true;
+    };
+    std::size_t horizon = 0;
+    for (const Trajectory& tr : trajectories) horizon = std::max(horizon, tr.states.size());
+    std::size_t freeFrom = 0;
+    for (std::size_t k = horizon + 1; k-- > 0;) {
+      if (!safe(m - 1, m - 1, k)) {
+        freeFrom = k + 1;
+        break;
+      }
+    }
+    std::vector<char> reach(m, 0);
+    reach[0] = 1;
+    std::optional<std::size_t> earliest;
+    for (std::size_t k = 0; k < freeFrom + 2 * m + 100 + opens && !earliest; ++k) {
+      if (reach[m - 1] && k >= freeFrom) {
+        earliest = k;
+        break;
+      }
+      std::vector<char> next(m, 0);
+      for (std::size_t i = 0; i < m; ++i) {
+        if (!reach[i]) continue;
+        if (safe(i, i, k)) next[i] = 1;
+        if (i + 1 < m && k + 1 >= options.notBefore[i + 1] && safe(i, i + 1, k)) next[i + 1] = 1;
+        if (i > 0 && safe(i, i - 1, k)) next[i - 1] = 1;
+      }
+      reach = std::move(next);
+    }
+    ASSERT_EQ(t.has_value(), earliest.has_value()) << "scene " << scene;
+    if (!t) continue;
+    ++checked;
+    EXPECT_EQ(t->size() - 1, *earliest) << "scene " << scene;
+    for (std::size_t k = 1; k < t->size(); ++k) {
+      if ((*t)[k] > (*t)[k - 1]) {
+        EXPECT_GE(k, options.notBefore[(*t)[k]]) << "scene " << scene << " step " << k;
+      }
+    }
+  }
+  EXPECT_GE(checked, 8);
+}
+
 TEST(TuneVelocity, HeavierHeuristicStillAvoidsEverybody) {
   const Trajectory crossing = straightLine({5.0, -3.0}, {5.0, 3.0});
   const Trajectory back = straightLine({6.0, 3.0}, {6.0, -3.0});

@@ -117,6 +117,15 @@ class SpaceTimeSearch {
   }
 
   std::optional<std::vector<std::size_t>> run(const StopCondition& stop) {
+    // A schedule to follow (notBefore, phase 3's region schedule) makes the robot wait at some
+    // samples whatever the others do: f = step + samples to go would then expand every way of
+    // spreading those waits over the path (20-80 times the path's samples, measured on the 70x70
+    // maps). The earliest arrival the schedule alone allows from each sample is a tighter bound,
+    // still consistent (a relaxation: the others ignored).
+    if (options_.heuristicWeight == 1.0 && !options_.notBefore.empty()) {
+      HeapQueue open(p_.size(), 1.0, scheduleBound());
+      return search(open, stop);
+    }
     // With weight 1, f = step + samples to go is an integer that never decreases along an edge
     // (advance: same f, wait: +1, back up: +2), so a bucket queue gives the same order as a heap.
     if (options_.heuristicWeight == 1.0) {
@@ -143,10 +152,15 @@ class SpaceTimeSearch {
 
   class HeapQueue {
    public:
-    HeapQueue(std::size_t m, double weight) : m_(m), weight_(weight) { heap_.reserve(4 * m); }
+    /// `floor`: per sample, a lower bound on the arrival step (empty: none).
+    HeapQueue(std::size_t m, double weight, std::vector<double> floor = {})
+        : m_(m), weight_(weight), floor_(std::move(floor)) {
+      heap_.reserve(4 * m);
+    }
     bool empty() const { return heap_.empty(); }
     void push(std::size_t sample, std::size_t step) {
-      const double f = static_cast<double>(step) + weight_ * static_cast<double>(m_ - 1 - sample);
+      double f = static_cast<double>(step) + weight_ * static_cast<double>(m_ - 1 - sample);
+      if (!floor_.empty()) f = std::max(f, floor_[sample]);
       heap_.push_back({f, sample, step});
       std::push_heap(heap_.begin(), heap_.end(), later);
     }
@@ -170,8 +184,23 @@ class SpaceTimeSearch {
     }
     std::size_t m_;
     double weight_;
+    std::vector<double> floor_;
     std::vector<Entry> heap_;
   };
+
+  // Per sample i: the earliest step at which the last sample can be reached from i when only the
+  // schedule counts: every later sample j is entered at notBefore[j] at the earliest and one
+  // sample per step at best.
+  std::vector<double> scheduleBound() const {
+    const std::size_t m = p_.size();
+    std::vector<double> bound(m, 0.0);
+    double later = 0.0;  // max over j > i of notBefore[j] + (m - 1 - j)
+    for (std::size_t i = m; i-- > 0;) {
+      bound[i] = later;
+      later = std::max(later, static_cast<double>(options_.notBefore[i]) + static_cast<double>(m - 1 - i));
+    }
+    return bound;
+  }
 
   // Integer weight w: f = step + w * samples to go is an integer, but an advance lowers it by
   // w - 1, so the smallest f may go down: one bucket per f value, a cursor at the smallest
@@ -436,6 +465,21 @@ class SpaceTimeSearch {
       std::vector<std::size_t> fill(cellStart.begin(), cellStart.end() - 1);
       for (std::size_t i = 0; i < m; ++i) cellSamples[fill[sampleCell[i]]++] = i;
     }
+    // Cells with a sample in them or next to them: a position whose (clamped) cell is not one
+    // queries only empty cells (cells are at least a reach wide), so it is skipped at once. Long
+    // paths span most of the map, and most positions of the others are far from all samples.
+    std::vector<char> nearCell(static_cast<std::size_t>(nx * ny), 0);
+    for (std::int64_t y = 0; y < ny; ++y) {
+      for (std::int64_t x = 0; x < nx; ++x) {
+        const auto c = static_cast<std::size_t>(y * nx + x);
+        if (cellStart[c] == cellStart[c + 1]) continue;
+        for (std::int64_t v = std::max<std::int64_t>(y - 1, 0); v <= std::min(y + 1, ny - 1); ++v) {
+          for (std::int64_t u = std::max<std::int64_t>(x - 1, 0); u <= std::min(x + 1, nx - 1); ++u) {
+            nearCell[static_cast<std::size_t>(v * nx + u)] = 1;
+          }
+        }
+      }
+    }
     std::vector<std::size_t> lastStep(m, kForever);
     for (std::size_t j = 0; j < tracks_.size(); ++j) {
       const OtherTrack& o = tracks_[j];
@@ -475,6 +519,9 @@ class SpaceTimeSearch {
         }
         previous.clear();
         if ((q.array() < nearLo.array()).any() || (q.array() > nearHi.array()).any()) continue;
+        const std::int64_t qx = std::clamp(cellOf(q.x(), lo.x(), nx - 1), std::int64_t{0}, nx - 1);
+        const std::int64_t qy = std::clamp(cellOf(q.y(), lo.y(), ny - 1), std::int64_t{0}, ny - 1);
+        if (nearCell[static_cast<std::size_t>(qy * nx + qx)] == 0) continue;
         const std::int64_t x0 = cellOf(q.x() - reach[j], lo.x(), nx);
         const std::int64_t x1 = cellOf(q.x() + reach[j], lo.x(), nx);
         const std::int64_t y0 = cellOf(q.y() - reach[j], lo.y(), ny);
