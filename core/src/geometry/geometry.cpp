@@ -105,24 +105,25 @@ ClosestApproach closestApproach(const Eigen::Vector2d& a0, const Eigen::Vector2d
 
 bool diskClearOfObstacles(const Eigen::Vector2d& p, double radius, const Workspace& ws) {
   const double r2 = radius * radius;
-  return std::all_of(ws.obstacles.begin(), ws.obstacles.end(), [&](const Box& box) {
-    const double dx = std::max(std::abs(p.x() - box.center.x()) - 0.5 * box.size.x(), 0.0);
-    const double dy = std::max(std::abs(p.y() - box.center.y()) - 0.5 * box.size.y(), 0.0);
-    return dx * dx + dy * dy >= r2;
-  });
+  return std::all_of(ws.obstacles.begin(), ws.obstacles.end(),
+                     [&](const Box& box) { return diskClearOfBox(p, r2, box); });
+}
+
+bool sweptDiskClearOfBox(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double radius,
+                         const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, const Box& box) {
+  // Boxes beyond the segment's bounding box grown by the radius are clear of it.
+  const Eigen::Vector2d bl = box.lower();
+  const Eigen::Vector2d bh = box.upper();
+  if (bl.x() >= hi.x() || bh.x() <= lo.x() || bl.y() >= hi.y() || bh.y() <= lo.y()) return true;
+  return segmentBoxDistance(a, b, box) >= radius;
 }
 
 bool sweptDiskClearOfObstacles(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double radius,
                                const Workspace& ws) {
   const Eigen::Vector2d lo = a.cwiseMin(b).array() - radius;
   const Eigen::Vector2d hi = a.cwiseMax(b).array() + radius;
-  return std::all_of(ws.obstacles.begin(), ws.obstacles.end(), [&](const Box& box) {
-    // Boxes beyond the segment's bounding box grown by the radius are clear of it.
-    const Eigen::Vector2d bl = box.lower();
-    const Eigen::Vector2d bh = box.upper();
-    if (bl.x() >= hi.x() || bh.x() <= lo.x() || bl.y() >= hi.y() || bh.y() <= lo.y()) return true;
-    return segmentBoxDistance(a, b, box) >= radius;
-  });
+  return std::all_of(ws.obstacles.begin(), ws.obstacles.end(),
+                     [&](const Box& box) { return sweptDiskClearOfBox(a, b, radius, lo, hi, box); });
 }
 
 std::optional<double> firstContactSegmentBox(const Eigen::Vector2d& a, const Eigen::Vector2d& b,

@@ -63,24 +63,14 @@ int ObstacleIndex::row(double y) const {
 bool ObstacleIndex::diskClear(const Eigen::Vector2d& p, double radius) const {
   const double r2 = radius * radius;
   const Eigen::Vector2d reach = Eigen::Vector2d::Constant(std::abs(radius));
-  return forEachNear(p - reach, p + reach, [&](std::size_t k) {
-    const Box& box = boxes_[k];
-    const double dx = std::max(std::abs(p.x() - box.center.x()) - 0.5 * box.size.x(), 0.0);
-    const double dy = std::max(std::abs(p.y() - box.center.y()) - 0.5 * box.size.y(), 0.0);
-    return dx * dx + dy * dy >= r2;
-  });
+  return forEachNear(p - reach, p + reach, [&](std::size_t k) { return diskClearOfBox(p, r2, boxes_[k]); });
 }
 
 bool ObstacleIndex::sweptDiskClear(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double radius) const {
   const Eigen::Vector2d lo = a.cwiseMin(b).array() - radius;
   const Eigen::Vector2d hi = a.cwiseMax(b).array() + radius;
-  return forEachNear(lo, hi, [&](std::size_t k) {
-    const Box& box = boxes_[k];
-    const Eigen::Vector2d bl = box.lower();
-    const Eigen::Vector2d bh = box.upper();
-    if (bl.x() >= hi.x() || bh.x() <= lo.x() || bl.y() >= hi.y() || bh.y() <= lo.y()) return true;
-    return segmentBoxDistance(a, b, box) >= radius;
-  });
+  return forEachNear(lo, hi,
+                     [&](std::size_t k) { return sweptDiskClearOfBox(a, b, radius, lo, hi, boxes_[k]); });
 }
 
 }  // namespace cipher::geometry

@@ -1,7 +1,9 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <optional>
 
 #include "cipher/model/problem.hpp"
@@ -28,6 +30,18 @@ ClosestApproach closestApproach(const Eigen::Vector2d& a0, const Eigen::Vector2d
 
 /// True if a disk of `radius` at `p` touches no obstacle (distance >= radius to every box).
 bool diskClearOfObstacles(const Eigen::Vector2d& p, double radius, const Workspace& ws);
+
+/// The per-box test of diskClearOfObstacles (r2 = radius squared): distance to `box` >= radius.
+inline bool diskClearOfBox(const Eigen::Vector2d& p, double r2, const Box& box) {
+  const double dx = std::max(std::abs(p.x() - box.center.x()) - 0.5 * box.size.x(), 0.0);
+  const double dy = std::max(std::abs(p.y() - box.center.y()) - 0.5 * box.size.y(), 0.0);
+  return dx * dx + dy * dy >= r2;
+}
+
+/// The per-box test of sweptDiskClearOfObstacles: [lo, hi] is the segment [a, b]'s bounding box
+/// grown by `radius` (boxes beyond it are clear at once).
+bool sweptDiskClearOfBox(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double radius,
+                         const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, const Box& box);
 
 /// True if a disk of `radius` swept along [a, b] touches no obstacle.
 bool sweptDiskClearOfObstacles(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double radius,
