@@ -645,6 +645,7 @@ class LatticePlanner {
       std::vector<std::vector<int>> paths;
       int cost = 0;
       int conflicts = 0;
+      JointConflict first;  ///< the earliest conflict, when there is one
     };
     std::vector<Node> tree;
     const auto cost = [](const std::vector<std::vector<int>>& p) {
@@ -655,16 +656,12 @@ class LatticePlanner {
     std::vector<double> radii;
     for (const Robot& r : problem_.robots) radii.push_back(r.radius());
     std::vector<std::vector<Vec>> positions(n);
-    const auto positionsOf = [&](const std::vector<std::vector<int>>& vertexPaths) {
-      for (std::size_t i = 0; i < n; ++i) {
-        positions[i].clear();
-        for (int v : vertexPaths[i]) positions[i].push_back(position(static_cast<int>(i), v));
-      }
-    };
     // The robot's own path stays out of what it avoids.
     const auto replan = [&](int robot, MoveConstraints& c, const std::vector<std::vector<int>>& current) {
-      positionsOf(current);
-      positions[static_cast<std::size_t>(robot)].clear();
+      for (std::size_t i = 0; i < n; ++i) {
+        positions[i] = static_cast<int>(i) == robot ? std::vector<Vec>()
+                                                    : positionsAlong(static_cast<int>(i), current[i]);
+      }
       c.others = &positions;
       c.otherRadii = &radii;
       auto path = searchVertices(robot, none, out.expansions, true, &c);
@@ -681,7 +678,7 @@ class LatticePlanner {
       root.paths[i] = std::move(*path);
     }
     root.cost = cost(root.paths);
-    root.conflicts = countConflicts(root.paths, nullptr);
+    root.conflicts = countConflicts(root.paths, &root.first);
     tree.push_back(std::move(root));
     using Entry = std::tuple<int, int, int>;  // cost, conflicts, node
     std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
@@ -690,17 +687,15 @@ class LatticePlanner {
       if (stop_.shouldStop()) return false;
       const int id = std::get<2>(open.top());
       open.pop();
-      JointConflict first;
-      if (countConflicts(tree[static_cast<std::size_t>(id)].paths, &first) == 0) {
+      if (tree[static_cast<std::size_t>(id)].conflicts == 0) {
         for (std::size_t i = 0; i < n; ++i) {
-          paths[i].clear();
-          for (int v : tree[static_cast<std::size_t>(id)].paths[i])
-            paths[i].push_back(position(static_cast<int>(i), v));
+          paths[i] = positionsAlong(static_cast<int>(i), tree[static_cast<std::size_t>(id)].paths[i]);
         }
         out.joint = true;
         out.jointNodes = expanded + 1;
         return true;
       }
+      const JointConflict first = tree[static_cast<std::size_t>(id)].first;
       for (const int robot : {first.a, first.b}) {
         Node child = tree[static_cast<std::size_t>(id)];
         const auto& mine = child.paths[static_cast<std::size_t>(robot)];
@@ -716,7 +711,7 @@ class LatticePlanner {
         if (!path) continue;
         child.paths[static_cast<std::size_t>(robot)] = std::move(*path);
         child.cost = cost(child.paths);
-        child.conflicts = countConflicts(child.paths, nullptr);
+        child.conflicts = countConflicts(child.paths, &child.first);
         tree.push_back(std::move(child));
         open.emplace(tree.back().cost, tree.back().conflicts, static_cast<int>(tree.size()) - 1);
       }
@@ -876,9 +871,14 @@ class LatticePlanner {
     std::optional<std::vector<int>> vertices =
         searchVertices(robot, reserved, expansions, ignoreStarts, nullptr);
     if (!vertices) return std::nullopt;
+    return positionsAlong(robot, *vertices);
+  }
+
+  /// The positions of `robot` along a path of lattice vertices.
+  std::vector<Vec> positionsAlong(int robot, const std::vector<int>& vertices) const {
     std::vector<Vec> path;
-    path.reserve(vertices->size());
-    for (int v : *vertices) path.push_back(position(robot, v));
+    path.reserve(vertices.size());
+    for (int v : vertices) path.push_back(position(robot, v));
     return path;
   }
 
@@ -1084,7 +1084,7 @@ Result plan(const Problem& problem, const Settings& settings, const StopConditio
   // a lattice of half the cell side at each placement, and last the joint search on all eight.
   const bool few = problem.robots.size() <= kFewRobots;
   Result out;
-  Result first;
+  std::optional<Result> first;  // the first failure of robots planned one by one
   std::size_t expansions = 0;
   for (const bool joint : {false, true}) {
     if (joint && (!settings.joint || !few)) continue;
@@ -1095,7 +1095,7 @@ Result plan(const Problem& problem, const Settings& settings, const StopConditio
         out = LatticePlanner(problem, settings, stop, shift, scale, joint).run();
         expansions += out.expansions;
         out.expansions = expansions;
-        if (!joint && shift == Vec(0.0, 0.0) && first.reason.empty()) first = out;
+        if (!joint && !first) first = out;
         if (out.solved || stop.shouldStop()) return out;
         // On the robot-wide lattice, robots planned one after another try another placement
         // only when this one misses a start, a goal or the way between them.
@@ -1105,10 +1105,10 @@ Result plan(const Problem& problem, const Settings& settings, const StopConditio
     }
   }
   // The first failure says the most (the coarse lattice at its first placement).
-  if (first.reason.empty()) first = out;
-  if (first.reason.empty()) first.reason = "nothing to try for more than 8 robots";
-  first.expansions = expansions;
-  return first;
+  if (!first) first = out;
+  if (first->reason.empty()) first->reason = "nothing to try for more than 8 robots";
+  first->expansions = expansions;
+  return *first;
 }
 
 }  // namespace cipher::lattice
