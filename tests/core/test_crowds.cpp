@@ -94,20 +94,10 @@ TEST(Crowds, ThreadsIsAPlannerParameterWithBounds) {
   EXPECT_TRUE(test::contains(e->what(), "threads")) << e->what();
 }
 
-// A swap in a corridor one robot wide with an alcove in the middle: someone has to step aside.
-Problem alcoveSwap() {
-  Problem problem = test::openProblem(12.0);
-  problem.workspace.max = Eigen::Vector2d(12.0, 4.0);
-  // Corridor y in [1.0, 2.0]; alcove x in [5.4, 6.6], y in [2.0, 3.4].
-  problem.workspace.obstacles = {test::wall(0.0, 0.0, 12.0, 1.0), test::wall(0.0, 2.0, 5.4, 4.0),
-                                 test::wall(6.6, 2.0, 12.0, 4.0), test::wall(5.4, 3.4, 6.6, 4.0)};
-  problem.robots = {test::diskRobot(0.6, 1.5, 11.4, 1.5), test::diskRobot(11.4, 1.5, 0.6, 1.5)};
-  return problem;
-}
-
-// Phase 5 cannot repair the swap pair by pair; the two robots planned jointly can.
+// test::alcoveSwap: phase 5 cannot repair the swap pair by pair; the two robots planned jointly
+// can.
 TEST(Crowds, TheLocalCompositePlanLetsOneRobotStepAside) {
-  const Problem problem = alcoveSwap();
+  const Problem problem = test::alcoveSwap();
   PlanRequest request = cipherRequest(30.0);
   request.options["lattice_joint"] = "false";  // the lattice's joint search would solve it first
   const Plan plan = runPlanner(problem, request);
@@ -121,7 +111,7 @@ TEST(Crowds, TheLocalCompositePlanLetsOneRobotStepAside) {
 // deadline, whatever cipher does, it does not give up before its deadline: the swap is not proved
 // infeasible.
 TEST(Crowds, AnytimeCipherNeverFailsBeforeItsDeadlineUnlessProved) {
-  const Problem problem = alcoveSwap();
+  const Problem problem = test::alcoveSwap();
   PlanRequest request = cipherRequest(4.0);
   request.options["composite_group"] = "0";
   request.options["early_composite_group"] = "0";

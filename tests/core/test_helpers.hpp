@@ -86,6 +86,17 @@ inline Problem openProblem(double size) {
   return p;
 }
 
+/// Two disks swapping ends of a 12 m corridor (y in [1, 2]) with one alcove (x in [5.4, 6.6],
+/// y in [2, 3.4]): one of them has to step into the alcove and wait for the other.
+inline Problem alcoveSwap() {
+  Problem problem = openProblem(12.0);
+  problem.workspace.max = Eigen::Vector2d(12.0, 4.0);
+  problem.workspace.obstacles = {wall(0.0, 0.0, 12.0, 1.0), wall(0.0, 2.0, 5.4, 4.0),
+                                 wall(6.6, 2.0, 12.0, 4.0), wall(5.4, 3.4, 6.6, 4.0)};
+  problem.robots = {diskRobot(0.6, 1.5, 11.4, 1.5), diskRobot(11.4, 1.5, 0.6, 1.5)};
+  return problem;
+}
+
 /// A 20 x 20 m workspace whose box [11, 19] x [8, 12] is walled off but for a door of `door`
 /// metres in its west wall, centred on y = 10 (tests/data/sealed_room.yaml has the 0.76 m door).
 /// A robot wider than the door never reaches a goal inside, and a door wider than 0.9 of the

@@ -209,11 +209,7 @@ TEST(Lattice, CipherPlansACrowdOnTheLatticeAndSaysSo) {
 TEST(Lattice, WhenRobotsPlannedOneByOneCannotSolveADenseProblemTheJointSearchDoes) {
   // A swap in a corridor with an alcove: prioritized planning on the lattice cannot time it
   // (whoever goes first arrives at the alcove before the other can step into it).
-  Problem problem = test::openProblem(12.0);
-  problem.workspace.max = Eigen::Vector2d(12.0, 4.0);
-  problem.workspace.obstacles = {test::wall(0.0, 0.0, 12.0, 1.0), test::wall(0.0, 2.0, 5.4, 4.0),
-                                 test::wall(6.6, 2.0, 12.0, 4.0), test::wall(5.4, 3.4, 6.6, 4.0)};
-  problem.robots = {test::diskRobot(0.6, 1.5, 11.4, 1.5), test::diskRobot(11.4, 1.5, 0.6, 1.5)};
+  const Problem problem = test::alcoveSwap();
   lattice::Settings oneByOne;
   oneByOne.finePrioritized = false;
   oneByOne.joint = false;
@@ -242,18 +238,8 @@ TEST(Lattice, WhenRobotsPlannedOneByOneCannotSolveADenseProblemTheJointSearchDoe
   EXPECT_EQ(std::count(phases.started.begin(), phases.started.end(), "decomposition"), 0);
 }
 
-// The corridor with an alcove of the test above.
-Problem alcoveSwap() {
-  Problem problem = test::openProblem(12.0);
-  problem.workspace.max = Eigen::Vector2d(12.0, 4.0);
-  problem.workspace.obstacles = {test::wall(0.0, 0.0, 12.0, 1.0), test::wall(0.0, 2.0, 5.4, 4.0),
-                                 test::wall(6.6, 2.0, 12.0, 4.0), test::wall(5.4, 3.4, 6.6, 4.0)};
-  problem.robots = {test::diskRobot(0.6, 1.5, 11.4, 1.5), test::diskRobot(11.4, 1.5, 0.6, 1.5)};
-  return problem;
-}
-
 TEST(Lattice, TheJointSearchLetsOneRobotWaitInTheAlcoveForTheOther) {
-  const Problem problem = alcoveSwap();
+  const Problem problem = test::alcoveSwap();
   lattice::Settings jointOnly;
   jointOnly.prioritized = false;
   jointOnly.finePrioritized = false;
