@@ -721,8 +721,8 @@ class Validator {
       }
       return;
     }
-    // contactUntil[o] = k + 1: the robot is in contact with obstacle o at the end of step k (so
-    // a contact that goes on into step k + 1 is the same episode, reported once).
+    // contactUntil[o] = k + 2 when the robot is in contact with obstacle o at the end of step k:
+    // at step k + 1 that value says a contact going on is the same episode, reported once.
     std::vector<std::size_t> contactUntil(obstacles.size(), 0);
     std::vector<std::size_t> near;
     for (std::size_t k = 0; k + 1 < states.size() && !full(); ++k) {
