@@ -369,6 +369,53 @@ TEST(TuneVelocity, WithAScheduleToFollowTheArrivalIsStillTheEarliestPossible) {
   EXPECT_GE(checked, 8);
 }
 
+TEST(TuneVelocity, AloneTheScheduleIsTheSearchsWithoutSearching) {
+  // Nobody to avoid (phase 3): the schedule is built directly, entering every sample as early as
+  // notBefore allows. It must be exactly the one the search returns; a robot far out of reach
+  // makes the search run without changing the answer.
+  std::mt19937 rng(4242);
+  std::uniform_real_distribution<double> coordinate(0.0, 8.0);
+  std::uniform_int_distribution<int> jump(0, 60);
+  const Trajectory far = stationary({500.0, 500.0});
+  const std::vector<MovingDisk> farAway = {{&far, kRadius}};
+  int waited = 0;
+  for (int scene = 0; scene < 40; ++scene) {
+    const auto samples = discretizePolyline({{coordinate(rng), coordinate(rng)},
+                                             {coordinate(rng), coordinate(rng)},
+                                             {coordinate(rng), coordinate(rng)}},
+                                            kStep);
+    const std::size_t m = samples.size();
+    VelocityTuningOptions options;
+    if (scene % 4 != 0) {
+      options.notBefore.assign(m, 0);
+      std::size_t opens = 0;
+      for (std::size_t i = 0; i < m; ++i) {
+        if (i % 23 == 7) opens += static_cast<std::size_t>(jump(rng));
+        options.notBefore[i] = opens;
+      }
+    }
+    if (scene % 5 == 2) {
+      // Waiting allowed only on some samples: where the direct schedule would wait elsewhere,
+      // the search decides (it may back up).
+      options.canWait.assign(m, 1);
+      for (std::size_t i = 0; i < m; i += 3) options.canWait[i] = 0;
+    }
+    if (scene % 7 == 3) options.maxExpansions = m + 10;
+    const auto alone = tuneSchedule(samples, kRadius, {}, options, StopCondition::after(30.0));
+    const auto searched = tuneSchedule(samples, kRadius, farAway, options, StopCondition::after(30.0));
+    ASSERT_EQ(alone.has_value(), searched.has_value()) << "scene " << scene;
+    if (!alone) continue;
+    EXPECT_EQ(*alone, *searched) << "scene " << scene;
+    if (alone->size() > m) ++waited;
+    for (std::size_t k = 1; k < alone->size(); ++k) {
+      if ((*alone)[k] > (*alone)[k - 1] && !options.notBefore.empty()) {
+        EXPECT_GE(k, options.notBefore[(*alone)[k]]) << "scene " << scene << " step " << k;
+      }
+    }
+  }
+  EXPECT_GE(waited, 10);  // the schedules do make the robot wait
+}
+
 TEST(TuneVelocity, HeavierHeuristicStillAvoidsEverybody) {
   const Trajectory crossing = straightLine({5.0, -3.0}, {5.0, 3.0});
   const Trajectory back = straightLine({6.0, 3.0}, {6.0, -3.0});

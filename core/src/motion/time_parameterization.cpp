@@ -117,6 +117,9 @@ class SpaceTimeSearch {
   }
 
   std::optional<std::vector<std::size_t>> run(const StopCondition& stop) {
+    if (tracks_.empty() && options_.heuristicWeight == 1.0) {
+      if (auto schedule = earliestAlone()) return schedule;
+    }
     // A schedule to follow (notBefore, phase 3's region schedule) makes the robot wait at some
     // samples whatever the others do: f = step + samples to go would then expand every way of
     // spreading those waits over the path (20-80 times the path's samples, measured on the 70x70
@@ -142,6 +145,32 @@ class SpaceTimeSearch {
   }
 
  private:
+  // Nobody else to avoid (phase 3 times every robot alone along its region schedule): the robot
+  // enters each sample as early as the schedule allows, waiting on the sample before otherwise.
+  // That is the schedule the weight-1 search finds as well: every state on it has f equal to the
+  // earliest arrival (the bound is exact without others), and among equal f the search expands
+  // the state farthest along first, which is always the next one of this schedule, so it expands
+  // exactly these states with these parents. Nothing when a wait falls on a sample where waiting
+  // is not allowed, or the search would run out of expansions first: the search decides those.
+  std::optional<std::vector<std::size_t>> earliestAlone() const {
+    const std::size_t m = p_.size();
+    const std::vector<std::size_t>& notBefore = options_.notBefore;
+    std::vector<std::size_t> schedule;
+    schedule.reserve(notBefore.empty() ? m : notBefore.back() + m);
+    schedule.push_back(0);
+    for (std::size_t i = 1; i < m; ++i) {
+      const std::size_t enter = notBefore.empty() ? 0 : notBefore[i];
+      while (schedule.size() < enter) {
+        if (!options_.canWait.empty() && options_.canWait[i - 1] == 0) return std::nullopt;
+        schedule.push_back(i - 1);
+      }
+      schedule.push_back(i);
+    }
+    // The search pops one state per step of the schedule, the goal included.
+    if (options_.maxExpansions != 0 && schedule.size() > options_.maxExpansions) return std::nullopt;
+    return schedule;
+  }
+
   // The queues hold (sample, step) states and pop them in (f, -sample) order: lowest (weighted)
   // arrival-time estimate first, then the one farthest along. No state is queued twice, and f
   // and sample determine the step, so that order is total.
