@@ -113,7 +113,7 @@ TEST(Prioritized, KeptRobotsKeepTheirTrajectoriesAndTheOthersArePlannedAroundThe
   // them without a restart, and the whole plan is still valid.
   const Problem problem = test::loadShared("examples/simple_8_robots.yaml");
   // The first seed whose plan needs no priority restart (so robots 0-3 are the first four).
-  PlanningContext context{StopCondition::after(30.0), 1, nullptr};
+  PlanningContext context{StopCondition::after(30.0), 1, nullptr, {}};
   const PrioritizedSettings settings;
   PlannerOutput first;
   for (; context.seed <= 50; ++context.seed) {

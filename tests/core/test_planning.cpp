@@ -1,6 +1,7 @@
 // The planner interface: stop conditions, declared parameters, the registry and runPlanner's
 // guarantee that nothing invalid is reported as solved.
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <thread>
@@ -95,6 +96,69 @@ class ThrowingPlanner : public Planner {
     throw std::runtime_error("boom");
   }
 };
+
+// Hands over to the planner "inner" of whatever registry it runs from, as CIPHER's fallbacks do.
+class HandingOverPlanner : public Planner {
+ public:
+  HandingOverPlanner() {
+    params_.declare("clearance", clearance_, 0.0, 1.0, "shared with inner");
+    params_.declare("outer_only", outerOnly_, 0, 10, "not declared by inner");
+  }
+  std::string name() const override { return "outer"; }
+  PlannerOutput solve(const Problem& problem, const PlanningContext& context) override {
+    EXPECT_EQ(context.createPlanner("missing"), nullptr);
+    std::unique_ptr<Planner> inner = context.createPlanner("inner");
+    if (!inner) {
+      PlannerOutput out;
+      out.reason = "no inner planner";
+      return out;
+    }
+    return inner->solve(problem, context);
+  }
+
+ private:
+  double clearance_ = 0.0;
+  int outerOnly_ = 0;
+};
+
+// Reports the clearance and goal tolerance it was configured with.
+class ReportingPlanner : public Planner {
+ public:
+  ReportingPlanner() {
+    params_.declare("clearance", clearance_, 0.0, 1.0, "shared with outer");
+    params_.declare("goal_tolerance", goalTolerance_, 0.0, 10.0, "from the request");
+  }
+  std::string name() const override { return "inner"; }
+  PlannerOutput solve(const Problem& /*problem*/, const PlanningContext& /*context*/) override {
+    PlannerOutput out;
+    out.reason = fmt::format("inner: clearance {}, goal tolerance {}", clearance_, goalTolerance_);
+    return out;
+  }
+
+ private:
+  double clearance_ = 0.0;
+  double goalTolerance_ = 0.0;
+};
+
+TEST(RunPlanner, APlannerHandsOverToThePlannersOfItsOwnRegistryConfiguredForTheRequest) {
+  Problem problem = test::openProblem(10.0);
+  problem.robots = {test::diskRobot(1.0, 1.0, 9.0, 9.0)};
+  PlanRequest request;
+  request.planner = "outer";
+  request.goalTolerance = 0.25;
+  request.options = {{"clearance", "0.3"}, {"outer_only", "2"}};
+  PlannerRegistry registry;
+  registry.add("outer", "test", [] { return std::make_unique<HandingOverPlanner>(); });
+  const Plan alone = runPlanner(problem, request, registry);
+  EXPECT_EQ(alone.status, PlanStatus::Failed);
+  EXPECT_EQ(alone.reason, "no inner planner");
+  // The inner planner takes the request's option it declares (not outer_only, which it would
+  // refuse) and the request's goal tolerance.
+  registry.add("inner", "test", [] { return std::make_unique<ReportingPlanner>(); });
+  const Plan handedOver = runPlanner(problem, request, registry);
+  EXPECT_EQ(handedOver.status, PlanStatus::Failed);
+  EXPECT_EQ(handedOver.reason, "inner: clearance 0.3, goal tolerance 0.25");
+}
 
 TEST(RunPlanner, NeverReportsAnInvalidPlanAsSolved) {
   PlannerRegistry registry;

@@ -51,7 +51,7 @@ struct Call {
 TEST(PriorityRestarts, TheRobotThatCannotBePlacedGoesFirstAndTheNextAttemptStartsAfresh) {
   const Problem problem = threeRobots();
   Recorder recorder;
-  const PlanningContext context{StopCondition::after(30.0), 1, &recorder};
+  const PlanningContext context{StopCondition::after(30.0), 1, &recorder, {}};
   std::vector<Call> calls;
   const PlaceRobot place = [&](int attempt, const std::vector<int>& order, std::size_t position,
                                const std::vector<MovingDisk>& placed) -> RobotPlacement {
@@ -90,7 +90,7 @@ TEST(PriorityRestarts, TheRobotThatCannotBePlacedGoesFirstAndTheNextAttemptStart
 TEST(PriorityRestarts, MovesTheFailedRobotToTheFrontKeepingTheOthersInOrder) {
   Problem problem = threeRobots();
   problem.robots.push_back(test::diskRobot(5.0, 3.0, 5.0, 7.0));
-  const PlanningContext context{StopCondition::after(30.0), 1, nullptr};
+  const PlanningContext context{StopCondition::after(30.0), 1, nullptr, {}};
   std::vector<std::vector<int>> orders;
   const PlaceRobot place = [&](int attempt, const std::vector<int>& order, std::size_t position,
                                const std::vector<MovingDisk>&) -> RobotPlacement {
@@ -113,7 +113,7 @@ TEST(PriorityRestarts, MovesTheFailedRobotToTheFrontKeepingTheOthersInOrder) {
 TEST(PriorityRestarts, GivesUpAfterTheLastRestartWithTheLastFailure) {
   const Problem problem = threeRobots();
   Recorder recorder;
-  const PlanningContext context{StopCondition::after(30.0), 1, &recorder};
+  const PlanningContext context{StopCondition::after(30.0), 1, &recorder, {}};
   int attempts = 0;
   const PlaceRobot place = [&](int attempt, const std::vector<int>& order, std::size_t position,
                                const std::vector<MovingDisk>&) -> RobotPlacement {
@@ -137,7 +137,7 @@ TEST(PriorityRestarts, GivesUpAfterTheLastRestartWithTheLastFailure) {
 TEST(PriorityRestarts, UnreportedPlacementsEmitNoEvent) {
   const Problem problem = threeRobots();
   Recorder recorder;
-  const PlanningContext context{StopCondition::after(30.0), 1, &recorder};
+  const PlanningContext context{StopCondition::after(30.0), 1, &recorder, {}};
   const PlaceRobot place = [&](int attempt, const std::vector<int>& order, std::size_t position,
                                const std::vector<MovingDisk>&) -> RobotPlacement {
     return {marker(order[position], attempt), {}, position != 1};
@@ -152,7 +152,7 @@ TEST(PriorityRestarts, AFailureAfterTheStopIsNoRestart) {
   const Problem problem = threeRobots();
   Recorder recorder;
   CancelToken cancel;
-  const PlanningContext context{StopCondition::after(30.0, cancel), 1, &recorder};
+  const PlanningContext context{StopCondition::after(30.0, cancel), 1, &recorder, {}};
   int calls = 0;
   const PlaceRobot place = [&](int attempt, const std::vector<int>& order, std::size_t position,
                                const std::vector<MovingDisk>&) -> RobotPlacement {
@@ -175,7 +175,7 @@ TEST(PriorityRestarts, AFailureAfterTheStopIsNoRestart) {
 
 TEST(PriorityRestarts, RefusesAnOrderThatDoesNotListEveryRobot) {
   const Problem problem = threeRobots();
-  const PlanningContext context{StopCondition::after(30.0), 1, nullptr};
+  const PlanningContext context{StopCondition::after(30.0), 1, nullptr, {}};
   const PlaceRobot place = [](int, const std::vector<int>&, std::size_t,
                               const std::vector<MovingDisk>&) -> RobotPlacement { return {}; };
   EXPECT_THROW(runPriorityRestarts(problem, context, {0, 1}, 0, "test", place), std::invalid_argument);

@@ -4,8 +4,8 @@
 
 #include <chrono>
 
-#include "cipher/planners/region_guidance.hpp"
 #include "cipher/planning/run.hpp"
+#include "cipher/regions/region_plan.hpp"
 #include "cipher/validate/validate.hpp"
 #include "test_helpers.hpp"
 
@@ -16,12 +16,14 @@ class PhaseRecorder : public ProgressObserver {
  public:
   void onEvent(const ProgressEvent& event) override {
     if (const auto* e = std::get_if<events::PhaseFinished>(&event)) finished.push_back(e->phase);
+    if (const auto* e = std::get_if<events::MapfSolved>(&event)) mapf.push_back(*e);
   }
   std::vector<std::string> finished;
+  std::vector<events::MapfSolved> mapf;
 };
 
 PlanningContext contextFor(double seconds, ProgressObserver* observer = nullptr) {
-  return PlanningContext{StopCondition::after(seconds), 1, observer};
+  return PlanningContext{StopCondition::after(seconds), 1, observer, {}};
 }
 
 TEST(RegionGuidance, EveryRobotGetsARegionPathFromItsStartCellToItsGoalCell) {
@@ -38,6 +40,29 @@ TEST(RegionGuidance, EveryRobotGetsARegionPathFromItsStartCellToItsGoalCell) {
     EXPECT_TRUE(plan.guides[i].cells.back().contains(problem.robots[i].goalPosition()));
   }
   EXPECT_EQ(recorder.finished, (std::vector<std::string>{"decomposition", "mapf"}));
+  // Phase 2 reports its outcome once: the same numbers as the plan, and which solver found it.
+  ASSERT_EQ(recorder.mapf.size(), 1u);
+  EXPECT_TRUE(recorder.mapf[0].solved);
+  EXPECT_EQ(recorder.mapf[0].sumOfCosts, plan.mapf.sumOfCosts);
+  EXPECT_EQ(recorder.mapf[0].makespan, plan.mapf.makespan);
+  EXPECT_GT(recorder.mapf[0].lowLevelExpansions, 0);
+  EXPECT_TRUE(test::contains(recorder.mapf[0].message, "by ")) << recorder.mapf[0].message;
+  EXPECT_TRUE(test::contains(describe(recorder.mapf[0]), "region MAPF solved by"))
+      << describe(recorder.mapf[0]);
+}
+
+TEST(RegionGuidance, AnUnsolvedRegionMapfIsReportedWithItsReason) {
+  // Every robot is walled off from its goal: no robot has a region path, and the event says so.
+  Problem problem = test::openProblem(20.0);
+  problem.workspace.obstacles = {{Eigen::Vector2d(10.0, 10.0), Eigen::Vector2d(3.0, 20.0)}};
+  problem.robots = {test::diskRobot(2.0, 2.0, 18.0, 18.0)};
+  PhaseRecorder recorder;
+  const RegionPlan plan = planRegions(problem, RegionSettings{}, contextFor(10.0, &recorder));
+  EXPECT_FALSE(plan.mapf.solved);
+  ASSERT_EQ(recorder.mapf.size(), 1u);
+  EXPECT_FALSE(recorder.mapf[0].solved);
+  EXPECT_TRUE(test::contains(recorder.mapf[0].message, "no robot has a region path"))
+      << recorder.mapf[0].message;
 }
 
 TEST(RegionGuidance, RobotsSharingAStartCellAreSolvable) {

@@ -18,6 +18,15 @@ void requireShort(const std::string& value, const std::string& field, std::size_
                    fmt::format("{} is {} characters long, over the limit of {}", field, value.size(), limit));
 }
 
+// The goal heading and tolerance the plan will be validated with, for planners that aim for them.
+void configureForRequest(Planner& planner, const PlanRequest& request) {
+  if (request.yawTolerance >= 0.0 && planner.params().has("goal_yaw"))
+    planner.params().set("goal_yaw", "true");
+  // Planners that stop near the goal aim within the tolerance the plan is validated with.
+  if (planner.params().has("goal_tolerance") && request.options.count("goal_tolerance") == 0) {
+    planner.params().set("goal_tolerance", fmt::format("{}", request.goalTolerance));
+  }
+}
 }  // namespace
 
 double workspaceCells(const Problem& problem) {
@@ -85,12 +94,7 @@ Admission admitRequest(const Problem& problem, const PlanRequest& request, const
   admission.planner = registry.create(admission.plannerName);
   Planner& planner = *admission.planner;
   planner.params().setAll(request.options);
-  if (request.yawTolerance >= 0.0 && planner.params().has("goal_yaw"))
-    planner.params().set("goal_yaw", "true");
-  // Planners that stop near the goal aim within the tolerance the plan is validated with.
-  if (planner.params().has("goal_tolerance") && request.options.count("goal_tolerance") == 0) {
-    planner.params().set("goal_tolerance", fmt::format("{}", request.goalTolerance));
-  }
+  configureForRequest(planner, request);
   for (std::size_t i = 0; i < problem.robots.size(); ++i) {
     if (!planner.supports(*problem.robots[i].type)) {
       throw InputError(InputErrorCode::UnsupportedRobotType, "type", static_cast<int>(i),
@@ -99,6 +103,19 @@ Admission admitRequest(const Problem& problem, const PlanRequest& request, const
     }
   }
   return admission;
+}
+
+std::unique_ptr<Planner> fallbackPlanner(const std::string& name, const PlanRequest& request,
+                                         const PlannerRegistry& registry) {
+  if (!registry.contains(name)) return nullptr;
+  std::unique_ptr<Planner> planner = registry.create(name);
+  // The request's options were checked against the planner it asked for: a fallback takes those
+  // it declares too and leaves the others.
+  for (const auto& [option, value] : request.options) {
+    if (planner->params().has(option)) planner->params().set(option, value);
+  }
+  configureForRequest(*planner, request);
+  return planner;
 }
 
 }  // namespace cipher

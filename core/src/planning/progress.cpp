@@ -19,9 +19,9 @@ struct Describer {
   std::string operator()(const events::MapfSolved& e) const {
     if (!e.solved) return fmt::format("region MAPF not solved in {:.3f} s: {}", e.seconds, e.message);
     return fmt::format(
-        "region MAPF solved in {:.3f} s: sum of costs {}, makespan {}, {} high-level nodes, {} "
+        "region MAPF solved {} in {:.3f} s: sum of costs {}, makespan {}, {} high-level nodes, {} "
         "low-level expansions",
-        e.seconds, e.sumOfCosts, e.makespan, e.nodesExpanded, e.lowLevelExpansions);
+        e.message, e.seconds, e.sumOfCosts, e.makespan, e.nodesExpanded, e.lowLevelExpansions);
   }
   std::string operator()(const events::ConflictsFound& e) const {
     std::string text = fmt::format("{} conflicting pair(s)", e.count);

@@ -58,7 +58,8 @@ Plan runPlanner(const Problem& problem, const PlanRequest& request, const Planne
       StopCondition(started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                   std::chrono::duration<double>(std::min(request.timeLimitS, kMaxSeconds))),
                     planning),
-      request.seed, observer};
+      request.seed, observer,
+      [&request, &registry](const std::string& name) { return fallbackPlanner(name, request, registry); }};
 
   std::atomic<bool> planned{false};
   std::optional<Unreachable> unreachable;

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "cipher/planners/region_guidance.hpp"
 #include "cipher/prioritized/prioritized.hpp"
+#include "cipher/regions/region_plan.hpp"
 #include "cipher/resolution/conflict_resolver.hpp"
 
 namespace cipher {
@@ -60,6 +60,20 @@ class CipherPlanner : public Planner {
   /// One attempt of the pipeline with the context's seed (problems solve() has checked: every
   /// robot supported, none without motion primitives).
   PlannerOutput solveOnce(const Problem& problem, const PlanningContext& context);
+  /// Dense problems (robots covering crowd_density of the free area) before phase 1: the
+  /// robot-wide lattice, then (at most early_composite_group robots) a short joint plan, then (at
+  /// most 8) the finer lattices and the joint search. True when one of them solved it (`out`
+  /// holds the plan).
+  bool solveAtRobotResolution(const Problem& problem, const PlanningContext& context,
+                              PlannerOutput& out) const;
+  ResolutionSettings resolutionSettings() const;
+  /// Phases 4-5 on the trajectories of phase 3: find the conflicts, then (a crowd) the lattice,
+  /// (a few robots in a dense space) a short joint plan, and the repairs. True when no conflict
+  /// remains (`conflicts` holds those left). A crowd solved on the lattice sets `out` to Solved
+  /// with that plan.
+  bool resolveConflicts(const Problem& problem, const PlanningContext& context, ConflictResolver& resolver,
+                        const ResolutionSettings& resolution, bool dense, std::vector<Conflict>& conflicts,
+                        PlannerOutput& out) const;
   /// After phase 5: the robots in `conflicts`, if few, planned jointly by composite RRT-Connect and
   /// the others re-timed around them; true when no conflict remains (`conflicts` updated).
   /// `iterations` bounds each composite RRT-Connect (0 = its share of the time only).
@@ -74,6 +88,12 @@ class CipherPlanner : public Planner {
   /// search) instead of prioritized planning on the robot-wide lattice.
   std::optional<std::vector<Trajectory>> planOnLattice(const Problem& problem, const PlanningContext& context,
                                                        PlannerOutput& out, bool joint = false) const;
+  /// Phase 6 when phase 5 left conflicts or phase 3 could not plan a robot (`planned` null):
+  /// guided prioritized planning (the robots in no remaining conflict kept, at first), then the
+  /// composite planner. `out` carries the statistics so far.
+  PlannerOutput fallback(const Problem& problem, const PlanningContext& context, const RegionPlan& regions,
+                         const std::vector<Trajectory>* planned, const std::vector<Conflict>& conflicts,
+                         PlannerOutput out) const;
   /// Kinodynamic problems with a robot (`robot`, the first) whose type has no motion primitives:
   /// phases 1-2, then phase 6 with the OMPL control planners.
   PlannerOutput solveWithControls(const Problem& problem, const PlanningContext& context, int robot) const;

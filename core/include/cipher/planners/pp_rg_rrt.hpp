@@ -1,7 +1,7 @@
 #pragma once
 
-#include "cipher/planners/region_guidance.hpp"
 #include "cipher/prioritized/prioritized.hpp"
+#include "cipher/regions/region_plan.hpp"
 
 namespace cipher {
 

@@ -43,6 +43,12 @@ struct Admission {
 Admission admitRequest(const Problem& problem, const PlanRequest& request, const PlannerRegistry& registry,
                        const AdmissionLimits& limits = {});
 
+/// The planner `name` of `registry` for a hand-over within an admitted request (PlanningContext::
+/// createPlanner): configured with those of the request's options it declares, and the goal
+/// heading and tolerance as admitRequest does; null when the registry has no such planner.
+std::unique_ptr<Planner> fallbackPlanner(const std::string& name, const PlanRequest& request,
+                                         const PlannerRegistry& registry);
+
 /// Coarse cells of side 5 diameters of the largest robot over the workspace (as a double: it
 /// may be huge).
 double workspaceCells(const Problem& problem);

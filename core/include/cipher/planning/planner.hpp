@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -13,12 +14,21 @@
 
 namespace cipher {
 
+class Planner;
+
+/// Creates the planner registered under `name`, configured for the same request (those of the
+/// request's options it declares, the goal tolerance and heading), or null when the registry
+/// has no such planner. runPlanner sets it from the registry it plans with: a planner that hands
+/// over to another (CIPHER's composite fallback) gets it there, never from a registry of its own.
+using PlannerFactory = std::function<std::unique_ptr<Planner>(const std::string& name)>;
+
 /// Everything a planner is handed for one run. Planners are created per request, so one
 /// planner object is used by one thread; the Problem is read-only and may be shared.
 struct PlanningContext {
   StopCondition stop;
   std::uint64_t seed = 1;
   ProgressObserver* observer = nullptr;  ///< may be null
+  PlannerFactory createPlanner;          ///< may be empty (then no planner can hand over)
 
   void emit(const ProgressEvent& event) const {
     if (observer != nullptr) observer->onEvent(event);

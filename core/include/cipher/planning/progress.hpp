@@ -31,7 +31,7 @@ struct MapfSolved {
   long long nodesExpanded = 0;  ///< high-level (constraint tree) nodes
   long long lowLevelExpansions = 0;
   double seconds = 0.0;
-  std::string message;  ///< why not, when not solved
+  std::string message;  ///< solved: the solver and its reorderings ("by ecbs, 0 reordering(s)"); else why not
 };
 struct ConflictSummary {
   int robotA = -1;

@@ -11,9 +11,9 @@
 
 #include "cipher/conflicts/conflicts.hpp"
 #include "cipher/model/plan.hpp"
-#include "cipher/planners/region_guidance.hpp"
 #include "cipher/planning/planner.hpp"
 #include "cipher/prioritized/prioritized.hpp"
+#include "cipher/regions/region_plan.hpp"
 
 namespace cipher {
 

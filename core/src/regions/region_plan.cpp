@@ -1,4 +1,4 @@
-#include "cipher/planners/region_guidance.hpp"
+#include "cipher/regions/region_plan.hpp"
 
 #include <fmt/format.h>
 
@@ -148,17 +148,22 @@ RegionPlan planRegions(const Problem& problem, const RegionSettings& settings,
     plan.mapf.message = "no robot has a region path between its start and goal cells";
   }
   context.emit(events::PhaseFinished{"mapf", secondsSince(started), plan.mapf.solved});
+  events::MapfSolved solved{plan.mapf.solved,
+                            plan.mapf.sumOfCosts,
+                            plan.mapf.makespan,
+                            plan.mapf.stats.highLevelExpanded,
+                            plan.mapf.stats.lowLevelExpansions,
+                            plan.mapf.stats.seconds,
+                            plan.mapf.message};
   if (plan.mapf.solved) {
-    context.emit(events::Message{fmt::format(
-        "region MAPF solved by {} in {:.3f} s: sum of costs {}, makespan {}, {} high-level "
-        "nodes, {} reordering(s), {} low-level expansions",
-        plan.mapf.stats.solvedBy ? mapf::toString(*plan.mapf.stats.solvedBy) : "none",
-        plan.mapf.stats.seconds, plan.mapf.sumOfCosts, plan.mapf.makespan, plan.mapf.stats.highLevelExpanded,
-        plan.mapf.stats.restarts, plan.mapf.stats.lowLevelExpansions)});
+    solved.message =
+        fmt::format("by {}, {} reordering(s)",
+                    plan.mapf.stats.solvedBy ? mapf::toString(*plan.mapf.stats.solvedBy) : "none",
+                    plan.mapf.stats.restarts);
   } else {
-    context.emit(events::Message{
-        fmt::format("region MAPF not solved ({}); robots sample unguided", plan.mapf.message)});
+    solved.message += "; robots sample unguided";
   }
+  context.emit(solved);
 
   plan.guides.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
