@@ -14,397 +14,15 @@
 #include <utility>
 
 #include "cipher/geometry/geometry.hpp"
+#include "lattice_grid.hpp"
 
 namespace cipher::lattice {
 
+namespace detail {
 namespace {
-
-using Vec = Eigen::Vector2d;
 
 /// Problems of at most this many robots try every lattice placement and the finer lattice.
 constexpr std::size_t kFewRobots = 8;
-
-/// The lattice: usable centres and the edges between them, for the largest robot.
-struct Grid {
-  Vec origin = Vec::Zero();  ///< centre of cell (0, 0)
-  double side = 0.0;
-  int nx = 0;
-  int ny = 0;
-  std::vector<char> usable;
-  std::vector<char> right;  ///< edge to (x + 1, y) usable
-  std::vector<char> up;     ///< edge to (x, y + 1) usable
-
-  int id(int x, int y) const { return y * nx + x; }
-  Vec centre(int v) const { return origin + side * Vec(v % nx, v / nx); }
-  /// Bucket of a point (cells of `side` around the centres).
-  int bucketX(double x) const { return static_cast<int>(std::floor((x - origin.x()) / side + 0.5)); }
-  int bucketY(double y) const { return static_cast<int>(std::floor((y - origin.y()) / side + 0.5)); }
-
-  template <class F>
-  void forNeighbours(int v, F&& f) const {
-    const int x = v % nx;
-    const int y = v / nx;
-    if (x + 1 < nx && right[v]) f(v + 1);
-    if (x > 0 && right[v - 1]) f(v - 1);
-    if (y + 1 < ny && up[v]) f(v + nx);
-    if (y > 0 && up[v - nx]) f(v - nx);
-  }
-};
-
-Grid buildGrid(const Workspace& ws, double side, double radius, const Vec& shift) {
-  Grid g;
-  g.side = side;
-  const Vec size = ws.max - ws.min;
-  // Centred in the workspace, moved by `shift` cells, as many centres as fit inside it.
-  const int fitX = static_cast<int>(std::floor(size.x() / side));
-  const int fitY = static_cast<int>(std::floor(size.y() / side));
-  Vec first = ws.min + 0.5 * (size - side * Vec(fitX, fitY)) + side * shift;
-  first.x() -= side * std::floor((first.x() - ws.min.x()) / side);
-  first.y() -= side * std::floor((first.y() - ws.min.y()) / side);
-  g.origin = first;
-  g.nx = std::max(1, static_cast<int>(std::floor((ws.max.x() - first.x()) / side)) + 1);
-  g.ny = std::max(1, static_cast<int>(std::floor((ws.max.y() - first.y()) / side)) + 1);
-  const std::size_t n = static_cast<std::size_t>(g.nx) * static_cast<std::size_t>(g.ny);
-  g.usable.assign(n, 1);
-  g.right.assign(n, 1);
-  g.up.assign(n, 1);
-  for (int y = 0; y < g.ny; ++y) {
-    for (int x = 0; x < g.nx; ++x) {
-      const int v = g.id(x, y);
-      if (!ws.contains(g.centre(v))) g.usable[v] = 0;
-      if (x + 1 == g.nx) g.right[v] = 0;
-      if (y + 1 == g.ny) g.up[v] = 0;
-    }
-  }
-  // Each box blocks the centres and edges near it only.
-  for (const Box& box : ws.obstacles) {
-    const Vec lo = box.lower().array() - radius - side;
-    const Vec hi = box.upper().array() + radius + side;
-    const int x0 = std::max(0, g.bucketX(lo.x()));
-    const int x1 = std::min(g.nx - 1, g.bucketX(hi.x()));
-    const int y0 = std::max(0, g.bucketY(lo.y()));
-    const int y1 = std::min(g.ny - 1, g.bucketY(hi.y()));
-    for (int y = y0; y <= y1; ++y) {
-      for (int x = x0; x <= x1; ++x) {
-        const int v = g.id(x, y);
-        const Vec c = g.centre(v);
-        if (geometry::pointBoxDistance(c, box) < radius) g.usable[v] = 0;
-        if (x + 1 < g.nx && geometry::segmentBoxDistance(c, g.centre(v + 1), box) < radius) g.right[v] = 0;
-        if (y + 1 < g.ny && geometry::segmentBoxDistance(c, g.centre(v + g.nx), box) < radius) g.up[v] = 0;
-      }
-    }
-  }
-  for (int v = 0; v < static_cast<int>(n); ++v) {
-    if (!g.usable[v]) {
-      g.right[v] = 0;
-      g.up[v] = 0;
-      if (v % g.nx > 0) g.right[v - 1] = 0;
-      if (v >= g.nx) g.up[v - g.nx] = 0;
-    }
-  }
-  return g;
-}
-
-/// One robot's move in one step (a wait when from == to).
-struct Move {
-  Vec from;
-  Vec to;
-  double radius = 0.0;
-  int step = 0;
-  int robot = -1;
-  int generation = 0;  ///< the robot's plan it belongs to (Reservations::retire drops a plan)
-};
-
-/// A disk that stays put: a planned robot resting on its goal from step `from` on, or an
-/// unplanned robot on its start.
-struct Disk {
-  Vec position;
-  double radius = 0.0;
-  int from = 0;
-  int robot = -1;
-  bool start = false;
-};
-
-/// The moves and disks of the robots planned so far, bucketed by lattice cell (and step).
-class Reservations {
- public:
-  Reservations(const Grid& grid, double clearance, std::size_t robots)
-      : grid_(&grid),
-        clearance_(clearance),
-        generation_(robots, 0),
-        bucketsX_(grid.nx + 2 * kBorder),
-        bucketsY_(grid.ny + 2 * kBorder) {
-    const auto buckets = static_cast<std::size_t>(bucketsX_) * static_cast<std::size_t>(bucketsY_);
-    atStep_.resize(buckets);
-    anyStep_.resize(buckets);
-    diskBuckets_.resize(buckets);
-  }
-
-  void reset() {
-    latest_ = 0;
-    moves_.clear();
-    for (auto& list : atStep_) list.clear();
-    for (auto& list : anyStep_) list.clear();
-    disks_.clear();
-    for (auto& list : diskBuckets_) list.clear();
-  }
-
-  /// Adds a move of `m.robot`'s current plan.
-  void addMove(Move m) {
-    m.generation = generation_[static_cast<std::size_t>(m.robot)];
-    const int index = static_cast<int>(moves_.size());
-    moves_.push_back(m);
-    latest_ = std::max(latest_, m.step);
-    forBuckets(m.from, m.to, m.radius + 0.5 * clearance_, [&](std::size_t bucket) {
-      auto& list = atStep_[bucket];  // sorted by step; same steps in the order added
-      const std::pair<int, int> entry{m.step, index};
-      list.insert(std::upper_bound(list.begin(), list.end(), entry,
-                                   [](const auto& x, const auto& y) { return x.first < y.first; }),
-                  entry);
-      anyStep_[bucket].push_back(index);
-    });
-  }
-
-  int addDisk(const Disk& d) {
-    const int index = static_cast<int>(disks_.size());
-    disks_.push_back(d);
-    forBuckets(d.position, d.position, d.radius + 0.5 * clearance_,
-               [&](std::size_t bucket) { diskBuckets_[bucket].push_back(index); });
-    return index;
-  }
-  Disk& disk(int index) { return disks_[static_cast<std::size_t>(index)]; }
-  /// The robot's moves added so far no longer count.
-  void retire(int robot) { ++generation_[static_cast<std::size_t>(robot)]; }
-
-  /// Whether a robot of `radius` moving from `a` to `b` in `step` keeps clear of every reserved
-  /// move of that step and every disk there then (start disks of the robots flagged in
-  /// `ignoreStart` do not count).
-  bool free(const Vec& a, const Vec& b, double radius, int step, const std::vector<char>& ignoreStart) const {
-    bool ok = true;
-    forEachMet(a, b, radius, step, &ignoreStart, [&ok](int) {
-      ok = false;
-      return false;  // one is enough
-    });
-    return ok;
-  }
-
-  /// The first step from which a robot of `radius` may rest at `p` for ever, as far as the
-  /// reserved moves go; nothing if a resting disk is in the way for ever.
-  std::optional<int> restableFrom(const Vec& p, double radius, const std::vector<char>& ignoreStart) const {
-    int from = 0;
-    forEachPassing(p, radius, [&from](const Move& m) { from = std::max(from, m.step + 1); });
-    bool blocked = false;
-    forEachDisk(p, p, radius, [&](const Disk& d) {
-      if (!(d.start && ignoreStart[static_cast<std::size_t>(d.robot)])) blocked = true;
-    });
-    if (blocked) return std::nullopt;
-    return from;
-  }
-
-  /// The robots whose start disks (still counted) a robot of `radius` moving from `a` to `b`
-  /// comes too close to, appended to `out`.
-  void startsHit(const Vec& a, const Vec& b, double radius, std::vector<int>& out) const {
-    forEachDisk(a, b, radius, [&](const Disk& d) {
-      if (d.start) note(d.robot, out);
-    });
-  }
-
-  /// The planned robots a robot of `radius` moving from `a` to `b` in `step` would meet (their
-  /// moves then, or their resting disks), appended to `out` once each.
-  void robotsMet(const Vec& a, const Vec& b, double radius, int step, std::vector<int>& out) const {
-    forEachMet(a, b, radius, step, nullptr, [&out](int robot) {
-      note(robot, out);
-      return true;
-    });
-  }
-
-  /// The planned robots whose moves from `step` on pass a robot of `radius` resting at `p`.
-  void robotsPassing(const Vec& p, double radius, int step, std::vector<int>& out) const {
-    forEachPassing(p, radius, [&](const Move& m) {
-      if (m.step >= step) note(m.robot, out);
-    });
-  }
-
-  /// The last step of any reserved move.
-  int latest() const { return latest_; }
-
- private:
-  bool alive(const Move& m) const { return m.generation == generation_[static_cast<std::size_t>(m.robot)]; }
-
-  static void note(int robot, std::vector<int>& out) {
-    if (std::find(out.begin(), out.end(), robot) == out.end()) out.push_back(robot);
-  }
-
-  /// Calls f(robot) for each move of `step` of a current plan and each disk counted then (a rest
-  /// from its step on; a start unless flagged in `ignoreStart`, never when it is null) that a
-  /// robot of `radius` moving from `a` to `b` comes too close to, until f returns false.
-  template <class F>
-  void forEachMet(const Vec& a, const Vec& b, double radius, int step, const std::vector<char>* ignoreStart,
-                  F&& f) const {
-    bool going = true;
-    forBuckets(a, b, radius + 0.5 * clearance_, [&](std::size_t bucket) {
-      if (!going) return;
-      const auto& list = atStep_[bucket];
-      auto it = std::lower_bound(list.begin(), list.end(), step,
-                                 [](const std::pair<int, int>& x, int t) { return x.first < t; });
-      for (; it != list.end() && it->first == step; ++it) {
-        const Move& m = moves_[static_cast<std::size_t>(it->second)];
-        if (alive(m) &&
-            geometry::closestApproach(a, b, m.from, m.to).distance < radius + m.radius + clearance_ &&
-            !(going = f(m.robot)))
-          return;
-      }
-    });
-    forEachDisk(a, b, radius, [&](const Disk& d) {
-      if (!going || d.from > step) return;
-      if (d.start && (!ignoreStart || (*ignoreStart)[static_cast<std::size_t>(d.robot)])) return;
-      going = f(d.robot);
-    });
-  }
-
-  /// Calls f(move) for each move of a current plan, at any step, that passes a robot of `radius`
-  /// resting at `p` too closely.
-  template <class F>
-  void forEachPassing(const Vec& p, double radius, F&& f) const {
-    forBuckets(p, p, radius + 0.5 * clearance_, [&](std::size_t bucket) {
-      for (int index : anyStep_[bucket]) {
-        const Move& m = moves_[static_cast<std::size_t>(index)];
-        if (alive(m) && geometry::pointSegmentDistance(p, m.from, m.to) < radius + m.radius + clearance_)
-          f(m);
-      }
-    });
-  }
-
-  /// Calls f(disk) for each counted disk (from >= 0) a robot of `radius` moving from `a` to `b`
-  /// comes too close to.
-  template <class F>
-  void forEachDisk(const Vec& a, const Vec& b, double radius, F&& f) const {
-    forBuckets(a, b, radius + 0.5 * clearance_, [&](std::size_t bucket) {
-      for (int index : diskBuckets_[bucket]) {
-        const Disk& d = disks_[static_cast<std::size_t>(index)];
-        if (d.from >= 0 && geometry::pointSegmentDistance(d.position, a, b) < radius + d.radius + clearance_)
-          f(d);
-      }
-    });
-  }
-
-  /// Calls f(bucket) for each bucket the box around [a, b] grown by `pad` overlaps. Buckets are
-  /// the lattice cells plus a border of kBorder (pads stay below a cell); anything farther out
-  /// falls into the outermost ones, which only adds candidates.
-  template <class F>
-  void forBuckets(const Vec& a, const Vec& b, double pad, F&& f) const {
-    const auto clampX = [this](int x) { return std::clamp(x + kBorder, 0, bucketsX_ - 1); };
-    const auto clampY = [this](int y) { return std::clamp(y + kBorder, 0, bucketsY_ - 1); };
-    const int x0 = clampX(grid_->bucketX(std::min(a.x(), b.x()) - pad));
-    const int x1 = clampX(grid_->bucketX(std::max(a.x(), b.x()) + pad));
-    const int y0 = clampY(grid_->bucketY(std::min(a.y(), b.y()) - pad));
-    const int y1 = clampY(grid_->bucketY(std::max(a.y(), b.y()) + pad));
-    for (int by = y0; by <= y1; ++by) {
-      for (int bx = x0; bx <= x1; ++bx) {
-        f(static_cast<std::size_t>(by) * static_cast<std::size_t>(bucketsX_) + static_cast<std::size_t>(bx));
-      }
-    }
-  }
-
-  static constexpr int kBorder = 2;
-
-  const Grid* grid_;
-  double clearance_;
-  std::vector<int> generation_;  ///< per robot: the generation of its current plan
-  int latest_ = 0;
-  int bucketsX_;
-  int bucketsY_;
-  std::vector<Move> moves_;
-  std::vector<std::vector<std::pair<int, int>>> atStep_;  ///< per bucket: (step, move), by step
-  std::vector<std::vector<int>> anyStep_;                 ///< per bucket: moves, in the order added
-  std::vector<Disk> disks_;
-  std::vector<std::vector<int>> diskBuckets_;
-};
-
-/// One robot's connections to the lattice.
-struct Attachment {
-  std::vector<int> fromStart;  ///< centres its start is joined to
-  std::vector<int> toGoal;     ///< centres joined to its goal
-  bool direct = false;         ///< start joined to goal
-};
-
-/// The usable centres within `side` of `p` that a disk of `radius` reaches in a straight line.
-std::vector<int> centresNear(const Grid& g, const Vec& p, double radius, const Workspace& ws) {
-  std::vector<std::pair<double, int>> found;
-  const int bx = g.bucketX(p.x());
-  const int by = g.bucketY(p.y());
-  for (int y = std::max(0, by - 1); y <= std::min(g.ny - 1, by + 1); ++y) {
-    for (int x = std::max(0, bx - 1); x <= std::min(g.nx - 1, bx + 1); ++x) {
-      const int v = g.id(x, y);
-      const double d = (g.centre(v) - p).norm();
-      if (g.usable[v] && d <= g.side && geometry::sweptDiskClearOfObstacles(p, g.centre(v), radius, ws))
-        found.emplace_back(d, v);
-    }
-  }
-  std::sort(found.begin(), found.end());
-  std::vector<int> out;
-  for (const auto& f : found) out.push_back(f.second);
-  return out;
-}
-
-/// Hop counts from every centre to one goal, two bytes each (1000 robots on a 230 m map: 140 MB
-/// instead of 280): kUnreached where the goal cannot be reached, at most kFar (a lower bound, so
-/// still an admissible heuristic, beyond that).
-using Hops = std::vector<std::uint16_t>;
-constexpr std::uint16_t kUnreached = 0xFFFF;
-constexpr std::uint16_t kFar = 0xFFFE;
-
-/// The hops at `v`, -1 where the goal cannot be reached.
-int hopsAt(const Hops& hops, int v) {
-  const std::uint16_t h = hops[static_cast<std::size_t>(v)];
-  return h == kUnreached ? -1 : h;
-}
-
-/// Hops from every centre to the goal (the goal edge counts one).
-Hops hopsToGoal(const Grid& g, const Attachment& att) {
-  Hops hops(g.usable.size(), kUnreached);
-  std::vector<int> queue;
-  for (int v : att.toGoal) {
-    hops[static_cast<std::size_t>(v)] = 1;
-    queue.push_back(v);
-  }
-  for (std::size_t head = 0; head < queue.size(); ++head) {
-    const int v = queue[head];
-    g.forNeighbours(v, [&](int w) {
-      if (hops[static_cast<std::size_t>(w)] == kUnreached) {
-        hops[static_cast<std::size_t>(w)] =
-            static_cast<std::uint16_t>(std::min<int>(hops[static_cast<std::size_t>(v)] + 1, kFar));
-        queue.push_back(w);
-      }
-    });
-  }
-  return hops;
-}
-
-/// What the joint search forbids one robot: moves (from, to) at given steps, and arriving on its
-/// goal before `arriveFrom` (it would rest there while another passes).
-struct MoveConstraints {
-  std::vector<std::tuple<int, int, int>> moves;  ///< (step, from, to), sorted
-  int arriveFrom = 0;
-  int latest = 0;  ///< the largest step constrained
-  /// The other robots' positions per step (resting after their last): among moves of equal
-  /// cost, the search prefers those that meet fewer of them.
-  const std::vector<std::vector<Vec>>* others = nullptr;
-  const std::vector<double>* otherRadii = nullptr;
-
-  bool forbids(int from, int to, int step) const {
-    return !moves.empty() && std::binary_search(moves.begin(), moves.end(), std::make_tuple(step, from, to));
-  }
-  void forbid(int from, int to, int step) {
-    const auto entry = std::make_tuple(step, from, to);
-    moves.insert(std::lower_bound(moves.begin(), moves.end(), entry), entry);
-    latest = std::max(latest, step);
-  }
-  void arriveNoEarlierThan(int step) {
-    arriveFrom = std::max(arriveFrom, step);
-    latest = std::max(latest, step);
-  }
-};
 
 class LatticePlanner {
  public:
@@ -414,6 +32,27 @@ class LatticePlanner {
 
   Result run() {
     Result out;
+    if (!setUp(out)) return out;
+    std::vector<std::vector<Vec>> paths(problem_.robots.size());
+    if (joint_) {
+      // A few robots that no order lets through one after another (a swap through a door): a
+      // joint search, in which any robot may wait or step aside for any other.
+      if (!jointPlan(out, paths)) {
+        out.reason = fmt::format("no joint plan of the {} robots within {} constraint-tree nodes",
+                                 problem_.robots.size(), kJointNodes);
+        return out;
+      }
+      return finish(out, paths);
+    }
+    if (!planInOrder(out, paths)) return out;
+    return finish(out, paths);
+  }
+
+ private:
+  // The lattice for the largest robot, each robot's attachment to it and its hops to the goal,
+  // and the centres a robot resting on each goal would block. False (with the reason in `out`)
+  // when the lattice would be too large or a robot cannot use it.
+  bool setUp(Result& out) {
     const std::size_t n = problem_.robots.size();
     double largest = 0.0;
     double slowest = std::numeric_limits<double>::infinity();
@@ -427,7 +66,7 @@ class LatticePlanner {
     if (n == 0 || cells > static_cast<double>(settings_.maxCells)) {
       out.reason = fmt::format("a lattice of {:.0f} cells of {:.3f} m is beyond the limit of {}", cells,
                                out.side, settings_.maxCells);
-      return out;
+      return false;
     }
     grid_ = buildGrid(problem_.workspace, out.side, largest, shift_);
     out.cells = static_cast<std::size_t>(std::count(grid_.usable.begin(), grid_.usable.end(), 1));
@@ -447,13 +86,13 @@ class LatticePlanner {
         out.reason = fmt::format("robot {}: its {} is not within {:.3f} m of a lattice cell it can reach", i,
                                  a.fromStart.empty() ? "start" : "goal", grid_.side);
         out.offLattice = true;
-        return out;
+        return false;
       }
       hops_[i] = hopsToGoal(grid_, a);
       if (!a.direct && startHops(static_cast<int>(i)) < 0) {
         out.reason = fmt::format("robot {}: its goal cannot be reached on the lattice", i);
         out.offLattice = true;
-        return out;
+        return false;
       }
     }
 
@@ -472,54 +111,80 @@ class LatticePlanner {
       }
     }
 
-    std::vector<std::vector<Vec>> paths(n);
-    if (joint_) {
-      // A few robots that no order lets through one after another (a swap through a door): a
-      // joint search, in which any robot may wait or step aside for any other.
-      if (!jointPlan(out, paths)) {
-        out.reason =
-            fmt::format("no joint plan of the {} robots within {} constraint-tree nodes", n, kJointNodes);
-        return out;
+    return true;
+  }
+
+  // One prioritized pass on the lattice: the reservations of the robots planned so far, and the
+  // operations that plan, take back and plan again a robot. Priority restarts keep one (and
+  // its failure counts) and reset it.
+  struct Pass {
+    LatticePlanner& owner;
+    Result& out;
+    std::vector<std::vector<Vec>>& paths;
+    Reservations reserved;
+    std::vector<int> failures;
+    std::vector<int> startDisk;
+    std::vector<int> restDisk;
+    std::vector<int> rank;
+
+    Pass(LatticePlanner& planner, Result& result, std::vector<std::vector<Vec>>& planned, std::size_t n)
+        : owner(planner),
+          out(result),
+          paths(planned),
+          reserved(planner.grid_, planner.settings_.clearance, n),
+          failures(n, 0),
+          startDisk(n, -1),
+          restDisk(n, -1),
+          rank(n, 0) {}
+
+    // Everybody back on their start, nobody planned, in `order`.
+    void reset(const std::vector<int>& order) {
+      reserved.reset();
+      owner.goalCover_.assign(owner.grid_.usable.size(), 0);
+      for (const std::vector<int>& covered : owner.goalCells_) {
+        for (int v : covered) ++owner.goalCover_[static_cast<std::size_t>(v)];
       }
-      return finish(out, paths);
+      const auto& robots = owner.problem_.robots;
+      for (std::size_t i = 0; i < robots.size(); ++i) {
+        startDisk[i] =
+            reserved.addDisk({robots[i].startPosition(), robots[i].radius(), 0, static_cast<int>(i), true});
+        rank[static_cast<std::size_t>(order[i])] = static_cast<int>(i);
+      }
     }
-    std::vector<int> order = initialOrder();
-    const int maxRestarts = settings_.maxRestarts < 0 ? static_cast<int>(n) : settings_.maxRestarts;
-    Reservations reserved(grid_, settings_.clearance, n);
-    std::vector<int> failures(n, 0);
-    std::vector<int> startDisk(n, -1);
-    std::vector<int> restDisk(n, -1);
-    std::vector<int> rank(n, 0);
     // A robot about to be planned: its start no longer counts as an obstacle (its moves do), nor
     // its goal as somebody else's.
-    const auto begin = [&](int robot) {
+    void begin(int robot) {
       reserved.disk(startDisk[static_cast<std::size_t>(robot)]).from = -1;
-      for (int v : goalCells_[static_cast<std::size_t>(robot)]) --goalCover_[static_cast<std::size_t>(v)];
-    };
-    const auto commit = [&](int robot, std::vector<Vec> path) {
-      const double radius = problem_.robots[static_cast<std::size_t>(robot)].radius();
+      for (int v : owner.goalCells_[static_cast<std::size_t>(robot)]) {
+        --owner.goalCover_[static_cast<std::size_t>(v)];
+      }
+    }
+    void commit(int robot, std::vector<Vec> path) {
+      const double radius = owner.problem_.robots[static_cast<std::size_t>(robot)].radius();
       for (std::size_t k = 0; k + 1 < path.size(); ++k) {
         reserved.addMove({path[k], path[k + 1], radius, static_cast<int>(k), robot, 0});
       }
       restDisk[static_cast<std::size_t>(robot)] =
           reserved.addDisk({path.back(), radius, static_cast<int>(path.size()) - 1, robot, false});
       paths[static_cast<std::size_t>(robot)] = std::move(path);
-    };
+    }
     // The inverse of begin + commit: the robot is back on its start, unplanned.
-    const auto unplan = [&](int robot) {
+    void unplan(int robot) {
       reserved.retire(robot);
       reserved.disk(restDisk[static_cast<std::size_t>(robot)]).from = -1;
       reserved.disk(startDisk[static_cast<std::size_t>(robot)]).from = 0;
-      for (int v : goalCells_[static_cast<std::size_t>(robot)]) ++goalCover_[static_cast<std::size_t>(v)];
-    };
-    const auto plan = [&](int robot) {
-      return search(robot, reserved, out.expansions, failures[static_cast<std::size_t>(robot)] >= 2);
-    };
+      for (int v : owner.goalCells_[static_cast<std::size_t>(robot)]) {
+        ++owner.goalCover_[static_cast<std::size_t>(v)];
+      }
+    }
+    std::optional<std::vector<Vec>> plan(int robot) {
+      return owner.search(robot, reserved, out.expansions, failures[static_cast<std::size_t>(robot)] >= 2);
+    }
     // Takes `others` (planned robots) out, plans `robot` (begun, unplanned), then plans them again
     // in their order. If any of that fails, everything is put back as it was and false returned.
-    const auto displace = [&](int robot, std::vector<int> others) {
+    bool displace(int robot, std::vector<int> others) {
       if (others.empty() || others.size() > kMaxCulprits) return false;
-      std::sort(others.begin(), others.end(), [&rank](int a, int b) {
+      std::sort(others.begin(), others.end(), [this](int a, int b) {
         return rank[static_cast<std::size_t>(a)] < rank[static_cast<std::size_t>(b)];
       });
       std::vector<std::vector<Vec>> old;
@@ -558,39 +223,39 @@ class LatticePlanner {
       }
       ++out.repairs;
       return true;
-    };
+    }
+  };
+
+  // Every robot in turn around those planned before it, with priority restarts. False (with the
+  // reason in `out`) when stopped or out of restarts.
+  bool planInOrder(Result& out, std::vector<std::vector<Vec>>& paths) {
+    const std::size_t n = problem_.robots.size();
+    std::vector<int> order = initialOrder();
+    const int maxRestarts = settings_.maxRestarts < 0 ? static_cast<int>(n) : settings_.maxRestarts;
+    Pass pass(*this, out, paths, n);
     for (int attempt = 0;; ++attempt) {
-      reserved.reset();
-      goalCover_.assign(grid_.usable.size(), 0);
-      for (const std::vector<int>& covered : goalCells_) {
-        for (int v : covered) ++goalCover_[static_cast<std::size_t>(v)];
-      }
-      for (std::size_t i = 0; i < n; ++i) {
-        startDisk[i] = reserved.addDisk(
-            {problem_.robots[i].startPosition(), problem_.robots[i].radius(), 0, static_cast<int>(i), true});
-        rank[static_cast<std::size_t>(order[i])] = static_cast<int>(i);
-      }
+      pass.reset(order);
       int failed = -1;
       for (int robot : order) {
         if (stop_.shouldStop()) {
           out.reason = "stopped";
-          return out;
+          return false;
         }
-        begin(robot);
+        pass.begin(robot);
         // Robots planned before that pass its goal after it could be there are planned again
         // after it (around it resting there) where that works: a late pass would make it wait
         // for it, or find no time at all to arrive.
         const Robot& r = problem_.robots[static_cast<std::size_t>(robot)];
         std::vector<int> passers;
-        reserved.robotsPassing(r.goalPosition(), r.radius(), startHops(robot), passers);
-        if (displace(robot, std::move(passers))) continue;
+        pass.reserved.robotsPassing(r.goalPosition(), r.radius(), startHops(robot), passers);
+        if (pass.displace(robot, std::move(passers))) continue;
         // Otherwise it is planned around them; if that fails, the planned robots on its
         // shortest way (at the steps it would pass there) and across its goal after it would
         // arrive are planned again after it.
-        std::optional<std::vector<Vec>> path = plan(robot);
+        std::optional<std::vector<Vec>> path = pass.plan(robot);
         if (path) {
-          commit(robot, std::move(*path));
-        } else if (!displace(robot, culpritsOf(robot, reserved))) {
+          pass.commit(robot, std::move(*path));
+        } else if (!pass.displace(robot, culpritsOf(robot, pass.reserved))) {
           failed = robot;
           break;
         }
@@ -600,14 +265,14 @@ class LatticePlanner {
       // starts) go first, then the failed robot, then the others in their order. A robot that
       // fails again (robots on each other's way) goes first and no longer treats the unplanned
       // starts as obstacles; the robots on its way come right after it and have to make room.
-      std::vector<int> blockers = blockersOf(failed, reserved, out.expansions);
-      const bool again = ++failures[static_cast<std::size_t>(failed)] >= 2;
+      std::vector<int> blockers = blockersOf(failed, pass.reserved, out.expansions);
+      const bool again = ++pass.failures[static_cast<std::size_t>(failed)] >= 2;
       const bool progress = order.front() != failed || !blockers.empty();
       if (!progress || attempt >= maxRestarts) {
         out.reason = fmt::format(
             "robot {}: no path on the lattice around the robots before it ({} restart(s))", failed, attempt);
         out.restarts = attempt;
-        return out;
+        return false;
       }
       spdlog::debug("lattice: robot {} found no path (attempt {}); {} robot(s) on its way go first: {}",
                     failed, attempt + 1, blockers.size(), fmt::join(blockers, ", "));
@@ -622,9 +287,10 @@ class LatticePlanner {
       out.restarts = attempt + 1;
     }
 
-    return finish(out, paths);
+    return true;
   }
 
+ public:
   Result& finish(Result& out, const std::vector<std::vector<Vec>>& paths) const {
     out.trajectories.resize(paths.size());
     for (std::size_t i = 0; i < paths.size(); ++i) out.trajectories[i] = sample(problem_.robots[i], paths[i]);
@@ -890,6 +556,40 @@ class LatticePlanner {
     return grid_.centre(v);
   }
 
+  /// Per robot, whether its start disk is no obstacle to `robot`: every start with
+  /// `ignoreStarts`, else those its goal covers (those robots go first when they can, and
+  /// otherwise have to leave before it arrives).
+  std::vector<char> startsIgnored(int robot, bool ignoreStarts) const {
+    const Robot& r = problem_.robots[static_cast<std::size_t>(robot)];
+    std::vector<char> ignoreStart(problem_.robots.size(), ignoreStarts ? 1 : 0);
+    for (std::size_t j = 0; j < problem_.robots.size() && !ignoreStarts; ++j) {
+      const Robot& o = problem_.robots[j];
+      if ((r.goalPosition() - o.startPosition()).norm() < r.radius() + o.radius() + settings_.clearance)
+        ignoreStart[j] = 1;
+    }
+    return ignoreStart;
+  }
+
+  /// The joint search's tie-break: how many of the other robots' current paths the move of
+  /// `robot` from a to b during step t meets (0 without constraints).
+  int meetings(int robot, const Vec& a, const Vec& b, int t, const MoveConstraints* constraints) const {
+    if (constraints == nullptr || constraints->others == nullptr) return 0;
+    const double radius = problem_.robots[static_cast<std::size_t>(robot)].radius();
+    int count = 0;
+    const auto& others = *constraints->others;
+    for (std::size_t j = 0; j < others.size(); ++j) {
+      const auto& p = others[j];
+      if (p.empty() || static_cast<int>(j) == robot) continue;
+      const auto k = static_cast<std::size_t>(t);
+      const Vec& o0 = p[std::min(k, p.size() - 1)];
+      const Vec& o1 = p[std::min(k + 1, p.size() - 1)];
+      if (geometry::closestApproach(a, b, o0, o1).distance <
+          radius + (*constraints->otherRadii)[j] + settings_.clearance)
+        ++count;
+    }
+    return count;
+  }
+
   /// The search behind search(): vertex ids per step. With `constraints` (the joint search), the
   /// moves they forbid are not taken and the goal is not entered before their `arriveFrom`.
   std::optional<std::vector<int>> searchVertices(int robot, const Reservations& reserved,
@@ -902,14 +602,7 @@ class LatticePlanner {
     const int cells = static_cast<int>(grid_.usable.size());
     const int kStart = cells;
     const int kGoal = cells + 1;
-    // Start disks of robots whose start this robot's goal covers are not obstacles to it: they
-    // go first when they can, and otherwise have to leave before it arrives.
-    std::vector<char> ignoreStart(problem_.robots.size(), ignoreStarts ? 1 : 0);
-    for (std::size_t j = 0; j < problem_.robots.size() && !ignoreStarts; ++j) {
-      const Robot& o = problem_.robots[j];
-      if ((r.goalPosition() - o.startPosition()).norm() < radius + o.radius() + settings_.clearance)
-        ignoreStart[j] = 1;
-    }
+    const std::vector<char> ignoreStart = startsIgnored(robot, ignoreStarts);
     std::optional<int> restFrom = reserved.restableFrom(r.goalPosition(), radius, ignoreStart);
     if (!restFrom) return std::nullopt;
     if (constraints != nullptr) restFrom = std::max(*restFrom, constraints->arriveFrom);
@@ -947,22 +640,6 @@ class LatticePlanner {
     nodes.push_back({kStart, 0, -1, 0, 0});
     seen.insert(key(kStart, 0));
     open.emplace(std::max(h0, *restFrom), 0, h0, 0);
-    const auto meets = [&](const Vec& a, const Vec& b, int t) {
-      if (constraints == nullptr || constraints->others == nullptr) return 0;
-      int count = 0;
-      const auto& others = *constraints->others;
-      for (std::size_t j = 0; j < others.size(); ++j) {
-        const auto& p = others[j];
-        if (p.empty() || static_cast<int>(j) == robot) continue;
-        const auto k = static_cast<std::size_t>(t);
-        const Vec& o0 = p[std::min(k, p.size() - 1)];
-        const Vec& o1 = p[std::min(k + 1, p.size() - 1)];
-        if (geometry::closestApproach(a, b, o0, o1).distance <
-            radius + (*constraints->otherRadii)[j] + settings_.clearance)
-          ++count;
-      }
-      return count;
-    };
     std::size_t expanded = 0;
     int found = -1;
     while (!open.empty()) {
@@ -994,7 +671,7 @@ class LatticePlanner {
             node.penalty + (to < cells && to != node.vertex && goalCover_[static_cast<std::size_t>(to)] > 0
                                 ? kGoalPenalty
                                 : 0);
-        const int met = node.met + meets(from, p, t);
+        const int met = node.met + meetings(robot, from, p, t, constraints);
         nodes.push_back({to, t + 1, index, penalty, met});
         open.emplace(std::max(t + 1 + hv, *restFrom) + penalty, met, hv, static_cast<int>(nodes.size()) - 1);
       };
@@ -1060,6 +737,9 @@ class LatticePlanner {
 };
 
 }  // namespace
+}  // namespace detail
+
+using detail::Vec;
 
 std::string unsupportedReason(const Problem& problem) {
   for (std::size_t i = 0; i < problem.robots.size(); ++i) {
@@ -1082,7 +762,7 @@ Result plan(const Problem& problem, const Settings& settings, const StopConditio
   // (three more placements): narrow gaps let a robot through at some offsets only. At most
   // kFewRobots robots in a tight room (an alcove or a door the lattice does not hold) then try
   // a lattice of half the cell side at each placement, and last the joint search on all eight.
-  const bool few = problem.robots.size() <= kFewRobots;
+  const bool few = problem.robots.size() <= detail::kFewRobots;
   Result out;
   std::optional<Result> first;  // the first failure of robots planned one by one
   std::size_t expansions = 0;
@@ -1092,7 +772,7 @@ Result plan(const Problem& problem, const Settings& settings, const StopConditio
       const bool wanted = joint || (scale == 1.0 ? settings.prioritized : settings.finePrioritized && few);
       if (!wanted) continue;
       for (const Vec& shift : {Vec(0.0, 0.0), Vec(0.5, 0.0), Vec(0.0, 0.5), Vec(0.5, 0.5)}) {
-        out = LatticePlanner(problem, settings, stop, shift, scale, joint).run();
+        out = detail::LatticePlanner(problem, settings, stop, shift, scale, joint).run();
         expansions += out.expansions;
         out.expansions = expansions;
         if (!joint && !first) first = out;
