@@ -44,6 +44,45 @@ int freeCellAt(Decomposition& dec, const Eigen::Vector2d& p) {
   return cell;
 }
 
+// Capacity per cell: the configured value, raised so that robots sharing a start (or goal) cell
+// fit; 0 for blocked cells that hold no start or goal.
+std::vector<int> cellCapacities(const Decomposition& dec, const RegionPlan& plan, int configured) {
+  std::vector<int> capacity(static_cast<std::size_t>(dec.cellCount()), 0);
+  std::vector<int> starts(capacity.size(), 0);
+  std::vector<int> goals(capacity.size(), 0);
+  for (std::size_t i = 0; i < plan.startCells.size(); ++i) {
+    if (plan.startCells[i] >= 0) ++starts[static_cast<std::size_t>(plan.startCells[i])];
+    if (plan.goalCells[i] >= 0) ++goals[static_cast<std::size_t>(plan.goalCells[i])];
+  }
+  for (int leaf : dec.leaves()) {
+    const auto v = static_cast<std::size_t>(leaf);
+    if (dec.cell(leaf).blocked && starts[v] == 0 && goals[v] == 0) continue;
+    capacity[v] = std::max({configured, starts[v], goals[v]});
+  }
+  return capacity;
+}
+
+// The connected component of every vertex of positive capacity (-1 for the others).
+std::vector<int> components(const CapacityGraph& graph) {
+  std::vector<int> component(static_cast<std::size_t>(graph.vertexCount()), -1);
+  for (int seed = 0, label = 0; seed < graph.vertexCount(); ++seed) {
+    if (graph.capacity(seed) <= 0 || component[static_cast<std::size_t>(seed)] >= 0) continue;
+    std::vector<int> stack{seed};
+    component[static_cast<std::size_t>(seed)] = label;
+    while (!stack.empty()) {
+      const int v = stack.back();
+      stack.pop_back();
+      for (const int w : graph.neighbours(v)) {
+        if (graph.capacity(w) <= 0 || component[static_cast<std::size_t>(w)] >= 0) continue;
+        component[static_cast<std::size_t>(w)] = label;
+        stack.push_back(w);
+      }
+    }
+    ++label;
+  }
+  return component;
+}
+
 }  // namespace
 
 RegionPlan planRegions(const Problem& problem, const RegionSettings& settings,
@@ -70,41 +109,13 @@ RegionPlan planRegions(const Problem& problem, const RegionSettings& settings,
   }
   context.emit(events::PhaseFinished{"decomposition", secondsSince(started), true});
 
-  // Capacity: the configured value, raised so that robots sharing a start (or goal) cell fit.
-  std::vector<int> capacity(static_cast<std::size_t>(dec.cellCount()), 0);
-  std::vector<int> starts(capacity.size(), 0);
-  std::vector<int> goals(capacity.size(), 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (plan.startCells[i] >= 0) ++starts[static_cast<std::size_t>(plan.startCells[i])];
-    if (plan.goalCells[i] >= 0) ++goals[static_cast<std::size_t>(plan.goalCells[i])];
-  }
-  for (int leaf : dec.leaves()) {
-    const auto v = static_cast<std::size_t>(leaf);
-    if (dec.cell(leaf).blocked && starts[v] == 0 && goals[v] == 0) continue;
-    capacity[v] = std::max({settings.cellCapacity, starts[v], goals[v]});
-  }
-  CapacityGraph graph(dec, capacity);
+  CapacityGraph graph(dec, cellCapacities(dec, plan, settings.cellCapacity));
 
   started = std::chrono::steady_clock::now();
   context.emit(events::PhaseStarted{"mapf"});
   // Robots whose goal cell the region graph does not connect to their start cell (a passage the
   // coarse cells block) get no region path and sample unguided; the others still get theirs.
-  std::vector<int> component(static_cast<std::size_t>(dec.cellCount()), -1);
-  for (int seed = 0, label = 0; seed < dec.cellCount(); ++seed) {
-    if (graph.capacity(seed) <= 0 || component[static_cast<std::size_t>(seed)] >= 0) continue;
-    std::vector<int> stack{seed};
-    component[static_cast<std::size_t>(seed)] = label;
-    while (!stack.empty()) {
-      const int v = stack.back();
-      stack.pop_back();
-      for (const int w : graph.neighbours(v)) {
-        if (graph.capacity(w) <= 0 || component[static_cast<std::size_t>(w)] >= 0) continue;
-        component[static_cast<std::size_t>(w)] = label;
-        stack.push_back(w);
-      }
-    }
-    ++label;
-  }
+  const std::vector<int> component = components(graph);
   mapf::Problem mp;
   std::vector<std::size_t> agentRobot;  // the robot of each MAPF agent
   for (std::size_t i = 0; i < n; ++i) {

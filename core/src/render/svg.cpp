@@ -303,6 +303,69 @@ std::vector<std::string> wrapItems(const std::vector<std::string>& items, double
   return lines;
 }
 
+// Every robot's goal (dashed outline) and start (solid) footprint with its heading; their index
+// labels go to `labels`, drawn last.
+void drawEndpoints(fmt::memory_buffer& out, fmt::memory_buffer& labels, const Problem& problem,
+                   const Frame& f, const std::vector<std::string>& colours, double scale) {
+  const std::size_t robotCount = problem.robots.size();
+  const double fontPx = std::clamp(0.9 * scale, 8.0, 14.0);
+  for (std::size_t i = 0; i < robotCount; ++i) {
+    const Robot& robot = problem.robots[i];
+    if (!usableState(robot.goal)) continue;
+    const double dash = std::max(f.len(robot.type != nullptr ? robot.radius() : 0.0) * 0.35, 2.0);
+    const std::string style = fmt::format(
+        "fill=\"{0}\" fill-opacity=\"0.08\" stroke=\"{0}\" stroke-width=\"1.5\" stroke-dasharray=\"{1} {2}\"",
+        colours[i], num(dash, 1), num(dash * 0.7, 1));
+    drawFootprint(out, "goal", i, robot, robot.goal, f, style);
+    drawHeading(out, robot, robot.goal, f, colours[i], true);
+    drawLabel(labels, "goal-label", i, robot, robot.goal, f, colours[i], fontPx * 0.85);
+  }
+  for (std::size_t i = 0; i < robotCount; ++i) {
+    const Robot& robot = problem.robots[i];
+    if (!usableState(robot.start)) continue;
+    const std::string style =
+        fmt::format("fill=\"{0}\" fill-opacity=\"0.55\" stroke=\"{0}\" stroke-width=\"1.2\"", colours[i]);
+    drawFootprint(out, "start", i, robot, robot.start, f, style);
+    drawHeading(out, robot, robot.start, f, "#ffffff", false);
+    drawLabel(labels, "start-label", i, robot, robot.start, f, colours[i], fontPx);
+  }
+}
+
+// The robots moving along the plan's trajectories, each animation `seconds` long: every robot's
+// animation has the same duration and frame count, so they stay in sync, and loops for ever.
+void drawRobots(fmt::memory_buffer& out, const Problem& problem, const Plan& plan, const Frame& f,
+                const std::vector<std::string>& colours, double seconds) {
+  const std::size_t robotCount = problem.robots.size();
+  const double makespan = plan.makespan();
+  std::size_t longest = 0;
+  for (const auto& t : plan.result) longest = std::max(longest, t.states.size());
+  const std::size_t frames = std::clamp<std::size_t>(longest, 2, kMaxFrames);
+  const std::string dur = num(seconds, 3);
+  for (std::size_t i = 0; i < robotCount && i < plan.result.size(); ++i) {
+    const Trajectory& t = plan.result[i];
+    if (!usableTrajectory(t)) continue;
+    const Robot& robot = problem.robots[i];
+    std::string xs;
+    std::string ys;
+    animationValues(t, plan.dt, makespan, frames, f, xs, ys);
+    const double r = std::max(f.len(robot.type != nullptr ? robot.radius() : 0.0), 2.0);
+    const Eigen::Vector2d p0 = t.states.front().head<2>();
+    put(out,
+        "<circle class=\"robot\" data-robot=\"{}\" cx=\"{}\" cy=\"{}\" r=\"{}\" fill=\"{}\" "
+        "stroke=\"#1a1a1a\" stroke-width=\"0.8\" fill-opacity=\"0.9\">\n",
+        i, num(f.x(p0.x()), 1), num(f.y(p0.y()), 1), num(r), colours[i]);
+    put(out,
+        "<animate attributeName=\"cx\" dur=\"{}s\" repeatCount=\"indefinite\" calcMode=\"linear\" "
+        "values=\"{}\"/>\n",
+        dur, xs);
+    put(out,
+        "<animate attributeName=\"cy\" dur=\"{}s\" repeatCount=\"indefinite\" calcMode=\"linear\" "
+        "values=\"{}\"/>\n",
+        dur, ys);
+    put(out, "</circle>\n");
+  }
+}
+
 }  // namespace
 
 std::string renderSvg(const Problem& problem, const Plan* plan, const SvgOptions& options) {
@@ -410,60 +473,9 @@ std::string renderSvg(const Problem& problem, const Plan* plan, const SvgOptions
   // Goals (dashed outline), then starts (solid). Their index labels go on top of everything,
   // the moving robots included, so they stay readable.
   fmt::memory_buffer labels;
-  const double fontPx = std::clamp(0.9 * scale, 8.0, 14.0);
-  for (std::size_t i = 0; i < robotCount; ++i) {
-    const Robot& robot = problem.robots[i];
-    if (!usableState(robot.goal)) continue;
-    const double dash = std::max(f.len(robot.type != nullptr ? robot.radius() : 0.0) * 0.35, 2.0);
-    const std::string style = fmt::format(
-        "fill=\"{0}\" fill-opacity=\"0.08\" stroke=\"{0}\" stroke-width=\"1.5\" stroke-dasharray=\"{1} {2}\"",
-        colours[i], num(dash, 1), num(dash * 0.7, 1));
-    drawFootprint(out, "goal", i, robot, robot.goal, f, style);
-    drawHeading(out, robot, robot.goal, f, colours[i], true);
-    drawLabel(labels, "goal-label", i, robot, robot.goal, f, colours[i], fontPx * 0.85);
-  }
-  for (std::size_t i = 0; i < robotCount; ++i) {
-    const Robot& robot = problem.robots[i];
-    if (!usableState(robot.start)) continue;
-    const std::string style =
-        fmt::format("fill=\"{0}\" fill-opacity=\"0.55\" stroke=\"{0}\" stroke-width=\"1.2\"", colours[i]);
-    drawFootprint(out, "start", i, robot, robot.start, f, style);
-    drawHeading(out, robot, robot.start, f, "#ffffff", false);
-    drawLabel(labels, "start-label", i, robot, robot.start, f, colours[i], fontPx);
-  }
-
-  // The robots moving: every robot's animation has the same duration and frame count, so they
-  // stay in sync, and loops for ever.
-  if (havePlan && options.animate && makespan > 0.0) {
-    std::size_t longest = 0;
-    for (const auto& t : plan->result) longest = std::max(longest, t.states.size());
-    const std::size_t frames = std::clamp<std::size_t>(longest, 2, kMaxFrames);
-    const std::string dur = num(makespan / speed, 3);
-    for (std::size_t i = 0; i < robotCount && i < plan->result.size(); ++i) {
-      const Trajectory& t = plan->result[i];
-      if (!usableTrajectory(t)) continue;
-      const Robot& robot = problem.robots[i];
-      std::string xs;
-      std::string ys;
-      animationValues(t, plan->dt, makespan, frames, f, xs, ys);
-      const double r = std::max(f.len(robot.type != nullptr ? robot.radius() : 0.0), 2.0);
-      const Eigen::Vector2d p0 = t.states.front().head<2>();
-      put(out,
-          "<circle class=\"robot\" data-robot=\"{}\" cx=\"{}\" cy=\"{}\" r=\"{}\" fill=\"{}\" "
-          "stroke=\"#1a1a1a\" stroke-width=\"0.8\" fill-opacity=\"0.9\">\n",
-          i, num(f.x(p0.x()), 1), num(f.y(p0.y()), 1), num(r), colours[i]);
-      put(out,
-          "<animate attributeName=\"cx\" dur=\"{}s\" repeatCount=\"indefinite\" calcMode=\"linear\" "
-          "values=\"{}\"/>\n",
-          dur, xs);
-      put(out,
-          "<animate attributeName=\"cy\" dur=\"{}s\" repeatCount=\"indefinite\" calcMode=\"linear\" "
-          "values=\"{}\"/>\n",
-          dur, ys);
-      put(out, "</circle>\n");
-    }
-  }
-
+  drawEndpoints(out, labels, problem, f, colours, scale);
+  if (havePlan && options.animate && makespan > 0.0)
+    drawRobots(out, problem, *plan, f, colours, makespan / speed);
   out.append(labels);
   put(out, "</svg>");
   return fmt::to_string(out);
