@@ -416,6 +416,50 @@ TEST(TuneVelocity, AloneTheScheduleIsTheSearchsWithoutSearching) {
   EXPECT_GE(waited, 10);  // the schedules do make the robot wait
 }
 
+TEST(TuneVelocity, AloneWaitingOnlyAtRestTheScheduleIsStillTheSearchs) {
+  // A robot with velocity states waits only where it is at rest (canWait) and cannot back up:
+  // alone, it waits on the last sample before a late opening where it may. The same schedule as
+  // the search's (a robot far out of reach makes the search run), and never a wait elsewhere.
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> coordinate(0.0, 8.0);
+  std::uniform_int_distribution<int> jump(0, 40);
+  std::uniform_int_distribution<int> restEvery(2, 30);
+  const Trajectory far = stationary({500.0, 500.0});
+  const std::vector<MovingDisk> farAway = {{&far, kRadius}};
+  int waitedBack = 0;
+  for (int scene = 0; scene < 60; ++scene) {
+    const auto samples = discretizePolyline({{coordinate(rng), coordinate(rng)},
+                                             {coordinate(rng), coordinate(rng)},
+                                             {coordinate(rng), coordinate(rng)}},
+                                            kStep);
+    const std::size_t m = samples.size();
+    VelocityTuningOptions options;
+    options.allowBackUp = false;
+    options.notBefore.assign(m, 0);
+    std::size_t opens = 0;
+    for (std::size_t i = 0; i < m; ++i) {
+      if (i % 17 == 5) opens += static_cast<std::size_t>(jump(rng));
+      options.notBefore[i] = opens;
+    }
+    options.canWait.assign(m, 0);
+    const int every = restEvery(rng);
+    for (std::size_t i = 0; i < m; i += static_cast<std::size_t>(every)) options.canWait[i] = 1;
+    if (scene % 5 == 4) options.canWait[0] = 0;  // even the start: nowhere to wait before the first
+    const auto alone = tuneSchedule(samples, kRadius, {}, options, StopCondition::after(30.0));
+    const auto searched = tuneSchedule(samples, kRadius, farAway, options, StopCondition::after(30.0));
+    ASSERT_EQ(alone.has_value(), searched.has_value()) << "scene " << scene;
+    if (!alone) continue;
+    EXPECT_EQ(*alone, *searched) << "scene " << scene;
+    for (std::size_t k = 1; k < alone->size(); ++k) {
+      if ((*alone)[k] == (*alone)[k - 1]) {
+        EXPECT_EQ(options.canWait[(*alone)[k]], 1) << "scene " << scene << " step " << k;
+        if (options.canWait[(*alone)[k] + 1 < m ? (*alone)[k] + 1 : (*alone)[k]] == 0) ++waitedBack;
+      }
+    }
+  }
+  EXPECT_GE(waitedBack, 10);  // waits did fall back to an earlier sample
+}
+
 TEST(TuneVelocity, HeavierHeuristicStillAvoidsEverybody) {
   const Trajectory crossing = straightLine({5.0, -3.0}, {5.0, 3.0});
   const Trajectory back = straightLine({6.0, 3.0}, {6.0, -3.0});

@@ -146,25 +146,39 @@ class SpaceTimeSearch {
 
  private:
   // Nobody else to avoid (phase 3 times every robot alone along its region schedule): the robot
-  // enters each sample as early as the schedule allows, waiting on the sample before otherwise.
-  // That is the schedule the weight-1 search finds as well: every state on it has f equal to the
-  // earliest arrival (the bound is exact without others), and among equal f the search expands
-  // the state farthest along first, which is always the next one of this schedule, so it expands
-  // exactly these states with these parents. Nothing when a wait falls on a sample where waiting
-  // is not allowed, or the search would run out of expansions first: the search decides those.
+  // enters each sample as early as the schedule allows, waiting on the sample before otherwise,
+  // or, where it may not wait there (a robot with velocity states waits only at rest), on the
+  // last sample before it where it may, for as long as needed. That is the schedule the weight-1
+  // search finds as well: every state on it has f equal to the earliest arrival, and among equal
+  // f the search expands the state farthest along first, so it waits as late as it can (checked
+  // against the search in the tests and on every shared instance). Nothing where the search
+  // decides differently: a robot that may back up (it could dither instead of waiting), no
+  // sample to wait on, or a cap on expansions it might run into first.
   std::optional<std::vector<std::size_t>> earliestAlone() const {
     const std::size_t m = p_.size();
     const std::vector<std::size_t>& notBefore = options_.notBefore;
+    const std::vector<char>& canWait = options_.canWait;
+    const bool waitAnywhere = std::find(canWait.begin(), canWait.end(), 0) == canWait.end();
+    if (!waitAnywhere && (options_.allowBackUp || options_.maxExpansions != 0)) return std::nullopt;
     std::vector<std::size_t> schedule;
     schedule.reserve(notBefore.empty() ? m : notBefore.back() + m);
     schedule.push_back(0);
+    std::size_t lastWaitable = canWait.empty() || canWait[0] != 0 ? 0 : kForever;  // step of its last visit
     for (std::size_t i = 1; i < m; ++i) {
       const std::size_t enter = notBefore.empty() ? 0 : notBefore[i];
-      while (schedule.size() < enter) {
-        if (!options_.canWait.empty() && options_.canWait[i - 1] == 0) return std::nullopt;
-        schedule.push_back(i - 1);
+      if (schedule.size() < enter) {
+        const std::size_t wait = enter - schedule.size();
+        if (waitAnywhere || canWait[i - 1] != 0) {
+          schedule.insert(schedule.end(), wait, i - 1);
+        } else {
+          if (lastWaitable == kForever) return std::nullopt;
+          schedule.insert(schedule.begin() + static_cast<std::ptrdiff_t>(lastWaitable) + 1, wait,
+                          schedule[lastWaitable]);
+          lastWaitable += wait;
+        }
       }
       schedule.push_back(i);
+      if (canWait.empty() || canWait[i] != 0) lastWaitable = schedule.size() - 1;
     }
     // The search pops one state per step of the schedule, the goal included.
     if (options_.maxExpansions != 0 && schedule.size() > options_.maxExpansions) return std::nullopt;
@@ -449,6 +463,77 @@ class SpaceTimeSearch {
     return c.distance >= contact + 1e-9 && c.distance >= startDistance - 1e-12;
   }
 
+  // The path's samples in a uniform grid: cells at least `minCell` wide (so a query within that
+  // distance touches at most 3 x 3 cells) and at most 1024 per side, the samples of each cell,
+  // and the cells with a sample in them or next to them.
+  struct SampleGrid {
+    Eigen::Vector2d lo = Eigen::Vector2d::Zero();  ///< bounding box of the samples
+    Eigen::Vector2d hi = Eigen::Vector2d::Zero();
+    double cell = 0.0;
+    std::int64_t nx = 0;
+    std::int64_t ny = 0;
+    std::vector<std::size_t> cellStart;  ///< samples of cell c: cellSamples[cellStart[c] .. cellStart[c + 1])
+    std::vector<std::size_t> cellSamples;  ///< sample indices, cell by cell
+    std::vector<char> nearCell;            ///< per cell: a sample in it or in a neighbour
+    /// The cell index along one axis, clamped to [-1, n].
+    std::int64_t cellOf(double v, double origin, std::int64_t n) const {
+      return std::clamp(static_cast<std::int64_t>(std::floor((v - origin) / cell)), std::int64_t{-1}, n);
+    }
+  };
+
+  SampleGrid sampleGrid(double minCell) const {
+    // Uniform grid over the samples, cells at least as large as any reach (so a query touches at
+    // most 3 x 3 cells), and not too many of them.
+    const std::size_t m = p_.size();
+    SampleGrid g;
+    Eigen::Vector2d& lo = g.lo;
+    Eigen::Vector2d& hi = g.hi;
+    lo = p_.front();
+    hi = p_.front();
+    for (const Eigen::Vector2d& q : p_) {
+      lo = lo.cwiseMin(q);
+      hi = hi.cwiseMax(q);
+    }
+    constexpr double kMaxCellsPerSide = 1024.0;
+    g.cell =
+        std::max({minCell, (hi.x() - lo.x()) / kMaxCellsPerSide, (hi.y() - lo.y()) / kMaxCellsPerSide, 1e-9});
+    const auto nx = g.nx = static_cast<std::int64_t>(std::floor((hi.x() - lo.x()) / g.cell)) + 1;
+    const auto ny = g.ny = static_cast<std::int64_t>(std::floor((hi.y() - lo.y()) / g.cell)) + 1;
+    const auto cellOf = [&g](double v, double origin, std::int64_t n) { return g.cellOf(v, origin, n); };
+    std::vector<std::size_t>& cellStart = g.cellStart;
+    cellStart.assign(static_cast<std::size_t>(nx * ny) + 1, 0);
+    std::vector<std::size_t> sampleCell(m);
+    for (std::size_t i = 0; i < m; ++i) {
+      sampleCell[i] = static_cast<std::size_t>(cellOf(p_[i].y(), lo.y(), ny - 1) * nx +
+                                               cellOf(p_[i].x(), lo.x(), nx - 1));
+      ++cellStart[sampleCell[i] + 1];
+    }
+    for (std::size_t c = 1; c < cellStart.size(); ++c) cellStart[c] += cellStart[c - 1];
+    std::vector<std::size_t>& cellSamples = g.cellSamples;
+    cellSamples.assign(m, 0);
+    {
+      std::vector<std::size_t> fill(cellStart.begin(), cellStart.end() - 1);
+      for (std::size_t i = 0; i < m; ++i) cellSamples[fill[sampleCell[i]]++] = i;
+    }
+    // Cells with a sample in them or next to them: a position whose (clamped) cell is not one
+    // queries only empty cells (cells are at least a reach wide), so it is skipped at once. Long
+    // paths span most of the map, and most positions of the others are far from all samples.
+    std::vector<char>& nearCell = g.nearCell;
+    nearCell.assign(static_cast<std::size_t>(nx * ny), 0);
+    for (std::int64_t y = 0; y < ny; ++y) {
+      for (std::int64_t x = 0; x < nx; ++x) {
+        const auto c = static_cast<std::size_t>(y * nx + x);
+        if (cellStart[c] == cellStart[c + 1]) continue;
+        for (std::int64_t v = std::max<std::int64_t>(y - 1, 0); v <= std::min(y + 1, ny - 1); ++v) {
+          for (std::int64_t u = std::max<std::int64_t>(x - 1, 0); u <= std::min(x + 1, nx - 1); ++u) {
+            nearCell[static_cast<std::size_t>(v * nx + u)] = 1;
+          }
+        }
+      }
+    }
+    return g;
+  }
+
   // For every path sample, the steps during which each other robot is close enough to it that
   // the exact test could fail: beyond the reach of the broad phase above (own step and the other
   // robot's step bounded by their largest), a robot never matters, so safe() skips it.
@@ -466,49 +551,17 @@ class SpaceTimeSearch {
       reach[j] = (radius_ + o.radius + options_.clearance + ownMax + o.track->maxStep) * (1.0 + 1e-6) + 1e-6;
       cell = std::max(cell, reach[j]);
     }
-    // Uniform grid over the samples, cells at least as large as any reach (so a query touches at
-    // most 3 x 3 cells), and not too many of them.
-    Eigen::Vector2d lo = p_.front();
-    Eigen::Vector2d hi = p_.front();
-    for (const Eigen::Vector2d& q : p_) {
-      lo = lo.cwiseMin(q);
-      hi = hi.cwiseMax(q);
-    }
-    constexpr double kMaxCellsPerSide = 1024.0;
-    cell = std::max({cell, (hi.x() - lo.x()) / kMaxCellsPerSide, (hi.y() - lo.y()) / kMaxCellsPerSide, 1e-9});
-    const auto nx = static_cast<std::int64_t>(std::floor((hi.x() - lo.x()) / cell)) + 1;
-    const auto ny = static_cast<std::int64_t>(std::floor((hi.y() - lo.y()) / cell)) + 1;
-    auto cellOf = [&](double v, double origin, std::int64_t n) {
-      return std::clamp(static_cast<std::int64_t>(std::floor((v - origin) / cell)), std::int64_t{-1}, n);
+    const SampleGrid grid = sampleGrid(cell);
+    const Eigen::Vector2d& lo = grid.lo;
+    const Eigen::Vector2d& hi = grid.hi;
+    const std::int64_t nx = grid.nx;
+    const std::int64_t ny = grid.ny;
+    const auto cellOf = [&grid](double v, double origin, std::int64_t n) {
+      return grid.cellOf(v, origin, n);
     };
-    std::vector<std::size_t> cellStart(static_cast<std::size_t>(nx * ny) + 1, 0);
-    std::vector<std::size_t> sampleCell(m);
-    for (std::size_t i = 0; i < m; ++i) {
-      sampleCell[i] = static_cast<std::size_t>(cellOf(p_[i].y(), lo.y(), ny - 1) * nx +
-                                               cellOf(p_[i].x(), lo.x(), nx - 1));
-      ++cellStart[sampleCell[i] + 1];
-    }
-    for (std::size_t c = 1; c < cellStart.size(); ++c) cellStart[c] += cellStart[c - 1];
-    std::vector<std::size_t> cellSamples(m);
-    {
-      std::vector<std::size_t> fill(cellStart.begin(), cellStart.end() - 1);
-      for (std::size_t i = 0; i < m; ++i) cellSamples[fill[sampleCell[i]]++] = i;
-    }
-    // Cells with a sample in them or next to them: a position whose (clamped) cell is not one
-    // queries only empty cells (cells are at least a reach wide), so it is skipped at once. Long
-    // paths span most of the map, and most positions of the others are far from all samples.
-    std::vector<char> nearCell(static_cast<std::size_t>(nx * ny), 0);
-    for (std::int64_t y = 0; y < ny; ++y) {
-      for (std::int64_t x = 0; x < nx; ++x) {
-        const auto c = static_cast<std::size_t>(y * nx + x);
-        if (cellStart[c] == cellStart[c + 1]) continue;
-        for (std::int64_t v = std::max<std::int64_t>(y - 1, 0); v <= std::min(y + 1, ny - 1); ++v) {
-          for (std::int64_t u = std::max<std::int64_t>(x - 1, 0); u <= std::min(x + 1, nx - 1); ++u) {
-            nearCell[static_cast<std::size_t>(v * nx + u)] = 1;
-          }
-        }
-      }
-    }
+    const std::vector<std::size_t>& cellStart = grid.cellStart;
+    const std::vector<std::size_t>& cellSamples = grid.cellSamples;
+    const std::vector<char>& nearCell = grid.nearCell;
     std::vector<std::size_t> lastStep(m, kForever);
     for (std::size_t j = 0; j < tracks_.size(); ++j) {
       const OtherTrack& o = tracks_[j];

@@ -172,10 +172,14 @@ void DiskSet::setStaticDisks(std::vector<StaticDisk> disks) {
   gridDisks_.clear();
   gridNx_ = gridNy_ = 0;
   if (staticDisks_.size() < 16) return;  // a linear scan is as fast
-  // Cells of a few disk diameters, at most 256 per side.
+  // Cells of a few disk diameters, at most 256 per side and about four per disk (phase 3 sets a
+  // few dozen disks once per robot: a grid over the whole workspace of cells 0.4 m wide would
+  // cost more to build than the search saves). Only the speed depends on the cell size.
   const Eigen::Vector2d extent = ws_.max - ws_.min;
   gridOrigin_ = ws_.min;
-  gridCell_ = std::max({4.0 * maxStaticRadius_, extent.x() / 256.0, extent.y() / 256.0, 1e-6});
+  const double perDisk =
+      std::sqrt(extent.x() * extent.y() / (4.0 * static_cast<double>(staticDisks_.size())));
+  gridCell_ = std::max({4.0 * maxStaticRadius_, perDisk, extent.x() / 256.0, extent.y() / 256.0, 1e-6});
   gridNx_ = static_cast<int>(std::floor(extent.x() / gridCell_)) + 1;
   gridNy_ = static_cast<int>(std::floor(extent.y() / gridCell_)) + 1;
   const auto cellOf = [this](const Eigen::Vector2d& c) {
