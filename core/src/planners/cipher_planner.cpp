@@ -43,15 +43,17 @@ CipherPlanner::CipherPlanner(Motion motion) : motion_(motion) {
   }
   regions_.declare(params_);
   prioritized_.declare(params_);
-  params_.declare("max_repairs", maxRepairs_, 0, 1000000, "conflict repairs before the fallback");
+  params_.declare("max_repairs", resolution_.maxRepairs, 0, 1000000, "conflict repairs before the fallback");
   params_.declare("fallback_share", fallbackShare_, 0.0, 1.0,
                   "share of the remaining time for prioritized planning before coupled RRT");
-  params_.declare("refine_levels", refineLevels_, 0, 10, "refinement levels at most below a coarse cell");
-  params_.declare("refine_factor", refineFactor_, 2, 8, "children per side when a cell is refined");
-  params_.declare("max_rings", maxRings_, 0, 100000, "rings of area expansion at most");
+  params_.declare("refine_levels", resolution_.refineLevels, 0, 10,
+                  "refinement levels at most below a coarse cell");
+  params_.declare("refine_factor", resolution_.refineFactor, 2, 8,
+                  "children per side when a cell is refined");
+  params_.declare("max_rings", resolution_.maxRings, 0, 100000, "rings of area expansion at most");
   params_.declare("resolution_share", resolutionShare_, 0.0, 1.0,
                   "share of the time left at phase 5 for conflict resolution (the rest is the fallback's)");
-  params_.declare("escalation_share", escalationShare_, 0.0, 1.0,
+  params_.declare("escalation_share", resolution_.escalationShare, 0.0, 1.0,
                   "share of the time left in phase 5 that one conflict's refinement and expansion may use");
   params_.declare("region_step", regionStep_, 0.0, 100.0,
                   "phase 3 follows the region schedule: one MAPF step lasts this many times the time to "
@@ -69,14 +71,14 @@ CipherPlanner::CipherPlanner(Motion motion) : motion_(motion) {
   params_.declare("early_composite_group", earlyCompositeGroup_, 0, 64,
                   "before the pairwise repairs, robots in conflict up to this many get a short joint plan "
                   "(50000 composite RRT-Connect iterations) where robots cover crowd_density; 0 = never");
-  params_.declare("retime_sweeps", retimeSweeps_, 0, 1000,
+  params_.declare("retime_sweeps", resolution_.retimeSweeps, 0, 1000,
                   "phase 5 wide re-timing rounds (prioritized re-timing of the robots in conflict, keeping "
                   "their paths)");
   params_.declare(
-      "crowd_density", crowdDensity_, 0.0, 1.0,
+      "crowd_density", resolution_.crowdDensity, 0.0, 1.0,
       "phase 5 re-times widely before the pairwise repairs when conflicting pairs outnumber robots "
       "and the robots cover this share of the free area or more");
-  params_.declare("crowd_pairs", crowdPairs_, 1, 100000000,
+  params_.declare("crowd_pairs", resolution_.crowdPairs, 1, 100000000,
                   "... or when conflicting pairs outnumber robots and are at least this many");
   params_.declare("lattice", lattice_,
                   "geometric disks covering crowd_density of the free area (before phase 2), or a crowd "
@@ -93,10 +95,10 @@ CipherPlanner::CipherPlanner(Motion motion) : motion_(motion) {
                   "phase 3 paths keep off the other robots' starts and goals where they can (a short "
                   "attempt first, then without)");
   params_.declare(
-      "local_mapf_expansions", localMapfExpansions_, 1000, 1000000000,
+      "local_mapf_expansions", resolution_.localMapfExpansions, 1000, 1000000000,
       "single-agent search expansions at most for each local MAPF solve of refinement or expansion");
   params_.declare(
-      "retime_expansions", retimeExpansions_, 1000, 1000000000,
+      "retime_expansions", resolution_.retimeExpansions, 1000, 1000000000,
       "search states at most for each re-timing of a robot re-planned by refinement or expansion");
 }
 
@@ -176,14 +178,15 @@ PlannerOutput CipherPlanner::solveOnce(const Problem& problem, const PlanningCon
   // of five robot diameters hold few of them, so the refinement goes straight to its end point,
   // cells one robot wide over the whole workspace, and solves the MAPF there. The pipeline
   // runs if that fails.
-  const bool dense = lattice_ && motion_ == Motion::Geometric && robotDensity(problem) >= crowdDensity_;
+  const bool dense =
+      lattice_ && motion_ == Motion::Geometric && robotDensity(problem) >= resolution_.crowdDensity;
   if (dense && solveAtRobotResolution(problem, context, out)) return out;
   RegionPlan regions = planRegions(problem, regions_, context);
   out.stats["mapf_solved"] = regions.mapf.solved ? 1.0 : 0.0;
   out.stats["cells"] = regions.decomposition->leafCount();
   out.stats["fallback"] = 0;
 
-  const ResolutionSettings resolution = resolutionSettings();
+  const ResolutionSettings& resolution = resolution_;
   ConflictResolver resolver(problem, context, prioritized_, regions, *regions.decomposition, resolution);
   std::optional<kino::ControlPlannerKind> control;
   if (motion_ == Motion::Kinodynamic && guidedPlanner_ == "control") {
@@ -279,21 +282,6 @@ bool CipherPlanner::solveAtRobotResolution(const Problem& problem, const Plannin
   return false;
 }
 
-ResolutionSettings CipherPlanner::resolutionSettings() const {
-  ResolutionSettings resolution;
-  resolution.refineLevels = refineLevels_;
-  resolution.refineFactor = refineFactor_;
-  resolution.maxRings = maxRings_;
-  resolution.retimeExpansions = retimeExpansions_;
-  resolution.localMapfExpansions = localMapfExpansions_;
-  resolution.maxRepairs = maxRepairs_;
-  resolution.escalationShare = escalationShare_;
-  resolution.retimeSweeps = retimeSweeps_;
-  resolution.crowdDensity = crowdDensity_;
-  resolution.crowdPairs = crowdPairs_;
-  return resolution;
-}
-
 bool CipherPlanner::resolveConflicts(const Problem& problem, const PlanningContext& context,
                                      ConflictResolver& resolver, const ResolutionSettings& resolution,
                                      bool dense, std::vector<Conflict>& conflicts, PlannerOutput& out) const {
@@ -324,7 +312,7 @@ bool CipherPlanner::resolveConflicts(const Problem& problem, const PlanningConte
   // tight coordination at once where pairwise repairs would escalate at length. On sparse maps
   // the pairwise repairs keep their shorter paths.
   if (!conflicts.empty() && robotsIn(conflicts).size() <= static_cast<std::size_t>(earlyCompositeGroup_) &&
-      robotDensity(problem) >= crowdDensity_ &&
+      robotDensity(problem) >= resolution_.crowdDensity &&
       localComposite(problem, context, resolver, conflicts, kEarlyCompositeIterations)) {
     out.stats["local_composite"] = 1.0;
   }

@@ -66,7 +66,6 @@ class CipherPlanner : public Planner {
   /// holds the plan).
   bool solveAtRobotResolution(const Problem& problem, const PlanningContext& context,
                               PlannerOutput& out) const;
-  ResolutionSettings resolutionSettings() const;
   /// Phases 4-5 on the trajectories of phase 3: find the conflicts, then (a crowd) the lattice,
   /// (a few robots in a dense space) a short joint plan, and the repairs. True when no conflict
   /// remains (`conflicts` holds those left). A crowd solved on the lattice sets `out` to Solved
@@ -101,28 +100,19 @@ class CipherPlanner : public Planner {
   Motion motion_;
   RegionSettings regions_;
   PrioritizedSettings prioritized_;
-  int maxRepairs_ = 200;              ///< repair attempts before falling back
-  double fallbackShare_ = 0.7;        ///< share of the remaining time for prioritized fallback
-  int refineLevels_ = 3;              ///< refinement levels at most below a coarse cell
-  int refineFactor_ = 2;              ///< children per side when a cell is refined
-  int maxRings_ = 1000;               ///< rings of expansion at most (the workspace bounds it anyway)
-  double resolutionShare_ = 0.35;     ///< share of the time left at phase 5 for it (the rest: fallback)
-  int retimeExpansions_ = 300000;     ///< search states per re-timing of a robot re-planned by escalation
-  int localMapfExpansions_ = 100000;  ///< single-agent search expansions per local MAPF solve
-  double escalationShare_ = 0.25;     ///< share of phase 5's time left for one conflict's escalation
-  double regionStep_ = 1.0;           ///< MAPF step of the phase 3 region schedule, in cell crossings
-  int retimeSweeps_ = 8;              ///< phase 5 wide re-timing rounds
-  double crowdDensity_ = 0.02;        ///< robot density from which wide re-timing goes first
-  int crowdPairs_ = 64;               ///< conflicting pairs from which it goes first
-  bool lattice_ = true;               ///< in a crowd, phase 5 first plans on a robot-wide lattice
-  int latticeExpansions_ = 20000;     ///< search states for one robot on it (more for long ways)
-  bool latticeJoint_ = true;          ///< at most 8 dense robots: finer lattice, then joint search
-  bool avoidEndpoints_ = true;        ///< phase 3 paths keep off the other robots' starts and goals
-  int threads_ = 1;                   ///< threads for one plan (phase 3 in parallel)
-  int maxAttempts_ = 1000000;         ///< attempts (each with its own seed) while the deadline allows
-  int compositeGroup_ = 8;            ///< robots in conflict at most for the local composite plan
-  double compositeShare_ = 0.25;      ///< share of the time left for it
-  int earlyCompositeGroup_ = 4;       ///< robots in conflict at most for a short joint plan before phase 5
+  ResolutionSettings resolution_;  ///< phase 5 (its parameters are declared on its fields)
+  double fallbackShare_ = 0.7;     ///< share of the remaining time for prioritized fallback
+  double resolutionShare_ = 0.35;  ///< share of the time left at phase 5 for it (the rest: fallback)
+  double regionStep_ = 1.0;        ///< MAPF step of the phase 3 region schedule, in cell crossings
+  bool lattice_ = true;            ///< in a crowd, phase 5 first plans on a robot-wide lattice
+  int latticeExpansions_ = 20000;  ///< search states for one robot on it (more for long ways)
+  bool latticeJoint_ = true;       ///< at most 8 dense robots: finer lattice, then joint search
+  bool avoidEndpoints_ = true;     ///< phase 3 paths keep off the other robots' starts and goals
+  int threads_ = 1;                ///< threads for one plan (phase 3 in parallel)
+  int maxAttempts_ = 1000000;      ///< attempts (each with its own seed) while the deadline allows
+  int compositeGroup_ = 8;         ///< robots in conflict at most for the local composite plan
+  double compositeShare_ = 0.25;   ///< share of the time left for it
+  int earlyCompositeGroup_ = 4;    ///< robots in conflict at most for a short joint plan before phase 5
   std::string guidedPlanner_ = "primitives";  ///< kino-cipher phase 3: primitives | control
   std::string controlPlanner_ = "rrt";        ///< guided_planner=control: rrt | sst | kpiece
 };
