@@ -61,6 +61,11 @@ add_subdirectory(idl)
 add_subdirectory(server)
 add_subdirectory(client)
 
+# What the DDS tests and the DDS benchmarks share (library cipher_dds_support).
+if(CIPHER_BUILD_TESTS OR CIPHER_BUILD_BENCH)
+  add_subdirectory(tests/support)
+endif()
+
 if(CIPHER_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -1,7 +1,10 @@
 # cipher-bench: runs planners over instance sets in isolated child processes, validates every
 # plan, writes results.csv, summary.md and SVG plots; also generates seeded instance sets.
-# The instance generator is a library of its own so that its tests can link it.
-add_library(cipher_bench_generator STATIC src/generator.cpp)
+# The instance generator is a library of its own so that its tests can link it: fleets and the
+# instance kinds (generator.cpp), crowded families (generator_crowded.cpp), puzzles
+# (generator_puzzles.cpp).
+add_library(cipher_bench_generator STATIC src/generator.cpp src/generator_crowded.cpp
+                                          src/generator_puzzles.cpp)
 target_link_libraries(cipher_bench_generator PUBLIC cipher_core)
 target_include_directories(cipher_bench_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 cipher_warnings(cipher_bench_generator)

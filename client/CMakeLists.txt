@@ -1,6 +1,8 @@
 # cipher_client: the DDS client library (wait for a server, send a goal with progress, future of
-# the result, cancel).
-add_library(cipher_client STATIC lib/src/client.cpp)
+# the result, cancel). client.cpp: the public API; client_discovery.cpp: the servers;
+# client_goals.cpp: replies, results, timeouts and resubmission; client_codec.cpp: wire results.
+add_library(cipher_client STATIC lib/src/client.cpp lib/src/client_codec.cpp lib/src/client_discovery.cpp
+                                 lib/src/client_goals.cpp)
 target_include_directories(cipher_client PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/lib/include>
                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(cipher_client PUBLIC cipher_protocol)

@@ -16,7 +16,7 @@
 
 #include "cipher/client/client.hpp"
 #include "cipher/validate/validate.hpp"
-#include "dds_support.hpp"  // tests/dds: lanes(), ChildServer
+#include "dds_support.hpp"  // cipher_dds_support (tests/support): lanes(), ChildServer
 
 namespace {
 

@@ -418,156 +418,149 @@ int generatePuzzleSetCommand(const PuzzleSetArgs& args) {
   return kOk;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  auto logger = spdlog::stderr_color_mt("cipher-bench");
-  spdlog::set_default_logger(logger);
-  spdlog::set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
-
-  CLI::App app{"cipher-bench: benchmark Cipher's planners and generate instance sets"};
-  app.require_subcommand(1);
-  std::string logLevel = "info";
-  app.add_option("--log-level", logLevel, "trace, debug, info, warn, error, off")->capture_default_str();
-
-  RunArgs runArgs;
+/// `run`: planners over instance files and folders, validated, reported.
+CLI::App* addRunCommand(CLI::App& app, RunArgs& args) {
   CLI::App* run = app.add_subcommand("run", "Run planners over instance files and folders, validate, report");
-  run->add_option("paths", runArgs.paths, "instance files or folders (recursed for *.yaml)")->required();
-  run->add_option("--planners", runArgs.planners, "planner ids, comma-separated")
+  run->add_option("paths", args.paths, "instance files or folders (recursed for *.yaml)")->required();
+  run->add_option("--planners", args.planners, "planner ids, comma-separated")
       ->delimiter(',')
       ->capture_default_str();
-  run->add_option("--time-limit", runArgs.timeLimit, "seconds per run (killed as hang 2 s later)")
+  run->add_option("--time-limit", args.timeLimit, "seconds per run (killed as hang 2 s later)")
       ->capture_default_str();
-  run->add_option("--jobs", runArgs.jobs, "runs at once (default: the number of cores)")
-      ->capture_default_str();
-  run->add_option("--seed", runArgs.seed, "random seed of every run")->capture_default_str();
-  run->add_option("--option", runArgs.options, "planner parameter PLANNER:NAME=VALUE (repeatable)");
-  run->add_option("--baseline", runArgs.baseline,
+  run->add_option("--jobs", args.jobs, "runs at once (default: the number of cores)")->capture_default_str();
+  run->add_option("--seed", args.seed, "random seed of every run")->capture_default_str();
+  run->add_option("--option", args.options, "planner parameter PLANNER:NAME=VALUE (repeatable)");
+  run->add_option("--baseline", args.baseline,
                   "planner the time ratios refer to (default: the first planner)");
-  run->add_option("--out", runArgs.out, "output folder")->capture_default_str();
-  run->add_flag("--keep-plans", runArgs.keepPlans, "also keep every plan file under OUT/plans/");
+  run->add_option("--out", args.out, "output folder")->capture_default_str();
+  run->add_flag("--keep-plans", args.keepPlans, "also keep every plan file under OUT/plans/");
   run->footer(
       "Writes OUT/results.csv, OUT/summary.md, OUT/time_<family>.svg and OUT/success_<family>.svg.\n"
       "Exit codes: 0 benchmark completed (whatever the planners achieved), 2 bad arguments, 130 "
       "interrupted.");
+  return run;
+}
 
-  RunOneArgs oneArgs;
+/// `run-one` (hidden): one isolated run, what `run` starts in each child process.
+CLI::App* addRunOneCommand(CLI::App& app, RunOneArgs& args) {
   CLI::App* runOne = app.add_subcommand("run-one", "Internal: one isolated run (used by `run`)");
   runOne->group("");  // hidden
-  runOne->add_option("instance", oneArgs.instance)->required();
-  runOne->add_option("planner", oneArgs.planner)->required();
-  runOne->add_option("--time-limit", oneArgs.timeLimit);
-  runOne->add_option("--seed", oneArgs.seed);
-  runOne->add_option("--option", oneArgs.options);
-  runOne->add_option("--out-dir", oneArgs.outDir)->required();
+  runOne->add_option("instance", args.instance)->required();
+  runOne->add_option("planner", args.planner)->required();
+  runOne->add_option("--time-limit", args.timeLimit);
+  runOne->add_option("--seed", args.seed);
+  runOne->add_option("--option", args.options);
+  runOne->add_option("--out-dir", args.outDir)->required();
+  return runOne;
+}
 
-  GenerateArgs genArgs;
+/// `generate`: one seeded random instance file.
+CLI::App* addGenerateCommand(CLI::App& app, GenerateArgs& args) {
   CLI::App* generate = app.add_subcommand("generate", "Write one seeded random instance file");
-  generate->add_option("--kind", genArgs.kind, "open, rooms, low_clutter, medium_clutter or high_clutter")
+  generate->add_option("--kind", args.kind, "open, rooms, low_clutter, medium_clutter or high_clutter")
       ->capture_default_str();
-  generate->add_option("--size", genArgs.size, "side of the square workspace (m)")->capture_default_str();
-  generate->add_option("--robots", genArgs.robots, "number of robots")->capture_default_str();
-  generate->add_option("--seed", genArgs.seed, "random seed; the same seed gives the same file")
+  generate->add_option("--size", args.size, "side of the square workspace (m)")->capture_default_str();
+  generate->add_option("--robots", args.robots, "number of robots")->capture_default_str();
+  generate->add_option("--seed", args.seed, "random seed; the same seed gives the same file")
       ->capture_default_str();
-  generate->add_option("--fleet", genArgs.fleet, "robot types: " + fleetNames())->capture_default_str();
-  generate->add_option("-o,--output", genArgs.output, "instance file to write")->required();
+  generate->add_option("--fleet", args.fleet, "robot types: " + fleetNames())->capture_default_str();
+  generate->add_option("-o,--output", args.output, "instance file to write")->required();
+  return generate;
+}
 
-  GenerateSetArgs setArgs;
+/// `generate-set`: the seeded instances of every kind, robot count and fleet asked for.
+CLI::App* addGenerateSetCommand(CLI::App& app, GenerateSetArgs& args) {
   CLI::App* generateSet = app.add_subcommand(
       "generate-set", "Write OUT/<kind>_<S>x<S>[_<fleet>]/seeds/<N>/<seed>.yaml for seeds 1..K");
-  generateSet->add_option("--kinds", setArgs.kinds, "kinds, comma-separated (default: all five)")
+  generateSet->add_option("--kinds", args.kinds, "kinds, comma-separated (default: all five)")
       ->delimiter(',');
-  generateSet->add_option("--size", setArgs.size, "side of the square workspace (m)")->capture_default_str();
-  generateSet->add_option("--robots", setArgs.robots, "robot counts, comma-separated")
+  generateSet->add_option("--size", args.size, "side of the square workspace (m)")->capture_default_str();
+  generateSet->add_option("--robots", args.robots, "robot counts, comma-separated")
       ->delimiter(',')
       ->capture_default_str();
-  generateSet->add_option("--seeds", setArgs.seeds, "seeds 1..K per kind and robot count")
+  generateSet->add_option("--seeds", args.seeds, "seeds 1..K per kind and robot count")
       ->capture_default_str();
   generateSet
       ->add_option(
-          "--fleet", setArgs.fleets,
+          "--fleet", args.fleets,
           "fleets, comma-separated (" + fleetNames() + "); others than sphere add _<fleet> to the family")
       ->delimiter(',')
       ->capture_default_str();
-  generateSet->add_option("--out", setArgs.out, "output folder")->required();
+  generateSet->add_option("--out", args.out, "output folder")->required();
+  return generateSet;
+}
 
-  CrowdedArgs crowdedArgs;
+/// `generate-crowded`: one seeded crowded instance.
+CLI::App* addGenerateCrowdedCommand(CLI::App& app, CrowdedArgs& args) {
   CLI::App* crowded = app.add_subcommand(
       "generate-crowded",
       "Write one seeded crowded instance (disks at a given density, optional box clutter)");
-  crowded->add_option("--size", crowdedArgs.size,
-                      "side of the square workspace (m); default: from --density");
-  crowded->add_option("--robots", crowdedArgs.robots, "number of robots")->capture_default_str();
-  crowded->add_option("--radius", crowdedArgs.radius, "disk radius (m)")->capture_default_str();
-  CLI::Option* crowdedDensity =
-      crowded
-          ->add_option("--density", crowdedArgs.density,
-                       "robot disk area / free area, at most 0.10; sets the side (not with --size)")
-          ->capture_default_str();
-  crowded->add_option("--clutter", crowdedArgs.clutter, "none, light (8 % boxes) or heavy (16 %)")
+  crowded->add_option("--size", args.size, "side of the square workspace (m); default: from --density");
+  crowded->add_option("--robots", args.robots, "number of robots")->capture_default_str();
+  crowded->add_option("--radius", args.radius, "disk radius (m)")->capture_default_str();
+  crowded
+      ->add_option("--density", args.density,
+                   "robot disk area / free area, at most 0.10; sets the side (not with --size)")
       ->capture_default_str();
-  crowded->add_option("--seed", crowdedArgs.seed, "random seed; the same seed gives the same file")
+  crowded->add_option("--clutter", args.clutter, "none, light (8 % boxes) or heavy (16 %)")
       ->capture_default_str();
-  crowded->add_option("-o,--output", crowdedArgs.output, "instance file to write")->required();
+  crowded->add_option("--seed", args.seed, "random seed; the same seed gives the same file")
+      ->capture_default_str();
+  crowded->add_option("-o,--output", args.output, "instance file to write")->required();
+  return crowded;
+}
 
-  CrowdedSetArgs crowdedSetArgs;
+/// `generate-crowded-set`: the seeded crowded instances of every clutter and robot count asked for.
+CLI::App* addGenerateCrowdedSetCommand(CLI::App& app, CrowdedSetArgs& args) {
   CLI::App* crowdedSet = app.add_subcommand(
       "generate-crowded-set",
       "Write OUT/crowded_d<percent>_<clutter>/seeds/<N>/<seed>.yaml (crowded_<S>x<S>_<clutter> with --size)");
-  crowdedSet->add_option("--size", crowdedSetArgs.size,
-                         "side of the square workspace (m); default: from --density");
-  crowdedSet->add_option("--robots", crowdedSetArgs.robots, "robot counts, comma-separated")
+  crowdedSet->add_option("--size", args.size, "side of the square workspace (m); default: from --density");
+  crowdedSet->add_option("--robots", args.robots, "robot counts, comma-separated")
       ->delimiter(',')
       ->capture_default_str();
-  crowdedSet->add_option("--radius", crowdedSetArgs.radius, "disk radius (m)")->capture_default_str();
-  crowdedSet->add_option("--type", crowdedSetArgs.type,
+  crowdedSet->add_option("--radius", args.radius, "disk radius (m)")->capture_default_str();
+  crowdedSet->add_option("--type", args.type,
                          "a built-in robot type for every robot instead of a disk (its bounding radius "
                          "replaces --radius; the family name gets _<type>)");
-  CLI::Option* crowdedSetDensity =
-      crowdedSet
-          ->add_option("--density", crowdedSetArgs.density,
-                       "robot disk area / free area, at most 0.10; sets the side (not with --size)")
-          ->capture_default_str();
   crowdedSet
-      ->add_option("--clutter", crowdedSetArgs.clutters, "clutters, comma-separated (none, light, heavy)")
+      ->add_option("--density", args.density,
+                   "robot disk area / free area, at most 0.10; sets the side (not with --size)")
+      ->capture_default_str();
+  crowdedSet->add_option("--clutter", args.clutters, "clutters, comma-separated (none, light, heavy)")
       ->delimiter(',')
       ->capture_default_str();
-  crowdedSet->add_option("--seeds", crowdedSetArgs.seeds, "seeds 1..K per clutter and robot count")
+  crowdedSet->add_option("--seeds", args.seeds, "seeds 1..K per clutter and robot count")
       ->capture_default_str();
-  crowdedSet->add_option("--out", crowdedSetArgs.out, "output folder")->required();
+  crowdedSet->add_option("--out", args.out, "output folder")->required();
+  return crowdedSet;
+}
 
-  PuzzleArgs puzzleArgs;
+/// `generate-puzzle`: one seeded coordination puzzle.
+CLI::App* addGeneratePuzzleCommand(CLI::App& app, PuzzleArgs& args) {
   CLI::App* puzzle = app.add_subcommand("generate-puzzle", "Write one seeded coordination puzzle");
-  puzzle->add_option("--kind", puzzleArgs.kind, puzzleKindNames())->required();
-  puzzle->add_option("--seed", puzzleArgs.seed, "random seed; the same seed gives the same file")
+  puzzle->add_option("--kind", args.kind, puzzleKindNames())->required();
+  puzzle->add_option("--seed", args.seed, "random seed; the same seed gives the same file")
       ->capture_default_str();
-  puzzle->add_option("-o,--output", puzzleArgs.output, "instance file to write")->required();
+  puzzle->add_option("-o,--output", args.output, "instance file to write")->required();
+  return puzzle;
+}
 
-  PuzzleSetArgs puzzleSetArgs;
+/// `generate-puzzle-set`: the seeded puzzles of every kind asked for.
+CLI::App* addGeneratePuzzleSetCommand(CLI::App& app, PuzzleSetArgs& args) {
   CLI::App* puzzleSet =
       app.add_subcommand("generate-puzzle-set", "Write OUT/<kind>/<seed>.yaml for every kind and seeds 1..K");
-  puzzleSet->add_option("--kinds", puzzleSetArgs.kinds, "kinds, comma-separated (default: all six)")
-      ->delimiter(',');
-  puzzleSet->add_option("--seeds", puzzleSetArgs.seeds, "seeds 1..K per kind")->capture_default_str();
-  puzzleSet->add_option("--out", puzzleSetArgs.out, "output folder")->required();
+  puzzleSet->add_option("--kinds", args.kinds, "kinds, comma-separated (default: all six)")->delimiter(',');
+  puzzleSet->add_option("--seeds", args.seeds, "seeds 1..K per kind")->capture_default_str();
+  puzzleSet->add_option("--out", args.out, "output folder")->required();
+  return puzzleSet;
+}
 
+/// What `command` returns, or the exit code of the error it throws (logged).
+template <typename Command>
+int exitCodeOf(Command command) {
   try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? kOk : kBadInput;
-  }
-  spdlog::set_level(spdlog::level::from_str(logLevel));
-
-  try {
-    if (*run) return runCommand(runArgs, logLevel);
-    if (*runOne) return runOneCommand(oneArgs);
-    if (*generate) return generateCommand(genArgs);
-    if (*generateSet) return generateSetCommand(setArgs);
-    if (*crowded) return generateCrowdedCommand(crowdedArgs, crowdedDensity->count() > 0);
-    if (*crowdedSet) return generateCrowdedSetCommand(crowdedSetArgs, crowdedSetDensity->count() > 0);
-    if (*puzzle) return generatePuzzleCommand(puzzleArgs);
-    if (*puzzleSet) return generatePuzzleSetCommand(puzzleSetArgs);
+    return command();
   } catch (const UsageError& e) {
     spdlog::error("{}", e.what());
     return kBadInput;
@@ -584,5 +577,55 @@ int main(int argc, char** argv) {
     spdlog::critical("{}", e.what());
     return kFailure;
   }
-  return kBadInput;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  auto logger = spdlog::stderr_color_mt("cipher-bench");
+  spdlog::set_default_logger(logger);
+  spdlog::set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
+
+  CLI::App app{"cipher-bench: benchmark Cipher's planners and generate instance sets"};
+  app.require_subcommand(1);
+  std::string logLevel = "info";
+  app.add_option("--log-level", logLevel, "trace, debug, info, warn, error, off")->capture_default_str();
+  RunArgs runArgs;
+  CLI::App* run = addRunCommand(app, runArgs);
+  RunOneArgs oneArgs;
+  CLI::App* runOne = addRunOneCommand(app, oneArgs);
+  GenerateArgs genArgs;
+  CLI::App* generate = addGenerateCommand(app, genArgs);
+  GenerateSetArgs setArgs;
+  CLI::App* generateSet = addGenerateSetCommand(app, setArgs);
+  CrowdedArgs crowdedArgs;
+  CLI::App* crowded = addGenerateCrowdedCommand(app, crowdedArgs);
+  CrowdedSetArgs crowdedSetArgs;
+  CLI::App* crowdedSet = addGenerateCrowdedSetCommand(app, crowdedSetArgs);
+  PuzzleArgs puzzleArgs;
+  CLI::App* puzzle = addGeneratePuzzleCommand(app, puzzleArgs);
+  PuzzleSetArgs puzzleSetArgs;
+  CLI::App* puzzleSet = addGeneratePuzzleSetCommand(app, puzzleSetArgs);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kOk : kBadInput;
+  }
+  spdlog::set_level(spdlog::level::from_str(logLevel));
+
+  return exitCodeOf([&] {
+    if (*run) return runCommand(runArgs, logLevel);
+    if (*runOne) return runOneCommand(oneArgs);
+    if (*generate) return generateCommand(genArgs);
+    if (*generateSet) return generateSetCommand(setArgs);
+    if (*crowded) return generateCrowdedCommand(crowdedArgs, crowded->get_option("--density")->count() > 0);
+    if (*crowdedSet) {
+      return generateCrowdedSetCommand(crowdedSetArgs, crowdedSet->get_option("--density")->count() > 0);
+    }
+    if (*puzzle) return generatePuzzleCommand(puzzleArgs);
+    if (*puzzleSet) return generatePuzzleSetCommand(puzzleSetArgs);
+    return kBadInput;
+  });
 }

@@ -94,25 +94,29 @@ std::string marker(int shape, double x, double y, const char* colour) {
   }
 }
 
-}  // namespace
+/// The axes of a plot and their ticks (minor ones on a log y axis only).
+struct Frame {
+  Axis x;
+  Axis y;
+  std::vector<double> xTicks;
+  std::vector<double> yTicks;
+  std::vector<double> yMinorTicks;
 
-std::string renderLinePlot(const PlotSpec& spec, const std::vector<Series>& series) {
-  // Data ranges.
-  std::set<double> xs;
-  std::vector<double> ys;
-  for (const Series& s : series) {
-    for (const auto& [x, y] : s.points) {
-      if (!std::isfinite(x) || !std::isfinite(y) || (spec.logY && !(y > 0.0))) continue;
-      xs.insert(x);
-      ys.push_back(y);
-    }
-  }
-  if (spec.hline && (!spec.logY || spec.hline->first > 0.0)) ys.push_back(spec.hline->first);
+  double clampY(double v) const { return std::min(std::max(v, y.lo), y.hi); }
+};
 
-  Axis xAxis;
+/// Whether a point is drawn: finite, and positive on a log y axis.
+bool drawn(const PlotSpec& spec, double x, double y) {
+  return std::isfinite(x) && std::isfinite(y) && !(spec.logY && !(y > 0.0));
+}
+
+/// The x axis over the data's x values, padded 5 % (1 for a single value): every value a tick
+/// when there are at most 12, else round ticks.
+void setXAxis(const std::set<double>& xs, Frame& frame) {
+  Axis& xAxis = frame.x;
+  std::vector<double>& xTicks = frame.xTicks;
   xAxis.pixelLo = kLeft;
   xAxis.pixelHi = kRight;
-  std::vector<double> xTicks;
   if (xs.empty()) {
     xAxis.lo = 0.0;
     xAxis.hi = 1.0;
@@ -131,13 +135,18 @@ std::string renderLinePlot(const PlotSpec& spec, const std::vector<Series>& seri
       }
     }
   }
+}
 
-  Axis yAxis;
+/// The y axis over the data's y values (and the reference line): whole decades on a log axis
+/// (at most nine, minor ticks between), else round ticks within the spec's fixed range or around
+/// the data.
+void setYAxis(const PlotSpec& spec, const std::vector<double>& ys, Frame& frame) {
+  Axis& yAxis = frame.y;
+  std::vector<double>& yTicks = frame.yTicks;
+  std::vector<double>& yMinorTicks = frame.yMinorTicks;
   yAxis.log = spec.logY;
   yAxis.pixelLo = kBottom;
   yAxis.pixelHi = kTop;
-  std::vector<double> yTicks;
-  std::vector<double> yMinorTicks;
   if (spec.logY) {
     double lo = ys.empty() ? 0.1 : *std::min_element(ys.begin(), ys.end());
     double hi = ys.empty() ? 10.0 : *std::max_element(ys.begin(), ys.end());
@@ -164,9 +173,29 @@ std::string renderLinePlot(const PlotSpec& spec, const std::vector<Series>& seri
     yAxis.lo = lo - pad;
     yAxis.hi = hi + pad;
   }
-  auto clampY = [&](double y) { return std::min(std::max(y, yAxis.lo), yAxis.hi); };
+}
 
-  std::string out;
+/// The axes for the series' drawn points and the reference line.
+Frame frameFor(const PlotSpec& spec, const std::vector<Series>& series) {
+  // Data ranges.
+  std::set<double> xs;
+  std::vector<double> ys;
+  for (const Series& s : series) {
+    for (const auto& [x, y] : s.points) {
+      if (!drawn(spec, x, y)) continue;
+      xs.insert(x);
+      ys.push_back(y);
+    }
+  }
+  if (spec.hline && (!spec.logY || spec.hline->first > 0.0)) ys.push_back(spec.hline->first);
+  Frame frame;
+  setXAxis(xs, frame);
+  setYAxis(spec, ys, frame);
+  return frame;
+}
+
+/// The <svg> element's start, the white background and the title.
+void writeHeader(std::string& out, const PlotSpec& spec) {
   auto it = std::back_inserter(out);
   fmt::format_to(it,
                  R"(<svg xmlns="http://www.w3.org/2000/svg" width="{0}" height="{1}" viewBox="0 0 {0} {1}" )"
@@ -181,33 +210,41 @@ std::string renderLinePlot(const PlotSpec& spec, const std::vector<Series>& seri
                  R"(<text x="{:.1f}" y="24" text-anchor="middle" font-size="15" font-weight="bold">{}</text>)"
                  "\n",
                  (kLeft + kRight) / 2.0, escapeXml(spec.title));
+}
 
-  // Grid.
-  for (const double t : yMinorTicks) {
+/// The light grid lines: minor and major y ticks, x ticks.
+void writeGrid(std::string& out, const Frame& frame) {
+  auto it = std::back_inserter(out);
+  const Axis& xAxis = frame.x;
+  const Axis& yAxis = frame.y;
+  for (const double t : frame.yMinorTicks) {
     const double y = yAxis.toPixel(t);
     fmt::format_to(it,
                    R"(<line x1="{:.2f}" y1="{:.2f}" x2="{:.2f}" y2="{:.2f}" stroke="#f0f0f0"/>)"
                    "\n",
                    kLeft, y, kRight, y);
   }
-  for (const double t : yTicks) {
+  for (const double t : frame.yTicks) {
     const double y = yAxis.toPixel(t);
     fmt::format_to(it,
                    R"(<line x1="{:.2f}" y1="{:.2f}" x2="{:.2f}" y2="{:.2f}" stroke="#dcdcdc"/>)"
                    "\n",
                    kLeft, y, kRight, y);
   }
-  for (const double t : xTicks) {
+  for (const double t : frame.xTicks) {
     const double x = xAxis.toPixel(t);
     fmt::format_to(it,
                    R"(<line x1="{:.2f}" y1="{:.2f}" x2="{:.2f}" y2="{:.2f}" stroke="#dcdcdc"/>)"
                    "\n",
                    x, kTop, x, kBottom);
   }
+}
 
-  // Reference line.
+/// The dashed reference line with its label (when the spec has one that the y axis can show).
+void writeReferenceLine(std::string& out, const PlotSpec& spec, const Frame& frame) {
+  auto it = std::back_inserter(out);
   if (spec.hline && (!spec.logY || spec.hline->first > 0.0)) {
-    const double y = yAxis.toPixel(clampY(spec.hline->first));
+    const double y = frame.y.toPixel(frame.clampY(spec.hline->first));
     fmt::format_to(
         it,
         R"(<line x1="{:.2f}" y1="{:.2f}" x2="{:.2f}" y2="{:.2f}" stroke="#555555" stroke-width="1.2" )"
@@ -219,20 +256,26 @@ std::string renderLinePlot(const PlotSpec& spec, const std::vector<Series>& seri
                    "\n",
                    kRight - 4.0, y < kTop + 16.0 ? y + 13.0 : y - 4.0, escapeXml(spec.hline->second));
   }
+}
 
-  // Series: lines, then markers on top.
+/// Each series' drawn points sorted by x: a line, then its markers on top.
+void writeSeries(std::string& out, const PlotSpec& spec, const std::vector<Series>& series,
+                 const Frame& frame) {
+  auto it = std::back_inserter(out);
+  const Axis& xAxis = frame.x;
+  const Axis& yAxis = frame.y;
   for (std::size_t i = 0; i < series.size(); ++i) {
     const char* colour = kColours[i % kColours.size()];
     std::vector<std::pair<double, double>> points;
     for (const auto& p : series[i].points) {
-      if (!std::isfinite(p.first) || !std::isfinite(p.second) || (spec.logY && !(p.second > 0.0))) continue;
+      if (!drawn(spec, p.first, p.second)) continue;
       points.push_back(p);
     }
     std::sort(points.begin(), points.end());
     if (points.empty()) continue;
     std::string polyline;
     for (const auto& [x, y] : points) {
-      polyline += fmt::format("{:.2f},{:.2f} ", xAxis.toPixel(x), yAxis.toPixel(clampY(y)));
+      polyline += fmt::format("{:.2f},{:.2f} ", xAxis.toPixel(x), yAxis.toPixel(frame.clampY(y)));
     }
     polyline.pop_back();
     fmt::format_to(
@@ -242,16 +285,21 @@ std::string renderLinePlot(const PlotSpec& spec, const std::vector<Series>& seri
         polyline, colour);
     for (const auto& [x, y] : points) {
       fmt::format_to(it, "{}\n",
-                     marker(static_cast<int>(i), xAxis.toPixel(x), yAxis.toPixel(clampY(y)), colour));
+                     marker(static_cast<int>(i), xAxis.toPixel(x), yAxis.toPixel(frame.clampY(y)), colour));
     }
   }
+}
 
-  // Frame, ticks and tick labels.
+/// The frame around the plot area, the ticks on the axes and their labels.
+void writeTicks(std::string& out, const PlotSpec& spec, const Frame& frame) {
+  auto it = std::back_inserter(out);
+  const Axis& xAxis = frame.x;
+  const Axis& yAxis = frame.y;
   fmt::format_to(it,
                  R"(<rect x="{:.2f}" y="{:.2f}" width="{:.2f}" height="{:.2f}" fill="none" stroke="black"/>)"
                  "\n",
                  kLeft, kTop, kRight - kLeft, kBottom - kTop);
-  for (const double t : xTicks) {
+  for (const double t : frame.xTicks) {
     const double x = xAxis.toPixel(t);
     fmt::format_to(it,
                    R"(<line x1="{0:.2f}" y1="{1:.2f}" x2="{0:.2f}" y2="{2:.2f}" stroke="black"/>)"
@@ -262,14 +310,14 @@ std::string renderLinePlot(const PlotSpec& spec, const std::vector<Series>& seri
                    "\n",
                    x, kBottom + 19.0, tickLabel(t));
   }
-  for (const double t : yMinorTicks) {
+  for (const double t : frame.yMinorTicks) {
     const double y = yAxis.toPixel(t);
     fmt::format_to(it,
                    R"(<line x1="{:.2f}" y1="{:.2f}" x2="{:.2f}" y2="{:.2f}" stroke="black"/>)"
                    "\n",
                    kLeft - 3.0, y, kLeft, y);
   }
-  for (const double t : yTicks) {
+  for (const double t : frame.yTicks) {
     const double y = yAxis.toPixel(t);
     fmt::format_to(it,
                    R"(<line x1="{:.2f}" y1="{:.2f}" x2="{:.2f}" y2="{:.2f}" stroke="black"/>)"
@@ -280,8 +328,11 @@ std::string renderLinePlot(const PlotSpec& spec, const std::vector<Series>& seri
                    "\n",
                    kLeft - 9.0, y + 4.0, tickLabel(t), escapeXml(spec.yUnitSuffix));
   }
+}
 
-  // Axis labels.
+/// The x axis label under the plot and the y axis label along its left side.
+void writeAxisLabels(std::string& out, const PlotSpec& spec) {
+  auto it = std::back_inserter(out);
   fmt::format_to(it,
                  R"(<text x="{:.2f}" y="{:.2f}" text-anchor="middle" font-size="13">{}</text>)"
                  "\n",
@@ -292,8 +343,11 @@ std::string renderLinePlot(const PlotSpec& spec, const std::vector<Series>& seri
                  R"svg(transform="rotate(-90 {0:.2f} {1:.2f})">{2}</text>)svg"
                  "\n",
                  20.0, yMid, escapeXml(spec.yLabel));
+}
 
-  // Legend.
+/// The legend to the right of the plot area: each series' line, marker and name.
+void writeLegend(std::string& out, const std::vector<Series>& series) {
+  auto it = std::back_inserter(out);
   const double legendX = kRight + 18.0;
   const double legendHeight = 14.0 + 20.0 * static_cast<double>(series.size());
   fmt::format_to(
@@ -314,6 +368,20 @@ std::string renderLinePlot(const PlotSpec& spec, const std::vector<Series>& seri
                    "\n",
                    legendX + 36.0, y + 4.0, escapeXml(series[i].name));
   }
+}
+
+}  // namespace
+
+std::string renderLinePlot(const PlotSpec& spec, const std::vector<Series>& series) {
+  const Frame frame = frameFor(spec, series);
+  std::string out;
+  writeHeader(out, spec);
+  writeGrid(out, frame);
+  writeReferenceLine(out, spec, frame);
+  writeSeries(out, spec, series, frame);  // lines, then markers on top
+  writeTicks(out, spec, frame);
+  writeAxisLabels(out, spec);
+  writeLegend(out, series);
   out += "</svg>\n";
   return out;
 }

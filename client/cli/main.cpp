@@ -163,6 +163,32 @@ struct PlanArgs {
   bool shm = false;            // shared memory + UDP instead of UDP only
 };
 
+struct ValidateArgs {
+  std::string instance;
+  std::string plan;
+  double goalTolerance = 0.1;  // m
+  double yawTolerance = 0.0;   // rad; used only when --yaw-tolerance is given
+};
+
+struct RenderArgs {
+  std::string instance;
+  std::string plan;  // optional
+  std::string output;
+};
+
+// The DDS settings of status and cancel (one set: only one subcommand runs).
+struct DdsArgs {
+  int domain = 0;
+  double wait = 2.0;  // seconds
+  std::string profiles;
+  bool shm = false;
+};
+
+struct CancelArgs {
+  std::string goal;
+  std::string server;  // empty: ask every server
+};
+
 // --security of plan, status and cancel (one value: only one subcommand runs).
 std::string securityDir;
 
@@ -311,6 +337,10 @@ int runStatus(int domain, double wait, const std::string& profiles, bool shm) {
 
 int runCancel(const std::string& goalId, const std::string& server, int domain, double wait,
               const std::string& profiles, bool shm) {
+  if (!cipher::protocol::parseGoalId(goalId)) {
+    spdlog::error("'{}' is not a goal id (32 hex digits, dashes optional)", goalId);
+    return kBadInput;
+  }
   const auto client = connect(clientOptions(domain, profiles, shm));
   if (!client) return kTransport;
   const auto outcome =
@@ -442,6 +472,115 @@ std::string plannerList() {
   return text;
 }
 
+// `cipher plan` and its options (PlanArgs::yawGiven is set from --yaw-tolerance after parsing).
+CLI::App* addPlanCommand(CLI::App& app, PlanArgs& args) {
+  CLI::App* plan = app.add_subcommand("plan", "Plan an instance file and write a plan file");
+  plan->add_option("instance", args.instance, "instance file (FORMATS.md)")->required();
+  plan->add_option("-o,--output", args.output, "plan file to write")->capture_default_str();
+  plan->add_option("--svg", args.svg, "also write an animated SVG picture of the plan");
+  plan->add_option("--planner", args.planner, "planner id (see `cipher planners`)")->capture_default_str();
+  plan->add_option("--time-limit", args.timeLimit, "seconds before the planner gives up")
+      ->capture_default_str();
+  plan->add_option("--seed", args.seed, "random seed; the same seed gives the same plan")
+      ->capture_default_str();
+  plan->add_option("--option", args.options, "planner parameter NAME=VALUE (repeatable)");
+  plan->add_option("--goal-tolerance", args.goalTolerance,
+                   "final position within this of the goal (m, > 0); the plan is validated with it")
+      ->capture_default_str();
+  plan->add_option(
+      "--yaw-tolerance", args.yawTolerance,
+      "final heading within this of the goal's (rad, >= 0, types with a yaw): kinodynamic planners turn "
+      "to it and the plan is validated with it; default: the final heading is free");
+  plan->add_flag("--local", args.local, "plan in this process instead of through a DDS server");
+  plan->add_option("--domain", args.domain, "DDS domain id of the server (server mode)")
+      ->capture_default_str();
+  plan->add_option("--server", args.server, "server id (see `cipher status`); default: the least loaded");
+  plan->add_option("--server-timeout", args.serverTimeout, "seconds to wait for a server (server mode)")
+      ->capture_default_str();
+  plan->add_option("--profiles", args.profiles, "Fast DDS XML profiles file (default: $CIPHER_DDS_PROFILES)");
+  plan->add_flag("--shm", args.shm, "shared memory + UDP instead of UDP only (server/README.md, \"Load\")");
+  plan->add_flag("--udp", "UDP only: the default (kept for scripts)");
+  plan->add_option("--security", securityDir,
+                   "DDS-Security identity folder (docs/SECURITY.md; default: $CIPHER_DDS_SECURITY)");
+  plan->add_flag("-q,--quiet", args.quiet, "no progress lines");
+  plan->footer(
+      "Exit codes: 0 solved (valid plan written), 1 not solved (plan file with status and reason),\n"
+      "2 bad input (the message names the file, robot and field), 3 no server or transport error.");
+  return plan;
+}
+
+// `cipher validate`.
+CLI::App* addValidateCommand(CLI::App& app, ValidateArgs& args) {
+  CLI::App* validate =
+      app.add_subcommand("validate", "Check a plan file against an instance (FORMATS.md rules)");
+  validate->add_option("instance", args.instance, "instance file")->required();
+  validate->add_option("plan", args.plan, "plan file")->required();
+  validate
+      ->add_option("--goal-tolerance", args.goalTolerance,
+                   "final position within this of the goal (m, > 0), as in the request")
+      ->capture_default_str();
+  validate->add_option(
+      "--yaw-tolerance", args.yawTolerance,
+      "final heading within this of the goal's (rad, >= 0, types with a yaw), as in the request; "
+      "default: the final heading is free");
+  validate->footer(
+      "Exit codes: 0 valid, 1 invalid (each violation printed), 2 unreadable input or bad tolerance.");
+  return validate;
+}
+
+// `cipher render`.
+CLI::App* addRenderCommand(CLI::App& app, RenderArgs& args) {
+  CLI::App* render = app.add_subcommand("render", "Draw an instance (and a plan) as an animated SVG");
+  render->add_option("instance", args.instance, "instance file")->required();
+  render->add_option("plan", args.plan, "plan file (optional)");
+  render->add_option("-o,--output", args.output, "SVG file to write")->required();
+  render->footer("Exit codes: 0 written, 2 unreadable input.");
+  return render;
+}
+
+// `cipher status`.
+CLI::App* addStatusCommand(CLI::App& app, DdsArgs& dds) {
+  CLI::App* status = app.add_subcommand("status", "List the DDS planning servers and their load");
+  status->add_option("--domain", dds.domain, "DDS domain id")->capture_default_str();
+  status->add_option("--wait", dds.wait, "seconds to wait for servers")->capture_default_str();
+  status->add_option("--profiles", dds.profiles, "Fast DDS XML profiles file");
+  status->add_flag("--shm", dds.shm, "shared memory + UDP instead of UDP only");
+  status->add_flag("--udp", "UDP only: the default (kept for scripts)");
+  status->add_option("--security", securityDir, "DDS-Security identity folder (docs/SECURITY.md)");
+  status->footer("Exit codes: 0 servers listed, 3 no server.");
+  return status;
+}
+
+// `cipher cancel`.
+CLI::App* addCancelCommand(CLI::App& app, CancelArgs& args, DdsArgs& dds) {
+  CLI::App* cancel = app.add_subcommand("cancel", "Cancel a goal running on a DDS planning server");
+  cancel->add_option("goal_id", args.goal, "goal id (printed by `cipher plan`)")->required();
+  cancel->add_option("--server", args.server, "server id; default: ask every server");
+  cancel->add_option("--domain", dds.domain, "DDS domain id")->capture_default_str();
+  cancel->add_option("--wait", dds.wait, "seconds to wait for an answer")->capture_default_str();
+  cancel->add_option("--profiles", dds.profiles, "Fast DDS XML profiles file");
+  cancel->add_flag("--shm", dds.shm, "shared memory + UDP instead of UDP only");
+  cancel->add_flag("--udp", "UDP only: the default (kept for scripts)");
+  cancel->add_option("--security", securityDir, "DDS-Security identity folder (docs/SECURITY.md)");
+  cancel->footer(
+      "Exit codes: 0 cancelling, 1 unknown or already finished goal, 2 malformed id, 3 no server.");
+  return cancel;
+}
+
+// What `command` returns, or the exit code of the error it throws (logged).
+template <typename Command>
+int exitCodeOf(Command command) {
+  try {
+    return command();
+  } catch (const cipher::InputError& e) {
+    spdlog::error("{}", e.what());
+    return kBadInput;
+  } catch (const std::exception& e) {
+    spdlog::critical("unexpected error: {}", e.what());
+    return kNotSolved;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -455,98 +594,16 @@ int main(int argc, char** argv) {
   app.add_option("--log-level", logLevel, "trace, debug, info, warn, error, off")->capture_default_str();
 
   PlanArgs planArgs;
-  CLI::App* plan = app.add_subcommand("plan", "Plan an instance file and write a plan file");
-  plan->add_option("instance", planArgs.instance, "instance file (FORMATS.md)")->required();
-  plan->add_option("-o,--output", planArgs.output, "plan file to write")->capture_default_str();
-  plan->add_option("--svg", planArgs.svg, "also write an animated SVG picture of the plan");
-  plan->add_option("--planner", planArgs.planner, "planner id (see `cipher planners`)")
-      ->capture_default_str();
-  plan->add_option("--time-limit", planArgs.timeLimit, "seconds before the planner gives up")
-      ->capture_default_str();
-  plan->add_option("--seed", planArgs.seed, "random seed; the same seed gives the same plan")
-      ->capture_default_str();
-  plan->add_option("--option", planArgs.options, "planner parameter NAME=VALUE (repeatable)");
-  plan->add_option("--goal-tolerance", planArgs.goalTolerance,
-                   "final position within this of the goal (m, > 0); the plan is validated with it")
-      ->capture_default_str();
-  CLI::Option* planYaw = plan->add_option(
-      "--yaw-tolerance", planArgs.yawTolerance,
-      "final heading within this of the goal's (rad, >= 0, types with a yaw): kinodynamic planners turn "
-      "to it and the plan is validated with it; default: the final heading is free");
-  plan->add_flag("--local", planArgs.local, "plan in this process instead of through a DDS server");
-  plan->add_option("--domain", planArgs.domain, "DDS domain id of the server (server mode)")
-      ->capture_default_str();
-  plan->add_option("--server", planArgs.server, "server id (see `cipher status`); default: the least loaded");
-  plan->add_option("--server-timeout", planArgs.serverTimeout, "seconds to wait for a server (server mode)")
-      ->capture_default_str();
-  plan->add_option("--profiles", planArgs.profiles,
-                   "Fast DDS XML profiles file (default: $CIPHER_DDS_PROFILES)");
-  plan->add_flag("--shm", planArgs.shm,
-                 "shared memory + UDP instead of UDP only (server/README.md, \"Load\")");
-  plan->add_flag("--udp", "UDP only: the default (kept for scripts)");
-  plan->add_option("--security", securityDir,
-                   "DDS-Security identity folder (docs/SECURITY.md; default: $CIPHER_DDS_SECURITY)");
-  plan->add_flag("-q,--quiet", planArgs.quiet, "no progress lines");
-  plan->footer(
-      "Exit codes: 0 solved (valid plan written), 1 not solved (plan file with status and reason),\n"
-      "2 bad input (the message names the file, robot and field), 3 no server or transport error.");
-
-  std::string valInstance;
-  std::string valPlan;
-  double valTolerance = 0.1;
-  double valYawTolerance = 0.0;
-  CLI::App* validate =
-      app.add_subcommand("validate", "Check a plan file against an instance (FORMATS.md rules)");
-  validate->add_option("instance", valInstance, "instance file")->required();
-  validate->add_option("plan", valPlan, "plan file")->required();
-  validate
-      ->add_option("--goal-tolerance", valTolerance,
-                   "final position within this of the goal (m, > 0), as in the request")
-      ->capture_default_str();
-  CLI::Option* valYaw = validate->add_option(
-      "--yaw-tolerance", valYawTolerance,
-      "final heading within this of the goal's (rad, >= 0, types with a yaw), as in the request; "
-      "default: the final heading is free");
-  validate->footer(
-      "Exit codes: 0 valid, 1 invalid (each violation printed), 2 unreadable input or bad tolerance.");
-
-  std::string renInstance;
-  std::string renPlan;
-  std::string renOutput;
-  CLI::App* render = app.add_subcommand("render", "Draw an instance (and a plan) as an animated SVG");
-  render->add_option("instance", renInstance, "instance file")->required();
-  render->add_option("plan", renPlan, "plan file (optional)");
-  render->add_option("-o,--output", renOutput, "SVG file to write")->required();
-  render->footer("Exit codes: 0 written, 2 unreadable input.");
-
+  CLI::App* plan = addPlanCommand(app, planArgs);
+  ValidateArgs validateArgs;
+  CLI::App* validate = addValidateCommand(app, validateArgs);
+  RenderArgs renderArgs;
+  CLI::App* render = addRenderCommand(app, renderArgs);
   CLI::App* planners = app.add_subcommand("planners", "List planners and their parameters");
-
-  int ddsDomain = 0;
-  double ddsWait = 2.0;
-  std::string ddsProfiles;
-  bool ddsShm = false;
-  CLI::App* status = app.add_subcommand("status", "List the DDS planning servers and their load");
-  status->add_option("--domain", ddsDomain, "DDS domain id")->capture_default_str();
-  status->add_option("--wait", ddsWait, "seconds to wait for servers")->capture_default_str();
-  status->add_option("--profiles", ddsProfiles, "Fast DDS XML profiles file");
-  status->add_flag("--shm", ddsShm, "shared memory + UDP instead of UDP only");
-  status->add_flag("--udp", "UDP only: the default (kept for scripts)");
-  status->add_option("--security", securityDir, "DDS-Security identity folder (docs/SECURITY.md)");
-  status->footer("Exit codes: 0 servers listed, 3 no server.");
-
-  std::string cancelGoal;
-  std::string cancelServer;
-  CLI::App* cancel = app.add_subcommand("cancel", "Cancel a goal running on a DDS planning server");
-  cancel->add_option("goal_id", cancelGoal, "goal id (printed by `cipher plan`)")->required();
-  cancel->add_option("--server", cancelServer, "server id; default: ask every server");
-  cancel->add_option("--domain", ddsDomain, "DDS domain id")->capture_default_str();
-  cancel->add_option("--wait", ddsWait, "seconds to wait for an answer")->capture_default_str();
-  cancel->add_option("--profiles", ddsProfiles, "Fast DDS XML profiles file");
-  cancel->add_flag("--shm", ddsShm, "shared memory + UDP instead of UDP only");
-  cancel->add_flag("--udp", "UDP only: the default (kept for scripts)");
-  cancel->add_option("--security", securityDir, "DDS-Security identity folder (docs/SECURITY.md)");
-  cancel->footer(
-      "Exit codes: 0 cancelling, 1 unknown or already finished goal, 2 malformed id, 3 no server.");
+  DdsArgs dds;  // status and cancel
+  CLI::App* status = addStatusCommand(app, dds);
+  CancelArgs cancelArgs;
+  CLI::App* cancel = addCancelCommand(app, cancelArgs, dds);
 
   try {
     app.parse(argc, argv);
@@ -555,34 +612,25 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : kBadInput;
   }
   spdlog::set_level(spdlog::level::from_str(logLevel));
-  planArgs.yawGiven = planYaw->count() > 0;
+  planArgs.yawGiven = plan->get_option("--yaw-tolerance")->count() > 0;
   if (planArgs.quiet) spdlog::set_level(spdlog::level::warn);
 
-  try {
+  return exitCodeOf([&] {
     if (*plan) return runPlan(planArgs);
     if (*validate) {
-      return runValidate(valInstance, valPlan, valTolerance,
-                         valYaw->count() > 0 ? std::optional<double>(valYawTolerance) : std::nullopt);
+      const bool yawGiven = validate->get_option("--yaw-tolerance")->count() > 0;
+      return runValidate(validateArgs.instance, validateArgs.plan, validateArgs.goalTolerance,
+                         yawGiven ? std::optional<double>(validateArgs.yawTolerance) : std::nullopt);
     }
-    if (*render) return runRender(renInstance, renPlan, renOutput);
-    if (*status) return runStatus(ddsDomain, ddsWait, ddsProfiles, ddsShm);
+    if (*render) return runRender(renderArgs.instance, renderArgs.plan, renderArgs.output);
+    if (*status) return runStatus(dds.domain, dds.wait, dds.profiles, dds.shm);
     if (*cancel) {
-      if (!cipher::protocol::parseGoalId(cancelGoal)) {
-        spdlog::error("'{}' is not a goal id (32 hex digits, dashes optional)", cancelGoal);
-        return kBadInput;
-      }
-      return runCancel(cancelGoal, cancelServer, ddsDomain, ddsWait, ddsProfiles, ddsShm);
+      return runCancel(cancelArgs.goal, cancelArgs.server, dds.domain, dds.wait, dds.profiles, dds.shm);
     }
     if (*planners) {
       fmt::print("{}", plannerList());
       return kSolved;
     }
-  } catch (const cipher::InputError& e) {
-    spdlog::error("{}", e.what());
     return kBadInput;
-  } catch (const std::exception& e) {
-    spdlog::critical("unexpected error: {}", e.what());
-    return kNotSolved;
-  }
-  return kBadInput;
+  });
 }

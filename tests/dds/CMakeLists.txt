@@ -1,6 +1,10 @@
 # DDS service tests: each test on its own domain id (110+), so ctest -j runs them in parallel.
-add_executable(cipher_dds_tests test_dds.cpp test_hardening.cpp test_robot_types_dds.cpp test_threads_dds.cpp)
-target_link_libraries(cipher_dds_tests PRIVATE cipher_server cipher_client GTest::gtest GTest::gtest_main)
+# Codecs (test_codec_dds), configuration (test_config_dds), the service end to end
+# (test_service_dds), hardening, custom robot types and planning threads.
+add_executable(cipher_dds_tests test_codec_dds.cpp test_config_dds.cpp test_service_dds.cpp test_hardening.cpp
+                                test_robot_types_dds.cpp test_threads_dds.cpp)
+target_link_libraries(cipher_dds_tests PRIVATE cipher_server cipher_client cipher_dds_support GTest::gtest
+                                               GTest::gtest_main)
 target_compile_definitions(cipher_dds_tests PRIVATE CIPHER_INSTANCES_DIR="${CIPHER_INSTANCES_DIR}"
                            CIPHER_TEST_DATA_DIR="${CIPHER_TEST_DATA_DIR}"
                            CIPHER_PROFILES_FILE="${PROJECT_SOURCE_DIR}/config/dds/profiles.xml"
@@ -20,7 +24,8 @@ gtest_discover_tests(cipher_dds_tests TEST_PREFIX "dds." DISCOVERY_TIMEOUT 60
 # DDS-Security: identities made by scripts/security/make-identities.sh in a temp folder per test
 # process; domains 200-219.
 add_executable(cipher_security_tests test_security.cpp)
-target_link_libraries(cipher_security_tests PRIVATE cipher_server cipher_client GTest::gtest GTest::gtest_main)
+target_link_libraries(cipher_security_tests PRIVATE cipher_server cipher_client cipher_dds_support GTest::gtest
+                                                    GTest::gtest_main)
 target_compile_definitions(cipher_security_tests PRIVATE
                            CIPHER_INSTANCES_DIR="${CIPHER_INSTANCES_DIR}"
                            CIPHER_TEST_DATA_DIR="${CIPHER_TEST_DATA_DIR}"
