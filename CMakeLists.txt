@@ -17,6 +17,9 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 option(CIPHER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CIPHER_BUILD_TESTS "Build the unit tests" ON)
 option(CIPHER_BUILD_BENCH "Build the benchmarks (bench/, bench/dds/) and their smoke test" ON)
+option(CIPHER_WITH_DDS
+       "Build the DDS service (idl/, server/, client/ with the cipher CLI) and its tests; OFF: the planning core, its tests and cipher-bench only, without Fast DDS"
+       ON)
 option(CIPHER_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang only; see tests/fuzz/README.md)" OFF)
 set(CIPHER_INSTANCES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/instances"
     CACHE PATH "Benchmark instances used by tests")
@@ -52,18 +55,21 @@ find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(fastcdr REQUIRED)
-find_package(fastrtps REQUIRED)
+if(CIPHER_WITH_DDS)
+  find_package(fastcdr REQUIRED)
+  find_package(fastrtps REQUIRED)
+endif()
 
 add_subdirectory(core)
-# The DDS service (issue 4): wire types, server, client library and CLI.
-add_subdirectory(idl)
-add_subdirectory(server)
-add_subdirectory(client)
-
-# What the DDS tests and the DDS benchmarks share (library cipher_dds_support).
-if(CIPHER_BUILD_TESTS OR CIPHER_BUILD_BENCH)
-  add_subdirectory(tests/support)
+if(CIPHER_WITH_DDS)
+  # The DDS service: wire types, server, client library and CLI.
+  add_subdirectory(idl)
+  add_subdirectory(server)
+  add_subdirectory(client)
+  # What the DDS tests and the DDS benchmarks share (library cipher_dds_support).
+  if(CIPHER_BUILD_TESTS OR CIPHER_BUILD_BENCH)
+    add_subdirectory(tests/support)
+  endif()
 endif()
 
 if(CIPHER_BUILD_TESTS)
@@ -73,7 +79,9 @@ endif()
 
 if(CIPHER_BUILD_BENCH)
   add_subdirectory(bench)
-  add_subdirectory(bench/dds)
+  if(CIPHER_WITH_DDS)
+    add_subdirectory(bench/dds)
+  endif()
 endif()
 
 if(CIPHER_FUZZ)
@@ -92,9 +100,11 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/cipherConfigVersion
                                  COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/cipherConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/cipherConfigVersion.cmake
         DESTINATION ${CIPHER_CMAKE_DIR})
-install(FILES config/server.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/cipher/config)
-install(FILES config/dds/profiles.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/cipher/config/dds)
-if(CIPHER_BUILD_TESTS)
+if(CIPHER_WITH_DDS)
+  install(FILES config/server.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/cipher/config)
+  install(FILES config/dds/profiles.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/cipher/config/dds)
+endif()
+if(CIPHER_BUILD_TESTS AND CIPHER_WITH_DDS)
   # Installs into a prefix in the build tree and builds a consumer project against it.
   add_subdirectory(tests/install)
 endif()

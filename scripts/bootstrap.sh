@@ -10,7 +10,7 @@ PACKAGES=(
   libspdlog-dev libfmt-dev libyaml-cpp-dev libcli11-dev
   libgtest-dev libgmock-dev googletest
   libfastrtps-dev libfastcdr-dev fastddsgen libssl-dev
-  librsvg2-bin clang-format
+  librsvg2-bin clang-format python3  # python3: scripts/check_shape.py
   clang libclang-rt-14-dev  # the fuzz build (scripts/fuzz.sh): clang-14 only recommends libFuzzer
 )
 

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Installs what Cipher needs, builds it twice and runs every test in both builds: Release (the
-# default compiler, g++), then clang with AddressSanitizer + UndefinedBehaviorSanitizer, which
-# also builds the libFuzzer harnesses; each harness then runs a fixed number of executions.
+# Installs what Cipher needs, builds it three times and runs every test in each build: Release
+# (the default compiler, g++), the planning core alone without Fast DDS, then clang with
+# AddressSanitizer + UndefinedBehaviorSanitizer, which also builds the libFuzzer harnesses; each
+# harness then runs a fixed number of executions.
 # Fails on any test failure, sanitizer report or fuzzer finding. About 30 minutes on 2 cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -12,10 +13,19 @@ jobs=$(nproc)
 echo "== Formatting (root .clang-format)"
 git ls-files '*.cpp' '*.hpp' | xargs clang-format --dry-run -Werror
 
+echo "== Shape: no source file over 800 lines, no function over 120 (outside tests)"
+python3 scripts/check_shape.py
+
 echo "== Release build and tests"
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs"
+
+echo "== The planning core without Fast DDS (CIPHER_WITH_DDS=OFF, the DDS packages hidden from CMake)"
+cmake -S . -B build-core -DCMAKE_BUILD_TYPE=Release -DCIPHER_WITH_DDS=OFF \
+  -DCMAKE_DISABLE_FIND_PACKAGE_fastrtps=ON -DCMAKE_DISABLE_FIND_PACKAGE_fastcdr=ON >/dev/null
+cmake --build build-core -j"$jobs"
+ctest --test-dir build-core --output-on-failure -j"$jobs"
 
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer build (clang, with the fuzz harnesses) and tests"
 # new_delete_type_mismatch=0: ASan reports a new-delete type mismatch inside Debian's

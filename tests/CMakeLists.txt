@@ -11,6 +11,10 @@ target_compile_definitions(cipher_tests PRIVATE CIPHER_INSTANCES_DIR="${CIPHER_I
 cipher_warnings(cipher_tests)
 gtest_discover_tests(cipher_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
+if(NOT CIPHER_WITH_DDS)
+  return()  # the cipher CLI and the service are not built
+endif()
+
 # End-to-end checks of the `cipher` executable: exit codes, files written, messages.
 add_test(NAME cli.end_to_end
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:cipher> ${CIPHER_INSTANCES_DIR}

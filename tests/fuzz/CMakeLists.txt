@@ -16,6 +16,10 @@ endfunction()
 cipher_fuzzer(instance cipher_core)
 cipher_fuzzer(plan cipher_core)
 
+if(NOT CIPHER_WITH_DDS)
+  return()  # no wire types
+endif()
+
 # The wire decoders (protocol::decodeSample, as the readers decode) and what the receiving
 # process does with a sample: admission for goals, event mapping for feedback, result reassembly.
 foreach(name goal goal_response feedback server_status cancel_request cancel_response result_request result_parts)
