@@ -21,5 +21,11 @@ add_test(NAME cli.end_to_end
                  ${CIPHER_TEST_DATA_DIR})
 set_tests_properties(cli.end_to_end PROPERTIES TIMEOUT 600)
 
+# The client library's public header keeps Fast DDS out of its users' code (pimpl).
+add_test(NAME client.header_without_dds
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/client/check_header.sh ${CMAKE_CXX_COMPILER}
+                 ${PROJECT_SOURCE_DIR}/client/lib/include ${PROJECT_SOURCE_DIR}/idl/include
+                 ${PROJECT_SOURCE_DIR}/core/include ${EIGEN3_INCLUDE_DIR} ${OMPL_INCLUDE_DIRS})
+
 # The DDS planning service (server, client library), end to end.
 add_subdirectory(dds)

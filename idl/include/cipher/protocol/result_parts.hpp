@@ -10,6 +10,8 @@
 
 #include <cipher/msg/cipher_planning.h>
 
+#include "cipher/protocol/transport_options.hpp"
+
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
@@ -137,10 +139,7 @@ std::string checkAgainstRequest(const ReceivedResult& result, const std::vector<
 class ResultReceiver {
  public:
   /// Memory a receiver may hold for results not yet complete.
-  struct Limits {
-    std::size_t maxResultBytes = std::size_t{1} << 30;    ///< one result's encoding
-    std::size_t maxBufferedBytes = std::size_t{2} << 30;  ///< every partial result together
-  };
+  using Limits = ResultLimits;
   ResultReceiver();
   explicit ResultReceiver(Limits limits);
   ~ResultReceiver();

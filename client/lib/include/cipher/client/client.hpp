@@ -14,8 +14,7 @@
 #include "cipher/model/problem.hpp"
 #include "cipher/planning/progress.hpp"
 #include "cipher/planning/run.hpp"
-#include "cipher/protocol/dds.hpp"
-#include "cipher/protocol/result_parts.hpp"
+#include "cipher/protocol/transport_options.hpp"
 
 namespace cipher::client {
 
@@ -27,7 +26,7 @@ struct ClientOptions {
   /// Routes every reply to this process; empty: "<hostname>-<pid>-<random>". Not "*".
   std::string clientId;
   /// Memory for results still arriving (parts of this client's own goals only).
-  protocol::ResultReceiver::Limits resultLimits;
+  protocol::ResultLimits resultLimits;
 };
 
 /// One server as its ServerStatus describes it.
