@@ -4,7 +4,14 @@
 #   docker compose -f docker/compose.yaml up --build --abort-on-container-exit --exit-code-from demo
 #       (server + one-shot demo client; without the two flags the server keeps running after it)
 
-FROM debian:12 AS build
+# The base images are build arguments: scripts/container_check.sh builds on a Debian 12 base made
+# by mmdebstrap from the Debian packages alone (no registry), e.g.
+#   podman build --isolation chroot --build-arg BASE=localhost/debian:bookworm \
+#       --build-arg RUNTIME_BASE=localhost/debian:bookworm -f docker/Dockerfile -t cipher .
+ARG BASE=debian:12
+ARG RUNTIME_BASE=debian:12-slim
+
+FROM ${BASE} AS build
 ENV DEBIAN_FRONTEND=noninteractive
 WORKDIR /src
 # Packages first, so the (slow) apt layer is cached across source changes.
@@ -17,7 +24,7 @@ RUN cmake -S . -B /build -DCMAKE_BUILD_TYPE=Release -DCIPHER_BUILD_TESTS=OFF \
  && cmake --build /build -j"$(nproc)" --target cipher cipher-server \
  && strip /build/bin/cipher /build/bin/cipher-server
 
-FROM debian:12-slim AS runtime
+FROM ${RUNTIME_BASE} AS runtime
 # ARG, not ENV: only for the apt step, not in the environment of every container of the image.
 ARG DEBIAN_FRONTEND=noninteractive
 # Exactly the shared libraries the two executables link (ldd on the build stage's output).
