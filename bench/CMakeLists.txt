@@ -17,7 +17,15 @@ add_executable(cipher-bench
   src/runner.cpp
   src/temp_dir.cpp)
 target_link_libraries(cipher-bench PRIVATE cipher_bench_generator cipher_core CLI11::CLI11)
-target_include_directories(cipher-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(cipher-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# The commit the sources are at (results.csv's commit column): looked up at every build
+# (cmake/commit.cmake), the header rewritten only when it changes.
+add_custom_target(cipher_bench_commit
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/cipher_commit.hpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/commit.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/cipher_commit.hpp
+  COMMENT "cipher-bench: commit of the sources")
+add_dependencies(cipher-bench cipher_bench_commit)
 cipher_warnings(cipher-bench)
 
 # End-to-end smoke test: a small benchmark run, its outputs, and the instance generator.

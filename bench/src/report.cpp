@@ -9,6 +9,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "cipher_commit.hpp"
 #include "plot.hpp"
 
 namespace bench {
@@ -85,7 +86,7 @@ bool isSuccess(const RunResult& run, double timeLimitS) {
 std::string formatResultsCsv(const std::vector<Instance>& instances, const std::vector<RunResult>& runs) {
   std::string out =
       "family,robots,seed,planner,status,valid,planning_time_s,makespan_s,sum_of_costs,cost_ratio,conflicts,"
-      "refinements,expansions,fallback,max_rss_mb\n";
+      "refinements,expansions,fallback,max_rss_mb,commit\n";
   for (const RunResult& run : runs) {
     const Instance& instance = instances.at(run.instance);
     std::vector<std::string> fields = {csvField(instance.family),
@@ -103,6 +104,7 @@ std::string formatResultsCsv(const std::vector<Instance>& instances, const std::
       fields.push_back(it != run.stats.end() ? fmt::format("{}", it->second) : std::string());
     }
     fields.push_back(optionalNumber(run.maxRssMb, "{:.1f}"));
+    fields.push_back(CIPHER_COMMIT);
     out += fmt::format("{}\n", fmt::join(fields, ","));
   }
   return out;
@@ -181,7 +183,8 @@ std::string formatSummaryMarkdown(const std::vector<Instance>& instances, const 
   out += fmt::format(
       "- time limit: {} s per run (hard wall-clock limit {} s, then the run is killed as `hang`)\n",
       settings.timeLimitS, settings.hardLimitS);
-  out += fmt::format("- seed: {}; parallel runs: {}\n", settings.seed, settings.jobs);
+  out += fmt::format("- seed: {}; parallel runs: {}; cipher-bench built at commit {}\n", settings.seed,
+                     settings.jobs, CIPHER_COMMIT);
   out += fmt::format("- instances: {} ({} failed to load); runs: {}\n\n", instances.size(), loadFailures,
                      runs.size());
   out +=

@@ -44,7 +44,8 @@ bool isSuccess(const RunResult& run, double timeLimitS);
 
 /// results.csv: one row per run, columns
 /// family,robots,seed,planner,status,valid,planning_time_s,makespan_s,sum_of_costs,cost_ratio,
-/// conflicts,refinements,expansions,fallback,max_rss_mb.
+/// conflicts,refinements,expansions,fallback,max_rss_mb,commit (the commit of the sources cipher-bench
+/// was built from, "-dirty" with uncommitted changes, "unknown" outside git; cmake/commit.cmake).
 std::string formatResultsCsv(const std::vector<Instance>& instances, const std::vector<RunResult>& runs);
 
 /// Per (family, robot count, planner) aggregates.

@@ -8,7 +8,7 @@ instances=$2
 # shellcheck source=checks.sh
 source "$(dirname "${BASH_SOURCE[0]}")/checks.sh"
 
-header="family,robots,seed,planner,status,valid,planning_time_s,makespan_s,sum_of_costs,cost_ratio,conflicts,refinements,expansions,fallback,max_rss_mb"
+header="family,robots,seed,planner,status,valid,planning_time_s,makespan_s,sum_of_costs,cost_ratio,conflicts,refinements,expansions,fallback,max_rss_mb,commit"
 rows() { tail -n +2 "$1" | grep -c .; }
 # Rows whose status is not solved or whose validator verdict is not yes.
 unsolved() { tail -n +2 "$1" | awk -F, '$5 != "solved" || $6 != "yes"' | grep -c .; }
