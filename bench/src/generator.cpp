@@ -116,6 +116,16 @@ std::optional<std::vector<Eigen::Vector2d>> drawPositions(int n, const FreeSpace
   return positions;
 }
 
+std::optional<Endpoints> drawEndpoints(int n, const cipher::Workspace& ws, double radius, Random& random) {
+  const FreeSpace space = largestFreeComponent(ws, radius);
+  const double separation = 2.0 * radius + kMargin;
+  auto starts = drawPositions(n, space, ws, radius, separation, random);
+  if (!starts) return std::nullopt;
+  auto goals = drawPositions(n, space, ws, radius, separation, random);
+  if (!goals) return std::nullopt;
+  return Endpoints{std::move(*starts), std::move(*goals)};
+}
+
 std::string checkedText(const cipher::Problem& problem, const cipher::ProblemLimits& limits) {
   const std::string text = cipher::formatInstance(problem);
   const cipher::Problem parsed = cipher::parseInstance(text, "<generated>", limits);
@@ -140,12 +150,10 @@ std::string checkedText(const cipher::Problem& problem, const cipher::ProblemLim
 namespace {
 
 using detail::checkedText;
-using detail::drawPositions;
-using detail::FreeSpace;
-using detail::kMargin;
+using detail::drawEndpoints;
+using detail::Endpoints;
 using detail::kMaxGeneratedRobots;
 using detail::kPi;
-using detail::largestFreeComponent;
 using detail::makeBox;
 using detail::parseByName;
 using detail::Random;
@@ -398,18 +406,14 @@ std::string generateInstance(const GeneratorOptions& options) {
       continue;
     }
     problem.workspace.obstacles = std::move(*boxes);
-    const FreeSpace space = largestFreeComponent(problem.workspace, radius);
-    const double separation = 2.0 * radius + kMargin;
-    const auto starts = drawPositions(options.robots, space, problem.workspace, radius, separation, random);
-    const auto goals =
-        starts ? drawPositions(options.robots, space, problem.workspace, radius, separation, random)
-               : std::nullopt;
-    if (!starts || !goals) {
+    const std::optional<Endpoints> endpoints =
+        drawEndpoints(options.robots, problem.workspace, radius, random);
+    if (!endpoints) {
       lastError = fmt::format("no room for {} robots in the free space", options.robots);
       spdlog::debug("generate: attempt {} failed: {}", attempt, lastError);
       continue;
     }
-    for (std::size_t i = 0; i < starts->size(); ++i) {
+    for (std::size_t i = 0; i < endpoints->starts.size(); ++i) {
       cipher::Robot robot;
       robot.type = types[i % types.size()];
       // The type's state: the position, a random yaw where it has one, a trailer's yaw equal
@@ -425,8 +429,8 @@ std::string generateInstance(const GeneratorOptions& options) {
         }
         return x;
       };
-      robot.start = state((*starts)[i]);
-      robot.goal = state((*goals)[i]);
+      robot.start = state(endpoints->starts[i]);
+      robot.goal = state(endpoints->goals[i]);
       problem.robots.push_back(std::move(robot));
     }
     try {

@@ -18,14 +18,13 @@ namespace bench {
 namespace {
 
 using detail::checkedText;
-using detail::drawPositions;
-using detail::FreeSpace;
+using detail::drawEndpoints;
+using detail::Endpoints;
 using detail::kDiskRadius;
 using detail::kMargin;
 using detail::kMaxGeneratedRobots;
 using detail::kPi;
 using detail::kSphereType;
-using detail::largestFreeComponent;
 using detail::makeBox;
 using detail::parseByName;
 using detail::Random;
@@ -225,18 +224,14 @@ std::string generateCrowdedInstance(const CrowdedOptions& options) {
     problem.workspace.min = Eigen::Vector2d(0.0, 0.0);
     problem.workspace.max = Eigen::Vector2d(side, side);
     problem.workspace.obstacles = drawClutter(side, layout, random);
-    const FreeSpace space = largestFreeComponent(problem.workspace, radius);
-    const double separation = 2.0 * radius + kMargin;
-    const auto starts = drawPositions(options.robots, space, problem.workspace, radius, separation, random);
-    const auto goals =
-        starts ? drawPositions(options.robots, space, problem.workspace, radius, separation, random)
-               : std::nullopt;
-    if (!starts || !goals) {
+    const std::optional<Endpoints> endpoints =
+        drawEndpoints(options.robots, problem.workspace, radius, random);
+    if (!endpoints) {
       lastError = fmt::format("no room for {} robots in the free space", options.robots);
       spdlog::debug("generate-crowded: attempt {} failed: {}", attempt, lastError);
       continue;
     }
-    for (std::size_t i = 0; i < starts->size(); ++i) {
+    for (std::size_t i = 0; i < endpoints->starts.size(); ++i) {
       cipher::Robot robot;
       robot.type = type;
       // At rest: position, a random heading where the type has one (a trailer along it).
@@ -248,8 +243,8 @@ std::string generateCrowdedInstance(const CrowdedOptions& options) {
         if (type->footprint.trailer) x[type->footprint.trailer->yawIndex] = yaw;
         return x;
       };
-      robot.start = state((*starts)[i]);
-      robot.goal = state((*goals)[i]);
+      robot.start = state(endpoints->starts[i]);
+      robot.goal = state(endpoints->goals[i]);
       problem.robots.push_back(std::move(robot));
     }
     try {

@@ -85,6 +85,15 @@ std::optional<std::vector<Eigen::Vector2d>> drawPositions(int n, const FreeSpace
                                                           const cipher::Workspace& ws, double radius,
                                                           double separation, Random& random);
 
+/// Starts and goals of `n` robots of `radius` in the largest free component of `ws`: each set
+/// pairwise 2 radius + kMargin apart, the starts drawn first; nullopt (with nothing drawn for the
+/// goals) when either set does not fit.
+struct Endpoints {
+  std::vector<Eigen::Vector2d> starts;
+  std::vector<Eigen::Vector2d> goals;
+};
+std::optional<Endpoints> drawEndpoints(int n, const cipher::Workspace& ws, double radius, Random& random);
+
 /// The instance file of `problem`, read back with cipher::parseInstance and checked with
 /// cipher::checkProblem exactly as every consumer will read it, every robot keeping its type and
 /// state size. Throws what the read-back or the check throws.
