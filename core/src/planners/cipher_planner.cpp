@@ -237,16 +237,17 @@ PlannerOutput CipherPlanner::solveOnce(const Problem& problem, const PlanningCon
 bool CipherPlanner::solveAtRobotResolution(const Problem& problem, const PlanningContext& context,
                                            PlannerOutput& out) const {
   const std::size_t n = problem.robots.size();
+  const auto solvedWith = [&out](std::vector<Trajectory> trajectories) {
+    out.stats["fallback"] = 0;
+    out.status = PlanStatus::Solved;
+    out.trajectories = std::move(trajectories);
+    return true;
+  };
   const auto started = Clock::now();
   context.emit(events::PhaseStarted{"robot-resolution"});
   std::optional<std::vector<Trajectory>> planned = planOnLattice(problem, context, out);
   context.emit(events::PhaseFinished{"robot-resolution", secondsSince(started), planned.has_value()});
-  if (planned) {
-    out.stats["fallback"] = 0;
-    out.status = PlanStatus::Solved;
-    out.trajectories = std::move(*planned);
-    return true;
-  }
+  if (planned) return solvedWith(std::move(*planned));
   // A few robots in a tight room that the lattice cannot time (someone must wait for a robot
   // planned after it): a short joint plan of them all (an iteration budget) first.
   if (n >= 2 && n <= static_cast<std::size_t>(earlyCompositeGroup_)) {
@@ -257,11 +258,8 @@ bool CipherPlanner::solveAtRobotResolution(const Problem& problem, const Plannin
     const bool solved = all.status == PlanStatus::Solved;
     context.emit(events::PhaseFinished{"local-composite", secondsSince(joint), solved});
     if (solved) {
-      out.stats["fallback"] = 0;
       out.stats["local_composite"] = 1.0;
-      out.status = PlanStatus::Solved;
-      out.trajectories = std::move(all.trajectories);
-      return true;
+      return solvedWith(std::move(all.trajectories));
     }
   }
   // Then at most 8 robots on a finer lattice, and jointly on every lattice: any of them may
@@ -272,12 +270,7 @@ bool CipherPlanner::solveAtRobotResolution(const Problem& problem, const Plannin
     context.emit(events::PhaseStarted{"robot-resolution-joint"});
     std::optional<std::vector<Trajectory>> together = planOnLattice(problem, context, out, true);
     context.emit(events::PhaseFinished{"robot-resolution-joint", secondsSince(joint), together.has_value()});
-    if (together) {
-      out.stats["fallback"] = 0;
-      out.status = PlanStatus::Solved;
-      out.trajectories = std::move(*together);
-      return true;
-    }
+    if (together) return solvedWith(std::move(*together));
   }
   return false;
 }
