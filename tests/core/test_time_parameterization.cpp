@@ -225,6 +225,28 @@ TEST(TuneVelocity, PassesARobotThatComesToRestOnThePathOnlyIfItGetsThereFirst) {
   }
 }
 
+// Samples along a random path of two segments in the 8 x 8 m square of `coordinate`.
+std::vector<Eigen::Vector2d> randomPath(std::mt19937& rng,
+                                        std::uniform_real_distribution<double>& coordinate) {
+  return discretizePolyline({{coordinate(rng), coordinate(rng)},
+                             {coordinate(rng), coordinate(rng)},
+                             {coordinate(rng), coordinate(rng)}},
+                            kStep);
+}
+
+// A schedule (notBefore) for m samples that opens later by a random `jump` at every sample i
+// with i % period == phase.
+std::vector<std::size_t> lateOpenings(std::size_t m, std::size_t period, std::size_t phase,
+                                      std::uniform_int_distribution<int>& jump, std::mt19937& rng) {
+  std::vector<std::size_t> notBefore(m, 0);
+  std::size_t opens = 0;
+  for (std::size_t i = 0; i < m; ++i) {
+    if (i % period == phase) opens += static_cast<std::size_t>(jump(rng));
+    notBefore[i] = opens;
+  }
+  return notBefore;
+}
+
 TEST(TuneVelocity, DoesNotAdvanceOntoASampleBeforeItsEarliestStep) {
   // The second half of the path opens at step 200 (a region the schedule enters late): the robot
   // waits at the last sample of the first half and arrives exactly 200 + (the rest) steps in.
@@ -380,19 +402,11 @@ TEST(TuneVelocity, AloneTheScheduleIsTheSearchsWithoutSearching) {
   const std::vector<MovingDisk> farAway = {{&far, kRadius}};
   int waited = 0;
   for (int scene = 0; scene < 40; ++scene) {
-    const auto samples = discretizePolyline({{coordinate(rng), coordinate(rng)},
-                                             {coordinate(rng), coordinate(rng)},
-                                             {coordinate(rng), coordinate(rng)}},
-                                            kStep);
+    const auto samples = randomPath(rng, coordinate);
     const std::size_t m = samples.size();
     VelocityTuningOptions options;
     if (scene % 4 != 0) {
-      options.notBefore.assign(m, 0);
-      std::size_t opens = 0;
-      for (std::size_t i = 0; i < m; ++i) {
-        if (i % 23 == 7) opens += static_cast<std::size_t>(jump(rng));
-        options.notBefore[i] = opens;
-      }
+      options.notBefore = lateOpenings(m, 23, 7, jump, rng);
     }
     if (scene % 5 == 2) {
       // Waiting allowed only on some samples: where the direct schedule would wait elsewhere,
@@ -428,19 +442,11 @@ TEST(TuneVelocity, AloneWaitingOnlyAtRestTheScheduleIsStillTheSearchs) {
   const std::vector<MovingDisk> farAway = {{&far, kRadius}};
   int waitedBack = 0;
   for (int scene = 0; scene < 60; ++scene) {
-    const auto samples = discretizePolyline({{coordinate(rng), coordinate(rng)},
-                                             {coordinate(rng), coordinate(rng)},
-                                             {coordinate(rng), coordinate(rng)}},
-                                            kStep);
+    const auto samples = randomPath(rng, coordinate);
     const std::size_t m = samples.size();
     VelocityTuningOptions options;
     options.allowBackUp = false;
-    options.notBefore.assign(m, 0);
-    std::size_t opens = 0;
-    for (std::size_t i = 0; i < m; ++i) {
-      if (i % 17 == 5) opens += static_cast<std::size_t>(jump(rng));
-      options.notBefore[i] = opens;
-    }
+    options.notBefore = lateOpenings(m, 17, 5, jump, rng);
     options.canWait.assign(m, 0);
     const int every = restEvery(rng);
     for (std::size_t i = 0; i < m; i += static_cast<std::size_t>(every)) options.canWait[i] = 1;
