@@ -17,6 +17,7 @@
 #include "cipher/guided/guided_path.hpp"
 #include "cipher/guided/region_sampler.hpp"
 #include "cipher/kinodynamic/control_planner.hpp"
+#include "cipher/kinodynamic/lockstep.hpp"
 #include "cipher/mapf/lattice.hpp"
 #include "cipher/motion/time_parameterization.hpp"
 #include "cipher/planners/guided_planning.hpp"
@@ -178,8 +179,10 @@ PlannerOutput CipherPlanner::solveOnce(const Problem& problem, const PlanningCon
   // of five robot diameters hold few of them, so the refinement goes straight to its end point,
   // cells one robot wide over the whole workspace, and solves the MAPF there. The pipeline
   // runs if that fails.
-  const bool dense =
-      lattice_ && motion_ == Motion::Geometric && robotDensity(problem) >= resolution_.crowdDensity;
+  // Kinodynamic robots that can follow any geometric motion (disks turning on the spot) take the
+  // same stages; their plan is then realised with actions, the robots in lockstep.
+  const bool geometricStages = motion_ == Motion::Geometric || kino::followsGeometricMotion(problem);
+  const bool dense = lattice_ && geometricStages && robotDensity(problem) >= resolution_.crowdDensity;
   if (dense && solveAtRobotResolution(problem, context, out)) return out;
   RegionPlan regions = planRegions(problem, regions_, context);
   out.stats["mapf_solved"] = regions.mapf.solved ? 1.0 : 0.0;
@@ -234,10 +237,12 @@ PlannerOutput CipherPlanner::solveOnce(const Problem& problem, const PlanningCon
   return fallback(problem, context, regions, allPlanned ? &resolver.trajectories() : nullptr, conflicts,
                   std::move(out));
 }
+
 bool CipherPlanner::solveAtRobotResolution(const Problem& problem, const PlanningContext& context,
                                            PlannerOutput& out) const {
   const std::size_t n = problem.robots.size();
-  const auto solvedWith = [&out](std::vector<Trajectory> trajectories) {
+  const auto solvedWith = [&](std::vector<Trajectory> trajectories) {
+    if (!withActions(problem, context, trajectories, out)) return false;
     out.stats["fallback"] = 0;
     out.status = PlanStatus::Solved;
     out.trajectories = std::move(trajectories);
@@ -247,7 +252,7 @@ bool CipherPlanner::solveAtRobotResolution(const Problem& problem, const Plannin
   context.emit(events::PhaseStarted{"robot-resolution"});
   std::optional<std::vector<Trajectory>> planned = planOnLattice(problem, context, out);
   context.emit(events::PhaseFinished{"robot-resolution", secondsSince(started), planned.has_value()});
-  if (planned) return solvedWith(std::move(*planned));
+  if (planned && solvedWith(std::move(*planned))) return true;
   // A few robots in a tight room that the lattice cannot time (someone must wait for a robot
   // planned after it): a short joint plan of them all (an iteration budget) first.
   if (n >= 2 && n <= static_cast<std::size_t>(earlyCompositeGroup_)) {
@@ -257,9 +262,9 @@ bool CipherPlanner::solveAtRobotResolution(const Problem& problem, const Plannin
                                       context.stop.withBudget(compositeShare_ * context.stop.secondsLeft()));
     const bool solved = all.status == PlanStatus::Solved;
     context.emit(events::PhaseFinished{"local-composite", secondsSince(joint), solved});
-    if (solved) {
+    if (solved && solvedWith(std::move(all.trajectories))) {
       out.stats["local_composite"] = 1.0;
-      return solvedWith(std::move(all.trajectories));
+      return true;
     }
   }
   // Then at most 8 robots on a finer lattice, and jointly on every lattice: any of them may
@@ -270,7 +275,7 @@ bool CipherPlanner::solveAtRobotResolution(const Problem& problem, const Plannin
     context.emit(events::PhaseStarted{"robot-resolution-joint"});
     std::optional<std::vector<Trajectory>> together = planOnLattice(problem, context, out, true);
     context.emit(events::PhaseFinished{"robot-resolution-joint", secondsSince(joint), together.has_value()});
-    if (together) return solvedWith(std::move(*together));
+    if (together && solvedWith(std::move(*together))) return true;
   }
   return false;
 }
@@ -365,6 +370,32 @@ std::optional<std::vector<Trajectory>> CipherPlanner::planOnLattice(const Proble
       "solved for {} robots in {:.3f} s ({}, {} states expanded)",
       result.cells, result.side, problem.robots.size(), secondsSince(started), how, result.expansions)});
   return std::move(plan.result);
+}
+
+bool CipherPlanner::withActions(const Problem& problem, const PlanningContext& context,
+                                std::vector<Trajectory>& trajectories, PlannerOutput& out) const {
+  if (motion_ == Motion::Geometric) return true;
+  kino::LockstepOptions options;
+  options.dt = prioritized_.motion.dt;
+  options.goalYaw = prioritized_.motion.goalYaw;
+  kino::Lockstep lockstep = kino::inLockstep(problem, trajectories, options);
+  std::string why = std::move(lockstep.error);
+  if (why.empty()) {
+    Plan plan;
+    plan.status = PlanStatus::Solved;
+    plan.dt = options.dt;
+    plan.result = std::move(lockstep.trajectories);
+    const ValidationReport report = validatePlan(problem, plan);
+    if (report.valid()) {
+      out.stats["lockstep_turns"] = lockstep.turnPauses;
+      trajectories = std::move(plan.result);
+      return true;
+    }
+    why = report.violations.front().message;
+    spdlog::warn("geometric plan realised with actions rejected by the validator: {}", why);
+  }
+  context.emit(events::Message{fmt::format("geometric plan not realised with actions: {}", why)});
+  return false;
 }
 
 PlannerOutput CipherPlanner::compositePlan(const Problem& robots, const PlanningContext& context,

@@ -60,7 +60,8 @@ class CipherPlanner : public Planner {
   /// One attempt of the pipeline with the context's seed (problems solve() has checked: every
   /// robot supported, none without motion primitives).
   PlannerOutput solveOnce(const Problem& problem, const PlanningContext& context);
-  /// Dense problems (robots covering crowd_density of the free area) before phase 1: the
+  /// Dense problems (robots covering crowd_density of the free area; geometric robots, or
+  /// kinodynamic ones that follow geometric motion, kino::followsGeometricMotion) before phase 1: the
   /// robot-wide lattice, then (at most early_composite_group robots) a short joint plan, then (at
   /// most 8) the finer lattices and the joint search. True when one of them solved it (`out`
   /// holds the plan).
@@ -73,12 +74,16 @@ class CipherPlanner : public Planner {
   bool resolveConflicts(const Problem& problem, const PlanningContext& context, ConflictResolver& resolver,
                         const ResolutionSettings& resolution, bool dense, std::vector<Conflict>& conflicts,
                         PlannerOutput& out) const;
-  /// After phase 5: the robots in `conflicts`, if few, planned jointly by composite RRT-Connect and
-  /// the others re-timed around them; true when no conflict remains (`conflicts` updated).
-  /// `iterations` bounds each composite RRT-Connect (0 = its share of the time only).
+  /// kino-cipher: a geometric plan of the dense stages realised with actions (kino::inLockstep)
+  /// and validated; false, with a message, if that fails (the pipeline runs then). cipher: true.
+  bool withActions(const Problem& problem, const PlanningContext& context,
+                   std::vector<Trajectory>& trajectories, PlannerOutput& out) const;
   /// Composite RRT-Connect of `robots`' robots (iteration and time bounded; `salt` derives its seed).
   PlannerOutput compositePlan(const Problem& robots, const PlanningContext& context, int iterations,
                               std::size_t salt, const StopCondition& stop) const;
+  /// After phase 5: the robots in `conflicts`, if few, planned jointly by composite RRT-Connect and
+  /// the others re-timed around them; true when no conflict remains (`conflicts` updated).
+  /// `iterations` bounds each composite RRT-Connect (0 = its share of the time only).
   bool localComposite(const Problem& problem, const PlanningContext& context, ConflictResolver& resolver,
                       std::vector<Conflict>& conflicts, int iterations) const;
   /// In a crowd: every robot planned on a lattice of cells one robot wide (lattice::plan) and the
