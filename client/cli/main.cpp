@@ -29,63 +29,16 @@
 #include "cipher/protocol/convert.hpp"
 #include "cipher/render/svg.hpp"
 #include "cipher/validate/validate.hpp"
+#include "cli_common.hpp"
+#include "replan_command.hpp"
 
 namespace {
 
-// Exit codes, shared by every subcommand.
-constexpr int kSolved = 0;     // plan solved / plan valid / picture written
-constexpr int kNotSolved = 1;  // planning failed, timed out or was cancelled / plan invalid
-constexpr int kBadInput = 2;   // unreadable or invalid instance, plan or option
-constexpr int kTransport = 3;  // no server reachable, server lost, or no answer in time (server mode)
-
-cipher::CancelToken& interruptToken() {
-  static cipher::CancelToken token;
-  return token;
-}
+using namespace cipher::cli;
 
 extern "C" void onInterrupt(int /*signal*/) {
   interruptToken().cancel();
 }
-
-// Shows progress events: on a terminal as one status line rewritten in place (phase changes,
-// fallbacks and the verdict stay on screen), otherwise as plain log lines on stderr.
-class ProgressDisplay : public cipher::ProgressObserver {
- public:
-  explicit ProgressDisplay(bool terminal) : terminal_(terminal) {}
-  ~ProgressDisplay() override { finish(); }
-  ProgressDisplay(const ProgressDisplay&) = delete;
-  ProgressDisplay& operator=(const ProgressDisplay&) = delete;
-
-  void onEvent(const cipher::ProgressEvent& event) override {
-    std::lock_guard<std::mutex> lock(mutex_);
-    const std::string text = cipher::describe(event);
-    if (!terminal_) {
-      spdlog::info("{}", text);
-      return;
-    }
-    const bool keep = std::holds_alternative<cipher::events::PhaseFinished>(event) ||
-                      std::holds_alternative<cipher::events::FallbackEntered>(event) ||
-                      std::holds_alternative<cipher::events::MapfSolved>(event) ||
-                      std::holds_alternative<cipher::events::ConflictsFound>(event) ||
-                      std::holds_alternative<cipher::events::PlanValidated>(event);
-    std::string line = text.substr(0, 110);
-    line.resize(std::max(line.size(), width_), ' ');
-    fmt::print(stderr, "\r{}", line);
-    width_ = keep ? 0 : text.substr(0, 110).size();
-    if (keep) fmt::print(stderr, "\n");
-    std::fflush(stderr);
-  }
-
-  void finish() {
-    if (terminal_ && width_ > 0) fmt::print(stderr, "\n");
-    width_ = 0;
-  }
-
- private:
-  bool terminal_;
-  std::size_t width_ = 0;
-  std::mutex mutex_;
-};
 
 double straightLineSum(const cipher::Problem& problem) {
   double sum = 0.0;
@@ -166,6 +119,7 @@ struct PlanArgs {
 struct ValidateArgs {
   std::string instance;
   std::string plan;
+  ContinuesArgs continues;
   double goalTolerance = 0.1;  // m
   double yawTolerance = 0.0;   // rad; used only when --yaw-tolerance is given
 };
@@ -380,14 +334,7 @@ int runPlan(const PlanArgs& args) {
   request.seed = args.seed;
   request.goalTolerance = args.goalTolerance;
   request.yawTolerance = args.yawGiven ? args.yawTolerance : -1.0;  // core: negative = free
-  for (const std::string& option : args.options) {
-    const auto eq = option.find('=');
-    if (eq == std::string::npos || eq == 0) {
-      throw cipher::InputError(cipher::InputErrorCode::InvalidOption, "--option", -1,
-                               fmt::format("'{}' is not NAME=VALUE", option));
-    }
-    request.options[option.substr(0, eq)] = option.substr(eq + 1);
-  }
+  setPlannerOptions(request, args.options);
   // The one request admission (core/planning/admission) before anything is sent or planned, so
   // `cipher plan` answers the same in both modes (what a server would default, an empty planner
   // or a time limit of 0, is refused here as it is locally); a server admits again with its own
@@ -410,17 +357,32 @@ int runPlan(const PlanArgs& args) {
 }
 
 // `yawTolerance`: none when --yaw-tolerance was not given (final heading free).
+// `continues`: with a previous plan, the plan is checked as its replan (starts at t0, new goals,
+// the commit horizon kept).
 int runValidate(const std::string& instancePath, const std::string& planPath, double goalTolerance,
-                std::optional<double> yawTolerance) {
+                std::optional<double> yawTolerance, const ContinuesArgs& continues) {
   checkGoalToleranceFlag(goalTolerance);
   if (yawTolerance) checkYawToleranceFlag(*yawTolerance);
-  const cipher::Problem problem = cipher::loadInstance(instancePath);
+  cipher::Problem problem = cipher::loadInstance(instancePath);
   if (yawTolerance) warnIfNoYaw(problem);
   const cipher::Plan plan = cipher::loadPlan(planPath);
   cipher::ValidationOptions options;
   options.goalTolerance = goalTolerance;
   options.yawTolerance = yawTolerance.value_or(-1.0);
-  const cipher::ValidationReport report = cipher::validatePlan(problem, plan, options);
+  std::optional<cipher::ReplanInput> replan;
+  if (!continues.previous.empty()) {
+    replan = replanInput(problem, continues.previous, continues.from, continues.commit, continues.goals,
+                         continues.states);
+    problem = cipher::continuationOf(problem, *replan).fromT0;
+  }
+  cipher::ValidationReport report = cipher::validatePlan(problem, plan, options);
+  if (replan) {
+    std::vector<int> reported;
+    for (const auto& entry : replan->states) reported.push_back(entry.first);
+    const cipher::ValidationReport kept =
+        cipher::validateContinuation(replan->previous, plan, continues.from, continues.commit, reported);
+    report.violations.insert(report.violations.end(), kept.violations.begin(), kept.violations.end());
+  }
   if (report.valid()) {
     fmt::print("valid: {} robots, makespan {:.1f} s, sum of costs {:.2f}\n", problem.robots.size(),
                plan.makespan(), plan.sumOfCosts());
@@ -523,6 +485,7 @@ CLI::App* addValidateCommand(CLI::App& app, ValidateArgs& args) {
       "--yaw-tolerance", args.yawTolerance,
       "final heading within this of the goal's (rad, >= 0, types with a yaw), as in the request; "
       "default: the final heading is free");
+  addContinuesOptions(*validate, args.continues);
   validate->footer(
       "Exit codes: 0 valid, 1 invalid (each violation printed), 2 unreadable input or bad tolerance.");
   return validate;
@@ -599,6 +562,8 @@ int main(int argc, char** argv) {
   CLI::App* validate = addValidateCommand(app, validateArgs);
   RenderArgs renderArgs;
   CLI::App* render = addRenderCommand(app, renderArgs);
+  ReplanArgs replanArgs;
+  CLI::App* replanCommand = addReplanCommand(app, replanArgs);
   CLI::App* planners = app.add_subcommand("planners", "List planners and their parameters");
   DdsArgs dds;  // status and cancel
   CLI::App* status = addStatusCommand(app, dds);
@@ -613,14 +578,20 @@ int main(int argc, char** argv) {
   }
   spdlog::set_level(spdlog::level::from_str(logLevel));
   planArgs.yawGiven = plan->get_option("--yaw-tolerance")->count() > 0;
-  if (planArgs.quiet) spdlog::set_level(spdlog::level::warn);
+  if (planArgs.quiet || replanArgs.quiet) spdlog::set_level(spdlog::level::warn);
 
   return exitCodeOf([&] {
     if (*plan) return runPlan(planArgs);
     if (*validate) {
       const bool yawGiven = validate->get_option("--yaw-tolerance")->count() > 0;
       return runValidate(validateArgs.instance, validateArgs.plan, validateArgs.goalTolerance,
-                         yawGiven ? std::optional<double>(validateArgs.yawTolerance) : std::nullopt);
+                         yawGiven ? std::optional<double>(validateArgs.yawTolerance) : std::nullopt,
+                         validateArgs.continues);
+    }
+    if (*replanCommand) {
+      std::signal(SIGINT, onInterrupt);
+      std::signal(SIGTERM, onInterrupt);
+      return runReplan(replanArgs);
     }
     if (*render) return runRender(renderArgs.instance, renderArgs.plan, renderArgs.output);
     if (*status) return runStatus(dds.domain, dds.wait, dds.profiles, dds.shm);

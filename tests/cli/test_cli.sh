@@ -73,6 +73,22 @@ check unsupported_type 2 "robot 0: field 'type'.*unsupported robot type" -- "$ci
 check trailers_plan 0 "^validated: yes" -- "$cipher" plan "$work/trailers.yaml" --local -o "$work/trailers-plan.yaml"
 check car_family_plans 0 "^validated: yes" -- "$cipher" plan "$instances/open_70x70_car/seeds/2/1.yaml" --local \
     -o "$work/car.yaml"
+# Replanning (cipher replan, validate --continues): new goals for two robots at t0 = 5 s.
+r16=$instances/rooms_70x70/seeds/16/1.yaml
+check replan_base 0 "^status: solved" -- "$cipher" plan "$r16" --local -q -o "$work/r0.yaml"
+printf 'goals:\n  - {robot: 3, goal: [10, 10, 0]}\n  - {robot: 7, goal: [60, 12, 0]}\n' > "$work/new.yaml"
+check replan_warm 0 "replanned_robots: \[3, 7\]" -- "$cipher" replan "$work/r0.yaml" --instance "$r16" --at 5 \
+    --goals "$work/new.yaml" --local -q -o "$work/r1.yaml"
+check replan_file 0 "^based_on: .*r0.yaml" -- cat "$work/r1.yaml"
+check replan_continues 0 "^valid: 16 robots" -- "$cipher" validate "$r16" "$work/r1.yaml" --continues "$work/r0.yaml" \
+    --from 5 --commit 1 --goals "$work/new.yaml"
+check replan_other_t0_is_caught 1 "commit_mismatch: robot [0-9]+ leaves the previous plan" -- "$cipher" validate "$r16" \
+    "$work/r1.yaml" --continues "$work/r0.yaml" --from 6 --goals "$work/new.yaml"
+printf 'goals:\n  - {robot: 16, goal: [10, 10, 0]}\n' > "$work/bad-goal.yaml"
+check replan_bad_robot 2 "bad-goal.yaml: field 'goals\[0\].robot': no robot 16: the instance has 16 robots" -- \
+    "$cipher" replan "$work/r0.yaml" --instance "$r16" --at 5 --goals "$work/bad-goal.yaml" --local
+check replan_off_step 2 "field 't0'.*not on a step" -- "$cipher" replan "$work/r0.yaml" --instance "$r16" --at 5.05 --local
+check replan_needs_local 2 "field '--local'.*not supported yet" -- "$cipher" replan "$work/r0.yaml" --instance "$r16" --at 5
 check timeout_reported 1 "^status: timeout" -- "$cipher" plan "$instances/examples/simple_16_robots.yaml" --local -q \
     --planner coupled-rrt --time-limit 0.2 -o "$work/t.yaml"
 check timeout_plan_file 0 "^status: timeout" -- cat "$work/t.yaml"

@@ -8,28 +8,6 @@ namespace cipher {
 
 namespace {
 
-/// A state in the type's order; the type's omittable trailing components default to zero.
-Eigen::VectorXd readState(const YAML::Node& node, const char* field, int robot, const RobotType& type) {
-  const YAML::Node list = yamlutil::require(node, field, field, robot);
-  const int full = type.stateDim;
-  const int shortest = full - type.omittableTrailing;
-  if (list.IsSequence() && static_cast<int>(list.size()) >= shortest &&
-      static_cast<int>(list.size()) < full) {
-    Eigen::VectorXd state = Eigen::VectorXd::Zero(full);
-    state.head(static_cast<Eigen::Index>(list.size())) =
-        yamlutil::toVector(list, field, robot, static_cast<int>(list.size()));
-    return state;
-  }
-  if (list.IsSequence() && static_cast<int>(list.size()) != full) {
-    throw InputError(InputErrorCode::InvalidValue, field, robot,
-                     shortest == full ? fmt::format("expected {} numbers for type {}, got {}", full,
-                                                    type.name, list.size())
-                                      : fmt::format("expected {} to {} numbers for type {}, got {}", shortest,
-                                                    full, type.name, list.size()));
-  }
-  return yamlutil::toVector(list, field, robot, full);
-}
-
 // Refuses a key of mapping `node` that is not in `known` (a misspelt or unsupported field must not
 // be ignored silently): InvalidValue naming `prefix` + the key and the robot.
 void refuseUnknownKeys(const YAML::Node& node, std::initializer_list<const char*> known,
@@ -126,8 +104,8 @@ Problem parseRoot(const YAML::Node& root, const ProblemLimits& limits) {
           InputErrorCode::UnknownRobotType, "type", idx,
           fmt::format("unknown robot type '{}' (neither built-in nor in robot_types)", typeName));
     }
-    robot.start = readState(node, "start", idx, *robot.type);
-    robot.goal = readState(node, "goal", idx, *robot.type);
+    robot.start = yamlutil::readState(node, "start", idx, *robot.type);
+    robot.goal = yamlutil::readState(node, "goal", idx, *robot.type);
     problem.robots.push_back(std::move(robot));
   }
   checkProblem(problem, limits);

@@ -1,9 +1,11 @@
 #include "cipher/io/plan_io.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <fstream>
 
 #include "yaml_util.hpp"
@@ -57,6 +59,16 @@ std::string formatPlan(const Plan& plan) {
   out += fmt::format("planning_time_s: {}\n", yamlutil::number(plan.planningTimeS));
   out += fmt::format("dt: {}\n", yamlutil::number(plan.dt));
   if (!plan.reason.empty()) out += fmt::format("reason: {}\n", scalar(plan.reason));
+  if (const auto& c = plan.continuation) {
+    const auto list = [](const std::vector<int>& robots) {
+      return fmt::format("[{}]", fmt::join(robots, ", "));
+    };
+    out += fmt::format("based_on: {}\n", scalar(c->basedOn.empty() ? "unknown" : c->basedOn));
+    out += fmt::format("replanned_from_s: {}\n", yamlutil::number(c->from));
+    out += fmt::format("commit_s: {}\n", yamlutil::number(c->commit));
+    out += fmt::format("replanned_robots: {}\n", list(c->replannedRobots));
+    out += fmt::format("reported_robots: {}\n", list(c->reportedRobots));
+  }
   if (plan.result.empty()) {
     out += "result: []\n";
     return out;
@@ -90,6 +102,33 @@ std::vector<Eigen::VectorXd> parseRows(const YAML::Node& node, const char* field
   return rows;
 }
 
+std::vector<int> parseRobotList(const YAML::Node& node, const char* field) {
+  std::vector<int> robots;
+  if (!node.IsDefined() || node.IsNull()) return robots;
+  if (!node.IsSequence())
+    throw InputError(InputErrorCode::InvalidValue, field, -1, "expected a list of robot indices");
+  for (std::size_t k = 0; k < node.size(); ++k) {
+    const double v = yamlutil::toDouble(node[k], fmt::format("{}[{}]", field, k), -1);
+    if (!(v >= 0.0) || v != std::floor(v) || v > 1e9) {
+      throw InputError(InputErrorCode::InvalidValue, fmt::format("{}[{}]", field, k), -1,
+                       fmt::format("{} is not a robot index", yamlutil::number(v)));
+    }
+    robots.push_back(static_cast<int>(v));
+  }
+  return robots;
+}
+
+Continuation parseContinuation(const YAML::Node& root) {
+  using namespace yamlutil;
+  Continuation c;
+  c.basedOn = toString(root["based_on"], "based_on", -1);
+  c.from = toDouble(require(root, "replanned_from_s", "replanned_from_s", -1), "replanned_from_s", -1);
+  c.commit = toDouble(require(root, "commit_s", "commit_s", -1), "commit_s", -1);
+  c.replannedRobots = parseRobotList(root["replanned_robots"], "replanned_robots");
+  c.reportedRobots = parseRobotList(root["reported_robots"], "reported_robots");
+  return c;
+}
+
 Plan parseRoot(const YAML::Node& root) {
   using namespace yamlutil;
   Plan plan;
@@ -101,6 +140,7 @@ Plan parseRoot(const YAML::Node& root) {
   if (root["planning_time_s"]) plan.planningTimeS = toDouble(root["planning_time_s"], "planning_time_s", -1);
   if (root["reason"]) plan.reason = toString(root["reason"], "reason", -1);
   plan.dt = toDouble(require(root, "dt", "dt", -1), "dt", -1);
+  if (root["based_on"]) plan.continuation = parseContinuation(root);
   const YAML::Node result = root["result"];
   if (!result.IsDefined() || result.IsNull()) {
     if (plan.status == PlanStatus::Solved)

@@ -85,4 +85,25 @@ std::string flowVector(const Eigen::VectorXd& v) {
   return out + "]";
 }
 
+Eigen::VectorXd readState(const YAML::Node& node, const char* field, int robot, const RobotType& type) {
+  const YAML::Node list = require(node, field, field, robot);
+  const int full = type.stateDim;
+  const int shortest = full - type.omittableTrailing;
+  if (list.IsSequence() && static_cast<int>(list.size()) >= shortest &&
+      static_cast<int>(list.size()) < full) {
+    Eigen::VectorXd state = Eigen::VectorXd::Zero(full);
+    state.head(static_cast<Eigen::Index>(list.size())) =
+        toVector(list, field, robot, static_cast<int>(list.size()));
+    return state;
+  }
+  if (list.IsSequence() && static_cast<int>(list.size()) != full) {
+    throw InputError(InputErrorCode::InvalidValue, field, robot,
+                     shortest == full ? fmt::format("expected {} numbers for type {}, got {}", full,
+                                                    type.name, list.size())
+                                      : fmt::format("expected {} to {} numbers for type {}, got {}", shortest,
+                                                    full, type.name, list.size()));
+  }
+  return toVector(list, field, robot, full);
+}
+
 }  // namespace cipher::yamlutil

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "cipher/model/errors.hpp"
+#include "cipher/model/robot_types.hpp"
 
 namespace cipher::yamlutil {
 
@@ -23,6 +24,10 @@ std::string toString(const YAML::Node& node, const std::string& field, int robot
 
 /// A flow sequence of numbers, e.g. [1.0, 2.0]. `expected` < 0 accepts any length >= 1.
 Eigen::VectorXd toVector(const YAML::Node& node, const std::string& field, int robot, int expected);
+
+/// The state `field` of `node` in `type`'s order; the type's omittable trailing components (fewer
+/// numbers given) default to zero. InvalidValue naming field and robot for another count.
+Eigen::VectorXd readState(const YAML::Node& node, const char* field, int robot, const RobotType& type);
 
 /// A number in shortest round-trip form; NaN and infinities in YAML's spelling (`.nan`, `.inf`,
 /// `-.inf`), which toDouble reads back (fmt's `nan` / `inf` it does not).

@@ -57,6 +57,8 @@ const char* toString(ViolationKind kind) {
       return "goal_yaw_missed";
     case ViolationKind::HitchAngleExceeded:
       return "hitch_angle_exceeded";
+    case ViolationKind::CommitMismatch:
+      return "commit_mismatch";
   }
   return "unknown";
 }

@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,17 @@ struct Trajectory {
   double pathLength() const;
 };
 
+/// What a replanned plan continues (cipher replan, docs/FORMATS.md "Replanned plans"): its time
+/// 0 is time `from` of the plan `basedOn`, and every robot not in `reportedRobots` follows that
+/// plan exactly for the first `commit` seconds.
+struct Continuation {
+  std::string basedOn;               ///< the previous plan's id or file
+  double from = 0.0;                 ///< t0: seconds on the previous plan
+  double commit = 0.0;               ///< h: seconds of the previous plan kept from t0
+  std::vector<int> replannedRobots;  ///< robots whose motion after the commit horizon changed
+  std::vector<int> reportedRobots;   ///< robots that started from a reported state instead
+};
+
 /// A plan file's content.
 struct Plan {
   PlanStatus status = PlanStatus::Failed;
@@ -33,6 +45,7 @@ struct Plan {
   double dt = 0.1;
   std::string reason;  ///< why it is not solved (empty when solved)
   std::vector<Trajectory> result;
+  std::optional<Continuation> continuation;  ///< set on replanned plans only
   /// Planner statistics by name (e.g. "conflicts", "refinements", "fallback"); not part of the
   /// plan file, reported by benchmarks and the service.
   std::map<std::string, double> stats;

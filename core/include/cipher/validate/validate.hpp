@@ -33,6 +33,7 @@ enum class ViolationKind {
   FinalVelocityNonZero,  ///< the last state of a type with velocity states is not at rest
   GoalYawMissed,         ///< the last yaw is farther than the yaw tolerance from the goal's
   HitchAngleExceeded,    ///< a trailer jack-knifes: |yaw - trailer_yaw| beyond the type's limit
+  CommitMismatch,        ///< a replanned plan leaves the previous plan within its commit horizon
 };
 
 const char* toString(ViolationKind kind);

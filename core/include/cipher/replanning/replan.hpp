@@ -1,0 +1,73 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "cipher/model/plan.hpp"
+#include "cipher/model/problem.hpp"
+#include "cipher/planning/run.hpp"
+#include "cipher/validate/validate.hpp"
+
+namespace cipher {
+
+/// A replanning request (docs/FORMATS.md "Replanned plans"): the fleet follows `previous`, a
+/// solved plan of the instance; at time `t0` on it some robots get new goals and some report
+/// where they really are. The new plan starts at `t0` and every robot that did not report keeps
+/// its old trajectory exactly for `commit` seconds.
+struct ReplanInput {
+  Plan previous;
+  std::string basedOn;                    ///< the previous plan's id or file, recorded in the new plan
+  double t0 = 0.0;                        ///< seconds on the previous plan, a multiple of its dt
+  double commit = 1.0;                    ///< h: seconds kept from t0 (rounded up to whole steps)
+  std::map<int, Eigen::VectorXd> goals;   ///< new goals by robot index (the others keep theirs)
+  std::map<int, Eigen::VectorXd> states;  ///< reported states at t0 of robots off their plan
+};
+
+/// The pieces a replan is made of, checked (continuationOf).
+struct ContinuationProblem {
+  /// The instance with every robot's start at t0 (its previous plan's state, or the reported
+  /// one) and its goal (the new one, or its own): what the new plan is validated against.
+  Problem fromT0;
+  /// The same with every start at the end of the commit horizon: what is planned.
+  Problem afterCommit;
+  std::size_t firstStep = 0;    ///< t0 / dt
+  std::size_t commitSteps = 0;  ///< ceil(commit / dt)
+  /// Per robot: its motion over the commit horizon (commitSteps + 1 states; actions if the
+  /// previous plan has them), the previous plan's, or resting at the reported state.
+  std::vector<Trajectory> prefixes;
+  /// Per robot: its previous trajectory from the end of the commit horizon on (empty for robots
+  /// that reported or got a new goal: it cannot be kept).
+  std::vector<Trajectory> keptTails;
+  std::vector<char> keepable;  ///< per robot: the previous tail may be kept (goal and state unchanged)
+};
+
+/// Checks `input` against `instance` and builds the continuation. Throws InputError naming the
+/// field (`t0`, `commit`, `goals`, `states`) and the robot for: a previous plan that is not
+/// solved or has another robot count, t0 outside [0, makespan] or not on a step, a negative
+/// commit, a robot index that does not exist, a state of the wrong size, a reported state outside
+/// the workspace, in an obstacle or overlapping another robot at t0, a goal outside the workspace
+/// or in an obstacle, and a robot with velocity states that is moving at the end of the commit
+/// horizon (replanning starts from rest; a longer or shorter commit fixes that).
+ContinuationProblem continuationOf(const Problem& instance, const ReplanInput& input);
+
+/// Replans: the robots whose goals changed or that reported are planned from the end of the
+/// commit horizon around the others, whose previous trajectories are kept (warm: prioritized
+/// planning with them fixed); if that fails, `request`'s planner plans every robot from there
+/// (cold). The result is the prefixes followed by the continuation, validated against
+/// `fromT0` and checked to continue the previous plan (validateContinuation) before it is called
+/// solved; `continuation` records what it continues and which robots were replanned;
+/// stats["replan_warm"] is 1 when the warm attempt did it. Bad input throws InputError
+/// (continuationOf).
+Plan replan(const Problem& instance, const ReplanInput& input, const PlanRequest& request,
+            ProgressObserver* observer = nullptr, CancelToken cancel = {});
+
+/// Checks that `next` continues `previous` from `t0` (a multiple of dt, both plans with the same
+/// dt): for the first ceil(commit / dt) steps every robot not in `reported` has exactly the
+/// previous plan's states (within 1e-9; a robot past its end rests at its last state) and
+/// actions. Violations have kind CommitMismatch and name robot, time and the first difference.
+ValidationReport validateContinuation(const Plan& previous, const Plan& next, double t0, double commit,
+                                      const std::vector<int>& reported = {});
+
+}  // namespace cipher

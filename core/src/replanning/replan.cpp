@@ -1,0 +1,424 @@
+#include "cipher/replanning/replan.hpp"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "cipher/planning/registry.hpp"
+#include "cipher/prioritized/prioritized.hpp"
+
+namespace cipher {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// Tolerance of "t0 is on a step" (in steps) and of equal states.
+constexpr double kOnStep = 1e-6;
+constexpr double kSameState = 1e-9;
+/// Velocity components at most this are at rest (FORMATS.md, final_velocity_nonzero).
+constexpr double kRest = 1e-3;
+/// Commit horizons longer than this many steps are refused (no plan is that long).
+constexpr double kMaxCommitSteps = 1e8;
+
+InputError bad(const char* field, int robot, const std::string& detail) {
+  return InputError(InputErrorCode::InvalidValue, field, robot, detail);
+}
+
+const Eigen::VectorXd& stateAt(const Trajectory& t, std::size_t k) {
+  return t.states[std::min(k, t.states.size() - 1)];
+}
+
+/// The action taken at step k: the trajectory's, or none (zero) once it rests at its end.
+Eigen::VectorXd actionAt(const Trajectory& t, std::size_t k) {
+  if (k < t.actions.size()) return t.actions[k];
+  return Eigen::VectorXd::Zero(t.actions.empty() ? 0 : t.actions.front().size());
+}
+
+/// The largest velocity component of `state` (0 for types without velocity states).
+double speedOf(const RobotType& type, const Eigen::VectorXd& state) {
+  double v = 0.0;
+  for (const int i : type.velocityIndices) v = std::max(v, std::abs(state[i]));
+  return v;
+}
+
+std::size_t checkedStep(const Plan& previous, double t0, const char* field) {
+  const double makespan = previous.makespan();
+  if (!std::isfinite(t0) || t0 < 0.0 || t0 > makespan + kOnStep * previous.dt) {
+    throw bad(field, -1, fmt::format("t0 = {} s is outside the previous plan, [0, {} s]", t0, makespan));
+  }
+  const double steps = t0 / previous.dt;
+  const double k = std::round(steps);
+  if (std::abs(steps - k) > kOnStep) {
+    throw bad(
+        field, -1,
+        fmt::format("t0 = {} s is not on a step of the previous plan (dt = {} s): {:.6g} s or {:.6g} s are",
+                    t0, previous.dt, std::floor(steps) * previous.dt, std::ceil(steps) * previous.dt));
+  }
+  return static_cast<std::size_t>(k);
+}
+
+void checkSize(const char* field, int robot, const RobotType& type, const Eigen::VectorXd& v) {
+  if (v.size() != type.stateDim) {
+    throw bad(field, robot,
+              fmt::format("has {} numbers; type '{}' needs {}", v.size(), type.name, type.stateDim));
+  }
+  if (!v.allFinite()) throw InputError(InputErrorCode::NonFiniteNumber, field, robot, "is not finite");
+}
+
+void checkIndex(const char* field, int robot, std::size_t n) {
+  if (robot < 0 || static_cast<std::size_t>(robot) >= n) {
+    throw bad(field, robot, fmt::format("no such robot: the instance has {} robots (0 to {})", n, n - 1));
+  }
+}
+
+/// checkProblem on the problem at t0, its errors said in the replan's terms: a start is a
+/// reported state (field `states`), a goal a new goal (field `goals`).
+void checkAtT0(const Problem& fromT0, const ReplanInput& input) {
+  // A reported state on another robot: named as the reported robot's (checkProblem would name
+  // whichever of the two comes later).
+  for (const auto& entry : input.states) {
+    const Robot& r = fromT0.robots[static_cast<std::size_t>(entry.first)];
+    for (std::size_t j = 0; j < fromT0.robots.size(); ++j) {
+      const Robot& other = fromT0.robots[j];
+      if (static_cast<int>(j) == entry.first) continue;
+      const double overlap = r.radius() + other.radius() - (r.startPosition() - other.startPosition()).norm();
+      if (overlap > 0.0) {
+        throw InputError(
+            InputErrorCode::StartsOverlap, "states", entry.first,
+            fmt::format("reported state overlaps robot {} at t0 ({} state; footprints overlap by "
+                        "{:.3f} m)",
+                        j, input.states.count(static_cast<int>(j)) != 0 ? "its reported" : "its planned",
+                        overlap));
+      }
+    }
+  }
+  try {
+    checkProblem(fromT0);
+  } catch (const InputError& e) {
+    const int robot = e.robot();
+    const bool aboutGoal = e.field().rfind("goal", 0) == 0;
+    const bool aboutStart = e.field().rfind("start", 0) == 0;
+    if (aboutStart && robot >= 0) {
+      const bool reported = input.states.count(robot) != 0;
+      throw InputError(e.code(), "states", robot,
+                       reported ? fmt::format("reported state: {}", e.detail())
+                                : fmt::format("overlaps a reported state at t0: {}", e.detail()));
+    }
+    if (aboutGoal && robot >= 0)
+      throw InputError(e.code(), "goals", robot, fmt::format("goal: {}", e.detail()));
+    throw;
+  }
+}
+
+/// Robots holding a reported state over the commit horizon must not touch the others.
+void checkPrefixes(const Problem& fromT0, const ContinuationProblem& c, double dt, const ReplanInput& input) {
+  if (input.states.empty()) return;
+  Problem held = fromT0;
+  for (std::size_t i = 0; i < held.robots.size(); ++i) held.robots[i].goal = c.prefixes[i].states.back();
+  Plan prefix;
+  prefix.status = PlanStatus::Solved;
+  prefix.dt = dt;
+  prefix.result = c.prefixes;
+  ValidationOptions options;
+  options.goalTolerance = 1e-6;
+  const ValidationReport report = validatePlan(held, prefix, options);
+  for (const Violation& v : report.violations) {
+    if (v.kind != ViolationKind::RobotCollision) continue;
+    const int robot = input.states.count(v.robot) != 0 ? v.robot : v.otherRobot;
+    throw bad(
+        "states", robot,
+        fmt::format("holding its reported state for the commit horizon it would collide: {}", v.message));
+  }
+}
+
+}  // namespace
+
+ContinuationProblem continuationOf(const Problem& instance, const ReplanInput& input) {
+  const Plan& previous = input.previous;
+  const std::size_t n = instance.robots.size();
+  if (previous.status != PlanStatus::Solved) {
+    throw bad("previous", -1,
+              fmt::format("the previous plan is {}, not solved: there is nothing to continue",
+                          toString(previous.status)));
+  }
+  if (previous.result.size() != n) {
+    throw bad("previous", -1,
+              fmt::format("the previous plan has {} trajectories for the instance's {} robots",
+                          previous.result.size(), n));
+  }
+  if (!(previous.dt > 0.0) || !std::isfinite(previous.dt)) {
+    throw bad("previous", -1, fmt::format("the previous plan's dt {} is not a positive number", previous.dt));
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (previous.result[i].states.empty()) throw bad("previous", static_cast<int>(i), "has no states");
+  }
+  ContinuationProblem c;
+  c.firstStep = checkedStep(previous, input.t0, "t0");
+  if (!std::isfinite(input.commit) || input.commit < 0.0 || input.commit / previous.dt > kMaxCommitSteps) {
+    throw bad("commit", -1,
+              fmt::format("commit = {} s: the commit horizon is a number of seconds >= 0", input.commit));
+  }
+  c.commitSteps = static_cast<std::size_t>(std::ceil(input.commit / previous.dt - kOnStep));
+  for (const auto& [robot, goal] : input.goals) {
+    checkIndex("goals", robot, n);
+    checkSize("goals", robot, *instance.robots[static_cast<std::size_t>(robot)].type, goal);
+  }
+  for (const auto& [robot, state] : input.states) {
+    checkIndex("states", robot, n);
+    const RobotType& type = *instance.robots[static_cast<std::size_t>(robot)].type;
+    checkSize("states", robot, type, state);
+    if (speedOf(type, state) > kRest) {
+      throw bad(
+          "states", robot,
+          fmt::format("is moving (speed {}); a reported state must be at rest for type '{}' (replanning "
+                      "starts from rest)",
+                      speedOf(type, state), type.name));
+    }
+  }
+
+  c.fromT0 = instance;
+  const bool withActions = std::any_of(previous.result.begin(), previous.result.end(),
+                                       [](const Trajectory& t) { return !t.actions.empty(); });
+  for (std::size_t i = 0; i < n; ++i) {
+    const int robot = static_cast<int>(i);
+    Robot& r = c.fromT0.robots[i];
+    const Trajectory& old = previous.result[i];
+    const auto reported = input.states.find(robot);
+    const auto goal = input.goals.find(robot);
+    if (goal != input.goals.end()) r.goal = goal->second;
+    Trajectory prefix;
+    if (reported != input.states.end()) {
+      r.start = reported->second;
+      prefix.states.assign(c.commitSteps + 1, r.start);
+      if (withActions) {
+        const auto dim = static_cast<Eigen::Index>(r.type->actionLower.size());
+        prefix.actions.assign(c.commitSteps, Eigen::VectorXd::Zero(dim));
+      }
+    } else {
+      r.start = stateAt(old, c.firstStep);
+      for (std::size_t k = 0; k <= c.commitSteps; ++k) prefix.states.push_back(stateAt(old, c.firstStep + k));
+      if (!old.actions.empty()) {
+        for (std::size_t k = 0; k < c.commitSteps; ++k)
+          prefix.actions.push_back(actionAt(old, c.firstStep + k));
+      }
+    }
+    const Eigen::VectorXd& end = prefix.states.back();
+    if (const double v = speedOf(*r.type, end); v > kRest) {
+      throw bad("commit", robot,
+                fmt::format(
+                    "is moving at the end of the commit horizon (t = {:.6g} s on the previous plan, speed "
+                    "{:.4g}); replanning starts from rest: choose a commit horizon that ends where it rests",
+                    static_cast<double>(c.firstStep + c.commitSteps) * previous.dt, v));
+    }
+    const bool sameGoal =
+        goal == input.goals.end() || (goal->second - instance.robots[i].goal).norm() <= kSameState;
+    c.keepable.push_back(reported == input.states.end() && sameGoal ? 1 : 0);
+    Trajectory tail;
+    if (c.keepable.back() != 0) {
+      const std::size_t from = std::min(c.firstStep + c.commitSteps, old.states.size() - 1);
+      tail.states.assign(old.states.begin() + static_cast<std::ptrdiff_t>(from), old.states.end());
+      if (!old.actions.empty() && from < old.actions.size()) {
+        tail.actions.assign(old.actions.begin() + static_cast<std::ptrdiff_t>(from), old.actions.end());
+      }
+    }
+    c.keptTails.push_back(std::move(tail));
+    c.prefixes.push_back(std::move(prefix));
+  }
+  checkAtT0(c.fromT0, input);
+  checkPrefixes(c.fromT0, c, previous.dt, input);
+  c.afterCommit = c.fromT0;
+  for (std::size_t i = 0; i < n; ++i) c.afterCommit.robots[i].start = c.prefixes[i].states.back();
+  return c;
+}
+
+namespace {
+
+/// The prefixes followed by `continuation` (which starts where they end). Actions are kept when
+/// both parts have them; a robot with actions in one part only gets none (the validator then
+/// holds it to the geometric rules, which a kinodynamic-only type fails).
+std::vector<Trajectory> stitched(const ContinuationProblem& c, const std::vector<Trajectory>& continuation) {
+  std::vector<Trajectory> out = c.prefixes;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const Trajectory& next = continuation[i];
+    const bool withActions = out[i].states.size() == 1 ? !next.actions.empty() : !out[i].actions.empty();
+    out[i].states.insert(out[i].states.end(), next.states.begin() + 1, next.states.end());
+    if (withActions && next.actions.size() + 1 == next.states.size()) {
+      out[i].actions.insert(out[i].actions.end(), next.actions.begin(), next.actions.end());
+    } else if (withActions && next.states.size() == 1) {
+      // nothing after the commit horizon: the prefix's actions are all there is
+    } else {
+      out[i].actions.clear();
+    }
+  }
+  return out;
+}
+
+/// The warm attempt: robots whose tails are kept placed first, unchanged, the others planned
+/// around them by prioritized planning (no restarts: a failure goes to the cold plan).
+PlannerOutput warmAttempt(const ContinuationProblem& c, const PlanRequest& request, bool kinodynamic,
+                          double dt, const PlanningContext& context) {
+  PrioritizedSettings settings;
+  settings.motion.dt = dt;
+  settings.motion.kinodynamic = kinodynamic;
+  settings.motion.goalTolerance = std::min(request.goalTolerance, settings.motion.goalTolerance);
+  settings.motion.goalYaw = request.yawTolerance >= 0.0;
+  settings.maxRestarts = 0;
+  std::vector<const Trajectory*> keep;
+  for (std::size_t i = 0; i < c.keptTails.size(); ++i)
+    keep.push_back(c.keepable[i] != 0 ? &c.keptTails[i] : nullptr);
+  PlannerOutput out = planPrioritized(c.afterCommit, context, settings, {}, {}, keep);
+  out.dt = dt;
+  return out;
+}
+
+}  // namespace
+
+Plan replan(const Problem& instance, const ReplanInput& input, const PlanRequest& request,
+            ProgressObserver* observer, CancelToken cancel) {
+  const auto started = Clock::now();
+  const ContinuationProblem c = continuationOf(instance, input);
+  const double dt = input.previous.dt;
+  const std::size_t n = instance.robots.size();
+  const bool kinodynamic = std::any_of(input.previous.result.begin(), input.previous.result.end(),
+                                       [](const Trajectory& t) { return !t.actions.empty(); });
+  std::vector<int> changed;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (c.keepable[i] == 0) changed.push_back(static_cast<int>(i));
+  }
+  Plan plan;
+  plan.dt = dt;
+  plan.planner = request.planner;
+  std::vector<Trajectory> continuation;
+  bool warm = false;
+  if (changed.empty()) {
+    continuation = c.keptTails;
+    warm = true;
+  } else if (changed.size() < n) {
+    PlanningContext context{
+        StopCondition(started + std::chrono::duration_cast<Clock::duration>(
+                                    std::chrono::duration<double>(std::min(request.timeLimitS, 1e7))),
+                      cancel.child()),
+        request.seed,
+        observer,
+        {}};
+    context.emit(events::PhaseStarted{"replan-warm"});
+    PlannerOutput out = warmAttempt(c, request, kinodynamic, dt, context);
+    warm = out.status == PlanStatus::Solved;
+    context.emit(events::PhaseFinished{"replan-warm",
+                                       std::chrono::duration<double>(Clock::now() - started).count(), warm});
+    if (warm) {
+      continuation = std::move(out.trajectories);
+      // Prioritized planning without region guides around the kept robots: decoupled RRT's.
+      plan.planner = kinodynamic ? "kino-decoupled-rrt" : "decoupled-rrt";
+    } else {
+      spdlog::info("replan: keeping {} robots and planning {} around them failed ({}); planning all robots",
+                   n - changed.size(), changed.size(), out.reason);
+    }
+  }
+  if (!warm) {
+    PlanRequest cold = request;
+    cold.timeLimitS =
+        std::max(0.0, request.timeLimitS - std::chrono::duration<double>(Clock::now() - started).count());
+    Plan planned = runPlanner(c.afterCommit, cold, observer, cancel);
+    if (planned.status != PlanStatus::Solved) {
+      planned.planningTimeS = std::chrono::duration<double>(Clock::now() - started).count();
+      planned.reason = fmt::format("replanning from t0 + commit: {}", planned.reason);
+      return planned;
+    }
+    plan.planner = planned.planner;
+    plan.stats = std::move(planned.stats);
+    continuation = std::move(planned.result);
+  }
+  plan.stats["replan_warm"] = warm ? 1.0 : 0.0;
+  plan.result = stitched(c, continuation);
+  Continuation info;
+  info.basedOn = input.basedOn;
+  info.from = input.t0;
+  info.commit = static_cast<double>(c.commitSteps) * dt;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (c.keepable[i] == 0 || continuation[i].states != c.keptTails[i].states)
+      info.replannedRobots.push_back(static_cast<int>(i));
+  }
+  for (const auto& entry : input.states) info.reportedRobots.push_back(entry.first);
+  plan.continuation = info;
+
+  ValidationOptions options;
+  options.goalTolerance = request.goalTolerance;
+  options.yawTolerance = request.yawTolerance;
+  options.requireActions = kinodynamic;
+  plan.status = PlanStatus::Solved;
+  ValidationReport report = validatePlan(c.fromT0, plan, options);
+  if (report.valid())
+    report = validateContinuation(input.previous, plan, input.t0, input.commit, info.reportedRobots);
+  plan.planningTimeS = std::chrono::duration<double>(Clock::now() - started).count();
+  if (!report.valid()) {
+    spdlog::error("replanned plan rejected by the validator: {}", report.violations.front().message);
+    plan.status = PlanStatus::Failed;
+    plan.reason = fmt::format("plan rejected by the validator ({} violations): {}", report.violations.size(),
+                              report.violations.front().message);
+    plan.result.clear();
+  }
+  return plan;
+}
+
+ValidationReport validateContinuation(const Plan& previous, const Plan& next, double t0, double commit,
+                                      const std::vector<int>& reported) {
+  ValidationReport report;
+  const auto add = [&report](int robot, double time, const Eigen::Vector2d& where, std::string message) {
+    Violation v;
+    v.kind = ViolationKind::CommitMismatch;
+    v.robot = robot;
+    v.time = time;
+    v.position = where;
+    v.message = std::move(message);
+    report.violations.push_back(std::move(v));
+  };
+  if (!(previous.dt > 0.0) || std::abs(previous.dt - next.dt) > 1e-12) {
+    add(-1, 0.0, Eigen::Vector2d::Zero(),
+        fmt::format("dt {} s differs from the previous plan's {} s", next.dt, previous.dt));
+    return report;
+  }
+  if (previous.result.size() != next.result.size()) {
+    add(-1, 0.0, Eigen::Vector2d::Zero(),
+        fmt::format("{} robots; the previous plan has {}", next.result.size(), previous.result.size()));
+    return report;
+  }
+  std::size_t k0 = 0;
+  try {
+    k0 = checkedStep(previous, t0, "from");
+  } catch (const InputError& e) {
+    add(-1, 0.0, Eigen::Vector2d::Zero(), e.detail());
+    return report;
+  }
+  const auto steps = static_cast<std::size_t>(std::ceil(std::max(0.0, commit) / previous.dt - kOnStep));
+  for (std::size_t i = 0; i < next.result.size(); ++i) {
+    const int robot = static_cast<int>(i);
+    if (std::find(reported.begin(), reported.end(), robot) != reported.end()) continue;
+    const Trajectory& a = previous.result[i];
+    const Trajectory& b = next.result[i];
+    if (a.states.empty() || b.states.empty()) continue;  // validatePlan reports empty trajectories
+    for (std::size_t k = 0; k <= steps; ++k) {
+      const Eigen::VectorXd& sa = stateAt(a, k0 + k);
+      const Eigen::VectorXd& sb = stateAt(b, k);
+      const bool sameState = sa.size() == sb.size() && (sa - sb).cwiseAbs().maxCoeff() <= kSameState;
+      const bool sameAction = k == steps || a.actions.empty() || b.actions.empty() ||
+                              (actionAt(a, k0 + k) - actionAt(b, k)).cwiseAbs().maxCoeff() <= kSameState;
+      if (!sameState || !sameAction) {
+        add(robot, static_cast<double>(k) * next.dt, sb.head<2>(),
+            fmt::format(
+                "robot {} leaves the previous plan at t = {} s (t0 + {} s, within the commit horizon of {} "
+                "s): its {} differs",
+                robot, t0 + static_cast<double>(k) * next.dt, static_cast<double>(k) * next.dt,
+                static_cast<double>(steps) * next.dt, sameState ? "action" : "state"));
+        break;
+      }
+    }
+  }
+  return report;
+}
+
+}  // namespace cipher
