@@ -15,6 +15,7 @@ add_executable(cipher-bench
   src/plot.cpp
   src/report.cpp
   src/runner.cpp
+  src/simulate.cpp
   src/temp_dir.cpp)
 target_link_libraries(cipher-bench PRIVATE cipher_bench_generator cipher_core CLI11::CLI11)
 target_include_directories(cipher-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_BINARY_DIR}/generated)

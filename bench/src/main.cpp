@@ -22,6 +22,7 @@
 #include "instances.hpp"
 #include "report.hpp"
 #include "runner.hpp"
+#include "simulate.hpp"
 
 namespace {
 
@@ -581,6 +582,24 @@ int exitCodeOf(Command command) {
 
 }  // namespace
 
+// `cipher-bench simulate`.
+CLI::App* addSimulateCommand(CLI::App& app, bench::SimulateSettings& s, std::vector<std::string>& paths) {
+  CLI::App* simulate = app.add_subcommand(
+      "simulate", "Plan instances, then execute each plan with random stops honouring its dependencies");
+  simulate->add_option("paths", paths, "instance files and folders")->required();
+  simulate->add_option("--planner", s.planner, "planner")->capture_default_str();
+  simulate->add_option("--time-limit", s.timeLimit, "seconds per plan")->capture_default_str();
+  simulate->add_option("--seed", s.seed, "planning seed")->capture_default_str();
+  simulate->add_option("--runs", s.runs, "executions per plan (stop seeds 1..runs)")->capture_default_str();
+  simulate->add_option("--stop-probability", s.stopProbability, "chance per robot and time step to stop")
+      ->capture_default_str();
+  simulate->add_option("--max-stop", s.maxStopSteps, "a stop lasts 1 to this many time steps")
+      ->capture_default_str();
+  simulate->add_option("--out", s.out, "folder for simulate.csv and summary.md")->required();
+  simulate->footer("Exit codes: 0 every execution safe, 1 some collided or deadlocked, 2 bad input.");
+  return simulate;
+}
+
 int main(int argc, char** argv) {
   auto logger = spdlog::stderr_color_mt("cipher-bench");
   spdlog::set_default_logger(logger);
@@ -606,6 +625,9 @@ int main(int argc, char** argv) {
   CLI::App* puzzle = addGeneratePuzzleCommand(app, puzzleArgs);
   PuzzleSetArgs puzzleSetArgs;
   CLI::App* puzzleSet = addGeneratePuzzleSetCommand(app, puzzleSetArgs);
+  bench::SimulateSettings simulateSettings;
+  std::vector<std::string> simulatePaths;
+  CLI::App* simulate = addSimulateCommand(app, simulateSettings, simulatePaths);
 
   try {
     app.parse(argc, argv);
@@ -626,6 +648,7 @@ int main(int argc, char** argv) {
     }
     if (*puzzle) return generatePuzzleCommand(puzzleArgs);
     if (*puzzleSet) return generatePuzzleSetCommand(puzzleSetArgs);
+    if (*simulate) return bench::simulatePlans(simulatePaths, simulateSettings) == 0 ? kOk : 1;
     return kBadInput;
   });
 }

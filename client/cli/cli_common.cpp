@@ -1,5 +1,6 @@
 #include "cli_common.hpp"
 
+#include "cipher/execution/dependencies.hpp"
 #include "cipher/model/errors.hpp"
 
 namespace cipher::cli {
@@ -7,6 +8,11 @@ namespace cipher::cli {
 cipher::CancelToken& interruptToken() {
   static cipher::CancelToken token;
   return token;
+}
+
+void addDependencies(const cipher::Problem& problem, cipher::Plan& plan, bool skip) {
+  if (skip || plan.status != cipher::PlanStatus::Solved) return;
+  plan.execution = cipher::deriveDependencies(problem, plan);
 }
 
 void setPlannerOptions(cipher::PlanRequest& request, const std::vector<std::string>& options) {

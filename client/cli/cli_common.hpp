@@ -28,6 +28,9 @@ constexpr int kTransport = 3;  // no server reachable, server lost, or no answer
 /// Cancelled by SIGINT / SIGTERM (main installs the handler).
 cipher::CancelToken& interruptToken();
 
+/// A solved plan gets its execution dependencies (deriveDependencies) unless `skip`.
+void addDependencies(const cipher::Problem& problem, cipher::Plan& plan, bool skip);
+
 /// --option NAME=VALUE flags into `request.options`; InputError (field `--option`) otherwise.
 void setPlannerOptions(cipher::PlanRequest& request, const std::vector<std::string>& options);
 

@@ -110,10 +110,11 @@ struct PlanArgs {
   bool local = false;
   bool quiet = false;
   int domain = 0;
-  std::string server;          // server id; empty: the least loaded
-  double serverTimeout = 5.0;  // seconds to find a server
-  std::string profiles;        // Fast DDS XML profiles
-  bool shm = false;            // shared memory + UDP instead of UDP only
+  std::string server;           // server id; empty: the least loaded
+  double serverTimeout = 5.0;   // seconds to find a server
+  std::string profiles;         // Fast DDS XML profiles
+  bool shm = false;             // shared memory + UDP instead of UDP only
+  bool noDependencies = false;  // leave the execution dependencies out of the plan file
 };
 
 struct ValidateArgs {
@@ -256,6 +257,7 @@ int runRemotePlan(const cipher::Problem& problem, const cipher::PlanRequest& req
       plan.result.clear();
     }
   }
+  addDependencies(problem, plan, args.noDependencies);
   cipher::writePlan(plan, args.output);
   if (!args.svg.empty()) writeSvg(problem, &plan, args.svg);
   fmt::print("goal: {}\n", result.goalId);
@@ -348,8 +350,9 @@ int runPlan(const PlanArgs& args) {
   ProgressDisplay observer(isatty(fileno(stderr)) != 0);
   spdlog::info("planning {} robots with {} (time limit {} s, seed {})", problem.robots.size(),
                request.planner, request.timeLimitS, request.seed);
-  const cipher::Plan plan =
+  cipher::Plan plan =
       cipher::runPlanner(problem, request, args.quiet ? nullptr : &observer, interruptToken());
+  addDependencies(problem, plan, args.noDependencies);
   cipher::writePlan(plan, args.output);
   if (!args.svg.empty()) writeSvg(problem, &plan, args.svg);
   printSummary(problem, plan, args);
@@ -465,6 +468,8 @@ CLI::App* addPlanCommand(CLI::App& app, PlanArgs& args) {
   plan->add_option("--security", securityDir,
                    "DDS-Security identity folder (docs/SECURITY.md; default: $CIPHER_DDS_SECURITY)");
   plan->add_flag("-q,--quiet", args.quiet, "no progress lines");
+  plan->add_flag("--no-dependencies", args.noDependencies,
+                 "leave the execution dependencies (docs/FORMATS.md) out of the plan file");
   plan->footer(
       "Exit codes: 0 solved (valid plan written), 1 not solved (plan file with status and reason),\n"
       "2 bad input (the message names the file, robot and field), 3 no server or transport error.");

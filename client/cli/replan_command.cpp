@@ -75,8 +75,9 @@ int runReplan(const ReplanArgs& args) {
   request.goalTolerance = args.goalTolerance;
   setPlannerOptions(request, args.options);
   ProgressDisplay observer(isatty(STDERR_FILENO) != 0);
-  const Plan plan = replan(instance, input, request, args.quiet ? nullptr : &observer, interruptToken());
+  Plan plan = replan(instance, input, request, args.quiet ? nullptr : &observer, interruptToken());
   observer.finish();
+  addDependencies(instance, plan, false);
   writePlan(plan, args.output);
   fmt::print("status: {}\n", toString(plan.status));
   if (!plan.reason.empty()) fmt::print("reason: {}\n", plan.reason);

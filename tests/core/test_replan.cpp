@@ -231,6 +231,30 @@ TEST(Replan, ThePlanFileRecordsWhatItContinues) {
   EXPECT_FALSE(parsePlan(formatPlan(Plan{})).continuation.has_value());
 }
 
+TEST(Replan, ThePlanFileCarriesTheExecutionDependencies) {
+  Plan plan;
+  plan.status = PlanStatus::Solved;
+  plan.dt = 0.1;
+  plan.result.resize(2);
+  plan.result[0].states = {Eigen::Vector3d(1, 2, 0)};
+  plan.result[1].states = {Eigen::Vector3d(3, 2, 0)};
+  plan.execution = ExecutionDependencies{{{1, 4, 0, 7}, {1, 9, 0, 12}}, {{0, 1, 30}}};
+  const std::string text = formatPlan(plan);
+  EXPECT_TRUE(
+      test::contains(text,
+                     "dependencies:  # [robot, step, after, reached]\n  - [1, 4, 0, 7]\n  - [1, 9, 0, 12]\n"
+                     "couplings:  # [a, b, step]\n  - [0, 1, 30]\n"))
+      << text;
+  const Plan back = parsePlan(text);
+  ASSERT_TRUE(back.execution.has_value());
+  EXPECT_EQ(back.execution->dependencies, plan.execution->dependencies);
+  EXPECT_EQ(back.execution->couplings, plan.execution->couplings);
+  const auto e = test::thrown(
+      [&] { (void)parsePlan("status: solved\ndt: 0.1\ndependencies: [[1, -2, 0, 3]]\nresult: []\n"); });
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->field(), "dependencies[0]");
+}
+
 TEST(Replan, GoalAndStateFilesNameTheEntryAndRobot) {
   const Problem instance = test::loadShared("open_70x70/seeds/8/1.yaml");
   const auto goals = parseGoalChanges(

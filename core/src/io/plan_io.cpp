@@ -69,6 +69,15 @@ std::string formatPlan(const Plan& plan) {
     out += fmt::format("replanned_robots: {}\n", list(c->replannedRobots));
     out += fmt::format("reported_robots: {}\n", list(c->reportedRobots));
   }
+  if (const auto& e = plan.execution) {
+    out +=
+        e->dependencies.empty() ? "dependencies: []\n" : "dependencies:  # [robot, step, after, reached]\n";
+    for (const Dependency& d : e->dependencies) {
+      out += fmt::format("  - [{}, {}, {}, {}]\n", d.robot, d.step, d.after, d.reached);
+    }
+    out += e->couplings.empty() ? "couplings: []\n" : "couplings:  # [a, b, step]\n";
+    for (const Coupling& c : e->couplings) out += fmt::format("  - [{}, {}, {}]\n", c.a, c.b, c.step);
+  }
   if (plan.result.empty()) {
     out += "result: []\n";
     return out;
@@ -129,6 +138,38 @@ Continuation parseContinuation(const YAML::Node& root) {
   return c;
 }
 
+/// Rows of `count` non-negative integers under `key` (absent: none).
+std::vector<std::vector<std::size_t>> parseIndexRows(const YAML::Node& node, const char* key, int count) {
+  std::vector<std::vector<std::size_t>> rows;
+  if (!node.IsDefined() || node.IsNull()) return rows;
+  if (!node.IsSequence()) throw InputError(InputErrorCode::InvalidValue, key, -1, "expected a list of rows");
+  for (std::size_t k = 0; k < node.size(); ++k) {
+    const std::string field = fmt::format("{}[{}]", key, k);
+    const Eigen::VectorXd row = yamlutil::toVector(node[k], field, -1, count);
+    std::vector<std::size_t> values;
+    for (Eigen::Index c = 0; c < row.size(); ++c) {
+      if (!(row[c] >= 0.0) || row[c] != std::floor(row[c]) || row[c] > 1e12) {
+        throw InputError(InputErrorCode::InvalidValue, field, -1,
+                         fmt::format("{} is not an index", yamlutil::number(row[c])));
+      }
+      values.push_back(static_cast<std::size_t>(row[c]));
+    }
+    rows.push_back(std::move(values));
+  }
+  return rows;
+}
+
+ExecutionDependencies parseExecution(const YAML::Node& root) {
+  ExecutionDependencies e;
+  for (const auto& r : parseIndexRows(root["dependencies"], "dependencies", 4)) {
+    e.dependencies.push_back({static_cast<int>(r[0]), r[1], static_cast<int>(r[2]), r[3]});
+  }
+  for (const auto& r : parseIndexRows(root["couplings"], "couplings", 3)) {
+    e.couplings.push_back({static_cast<int>(r[0]), static_cast<int>(r[1]), r[2]});
+  }
+  return e;
+}
+
 Plan parseRoot(const YAML::Node& root) {
   using namespace yamlutil;
   Plan plan;
@@ -141,6 +182,7 @@ Plan parseRoot(const YAML::Node& root) {
   if (root["reason"]) plan.reason = toString(root["reason"], "reason", -1);
   plan.dt = toDouble(require(root, "dt", "dt", -1), "dt", -1);
   if (root["based_on"]) plan.continuation = parseContinuation(root);
+  if (root["dependencies"] || root["couplings"]) plan.execution = parseExecution(root);
   const YAML::Node result = root["result"];
   if (!result.IsDefined() || result.IsNull()) {
     if (plan.status == PlanStatus::Solved)

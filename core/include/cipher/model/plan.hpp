@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <map>
 #include <optional>
 #include <string>
@@ -37,6 +38,34 @@ struct Continuation {
   std::vector<int> reportedRobots;   ///< robots that started from a reported state instead
 };
 
+/// Robot `robot` may take its step `step` (from its state `step` to state `step + 1`) only once
+/// robot `after` has reached its state `reached`.
+struct Dependency {
+  int robot = 0;
+  std::size_t step = 0;
+  int after = 0;
+  std::size_t reached = 0;
+  bool operator==(const Dependency& o) const {
+    return robot == o.robot && step == o.step && after == o.after && reached == o.reached;
+  }
+};
+
+/// Robots `a` and `b` take their step `step` in the same time step: at the plan's resolution no
+/// order of the two steps is safe (robots passing or circling closer than one step's length).
+struct Coupling {
+  int a = 0;
+  int b = 0;
+  std::size_t step = 0;
+  bool operator==(const Coupling& o) const { return a == o.a && b == o.b && step == o.step; }
+};
+
+/// A plan's temporal plan graph: what each robot waits for so that any delays keep the robots
+/// apart (docs/FORMATS.md, "Execution dependencies").
+struct ExecutionDependencies {
+  std::vector<Dependency> dependencies;  ///< sorted by robot, step, after
+  std::vector<Coupling> couplings;       ///< sorted by step, a, b (a < b)
+};
+
 /// A plan file's content.
 struct Plan {
   PlanStatus status = PlanStatus::Failed;
@@ -46,6 +75,9 @@ struct Plan {
   std::string reason;  ///< why it is not solved (empty when solved)
   std::vector<Trajectory> result;
   std::optional<Continuation> continuation;  ///< set on replanned plans only
+  /// What each robot waits for when executed with delays (deriveDependencies); written by
+  /// `cipher plan` and `cipher replan`.
+  std::optional<ExecutionDependencies> execution;
   /// Planner statistics by name (e.g. "conflicts", "refinements", "fallback"); not part of the
   /// plan file, reported by benchmarks and the service.
   std::map<std::string, double> stats;

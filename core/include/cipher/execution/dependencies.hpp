@@ -1,0 +1,47 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "cipher/model/plan.hpp"
+#include "cipher/model/problem.hpp"
+
+namespace cipher {
+
+/// The execution dependencies of a solved `plan` of `problem`. Each robot's step k sweeps the
+/// segment from its state k to state k + 1 (a wait: a point), with the footprint's bounding disk.
+/// For two steps of different robots whose swept disks touch, the one the plan takes first
+/// (lower step index) must be finished before the other starts; for two such steps at the same
+/// index (robots following each other), an order that keeps the waiting robot clear of the
+/// moving one (leader first), else a coupling; orders at one index that would wait in a circle
+/// become couplings too. Only the steps where the order increases are listed (the others follow).
+/// Proof sketch in the source. Throws std::invalid_argument if `plan` has another robot count.
+ExecutionDependencies deriveDependencies(const Problem& problem, const Plan& plan);
+
+/// Random stops while executing a plan.
+struct DelaySettings {
+  double stopProbability = 0.02;  ///< per robot and time step, the chance to stop (if not stopped)
+  int maxStopSteps = 50;          ///< a stop lasts 1 to this many time steps (uniform)
+  std::uint64_t seed = 1;
+};
+
+struct Execution {
+  std::vector<Trajectory> trajectories;  ///< what each robot did, one state per time step (no actions)
+  std::size_t steps = 0;                 ///< time steps until every robot arrived
+  std::size_t stopped = 0;               ///< robot-steps spent in random stops
+  std::size_t waited = 0;                ///< robot-steps spent waiting for a dependency
+  bool deadlock = false;                 ///< no robot could move while none was stopped (never expected)
+};
+
+/// Executes `plan` with random stops (`delays`): each time step, every robot that is not stopped
+/// takes its next planned step if its dependencies hold and its coupled partners take theirs too,
+/// else it holds its state. Deterministic for a seed.
+Execution simulateExecution(const Problem& problem, const Plan& plan, const ExecutionDependencies& deps,
+                            const DelaySettings& delays);
+
+/// `problem` with every robot type checked by its geometry only (no dynamics, any speed), for
+/// validating executed trajectories (stops break the dynamics; the footprints are what matter).
+Problem geometryOnly(const Problem& problem);
+
+}  // namespace cipher

@@ -1,0 +1,139 @@
+// Execution dependencies (core/execution): derived from plans, and executions with random stops
+// that honour them never collide and never deadlock.
+
+#include "cipher/execution/dependencies.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "cipher/planning/run.hpp"
+#include "cipher/validate/validate.hpp"
+#include "core/test_helpers.hpp"
+
+namespace cipher {
+namespace {
+
+Plan solved(const Problem& problem, const std::string& planner) {
+  PlanRequest request;
+  request.planner = planner;
+  request.timeLimitS = 30.0;
+  Plan plan = runPlanner(problem, request);
+  EXPECT_EQ(plan.status, PlanStatus::Solved) << plan.reason;
+  return plan;
+}
+
+/// `runs` executions of `plan` with random stops: every one arrives, none deadlocks, and the
+/// validator (footprints, continuous in time) accepts what the robots did.
+void expectSafeUnderDelays(const Problem& problem, const Plan& plan, int runs, double stopProbability) {
+  const ExecutionDependencies deps = deriveDependencies(problem, plan);
+  const Problem geometric = geometryOnly(problem);
+  for (int seed = 1; seed <= runs; ++seed) {
+    DelaySettings delays;
+    delays.seed = static_cast<std::uint64_t>(seed);
+    delays.stopProbability = stopProbability;
+    const Execution run = simulateExecution(problem, plan, deps, delays);
+    ASSERT_FALSE(run.deadlock) << "seed " << seed;
+    Plan executed;
+    executed.status = PlanStatus::Solved;
+    executed.dt = plan.dt;
+    executed.result = run.trajectories;
+    const ValidationReport report = validatePlan(geometric, executed);
+    ASSERT_TRUE(report.valid()) << "seed " << seed << ": " << report.violations.front().message;
+    for (std::size_t i = 0; i < plan.result.size(); ++i) {
+      ASSERT_EQ(run.trajectories[i].states.back(), plan.result[i].states.back()) << "seed " << seed;
+    }
+  }
+}
+
+// Two disks in a 1 m corridor, the second right behind the first (0.85 m apart, 0.8 m wide
+// footprints): each step of the follower enters where the leader was a moment before, so the
+// follower waits for the leader's steps (leader first), never the other way round.
+TEST(Execution, AFollowerWaitsForItsLeader) {
+  Problem problem = test::openProblem(12.0);
+  problem.workspace.max = Eigen::Vector2d(12.0, 1.0);
+  problem.robots = {test::diskRobot(1.45, 0.5, 10.45, 0.5), test::diskRobot(0.6, 0.5, 9.6, 0.5)};
+  Plan plan;
+  plan.status = PlanStatus::Solved;
+  plan.dt = 0.1;
+  plan.result.resize(2);
+  for (int k = 0; k <= 180; ++k) {
+    plan.result[0].states.emplace_back(Eigen::Vector3d(1.45 + 0.05 * k, 0.5, 0.0));
+    plan.result[1].states.emplace_back(Eigen::Vector3d(0.6 + 0.05 * k, 0.5, 0.0));
+  }
+  ASSERT_TRUE(validatePlan(problem, plan).valid());
+  const ExecutionDependencies deps = deriveDependencies(problem, plan);
+  ASSERT_FALSE(deps.dependencies.empty());
+  EXPECT_TRUE(deps.couplings.empty());
+  for (const Dependency& d : deps.dependencies) {
+    EXPECT_EQ(d.robot, 1);
+    EXPECT_EQ(d.after, 0);
+    EXPECT_GT(d.reached, d.step);  // the leader is ahead
+  }
+  expectSafeUnderDelays(problem, plan, 200, 0.1);
+}
+
+// Without the dependencies the same stops make the follower run into the leader.
+TEST(Execution, WithoutDependenciesStopsMakeRobotsCollide) {
+  Problem problem = test::openProblem(12.0);
+  problem.workspace.max = Eigen::Vector2d(12.0, 1.0);
+  problem.robots = {test::diskRobot(1.45, 0.5, 10.45, 0.5), test::diskRobot(0.6, 0.5, 9.6, 0.5)};
+  Plan plan;
+  plan.status = PlanStatus::Solved;
+  plan.dt = 0.1;
+  plan.result.resize(2);
+  for (int k = 0; k <= 180; ++k) {
+    plan.result[0].states.emplace_back(Eigen::Vector3d(1.45 + 0.05 * k, 0.5, 0.0));
+    plan.result[1].states.emplace_back(Eigen::Vector3d(0.6 + 0.05 * k, 0.5, 0.0));
+  }
+  int collided = 0;
+  for (int seed = 1; seed <= 20; ++seed) {
+    DelaySettings delays;
+    delays.seed = static_cast<std::uint64_t>(seed);
+    delays.stopProbability = 0.1;
+    const Execution run = simulateExecution(problem, plan, {}, delays);
+    Plan executed;
+    executed.status = PlanStatus::Solved;
+    executed.dt = plan.dt;
+    executed.result = run.trajectories;
+    collided += validatePlan(problem, executed).valid() ? 0 : 1;
+  }
+  EXPECT_GT(collided, 10);
+}
+
+// A tight room: the alcove swap (one robot steps aside and waits for the other), as cipher and
+// as kino-cipher plan it (the latter in lockstep with turns on the spot).
+TEST(Execution, TheAlcoveSwapStaysSafeUnderStops) {
+  const Problem problem = test::alcoveSwap();
+  for (const char* planner : {"cipher", "kino-cipher"}) {
+    SCOPED_TRACE(planner);
+    expectSafeUnderDelays(problem, solved(problem, planner), 100, 0.1);
+  }
+}
+
+struct Family {
+  const char* instance;
+  const char* planner;
+};
+
+class ExecutionOnShared : public ::testing::TestWithParam<Family> {};
+
+TEST_P(ExecutionOnShared, StopsNeverMakeRobotsCollideOrDeadlock) {
+  const Problem problem = test::loadShared(GetParam().instance);
+  const Plan plan = solved(problem, GetParam().planner);
+  expectSafeUnderDelays(problem, plan, 25, 0.05);
+}
+
+INSTANTIATE_TEST_SUITE_P(Families, ExecutionOnShared,
+                         ::testing::Values(Family{"rooms_70x70/seeds/16/1.yaml", "cipher"},
+                                           Family{"high_clutter_70x70/seeds/32/1.yaml", "cipher"},
+                                           Family{"boxes_70x70/seeds/16/1.yaml", "cipher"},
+                                           Family{"open_70x70/seeds/32/2.yaml", "pp-rg-rrt"},
+                                           Family{"rooms_70x70_second/seeds/16/1.yaml", "kino-cipher"},
+                                           Family{"medium_clutter_70x70_double/seeds/16/1.yaml",
+                                                  "kino-cipher"},
+                                           Family{"open_70x70_car/seeds/2/1.yaml", "kino-cipher"}));
+
+}  // namespace
+}  // namespace cipher
