@@ -14,6 +14,7 @@ add_executable(cipher-bench
   src/instances.cpp
   src/plot.cpp
   src/report.cpp
+  src/replan_bench.cpp
   src/runner.cpp
   src/simulate.cpp
   src/temp_dir.cpp)

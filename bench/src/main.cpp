@@ -20,6 +20,7 @@
 #include "cipher/planning/registry.hpp"
 #include "generator.hpp"
 #include "instances.hpp"
+#include "replan_bench.hpp"
 #include "report.hpp"
 #include "runner.hpp"
 #include "simulate.hpp"
@@ -600,6 +601,22 @@ CLI::App* addSimulateCommand(CLI::App& app, bench::SimulateSettings& s, std::vec
   return simulate;
 }
 
+// `cipher-bench replan`.
+CLI::App* addReplanCommand(CLI::App& app, bench::ReplanBenchSettings& s, std::vector<std::string>& paths) {
+  CLI::App* replan = app.add_subcommand(
+      "replan", "Cold plans, then seeded replans giving a few robots new goals at a random time on the plan");
+  replan->add_option("paths", paths, "instance files and folders")->required();
+  replan->add_option("--planner", s.planner, "planner (cold plans and cold replans)")->capture_default_str();
+  replan->add_option("--time-limit", s.timeLimit, "seconds per plan")->capture_default_str();
+  replan->add_option("--seed", s.seed, "seed")->capture_default_str();
+  replan->add_option("--changed", s.changed, "robots given new goals per replan (list)")->delimiter(',');
+  replan->add_option("--trials", s.trials, "replans per instance and count")->capture_default_str();
+  replan->add_option("--commit", s.commit, "commit horizon (s)")->capture_default_str();
+  replan->add_option("--out", s.out, "folder for replan.csv and summary.md")->required();
+  replan->footer("Exit codes: 0 every replan solved, 1 some not, 2 bad input.");
+  return replan;
+}
+
 int main(int argc, char** argv) {
   auto logger = spdlog::stderr_color_mt("cipher-bench");
   spdlog::set_default_logger(logger);
@@ -628,6 +645,9 @@ int main(int argc, char** argv) {
   bench::SimulateSettings simulateSettings;
   std::vector<std::string> simulatePaths;
   CLI::App* simulate = addSimulateCommand(app, simulateSettings, simulatePaths);
+  bench::ReplanBenchSettings replanSettings;
+  std::vector<std::string> replanPaths;
+  CLI::App* replanBench = addReplanCommand(app, replanSettings, replanPaths);
 
   try {
     app.parse(argc, argv);
@@ -649,6 +669,7 @@ int main(int argc, char** argv) {
     if (*puzzle) return generatePuzzleCommand(puzzleArgs);
     if (*puzzleSet) return generatePuzzleSetCommand(puzzleSetArgs);
     if (*simulate) return bench::simulatePlans(simulatePaths, simulateSettings) == 0 ? kOk : 1;
+    if (*replanBench) return bench::benchmarkReplans(replanPaths, replanSettings) == 0 ? kOk : 1;
     return kBadInput;
   });
 }

@@ -63,4 +63,14 @@ check generate_set_layout test -s "$work/set/high_clutter_20x20/seeds/4/2.yaml"
 check generate_set_matches_generate bash -c "'$bench' generate --kind rooms --size 20 --robots 4 --seed 2 \
     -o '$work/s.yaml' >/dev/null 2>&1 && cmp -s '$work/s.yaml' '$work/set/rooms_20x20/seeds/4/2.yaml'"
 
+# 4. Executions with random stops and replans (small: the full campaigns are in bench/results).
+"$bench" simulate "$work/set/rooms_20x20/seeds/4" --runs 3 --out "$work/sim" >/dev/null 2>&1
+check simulate_safe test $? -eq 0
+check simulate_rows test "$(($(wc -l < "$work/sim/simulate.csv") - 1))" -eq 6
+check simulate_summary grep -q "collided, deadlocked or not arrived: \*\*0\*\*" "$work/sim/summary.md"
+"$bench" replan "$work/set/rooms_20x20/seeds/4" --changed 1,2 --trials 2 --out "$work/rp" >/dev/null 2>&1
+check replan_solved test $? -eq 0
+check replan_rows test "$(($(wc -l < "$work/rp/replan.csv") - 1))" -eq 8
+check replan_summary grep -q "not solved replans: \*\*0\*\*" "$work/rp/summary.md"
+
 report

@@ -1,0 +1,143 @@
+#include "replan_bench.hpp"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+
+#include "cipher/geometry/geometry.hpp"
+#include "cipher/replanning/replan.hpp"
+#include "instances.hpp"
+
+namespace bench {
+
+using namespace cipher;
+
+namespace {
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/// A free goal for robot `robot`: clear of obstacles and of every other robot's goal (the new
+/// ones too) by a robot's width; nothing after 10000 draws.
+std::optional<Eigen::VectorXd> freeGoal(const Problem& problem, int robot,
+                                        const std::map<int, Eigen::VectorXd>& goals, std::mt19937_64& rng) {
+  const Robot& r = problem.robots[static_cast<std::size_t>(robot)];
+  const double radius = r.radius();
+  std::uniform_real_distribution<double> ux(problem.workspace.min.x() + radius,
+                                            problem.workspace.max.x() - radius);
+  std::uniform_real_distribution<double> uy(problem.workspace.min.y() + radius,
+                                            problem.workspace.max.y() - radius);
+  for (int draw = 0; draw < 10000; ++draw) {
+    const Eigen::Vector2d p(ux(rng), uy(rng));
+    if (!geometry::diskClearOfObstacles(p, radius + 0.05, problem.workspace)) continue;
+    bool clear = true;
+    for (std::size_t j = 0; j < problem.robots.size() && clear; ++j) {
+      if (static_cast<int>(j) == robot) continue;
+      const auto given = goals.find(static_cast<int>(j));
+      const Eigen::Vector2d other =
+          given != goals.end() ? given->second.head<2>() : problem.robots[j].goalPosition();
+      clear = (p - other).norm() > radius + problem.robots[j].radius() + 0.1;
+    }
+    if (!clear) continue;
+    Eigen::VectorXd goal = r.goal;
+    goal.head<2>() = p;
+    return goal;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+int benchmarkReplans(const std::vector<std::string>& paths, const ReplanBenchSettings& settings) {
+  std::filesystem::create_directories(settings.out);
+  std::ofstream csv(std::filesystem::path(settings.out) / "replan.csv");
+  csv << "family,robots,seed,cold_status,cold_s,changed,trial,t0,status,warm,replan_s,replanned,ratio\n";
+  int failures = 0;
+  std::map<int, std::vector<double>> times;
+  std::map<int, std::vector<double>> ratios;
+  std::map<int, int> warm;
+  std::vector<double> colds;
+  for (const std::string& path : collectInstanceFiles(paths)) {
+    const Instance instance = loadBenchInstance(path);
+    if (!instance.problem) continue;
+    const Problem& problem = *instance.problem;
+    const std::string label = fmt::format("{},{},{}", instance.family, instance.robots, instance.seed);
+    PlanRequest request;
+    request.planner = settings.planner;
+    request.timeLimitS = settings.timeLimit;
+    request.seed = settings.seed;
+    const Plan cold = runPlanner(problem, request);
+    if (cold.status != PlanStatus::Solved) {
+      csv << label << "," << toString(cold.status) << "," << cold.planningTimeS << ",,,,,,,,\n";
+      continue;
+    }
+    colds.push_back(cold.planningTimeS);
+    std::mt19937_64 rng(settings.seed * 1000003u + std::hash<std::string>{}(instance.label()));
+    const std::size_t steps = static_cast<std::size_t>(std::llround(cold.makespan() / cold.dt));
+    for (const int k : settings.changed) {
+      for (int trial = 1; trial <= settings.trials; ++trial) {
+        ReplanInput input;
+        input.previous = cold;
+        input.basedOn = "cold";
+        input.commit = settings.commit;
+        input.t0 =
+            static_cast<double>(std::uniform_int_distribution<std::size_t>(0, steps / 2)(rng)) * cold.dt;
+        std::vector<int> robots(problem.robots.size());
+        for (std::size_t i = 0; i < robots.size(); ++i) robots[i] = static_cast<int>(i);
+        std::shuffle(robots.begin(), robots.end(), rng);
+        for (int c = 0; c < k && c < static_cast<int>(robots.size()); ++c) {
+          if (auto goal = freeGoal(problem, robots[static_cast<std::size_t>(c)], input.goals, rng)) {
+            input.goals[robots[static_cast<std::size_t>(c)]] = *goal;
+          }
+        }
+        PlanRequest again = request;
+        again.seed = settings.seed + static_cast<std::uint64_t>(trial);
+        Plan next;
+        try {
+          next = replan(problem, input, again);
+        } catch (const InputError& e) {
+          spdlog::warn("{} replan {}/{} refused: {}", instance.label(), k, trial, e.what());
+          next.status = PlanStatus::InvalidRequest;
+        }
+        const bool solved = next.status == PlanStatus::Solved;
+        const bool isWarm = next.stats.count("replan_warm") != 0 && next.stats.at("replan_warm") > 0.0;
+        failures += solved ? 0 : 1;
+        const double ratio = next.planningTimeS / std::max(cold.planningTimeS, 1e-9);
+        times[k].push_back(solved ? next.planningTimeS : settings.timeLimit);
+        ratios[k].push_back(solved ? ratio : settings.timeLimit / std::max(cold.planningTimeS, 1e-9));
+        warm[k] += isWarm ? 1 : 0;
+        csv << fmt::format("{},solved,{:.4f},{},{},{},{},{},{:.4f},{},{:.4f}\n", label, cold.planningTimeS, k,
+                           trial, input.t0, toString(next.status), isWarm ? 1 : 0, next.planningTimeS,
+                           next.continuation ? next.continuation->replannedRobots.size() : 0, ratio);
+      }
+    }
+    spdlog::info("{}: cold {:.3f} s; replans done", instance.label(), cold.planningTimeS);
+  }
+  std::ofstream summary(std::filesystem::path(settings.out) / "summary.md");
+  summary << fmt::format(
+      "# Replanning a few robots' goals\n\n- planner: {} (time limit {} s, seed {}), commit {} s\n"
+      "- cold plans: {} (median {:.3f} s)\n- not solved replans: **{}**\n\n"
+      "| robots changed | replans | warm | median replan [s] | max replan [s] | median replan / cold |\n"
+      "|---:|---:|---:|---:|---:|---:|\n",
+      settings.planner, settings.timeLimit, settings.seed, settings.commit, colds.size(), median(colds),
+      failures);
+  for (const auto& [k, t] : times) {
+    summary << fmt::format("| {} | {} | {} | {:.4f} | {:.4f} | {:.4f} |\n", k, t.size(), warm[k], median(t),
+                           *std::max_element(t.begin(), t.end()), median(ratios[k]));
+    fmt::print("changed {}: {} replans, {} warm, median {:.4f} s, median ratio {:.4f}\n", k, t.size(),
+               warm[k], median(t), median(ratios[k]));
+  }
+  summary << "\nMedians count a replan that is not solved as the time limit. Per replan: replan.csv.\n";
+  return failures;
+}
+
+}  // namespace bench
