@@ -115,9 +115,14 @@ int benchmarkReplans(const std::vector<std::string>& paths, const ReplanBenchSet
         times[k].push_back(solved ? next.planningTimeS : settings.timeLimit);
         ratios[k].push_back(solved ? ratio : settings.timeLimit / std::max(cold.planningTimeS, 1e-9));
         warm[k] += isWarm ? 1 : 0;
-        csv << fmt::format("{},solved,{:.4f},{},{},{},{},{},{:.4f},{},{:.4f}\n", label, cold.planningTimeS, k,
-                           trial, input.t0, toString(next.status), isWarm ? 1 : 0, next.planningTimeS,
-                           next.continuation ? next.continuation->replannedRobots.size() : 0, ratio);
+        std::string goals;
+        for (const auto& [robot, goal] : input.goals) {
+          goals += fmt::format("{}{}: {:.3f} {:.3f}", goals.empty() ? "" : " | ", robot, goal[0], goal[1]);
+        }
+        csv << fmt::format("{},solved,{:.4f},{},{},{:.1f},{},{},{:.4f},{},{:.4f},\"{}\"\n", label,
+                           cold.planningTimeS, k, trial, input.t0, toString(next.status), isWarm ? 1 : 0,
+                           next.planningTimeS,
+                           next.continuation ? next.continuation->replannedRobots.size() : 0, ratio, goals);
       }
     }
     spdlog::info("{}: cold {:.3f} s; replans done", instance.label(), cold.planningTimeS);

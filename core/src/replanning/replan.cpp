@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "cipher/geometry/geometry.hpp"
 #include "cipher/planning/registry.hpp"
 #include "cipher/prioritized/prioritized.hpp"
 
@@ -257,22 +258,48 @@ std::vector<Trajectory> stitched(const ContinuationProblem& c, const std::vector
   return out;
 }
 
-/// The warm attempt: robots whose tails are kept placed first, unchanged, the others planned
-/// around them by prioritized planning (no restarts: a failure goes to the cold plan).
-PlannerOutput warmAttempt(const ContinuationProblem& c, const PlanRequest& request, bool kinodynamic,
-                          double dt, const PlanningContext& context) {
+/// A warm attempt: the robots `keep`s keeps placed first, unchanged (their previous tails), the
+/// others planned around them by prioritized planning (no restarts).
+PlannerOutput warmAttempt(const ContinuationProblem& c, const std::vector<char>& keep,
+                          const PlanRequest& request, bool kinodynamic, double dt,
+                          const PlanningContext& context) {
   PrioritizedSettings settings;
   settings.motion.dt = dt;
   settings.motion.kinodynamic = kinodynamic;
   settings.motion.goalTolerance = std::min(request.goalTolerance, settings.motion.goalTolerance);
   settings.motion.goalYaw = request.yawTolerance >= 0.0;
   settings.maxRestarts = 0;
-  std::vector<const Trajectory*> keep;
+  std::vector<const Trajectory*> kept;
   for (std::size_t i = 0; i < c.keptTails.size(); ++i)
-    keep.push_back(c.keepable[i] != 0 ? &c.keptTails[i] : nullptr);
-  PlannerOutput out = planPrioritized(c.afterCommit, context, settings, {}, {}, keep);
+    kept.push_back(keep[i] != 0 ? &c.keptTails[i] : nullptr);
+  PlannerOutput out = planPrioritized(c.afterCommit, context, settings, {}, {}, kept);
   out.dt = dt;
   return out;
+}
+
+/// Releases (keep = 0) the kept robots whose previous tails come within `margin` (plus both
+/// radii) of the straight way of a robot being replanned, from where it starts to its goal: the
+/// robots most likely to stand in its way. Returns how many it released.
+std::size_t releaseNear(const ContinuationProblem& c, std::vector<char>& keep, double margin) {
+  const std::vector<char> before = keep;
+  std::size_t released = 0;
+  for (std::size_t j = 0; j < keep.size(); ++j) {
+    if (before[j] != 0) continue;
+    const Robot& moving = c.afterCommit.robots[j];
+    for (std::size_t i = 0; i < keep.size(); ++i) {
+      if (keep[i] == 0) continue;
+      const double reach = margin + moving.radius() + c.afterCommit.robots[i].radius();
+      for (const Eigen::VectorXd& s : c.keptTails[i].states) {
+        if (geometry::pointSegmentDistance(s.head<2>(), moving.startPosition(), moving.goalPosition()) <
+            reach) {
+          keep[i] = 0;
+          ++released;
+          break;
+        }
+      }
+    }
+  }
+  return released;
 }
 
 }  // namespace
@@ -306,7 +333,18 @@ Plan replan(const Problem& instance, const ReplanInput& input, const PlanRequest
         observer,
         {}};
     context.emit(events::PhaseStarted{"replan-warm"});
-    PlannerOutput out = warmAttempt(c, request, kinodynamic, dt, context);
+    // The robots that must be replanned around all the others; if one cannot be placed, also the
+    // kept robots near their way (1 m, then 5 m), before a cold plan of all.
+    std::vector<char> keep = c.keepable;
+    PlannerOutput out = warmAttempt(c, keep, request, kinodynamic, dt, context);
+    for (const double margin : {1.0, 5.0}) {
+      if (out.status == PlanStatus::Solved || context.stop.shouldStop()) break;
+      const std::size_t released = releaseNear(c, keep, margin);
+      if (released == 0) continue;
+      spdlog::debug("replan: {} ({}); releasing {} kept robots within {} m of their way",
+                    "warm attempt failed", out.reason, released, margin);
+      out = warmAttempt(c, keep, request, kinodynamic, dt, context);
+    }
     warm = out.status == PlanStatus::Solved;
     context.emit(events::PhaseFinished{"replan-warm",
                                        std::chrono::duration<double>(Clock::now() - started).count(), warm});
@@ -315,8 +353,8 @@ Plan replan(const Problem& instance, const ReplanInput& input, const PlanRequest
       // Prioritized planning without region guides around the kept robots: decoupled RRT's.
       plan.planner = kinodynamic ? "kino-decoupled-rrt" : "decoupled-rrt";
     } else {
-      spdlog::info("replan: keeping {} robots and planning {} around them failed ({}); planning all robots",
-                   n - changed.size(), changed.size(), out.reason);
+      spdlog::info("replan: planning {} robots around the others failed ({}); planning all robots",
+                   changed.size(), out.reason);
     }
   }
   if (!warm) {
