@@ -124,7 +124,8 @@ class Builder {
       for (std::int64_t y = y0; y <= y1; ++y)
         for (std::int64_t x = x0; x <= x1; ++x) grid[y * nx + x].push_back(e);
     }
-    std::set<std::pair<std::size_t, std::size_t>> seen;
+    // seenBy[f] == e: the pair (e, f) was tested already (an element lies in several cells).
+    std::vector<std::size_t> seenBy(elements_.size(), elements_.size());
     for (std::size_t e = 0; e < elements_.size(); ++e) {
       const Element& a = elements_[e];
       const auto [x0, y0] = cellOf(a.from.cwiseMin(a.to));
@@ -136,7 +137,8 @@ class Builder {
           if (found == grid.end()) continue;
           for (const std::size_t f : found->second) {
             const Element& b = elements_[f];
-            if (b.robot <= a.robot || !seen.emplace(e, f).second) continue;
+            if (b.robot <= a.robot || seenBy[f] == e) continue;
+            seenBy[f] = e;
             if (segmentDistance(a.from, a.to, b.from, b.to) < reach(a.robot, b.robot)) touching(a, b);
           }
         }
