@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cipher/planning/run.hpp"
@@ -48,9 +49,8 @@ void expectSafeUnderDelays(const Problem& problem, const Plan& plan, int runs, d
 }
 
 // Two disks in a 1 m corridor, the second right behind the first (0.85 m apart, 0.8 m wide
-// footprints): each step of the follower enters where the leader was a moment before, so the
-// follower waits for the leader's steps (leader first), never the other way round.
-TEST(Execution, AFollowerWaitsForItsLeader) {
+// footprints), both at 0.5 m/s for 18 s.
+std::pair<Problem, Plan> follower() {
   Problem problem = test::openProblem(12.0);
   problem.workspace.max = Eigen::Vector2d(12.0, 1.0);
   problem.robots = {test::diskRobot(1.45, 0.5, 10.45, 0.5), test::diskRobot(0.6, 0.5, 9.6, 0.5)};
@@ -62,6 +62,13 @@ TEST(Execution, AFollowerWaitsForItsLeader) {
     plan.result[0].states.emplace_back(Eigen::Vector3d(1.45 + 0.05 * k, 0.5, 0.0));
     plan.result[1].states.emplace_back(Eigen::Vector3d(0.6 + 0.05 * k, 0.5, 0.0));
   }
+  return {problem, plan};
+}
+
+// Each step of the follower enters where the leader was a moment before, so the
+// follower waits for the leader's steps (leader first), never the other way round.
+TEST(Execution, AFollowerWaitsForItsLeader) {
+  const auto [problem, plan] = follower();
   ASSERT_TRUE(validatePlan(problem, plan).valid());
   const ExecutionDependencies deps = deriveDependencies(problem, plan);
   ASSERT_FALSE(deps.dependencies.empty());
@@ -76,17 +83,7 @@ TEST(Execution, AFollowerWaitsForItsLeader) {
 
 // Without the dependencies the same stops make the follower run into the leader.
 TEST(Execution, WithoutDependenciesStopsMakeRobotsCollide) {
-  Problem problem = test::openProblem(12.0);
-  problem.workspace.max = Eigen::Vector2d(12.0, 1.0);
-  problem.robots = {test::diskRobot(1.45, 0.5, 10.45, 0.5), test::diskRobot(0.6, 0.5, 9.6, 0.5)};
-  Plan plan;
-  plan.status = PlanStatus::Solved;
-  plan.dt = 0.1;
-  plan.result.resize(2);
-  for (int k = 0; k <= 180; ++k) {
-    plan.result[0].states.emplace_back(Eigen::Vector3d(1.45 + 0.05 * k, 0.5, 0.0));
-    plan.result[1].states.emplace_back(Eigen::Vector3d(0.6 + 0.05 * k, 0.5, 0.0));
-  }
+  const auto [problem, plan] = follower();
   int collided = 0;
   for (int seed = 1; seed <= 20; ++seed) {
     DelaySettings delays;
