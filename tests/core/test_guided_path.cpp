@@ -46,6 +46,23 @@ TEST(GuidedPath, FindsAWayRoundAWallAndEndsExactlyOnTheGoal) {
   expectCollisionFree(ws, *path, 0.4);
 }
 
+// A start 0.01 m from the wall (closer than the 0.02 m clearance, as a replan's start mid-plan
+// may be): the path steps straight out, then goes round; a start touching the wall has none.
+TEST(GuidedPath, AStartCloserThanTheClearanceStepsOutFirst) {
+  const Workspace ws = wallWorkspace();
+  PathPlanningOptions options;
+  options.clearance = 0.02;
+  const Eigen::Vector2d start(8.59, 10.0);  // the wall's face is at x = 9, the disk's r = 0.4
+  const auto path = planDiskPath(ws, 0.4, start, {11.5, 10.0}, {}, options, 3, StopCondition::after(5.0));
+  ASSERT_TRUE(path.has_value());
+  EXPECT_EQ(path->front(), start);
+  ASSERT_GE(path->size(), 3U);
+  EXPECT_LT((*path)[1].x(), start.x());  // away from the wall
+  EXPECT_LE((path->at(1) - start).norm(), 3 * 0.02 + 1e-12);
+  expectCollisionFree(ws, *path, 0.4);
+  EXPECT_FALSE(planDiskPath(ws, 0.4, {8.7, 10.0}, {11.5, 10.0}, {}, options, 3, StopCondition::after(5.0)));
+}
+
 TEST(GuidedPath, RegionGuideSteersThePathThroughItsCells) {
   const Workspace ws = wallWorkspace();
   RegionGuide left;

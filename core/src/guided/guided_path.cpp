@@ -6,6 +6,9 @@
 
 #include "cipher/guided/region_sampler.hpp"
 
+#include <cmath>
+#include <limits>
+
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
@@ -34,6 +37,43 @@ class RegionGuidedSampler : public ob::RealVectorStateSampler {
   const Workspace& ws_;
   const RegionGuide& guide_;
 };
+
+/// A point at most 3 clearances from `start` that is valid for `si` (with the clearance) and
+/// reached from `start` by a straight step that touches nothing (without the clearance): away
+/// from the nearest obstacle first, then the eight compass directions. Nothing if `start` itself
+/// touches something or no such point is found.
+std::optional<Eigen::Vector2d> stepOut(const Workspace& ws, double radius, const Eigen::Vector2d& start,
+                                       const std::vector<omplx::DiskSet::StaticDisk>& staticDisks,
+                                       double clearance, const ob::SpaceInformation& si) {
+  omplx::DiskSet tight(ws, std::vector<double>{radius}, 0.0);
+  tight.setStaticDisks(staticDisks);
+  if (clearance <= 0.0 || !tight.valid(start.data())) return std::nullopt;
+  std::vector<Eigen::Vector2d> directions;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const Box& box : ws.obstacles) {
+    const Eigen::Vector2d half = 0.5 * box.size;
+    const Eigen::Vector2d closest = start.cwiseMax(box.center - half).cwiseMin(box.center + half);
+    const double d = (start - closest).norm();
+    if (d < nearest && d > 1e-12) {
+      nearest = d;
+      directions.assign(1, (start - closest) / d);
+    }
+  }
+  for (int k = 0; k < 8; ++k) {
+    const double a = k * 0.7853981633974483;
+    directions.emplace_back(std::cos(a), std::sin(a));
+  }
+  ob::ScopedState<ob::RealVectorStateSpace> probe(si.getStateSpace());
+  for (const double factor : {1.5, 3.0}) {
+    for (const Eigen::Vector2d& u : directions) {
+      const Eigen::Vector2d q = start + factor * clearance * u;
+      probe[0] = q.x();
+      probe[1] = q.y();
+      if (si.isValid(probe.get()) && tight.motionValid(start.data(), q.data())) return q;
+    }
+  }
+  return std::nullopt;
+}
 
 }  // namespace
 
@@ -68,7 +108,18 @@ std::optional<std::vector<Eigen::Vector2d>> planDiskPath(
   s[1] = start.y();
   g[0] = goal.x();
   g[1] = goal.y();
-  if (!si->isValid(s.get()) || !si->isValid(g.get())) return std::nullopt;
+  if (!si->isValid(g.get())) return std::nullopt;
+  if (!si->isValid(s.get())) {
+    // A robot already closer than the clearance to an obstacle (a replan's start, mid-plan, where
+    // the previous path hugged a corner): it first steps straight out to a point with the
+    // clearance, checked without it, and the path is planned from there.
+    const std::optional<Eigen::Vector2d> out =
+        stepOut(ws, radius, start, staticDisks, options.clearance, *si);
+    if (!out) return std::nullopt;
+    auto rest = planDiskPath(ws, radius, *out, goal, staticDisks, options, seed, stop);
+    if (rest) rest->insert(rest->begin(), start);
+    return rest;
+  }
 
   std::vector<Eigen::Vector2d> polyline;
   if (si->checkMotion(s.get(), g.get())) {

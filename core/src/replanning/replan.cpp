@@ -24,6 +24,8 @@ constexpr double kSameState = 1e-9;
 constexpr double kRest = 1e-3;
 /// Commit horizons longer than this many steps are refused (no plan is that long).
 constexpr double kMaxCommitSteps = 1e8;
+/// Share of the time limit the warm attempts may use.
+constexpr double kWarmShare = 1.0 / 3.0;
 
 InputError bad(const char* field, int robot, const std::string& detail) {
   return InputError(InputErrorCode::InvalidValue, field, robot, detail);
@@ -326,8 +328,9 @@ Plan replan(const Problem& instance, const ReplanInput& input, const PlanRequest
     warm = true;
   } else if (changed.size() < n) {
     PlanningContext context{
-        StopCondition(started + std::chrono::duration_cast<Clock::duration>(
-                                    std::chrono::duration<double>(std::min(request.timeLimitS, 1e7))),
+        // A third of the time at most: a cold plan of all robots gets the rest.
+        StopCondition(started + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                                    std::min(request.timeLimitS, 1e7) * kWarmShare)),
                       cancel.child()),
         request.seed,
         observer,
@@ -359,8 +362,13 @@ Plan replan(const Problem& instance, const ReplanInput& input, const PlanRequest
   }
   if (!warm) {
     PlanRequest cold = request;
-    cold.timeLimitS =
-        std::max(0.0, request.timeLimitS - std::chrono::duration<double>(Clock::now() - started).count());
+    cold.timeLimitS = request.timeLimitS - std::chrono::duration<double>(Clock::now() - started).count();
+    if (!(cold.timeLimitS > 0.0) || cancel.cancelled()) {
+      plan.status = cancel.cancelled() ? PlanStatus::Cancelled : PlanStatus::Timeout;
+      plan.reason = "stopped before a cold replan of all robots";
+      plan.planningTimeS = std::chrono::duration<double>(Clock::now() - started).count();
+      return plan;
+    }
     Plan planned = runPlanner(c.afterCommit, cold, observer, cancel);
     if (planned.status != PlanStatus::Solved) {
       planned.planningTimeS = std::chrono::duration<double>(Clock::now() - started).count();
