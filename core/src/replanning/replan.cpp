@@ -344,8 +344,8 @@ Plan replan(const Problem& instance, const ReplanInput& input, const PlanRequest
       if (out.status == PlanStatus::Solved || context.stop.shouldStop()) break;
       const std::size_t released = releaseNear(c, keep, margin);
       if (released == 0) continue;
-      spdlog::debug("replan: {} ({}); releasing {} kept robots within {} m of their way",
-                    "warm attempt failed", out.reason, released, margin);
+      spdlog::debug("replan: warm attempt failed ({}); releasing {} kept robots within {} m of their way",
+                    out.reason, released, margin);
       out = warmAttempt(c, keep, request, kinodynamic, dt, context);
     }
     warm = out.status == PlanStatus::Solved;
