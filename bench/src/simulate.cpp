@@ -49,7 +49,6 @@ int simulatePlans(const std::vector<std::string>& paths, const SimulateSettings&
     const auto started = std::chrono::steady_clock::now();
     const ExecutionDependencies deps = deriveDependencies(problem, plan);
     const double derive = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    const Problem geometric = geometryOnly(problem);
     std::size_t planSteps = 0;
     for (const Trajectory& t : plan.result) planSteps = std::max(planSteps, t.states.size() - 1);
     for (int run = 1; run <= settings.runs; ++run) {
@@ -57,12 +56,8 @@ int simulatePlans(const std::vector<std::string>& paths, const SimulateSettings&
       delays.seed = static_cast<std::uint64_t>(run);
       delays.stopProbability = settings.stopProbability;
       delays.maxStopSteps = settings.maxStopSteps;
-      const Execution executed = simulateExecution(problem, plan, deps, delays);
-      Plan check;
-      check.status = PlanStatus::Solved;
-      check.dt = plan.dt;
-      check.result = executed.trajectories;
-      const ValidationReport report = validatePlan(geometric, check);
+      const Execution executed = simulateExecution(plan, deps, delays);
+      const ValidationReport report = validateExecution(problem, plan, executed);
       const bool safe = report.valid() && !executed.deadlock;
       ++executions;
       if (!safe) {

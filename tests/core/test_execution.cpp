@@ -29,18 +29,13 @@ Plan solved(const Problem& problem, const std::string& planner) {
 /// validator (footprints, continuous in time) accepts what the robots did.
 void expectSafeUnderDelays(const Problem& problem, const Plan& plan, int runs, double stopProbability) {
   const ExecutionDependencies deps = deriveDependencies(problem, plan);
-  const Problem geometric = geometryOnly(problem);
   for (int seed = 1; seed <= runs; ++seed) {
     DelaySettings delays;
     delays.seed = static_cast<std::uint64_t>(seed);
     delays.stopProbability = stopProbability;
-    const Execution run = simulateExecution(problem, plan, deps, delays);
+    const Execution run = simulateExecution(plan, deps, delays);
     ASSERT_FALSE(run.deadlock) << "seed " << seed;
-    Plan executed;
-    executed.status = PlanStatus::Solved;
-    executed.dt = plan.dt;
-    executed.result = run.trajectories;
-    const ValidationReport report = validatePlan(geometric, executed);
+    const ValidationReport report = validateExecution(problem, plan, run);
     ASSERT_TRUE(report.valid()) << "seed " << seed << ": " << report.violations.front().message;
     for (std::size_t i = 0; i < plan.result.size(); ++i) {
       ASSERT_EQ(run.trajectories[i].states.back(), plan.result[i].states.back()) << "seed " << seed;
@@ -89,12 +84,7 @@ TEST(Execution, WithoutDependenciesStopsMakeRobotsCollide) {
     DelaySettings delays;
     delays.seed = static_cast<std::uint64_t>(seed);
     delays.stopProbability = 0.1;
-    const Execution run = simulateExecution(problem, plan, {}, delays);
-    Plan executed;
-    executed.status = PlanStatus::Solved;
-    executed.dt = plan.dt;
-    executed.result = run.trajectories;
-    collided += validatePlan(problem, executed).valid() ? 0 : 1;
+    collided += validateExecution(problem, plan, simulateExecution(plan, {}, delays)).valid() ? 0 : 1;
   }
   EXPECT_GT(collided, 10);
 }

@@ -296,7 +296,7 @@ ExecutionDependencies deriveDependencies(const Problem& problem, const Plan& pla
   return Builder(problem, plan).build();
 }
 
-Execution simulateExecution(const Problem& problem, const Plan& plan, const ExecutionDependencies& deps,
+Execution simulateExecution(const Plan& plan, const ExecutionDependencies& deps,
                             const DelaySettings& delays) {
   const std::size_t n = plan.result.size();
   Execution out;
@@ -382,7 +382,6 @@ Execution simulateExecution(const Problem& problem, const Plan& plan, const Exec
   for (Trajectory& t : out.trajectories) {
     while (t.states.size() > 1 && t.states.back() == t.states[t.states.size() - 2]) t.states.pop_back();
   }
-  (void)problem;
   return out;
 }
 
@@ -401,6 +400,14 @@ Problem geometryOnly(const Problem& problem) {
     r.type = type;
   }
   return out;
+}
+
+ValidationReport validateExecution(const Problem& problem, const Plan& plan, const Execution& run) {
+  Plan executed;
+  executed.status = PlanStatus::Solved;
+  executed.dt = plan.dt;
+  executed.result = run.trajectories;
+  return validatePlan(geometryOnly(problem), executed);
 }
 
 }  // namespace cipher

@@ -6,6 +6,7 @@
 
 #include "cipher/model/plan.hpp"
 #include "cipher/model/problem.hpp"
+#include "cipher/validate/validate.hpp"
 
 namespace cipher {
 
@@ -37,11 +38,14 @@ struct Execution {
 /// Executes `plan` with random stops (`delays`): each time step, every robot that is not stopped
 /// takes its next planned step if its dependencies hold and its coupled partners take theirs too,
 /// else it holds its state. Deterministic for a seed.
-Execution simulateExecution(const Problem& problem, const Plan& plan, const ExecutionDependencies& deps,
-                            const DelaySettings& delays);
+Execution simulateExecution(const Plan& plan, const ExecutionDependencies& deps, const DelaySettings& delays);
 
 /// `problem` with every robot type checked by its geometry only (no dynamics, any speed), for
 /// validating executed trajectories (stops break the dynamics; the footprints are what matter).
 Problem geometryOnly(const Problem& problem);
+
+/// What the robots did in `run` (an execution of `plan`, a plan of `problem`), checked by the
+/// validator against geometryOnly(problem): footprints, continuous in time.
+ValidationReport validateExecution(const Problem& problem, const Plan& plan, const Execution& run);
 
 }  // namespace cipher
