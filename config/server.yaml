@@ -46,6 +46,13 @@ status_period_s: 1
 # A result larger than the whole bound is sent but not kept (re-fetching it says unknown_goal).
 result_cache_size: 256
 result_cache_mb: 256
+# Solved plans kept for replans that name them by goal id (protocol 6, idl/README.md
+# "Replanning"): plan_keep_s seconds after they were sent, at most plan_keep_count of them holding
+# at most plan_keep_mb MB (MiB); the oldest go first. A replan naming a plan no longer kept is
+# refused with PLAN_EXPIRED (the client may send the plan in full instead).
+plan_keep_s: 600
+plan_keep_count: 256
+plan_keep_mb: 512
 # How long a reply waits for the client's readers to be matched (discovery race: a server
 # discovering 100 new clients at once matched some of them seconds after their goals arrived).
 # Keep it below the clients' response timeout (10 s).

@@ -2,7 +2,7 @@
 # cipher-server: its executable. server.cpp: lifetime and API; server_requests.cpp: goals, cancels
 # and result requests; server_replies.cpp: replies and results sent; server_workers.cpp:
 # planning; server_status.cpp: ServerStatus; config.cpp: server.yaml.
-add_library(cipher_server STATIC src/server.cpp src/server_requests.cpp src/server_replies.cpp
+add_library(cipher_server STATIC src/server.cpp src/server_requests.cpp src/server_plans.cpp src/server_replies.cpp
                                  src/server_workers.cpp src/server_status.cpp src/config.cpp)
 target_include_directories(cipher_server PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -8,11 +8,14 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdio>
+#include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
 
+#include "cipher/client/client.hpp"
 #include "cipher/planning/progress.hpp"
 #include "cipher/planning/run.hpp"
 #include "cipher/planning/stop_condition.hpp"
@@ -28,8 +31,34 @@ constexpr int kTransport = 3;  // no server reachable, server lost, or no answer
 /// Cancelled by SIGINT / SIGTERM (main installs the handler).
 cipher::CancelToken& interruptToken();
 
-/// A solved plan gets its execution dependencies (deriveDependencies) unless `skip`.
+/// A solved plan gets its execution dependencies (deriveDependencies; kept when a server sent
+/// them) unless `skip` (then it has none).
 void addDependencies(const cipher::Problem& problem, cipher::Plan& plan, bool skip);
+
+// ---- through a DDS server (plan, replan, status, cancel) ----
+
+/// --security of the subcommand that runs (one value: only one subcommand runs).
+std::string& securityDir();
+
+/// DDS settings. CIPHER_DDS_PROFILES names a profiles file when `profiles` is empty,
+/// CIPHER_DDS_SECURITY an identity folder when --security is not given.
+cipher::client::ClientOptions clientOptions(int domain, const std::string& profiles, bool shm);
+
+/// The DDS client, or null (logged) when the transport cannot be set up (exit kTransport).
+std::unique_ptr<cipher::client::Client> connect(const cipher::client::ClientOptions& options);
+
+/// Goal options for `server` (empty: the least loaded), found within `serverTimeout` seconds;
+/// resubmissions are logged.
+cipher::client::GoalOptions goalOptions(const std::string& server, double serverTimeout);
+
+/// Waits for a goal's result; Ctrl-C (interruptToken) cancels the goal on the server.
+cipher::client::GoalResult awaitGoal(const cipher::client::GoalHandle& handle);
+
+/// The exit code of a goal that got no plan file's worth of answer (transport error: kTransport;
+/// rejected: kBadInput for a bad request, named by the server, else kTransport), logged; nullopt
+/// for a result to write (succeeded, aborted, timed out, canceled).
+std::optional<int> exitOfUnanswered(const cipher::client::GoalResult& result, const std::string& what,
+                                    int domain);
 
 /// --option NAME=VALUE flags into `request.options`; InputError (field `--option`) otherwise.
 void setPlannerOptions(cipher::PlanRequest& request, const std::vector<std::string>& options);

@@ -144,37 +144,6 @@ struct CancelArgs {
   std::string server;  // empty: ask every server
 };
 
-// --security of plan, status and cancel (one value: only one subcommand runs).
-std::string securityDir;
-
-// DDS settings shared by plan, status and cancel. CIPHER_DDS_PROFILES names a profiles file
-// when --profiles is not given, CIPHER_DDS_SECURITY an identity folder when --security is not.
-cipher::client::ClientOptions clientOptions(int domain, const std::string& profiles, bool shm) {
-  cipher::client::ClientOptions options;
-  options.transport.domain = domain;
-  options.transport.profilesFile = profiles;
-  if (options.transport.profilesFile.empty()) {
-    if (const char* env = std::getenv("CIPHER_DDS_PROFILES")) options.transport.profilesFile = env;
-  }
-  options.transport.udpOnly = !shm;
-  if (shm) options.transport.participantProfile = "cipher_participant";
-  options.transport.securityDir = securityDir;
-  if (options.transport.securityDir.empty()) {
-    if (const char* env = std::getenv("CIPHER_DDS_SECURITY")) options.transport.securityDir = env;
-  }
-  return options;
-}
-
-// The DDS client, or null (logged) when the transport cannot be set up (exit kTransport).
-std::unique_ptr<cipher::client::Client> connect(const cipher::client::ClientOptions& options) {
-  try {
-    return std::make_unique<cipher::client::Client>(options);
-  } catch (const std::exception& e) {
-    spdlog::error("DDS transport error: {}", e.what());
-    return nullptr;
-  }
-}
-
 void printSummary(const cipher::Problem& problem, const cipher::Plan& plan, const PlanArgs& args) {
   fmt::print("status: {}\n", cipher::toString(plan.status));
   fmt::print("planner: {}\n", plan.planner);
@@ -200,12 +169,7 @@ int runRemotePlan(const cipher::Problem& problem, const cipher::PlanRequest& req
   const auto client = connect(clientOptions(args.domain, args.profiles, args.shm));
   if (!client) return kTransport;
   ProgressDisplay observer(isatty(fileno(stderr)) != 0);
-  cipher::client::GoalOptions options;
-  options.serverId = args.server;
-  options.serverTimeout = std::chrono::milliseconds(static_cast<long long>(args.serverTimeout * 1000.0));
-  options.onResubmit = [](const std::string& from, const std::string& to, const std::string& why) {
-    spdlog::warn("{}: goal resubmitted to server {} (was on {})", why, to, from);
-  };
+  cipher::client::GoalOptions options = goalOptions(args.server, args.serverTimeout);
   cipher::client::ProgressCallback progress;
   if (!args.quiet) {
     progress = [&observer](const cipher::ProgressEvent& e, unsigned long long, double) {
@@ -214,35 +178,13 @@ int runRemotePlan(const cipher::Problem& problem, const cipher::PlanRequest& req
   }
   spdlog::info("planning {} robots with {} on a server of DDS domain {} (time limit {} s, seed {})",
                problem.robots.size(), request.planner, args.domain, request.timeLimitS, request.seed);
+  options.withoutDependencies = args.noDependencies;
   const cipher::client::GoalHandle handle = client->sendGoal(problem, request, progress, options);
   if (!handle.serverId().empty())
     spdlog::info("goal {} sent to server {}", handle.goalId(), handle.serverId());
-  auto future = handle.result();
-  bool cancelRequested = false;
-  while (future.wait_for(std::chrono::milliseconds(50)) != std::future_status::ready) {
-    if (interruptToken().cancelled() && !cancelRequested) {
-      cancelRequested = true;
-      spdlog::warn("interrupted: cancelling goal {}", handle.goalId());
-      handle.cancel();
-    }
-  }
-  const cipher::client::GoalResult result = future.get();
+  const cipher::client::GoalResult result = awaitGoal(handle);
   observer.finish();
-  switch (result.outcome) {
-    case cipher::client::Outcome::TransportError:
-      spdlog::error("{} (exit 3: start `cipher-server --domain {}` or check `cipher status --domain {}`)",
-                    result.message, args.domain, args.domain);
-      return kTransport;
-    case cipher::client::Outcome::Rejected:
-      if (result.badInput) {
-        spdlog::error("{}: rejected by server {}: {}", args.instance, result.serverId, result.message);
-        return kBadInput;
-      }
-      spdlog::error("rejected by server {} ({}): {}", result.serverId, result.errorCode, result.message);
-      return kTransport;
-    default:
-      break;
-  }
+  if (const auto exit = exitOfUnanswered(result, args.instance, args.domain)) return *exit;
   cipher::Plan plan = result.plan;
   if (plan.status == cipher::PlanStatus::Solved) {
     // The server validated it; check again here so a corrupted transfer can never pass as solved.
@@ -257,6 +199,8 @@ int runRemotePlan(const cipher::Problem& problem, const cipher::PlanRequest& req
       plan.result.clear();
     }
   }
+  plan.planId = result.goalId;
+  plan.server = result.serverId;
   addDependencies(problem, plan, args.noDependencies);
   cipher::writePlan(plan, args.output);
   if (!args.svg.empty()) writeSvg(problem, &plan, args.svg);
@@ -465,7 +409,7 @@ CLI::App* addPlanCommand(CLI::App& app, PlanArgs& args) {
   plan->add_option("--profiles", args.profiles, "Fast DDS XML profiles file (default: $CIPHER_DDS_PROFILES)");
   plan->add_flag("--shm", args.shm, "shared memory + UDP instead of UDP only (server/README.md, \"Load\")");
   plan->add_flag("--udp", "UDP only: the default (kept for scripts)");
-  plan->add_option("--security", securityDir,
+  plan->add_option("--security", securityDir(),
                    "DDS-Security identity folder (docs/SECURITY.md; default: $CIPHER_DDS_SECURITY)");
   plan->add_flag("-q,--quiet", args.quiet, "no progress lines");
   plan->add_flag("--no-dependencies", args.noDependencies,
@@ -514,7 +458,7 @@ CLI::App* addStatusCommand(CLI::App& app, DdsArgs& dds) {
   status->add_option("--profiles", dds.profiles, "Fast DDS XML profiles file");
   status->add_flag("--shm", dds.shm, "shared memory + UDP instead of UDP only");
   status->add_flag("--udp", "UDP only: the default (kept for scripts)");
-  status->add_option("--security", securityDir, "DDS-Security identity folder (docs/SECURITY.md)");
+  status->add_option("--security", securityDir(), "DDS-Security identity folder (docs/SECURITY.md)");
   status->footer("Exit codes: 0 servers listed, 3 no server.");
   return status;
 }
@@ -529,7 +473,7 @@ CLI::App* addCancelCommand(CLI::App& app, CancelArgs& args, DdsArgs& dds) {
   cancel->add_option("--profiles", dds.profiles, "Fast DDS XML profiles file");
   cancel->add_flag("--shm", dds.shm, "shared memory + UDP instead of UDP only");
   cancel->add_flag("--udp", "UDP only: the default (kept for scripts)");
-  cancel->add_option("--security", securityDir, "DDS-Security identity folder (docs/SECURITY.md)");
+  cancel->add_option("--security", securityDir(), "DDS-Security identity folder (docs/SECURITY.md)");
   cancel->footer(
       "Exit codes: 0 cancelling, 1 unknown or already finished goal, 2 malformed id, 3 no server.");
   return cancel;

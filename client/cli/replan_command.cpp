@@ -10,6 +10,7 @@
 #include "cipher/io/plan_io.hpp"
 #include "cipher/io/replan_io.hpp"
 #include "cipher/planning/admission.hpp"
+#include "cipher/validate/validate.hpp"
 #include "cli_common.hpp"
 
 namespace cipher::cli {
@@ -49,22 +50,113 @@ CLI::App* addReplanCommand(CLI::App& app, ReplanArgs& args) {
   replan
       ->add_option("--goal-tolerance", args.goalTolerance, "final position within this of the goal (m, > 0)")
       ->capture_default_str();
-  replan->add_flag("--local", args.local, "replan in this process (replanning through a server: not yet)");
+  replan->add_flag("--local", args.local, "replan in this process instead of on a DDS server");
   replan->add_flag("-q,--quiet", args.quiet, "no progress lines");
+  replan->add_flag("--no-dependencies", args.noDependencies, "leave the execution dependencies out");
+  replan->add_option("--domain", args.domain, "DDS domain id")->capture_default_str();
+  replan->add_option("--server", args.server,
+                     "server id (default: the server that made the previous plan, its plan file's `server`)");
+  replan->add_option("--server-timeout", args.serverTimeout, "seconds to find a server")
+      ->capture_default_str();
+  replan->add_option("--profiles", args.profiles, "Fast DDS XML profiles file");
+  replan->add_flag("--shm", args.shm, "shared memory + UDP transports (default: UDP only)");
+  replan->add_flag("--udp", "UDP only: the default (kept for scripts)");
+  replan->add_option("--security", securityDir(), "DDS-Security identity folder (docs/SECURITY.md)");
+  replan->add_flag(
+      "--send-plan", args.sendPlan,
+      "send the previous plan in full (default: by its plan_id when the server that made it keeps it)");
   replan->footer(
       "The new plan's time 0 is t0 of the previous plan; it records based_on, replanned_robots and\n"
-      "reported_robots (docs/FORMATS.md, \"Replanned plans\").\n"
+      "reported_robots (docs/FORMATS.md, \"Replanned plans\"). Through a server, a previous plan that\n"
+      "a server made (plan_id, server in its file) is named by its id; others are sent in full.\n"
       "Exit codes: 0 solved (valid plan written), 1 not solved (plan file with status and reason),\n"
       "2 bad input (the message names the file, robot and field).");
   return replan;
 }
 
-int runReplan(const ReplanArgs& args) {
-  if (!args.local) {
-    throw InputError(
-        InputErrorCode::InvalidOption, "--local", -1,
-        "replanning through a DDS server is not supported yet: add --local to replan in this process");
+namespace {
+
+void printReplan(const Plan& plan, const std::string& output) {
+  fmt::print("status: {}\n", toString(plan.status));
+  if (!plan.reason.empty()) fmt::print("reason: {}\n", plan.reason);
+  fmt::print("planner: {}\nplanning_time_s: {:.3f}\n", plan.planner, plan.planningTimeS);
+  if (plan.continuation) {
+    fmt::print("based_on: {}\n", plan.continuation->basedOn);
+    fmt::print("replanned_robots: [{}]\n", fmt::join(plan.continuation->replannedRobots, ", "));
+    fmt::print("warm: {}\n",
+               plan.stats.count("replan_warm") != 0 && plan.stats.at("replan_warm") > 0 ? "yes" : "no");
   }
+  if (plan.status == PlanStatus::Solved)
+    fmt::print("makespan_s: {:.1f}\nsum_of_costs: {:.2f}\n", plan.makespan(), plan.sumOfCosts());
+  fmt::print("plan: {}\n", output);
+}
+
+// A replan received from a server, checked here as the server checked it: valid from t0 against
+// the instance with the new starts and goals, and continuing the previous plan over the commit
+// horizon. A plan that fails is not written as solved.
+void checkReceived(const Problem& instance, const ReplanInput& input, const PlanRequest& request,
+                   Plan& plan) {
+  if (plan.status != PlanStatus::Solved) return;
+  const ContinuationProblem continuation = continuationOf(instance, input);
+  ValidationOptions options;
+  options.goalTolerance = request.goalTolerance;
+  ValidationReport report = validatePlan(continuation.fromT0, plan, options);
+  if (report.valid()) {
+    std::vector<int> reported;
+    for (const auto& entry : input.states) reported.push_back(entry.first);
+    report = validateContinuation(input.previous, plan, input.t0, input.commit, reported);
+  }
+  if (!report.valid()) {
+    plan.status = PlanStatus::Failed;
+    plan.reason = "replan received from the server fails validation: " + report.violations.front().message;
+    plan.result.clear();
+    plan.execution.reset();
+  }
+}
+
+// `cipher replan` through a DDS server: the previous plan by id on the server that made it, or
+// in full; live progress, Ctrl-C cancels.
+int runRemoteReplan(const ReplanArgs& args, const Problem& instance, const ReplanInput& input,
+                    const PlanRequest& request) {
+  const auto client = connect(clientOptions(args.domain, args.profiles, args.shm));
+  if (!client) return kTransport;
+  client::ReplanGoal goal;
+  goal.input = input;
+  std::string server = args.server;
+  if (!args.sendPlan && !input.previous.planId.empty() && !input.previous.server.empty() &&
+      (server.empty() || server == input.previous.server)) {
+    goal.basedOn = input.previous.planId;
+    server = input.previous.server;
+  }
+  client::GoalOptions options = goalOptions(server, args.serverTimeout);
+  options.withoutDependencies = args.noDependencies;
+  ProgressDisplay observer(isatty(STDERR_FILENO) != 0);
+  client::ProgressCallback progress;
+  if (!args.quiet) {
+    progress = [&observer](const ProgressEvent& e, unsigned long long, double) { observer.onEvent(e); };
+  }
+  spdlog::info("replanning from t0 = {} s of {} ({}) on a server of DDS domain {}", input.t0, args.previous,
+               goal.basedOn.empty() ? "sent in full" : "plan " + goal.basedOn + " kept by server " + server,
+               args.domain);
+  const client::GoalHandle handle = client->sendReplan(instance, goal, request, progress, options);
+  const client::GoalResult result = awaitGoal(handle);
+  observer.finish();
+  if (const auto exit = exitOfUnanswered(result, args.previous, args.domain)) return *exit;
+  Plan plan = result.plan;
+  checkReceived(instance, input, request, plan);
+  plan.planId = result.goalId;
+  plan.server = result.serverId;
+  addDependencies(instance, plan, args.noDependencies);
+  writePlan(plan, args.output);
+  fmt::print("goal: {}\nserver: {}\n", result.goalId, result.serverId);
+  printReplan(plan, args.output);
+  fmt::print("round_trip_s: {:.3f}\n", result.roundTripS);
+  return plan.status == PlanStatus::Solved ? kSolved : kNotSolved;
+}
+
+}  // namespace
+
+int runReplan(const ReplanArgs& args) {
   const Problem instance = loadInstance(args.instance);
   const ReplanInput input =
       replanInput(instance, args.previous, args.at, args.commit, args.goals, args.states);
@@ -74,22 +166,13 @@ int runReplan(const ReplanArgs& args) {
   request.seed = args.seed;
   request.goalTolerance = args.goalTolerance;
   setPlannerOptions(request, args.options);
+  if (!args.local) return runRemoteReplan(args, instance, input, request);
   ProgressDisplay observer(isatty(STDERR_FILENO) != 0);
   Plan plan = replan(instance, input, request, args.quiet ? nullptr : &observer, interruptToken());
   observer.finish();
-  addDependencies(instance, plan, false);
+  addDependencies(instance, plan, args.noDependencies);
   writePlan(plan, args.output);
-  fmt::print("status: {}\n", toString(plan.status));
-  if (!plan.reason.empty()) fmt::print("reason: {}\n", plan.reason);
-  fmt::print("planner: {}\nplanning_time_s: {:.3f}\n", plan.planner, plan.planningTimeS);
-  if (plan.continuation) {
-    fmt::print("replanned_robots: [{}]\n", fmt::join(plan.continuation->replannedRobots, ", "));
-    fmt::print("warm: {}\n",
-               plan.stats.count("replan_warm") != 0 && plan.stats.at("replan_warm") > 0 ? "yes" : "no");
-  }
-  if (plan.status == PlanStatus::Solved)
-    fmt::print("makespan_s: {:.1f}\nsum_of_costs: {:.2f}\n", plan.makespan(), plan.sumOfCosts());
-  fmt::print("plan: {}\n", args.output);
+  printReplan(plan, args.output);
   return plan.status == PlanStatus::Solved ? kSolved : kNotSolved;
 }
 

@@ -29,6 +29,15 @@ struct ReplanArgs {
   double goalTolerance = 0.1;
   bool local = false;
   bool quiet = false;
+  bool noDependencies = false;
+  // through a DDS server
+  int domain = 0;
+  std::string
+      server;  ///< empty: the server that made the previous plan (its `server`), else the least loaded
+  double serverTimeout = 5.0;
+  std::string profiles;
+  bool shm = false;
+  bool sendPlan = false;  ///< send the previous plan in full even when the server keeps it
 };
 
 CLI::App* addReplanCommand(CLI::App& app, ReplanArgs& args);

@@ -138,6 +138,12 @@ const char* toString(msg::ErrorCode code) {
       return "unknown_goal";
     case msg::ERROR_NOT_OWNER:
       return "not_owner";
+    case msg::ERROR_UNKNOWN_PLAN:
+      return "unknown_plan";
+    case msg::ERROR_PLAN_EXPIRED:
+      return "plan_expired";
+    case msg::ERROR_PLAN_NOT_SOLVED:
+      return "plan_not_solved";
     default:
       return "unknown_error";
   }
@@ -145,7 +151,8 @@ const char* toString(msg::ErrorCode code) {
 
 bool isInputError(msg::ErrorCode code) {
   return fromWire(code).has_value() || code == msg::ERROR_PROTOCOL_MISMATCH ||
-         code == msg::ERROR_DUPLICATE_GOAL_ID;
+         code == msg::ERROR_DUPLICATE_GOAL_ID || code == msg::ERROR_UNKNOWN_PLAN ||
+         code == msg::ERROR_PLAN_EXPIRED || code == msg::ERROR_PLAN_NOT_SOLVED;
 }
 
 const char* toString(msg::GoalStatus status) {
@@ -577,6 +584,7 @@ void fillResultHeader(msg::Result& result, const Plan& plan) {
     stat.value(value);
     result.stats().push_back(stat);
   }
+  fillResultExtras(result, plan);
 }
 
 TrajectoryShape shapeOf(std::size_t robot, const Trajectory& trajectory, const RobotType* type) {
@@ -660,6 +668,7 @@ void fillPlanHeader(Plan& plan, const msg::Result& result) {
   plan.reason = result.message();
   plan.stats.clear();
   for (const msg::Statistic& stat : result.stats()) plan.stats[stat.name()] = stat.value();
+  fillPlanExtras(plan, result);
 }
 
 Plan planOf(const msg::Result& result) {

@@ -13,7 +13,7 @@ namespace cipher::protocol {
 namespace {
 
 // The last enumerator of each wire enum (idl/cipher_planning.idl): values above it are malformed.
-constexpr auto kLastErrorCode = msg::ERROR_NOT_OWNER;
+constexpr auto kLastErrorCode = msg::ERROR_PLAN_NOT_SOLVED;
 constexpr auto kLastGoalStatus = msg::STATUS_REJECTED;
 constexpr auto kLastEventKind = msg::EVENT_MESSAGE;
 constexpr auto kLastCancelCode = msg::CANCEL_NOT_OWNER;

@@ -42,6 +42,9 @@ std::size_t boundOf(const OutgoingResult& result, const std::string& clientId) {
   std::size_t bound = 4 + 256 + stringBound(clientId) + stringBound(h.server_id()) +
                       stringBound(h.error_field()) + stringBound(h.message()) + stringBound(h.planner());
   for (const msg::Statistic& stat : h.stats()) bound += stringBound(stat.name()) + 16;
+  bound += 64 + 16 * h.dependencies().size() + 12 * h.couplings().size() +
+           stringBound(h.replan().based_on()) +
+           4 * (h.replan().replanned_robots().size() + h.replan().reported_robots().size());
   for (std::size_t i = 0; i < result.trajectories.size(); ++i) {
     const RobotType* type = i < result.types.size() ? result.types[i].get() : nullptr;
     const Trajectory& t = result.trajectories[i];
@@ -139,6 +142,10 @@ std::size_t encodeResult(const OutgoingResult& result, const std::string& client
   out << h.feedback_count();
   out << h.stats();
   out << h.stamp_ns();
+  out << h.has_dependencies();
+  out << h.dependencies();
+  out << h.couplings();
+  out << h.replan();
   return out.getSerializedDataLength();
 }
 
@@ -450,6 +457,10 @@ void ResultReceiver::Partial::trailer(cdr::Cdr& in) {
   in >> h.feedback_count();
   in >> h.stats();
   in >> h.stamp_ns();
+  in >> h.has_dependencies();
+  in >> h.dependencies();
+  in >> h.couplings();
+  in >> h.replan();
 }
 
 ResultReceiver::~ResultReceiver() = default;
@@ -537,6 +548,27 @@ std::string checkAgainstRequest(const ReceivedResult& result, const std::vector<
         return fmt::format("robot {}: result state {} has {} numbers ({} has {})", i, k,
                            trajectories[i].states[k].size(), type->name, type->stateDim);
       }
+    }
+  }
+  return checkDependencies(result.plan);
+}
+
+std::string checkDependencies(const Plan& plan) {
+  if (!plan.execution) return {};
+  // Steps and states up to the plan's longest trajectory (a robot that arrived rests there).
+  std::size_t states = 0;
+  for (const Trajectory& t : plan.result) states = std::max(states, t.states.size());
+  const auto robot = [&](int r) { return r >= 0 && static_cast<std::size_t>(r) < plan.result.size(); };
+  for (const Dependency& d : plan.execution->dependencies) {
+    if (!robot(d.robot) || !robot(d.after) || d.robot == d.after || d.step >= states || d.reached >= states) {
+      return fmt::format("dependency [{}, {}, {}, {}] names a robot or step the plan does not have", d.robot,
+                         d.step, d.after, d.reached);
+    }
+  }
+  for (const Coupling& c : plan.execution->couplings) {
+    if (!robot(c.a) || !robot(c.b) || c.a == c.b || c.step >= states) {
+      return fmt::format("coupling [{}, {}, {}] names a robot or step the plan does not have", c.a, c.b,
+                         c.step);
     }
   }
   return {};

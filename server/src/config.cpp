@@ -57,6 +57,9 @@ ServerConfig loadServerConfig(const std::string& path) {
                                       "status_period_s",
                                       "result_cache_size",
                                       "result_cache_mb",
+                                      "plan_keep_s",
+                                      "plan_keep_count",
+                                      "plan_keep_mb",
                                       "client_match_timeout_s",
                                       "worker_niceness",
                                       "unique_id_wait_s",
@@ -94,6 +97,20 @@ ServerConfig loadServerConfig(const std::string& path) {
                      fmt::format("result_cache_mb must be a number of MB >= 0, got {}", cacheMb), path);
   }
   config.resultCacheBytes = static_cast<std::size_t>(cacheMb * double(1 << 20));
+  read(root, "plan_keep_s", config.planKeepS, path);
+  if (!(config.planKeepS >= 0.0) || !(config.planKeepS <= 1e9)) {
+    throw InputError(InputErrorCode::InvalidValue, "plan_keep_s", -1,
+                     fmt::format("plan_keep_s must be a number of seconds >= 0, got {}", config.planKeepS),
+                     path);
+  }
+  read(root, "plan_keep_count", config.planKeepCount, path);
+  double keepMb = static_cast<double>(config.planKeepBytes) / double(1 << 20);
+  read(root, "plan_keep_mb", keepMb, path);
+  if (!(keepMb >= 0.0) || !(keepMb <= 1e9)) {
+    throw InputError(InputErrorCode::InvalidValue, "plan_keep_mb", -1,
+                     fmt::format("plan_keep_mb must be a number of MB >= 0, got {}", keepMb), path);
+  }
+  config.planKeepBytes = static_cast<std::size_t>(keepMb * double(1 << 20));
   read(root, "client_match_timeout_s", config.clientMatchTimeoutS, path);
   read(root, "unique_id_wait_s", config.uniqueIdWaitS, path);
   read(root, "worker_niceness", config.workerNiceness, path);

@@ -15,6 +15,8 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <utility>
@@ -51,6 +53,13 @@ struct Rejection {
 
 Rejection rejectionOf(const InputError& e);
 
+/// A goal refused for a service reason (not its content alone): e.g. the plan a replan names is
+/// not kept (server_plans.cpp).
+struct ServiceError : std::runtime_error {
+  explicit ServiceError(Rejection r) : std::runtime_error(r.message), rejection(std::move(r)) {}
+  Rejection rejection;
+};
+
 }  // namespace detail
 
 struct Server::Impl {
@@ -71,6 +80,12 @@ struct Server::Impl {
     PlanRequest request;
     CancelToken cancel;
     bool running = false;
+    bool withoutDependencies = false;
+    /// A replan (protocol 6): its input; by id (`basedOn`), `replan->previous` is filled from the
+    /// kept plan once that plan exists (`baseLoaded`).
+    std::optional<ReplanInput> replan;
+    std::optional<GoalIdBytes> basedOn;
+    bool baseLoaded = false;
     std::atomic<unsigned long long> feedbackSequence{0};
   };
 
@@ -141,6 +156,23 @@ struct Server::Impl {
   std::map<GoalIdBytes, Finished> finished;
   std::deque<std::pair<GoalIdBytes, std::size_t>> finishedOrder;  // with each one's bytes
   std::size_t finishedBytes = 0;
+  // Solved plans kept for replans by id (server_plans.cpp): until plan_keep_s after they were
+  // sent, at most plan_keep_count of them holding at most plan_keep_mb; the oldest go first.
+  // Ids no longer kept are remembered (the latest kExpiredRemembered) so a replan naming one
+  // is told the plan expired, not that it never existed.
+  struct KeptPlan {
+    std::shared_ptr<const protocol::OutgoingResult> result;  // its trajectories are the plan
+    Owner owner;
+    Clock::time_point expires;
+    std::size_t bytes = 0;
+  };
+  std::map<GoalIdBytes, KeptPlan> keptPlans;
+  std::deque<GoalIdBytes> keptOrder;  // oldest first
+  std::size_t keptBytes = 0;
+  std::map<GoalIdBytes, std::string> expiredPlans;  // why each is no longer kept
+  std::deque<GoalIdBytes> expiredOrder;
+  // Replans accepted while the goal whose plan they continue was still queued or planning.
+  std::multimap<GoalIdBytes, std::shared_ptr<Goal>> waitingForBase;
   std::vector<GuidPrefix_t> lostClients;
   bool requestsPending = false;
   bool statusChanged = true;
@@ -214,6 +246,9 @@ struct Server::Impl {
   std::shared_ptr<Goal> admit(const msg::Goal& wire, const GuidPrefix_t& prefix);
 
   void handleGoal(const msg::Goal& wire, const GuidPrefix_t& prefix);
+  // A replan by id at admission: its base plan must be kept (then its input is checked against
+  // it now) or still being made. Throws ServiceError or InputError.
+  void admitReplanBase(Goal& goal, const GuidPrefix_t& prefix);
 
   // A client that got no GoalResponse in time sends its goal once more (same id); the owner gets
   // the acceptance again, and the result when the goal has finished meanwhile. Idempotent: the
@@ -227,6 +262,26 @@ struct Server::Impl {
   void handleCancel(const msg::CancelRequest& request, const GuidPrefix_t& prefix);
   void handleResultRequest(const msg::ResultRequest& request, const GuidPrefix_t& prefix);
   void cancelGoalsOf(const GuidPrefix_t& prefix);
+
+  // ---- kept plans and replans (server_plans.cpp) ----
+
+  // Where the plan a replan continues is (with `mutex` held): Ready (loaded into the goal's
+  // replan input), or Pending (its goal is still queued or planning). Throws ServiceError:
+  // unknown, expired, not solved, or another participant's.
+  enum class Base { Ready, Pending };
+  // Who may continue a plan: anyone naming its id without DDS-Security, else as mayControl.
+  bool mayContinue(const Owner& owner, const GuidPrefix_t& requester) const;
+  Base resolveBaseLocked(Goal& goal, const GuidPrefix_t& requester);
+  // Queues an accepted goal, or parks a replan until its base plan is done; false (and `failed`
+  // set) when the base is gone.
+  bool enqueueLocked(const std::shared_ptr<Goal>& goal, detail::Rejection& failed);
+  void keepPlanLocked(const Goal& goal, const std::shared_ptr<const protocol::OutgoingResult>& result);
+  void forgetPlanLocked(GoalIdBytes planId, std::string why);  // by value: callers pass keptOrder.front()
+  void expirePlansLocked(Clock::time_point now);
+  void removeWaitingLocked(const std::shared_ptr<Goal>& goal);
+  // The replans waiting for `base`, queued now that it finished (or refused: it did not succeed).
+  void releaseWaiters(const GoalIdBytes& base);
+  void refuse(const std::shared_ptr<Goal>& goal, const detail::Rejection& why);
 
   // ---- planning (worker threads, server_workers.cpp) ----
 

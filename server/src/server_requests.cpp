@@ -36,6 +36,7 @@ void Server::Impl::dispatchLoop() {
       if (stopDispatch) return;
       requestsPending = false;
       lost.swap(lostClients);
+      expirePlansLocked(Clock::now());
     }
     drainGoals();
     drainCancels();
@@ -113,6 +114,13 @@ std::shared_ptr<Server::Impl::Goal> Server::Impl::admit(const msg::Goal& wire, c
   Admission admission = admitRequest(goal->problem, goal->request, registry, limits);
   goal->request.planner = admission.plannerName;
   goal->request.timeLimitS = std::min(goal->request.timeLimitS, config.maxTimeLimitS);
+  goal->withoutDependencies = wire.without_dependencies();
+  if (wire.replan().enabled()) {
+    goal->replan = protocol::replanOf(wire.replan(), goal->problem.robots.size());
+    goal->basedOn = protocol::basedOnOf(wire.replan());
+    goal->baseLoaded = !goal->basedOn;
+    if (goal->baseLoaded) continuationOf(goal->problem, *goal->replan);  // sent in full: check it now
+  }
   return goal;
 }
 
@@ -142,12 +150,12 @@ void Server::Impl::handleGoal(const msg::Goal& wire, const GuidPrefix_t& prefix)
                       wire.protocol_version(), msg::PROTOCOL_VERSION)};
     } else if (goals.count(goalId) != 0 || finished.count(goalId) != 0) {
       rejection = {msg::ERROR_DUPLICATE_GOAL_ID, "goal_id", -1, "a goal with this id was already received"};
-    } else if (queue.size() + awaitingResponse >= config.queueSize) {
+    } else if (queue.size() + awaitingResponse + waitingForBase.size() >= config.queueSize) {
       rejection = {msg::ERROR_QUEUE_FULL, "", -1,
                    fmt::format("the queue is full ({} goals waiting, {} running)",
-                               queue.size() + awaitingResponse, active)};
+                               queue.size() + awaitingResponse + waitingForBase.size(), active)};
     }
-    position = queue.size() + awaitingResponse;
+    position = queue.size() + awaitingResponse + waitingForBase.size();
   }
   if (repeated) {
     answerRepeatedGoal(wire, prefix, repeatedResult);
@@ -156,8 +164,11 @@ void Server::Impl::handleGoal(const msg::Goal& wire, const GuidPrefix_t& prefix)
   if (rejection.code == msg::ERROR_NONE) {
     try {
       goal = admit(wire, prefix);
+      if (goal->basedOn) admitReplanBase(*goal, prefix);
     } catch (const InputError& e) {
       rejection = detail::rejectionOf(e);
+    } catch (const detail::ServiceError& e) {
+      rejection = e.rejection;
     }
   }
   msg::GoalResponse response;
@@ -211,18 +222,18 @@ void Server::Impl::handleGoal(const msg::Goal& wire, const GuidPrefix_t& prefix)
           unmatched(matched);
           goalResponseWriter->write(&response);
           bool shuttingDown = false;
+          bool gone = false;
+          detail::Rejection failed;
           {
             std::lock_guard<std::mutex> lock(mutex);
             --awaitingResponse;
             if (goal->cancel.cancelled()) return;  // cancelled meanwhile: already answered
             shuttingDown = !accepting;
-            if (!shuttingDown) {
-              queue.push_back(goal);
-              workAvailable.notify_one();
-            }
+            if (!shuttingDown) gone = !enqueueLocked(goal, failed);
             markStatusDirty();
           }
           if (shuttingDown) cancelQueued(goal, "the server is shutting down");
+          if (gone) refuse(goal, failed);
         });
 }
 
@@ -271,6 +282,9 @@ void Server::Impl::publishResult(const std::shared_ptr<Goal>& goal,
     // Book-keeping first: once the result is out, the goal counts as completed everywhere.
     std::lock_guard<std::mutex> lock(mutex);
     goals.erase(goal->id);
+    if (result->header.status() == msg::STATUS_SUCCEEDED && !result->trajectories.empty()) {
+      keepPlanLocked(*goal, result);
+    }
     finished[goal->id] = {result, goal->owner};
     finishedOrder.emplace_back(goal->id, bytes);
     finishedBytes += bytes;
@@ -287,6 +301,7 @@ void Server::Impl::publishResult(const std::shared_ptr<Goal>& goal,
     markStatusDirty();
   }
   writeResult(*result, goal->clientId, goal->idText);
+  releaseWaiters(goal->id);
   if (!evicted.empty()) {
     spdlog::debug("goal={} result cache: {} oldest results dropped", goal->idText, evicted.size());
   }
@@ -317,6 +332,7 @@ void Server::Impl::handleCancel(const msg::CancelRequest& request, const GuidPre
       if (!it->second->running) {
         dequeued = it->second;
         queue.erase(std::remove(queue.begin(), queue.end(), dequeued), queue.end());
+        removeWaitingLocked(dequeued);
       }
     } else if (done != finished.end()) {
       code = mayControl(done->second.owner, prefix) ? msg::CANCEL_ALREADY_DONE : msg::CANCEL_NOT_OWNER;
@@ -400,7 +416,10 @@ void Server::Impl::cancelGoalsOf(const GuidPrefix_t& prefix) {
       goal->cancel.cancel();
       if (!goal->running) dequeued.push_back(goal);
     }
-    for (const auto& goal : dequeued) queue.erase(std::remove(queue.begin(), queue.end(), goal), queue.end());
+    for (const auto& goal : dequeued) {
+      queue.erase(std::remove(queue.begin(), queue.end(), goal), queue.end());
+      removeWaitingLocked(goal);
+    }
   }
   for (const auto& goal : dequeued) cancelQueued(goal, "the client disappeared");
 }

@@ -12,6 +12,7 @@
 #include <cstring>
 #include <thread>
 
+#include "cipher/execution/dependencies.hpp"
 #include "server_impl.hpp"
 
 namespace cipher::server {
@@ -87,7 +88,13 @@ void Server::Impl::plan(const std::shared_ptr<Goal>& goal, std::map<std::string,
   msg::Result& result = sent->header;
   FeedbackStream feedback(*this, *goal);
   try {
-    Plan plan = runPlanner(goal->problem, goal->request, registry, &feedback, goal->cancel);
+    Plan plan = goal->replan ? replan(goal->problem, *goal->replan, goal->request, &feedback, goal->cancel)
+                             : runPlanner(goal->problem, goal->request, registry, &feedback, goal->cancel);
+    if (plan.status == PlanStatus::Solved && !goal->withoutDependencies) {
+      const auto started = Clock::now();
+      plan.execution = deriveDependencies(goal->problem, plan);
+      plan.stats["dependencies_s"] = secondsSince(started);
+    }
     protocol::fillResultHeader(result, plan);
     if (plan.status == PlanStatus::Failed) result.error_code(msg::ERROR_NO_PLAN_FOUND);
     if (plan.status == PlanStatus::Solved) {

@@ -88,7 +88,10 @@ printf 'goals:\n  - {robot: 16, goal: [10, 10, 0]}\n' > "$work/bad-goal.yaml"
 check replan_bad_robot 2 "bad-goal.yaml: field 'goals\[0\].robot': no robot 16: the instance has 16 robots" -- \
     "$cipher" replan "$work/r0.yaml" --instance "$r16" --at 5 --goals "$work/bad-goal.yaml" --local
 check replan_off_step 2 "field 't0'.*not on a step" -- "$cipher" replan "$work/r0.yaml" --instance "$r16" --at 5.05 --local
-check replan_needs_local 2 "field '--local'.*not supported yet" -- "$cipher" replan "$work/r0.yaml" --instance "$r16" --at 5
+# Through a server, a plan made locally is sent in full: 16 robots' plan from t0 = 5 s is too large
+# for one request, refused before any server is looked for (no server on domain 201).
+check replan_in_full_too_large 2 "field 'replan.previous'.*over the limit" -- timeout 20 "$cipher" replan \
+    "$work/r0.yaml" --instance "$r16" --at 5 --goals "$work/new.yaml" --domain 201 --server-timeout 1
 check timeout_reported 1 "^status: timeout" -- "$cipher" plan "$instances/examples/simple_16_robots.yaml" --local -q \
     --planner coupled-rrt --time-limit 0.2 -o "$work/t.yaml"
 check timeout_plan_file 0 "^status: timeout" -- cat "$work/t.yaml"
@@ -175,6 +178,30 @@ if [ -x "$server" ]; then
       -o "$work/d4-default.yaml"
   check dds_status_shm 0 "cli-test .* yes" -- timeout 20 "$cipher" status --domain 202 --shm --wait 10
   check dds_plan_valid 0 "^valid: 4 robots" -- "$cipher" validate "$ex4" "$work/d4.yaml"
+  # Replanning through the server (protocol 6): the plan file of a server's plan records its id and
+  # server; `cipher replan` names the plan by it, and the server continues the plan it kept.
+  check dds_replan_base 0 "^status: solved" -- timeout 60 "$cipher" plan "$r16" --domain 202 -q -o "$work/dr0.yaml"
+  check dds_plan_records_id 0 '^plan_id: "?[0-9a-f-]{36}"?$' -- grep "^plan_id:" "$work/dr0.yaml"
+  check dds_plan_records_server 0 "^server: cli-test$" -- grep "^server:" "$work/dr0.yaml"
+  check dds_plan_carries_dependencies 0 "^dependencies" -- grep -m1 "^dependencies" "$work/dr0.yaml"
+  planid=$(sed -n 's/^plan_id: "\{0,1\}\([0-9a-f-]*\)"\{0,1\}$/\1/p' "$work/dr0.yaml")
+  check dds_replan_by_id 0 "^based_on: $planid" -- timeout 60 "$cipher" replan "$work/dr0.yaml" --instance "$r16" \
+      --at 5 --goals "$work/new.yaml" --domain 202 -q -o "$work/dr1.yaml"
+  check dds_replan_robots 0 "^replanned_robots: \[3, 7\]" -- cat "$work/dr1.yaml"
+  check dds_replan_continues 0 "^valid: 16 robots" -- "$cipher" validate "$r16" "$work/dr1.yaml" \
+      --continues "$work/dr0.yaml" --from 5 --commit 1 --goals "$work/new.yaml"
+  check dds_replan_bad_robot 2 "field 'goals\[0\].robot'" -- timeout 30 "$cipher" replan "$work/dr0.yaml" \
+      --instance "$r16" --at 5 --goals "$work/bad-goal.yaml" --domain 202
+  # Sent in full, from 80 % of the plan on: only the steps from t0 on travel (one request's worth).
+  late=$(awk '/^dt:/ { dt = $2 } /states:/ { n = gsub(/\], \[/, "&") + 1; if (n > m) m = n }
+              END { printf "%.1f", int(0.8 * (m - 1)) * dt }' "$work/d4.yaml")
+  check dds_replan_sent_in_full 0 "^based_on: .*d4.yaml" -- timeout 60 "$cipher" replan "$work/d4.yaml" \
+      --instance "$ex4" --at "$late" --domain 202 --send-plan -q -o "$work/d4r.yaml"
+  check dds_replan_in_full_valid 0 "^valid: 4 robots" -- "$cipher" validate "$ex4" "$work/d4r.yaml" \
+      --continues "$work/d4.yaml" --from "$late"
+  sed "s/^plan_id: .*/plan_id: 0f0e0d0c-0b0a-4908-8706-050403020100/" "$work/dr0.yaml" >"$work/dr-unknown.yaml"
+  check dds_replan_unknown_plan 2 "never had a plan of goal 0f0e0d0c" -- timeout 30 "$cipher" replan \
+      "$work/dr-unknown.yaml" --instance "$r16" --at 5 --domain 202 -o "$work/x.yaml"
   # The instance's own robot types (robot_types, protocol 5) travel with the goal; the plan
   # file validates against them.
   cat >"$work/custom.yaml" <<'EOF'

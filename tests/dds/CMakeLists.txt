@@ -1,8 +1,8 @@
 # DDS service tests: each test on its own domain id (110+), so ctest -j runs them in parallel.
 # Codecs (test_codec_dds), configuration (test_config_dds), the service end to end
-# (test_service_dds), hardening, custom robot types and planning threads.
+# (test_service_dds), hardening, custom robot types, planning threads and replanning (test_replan_dds).
 add_executable(cipher_dds_tests test_codec_dds.cpp test_config_dds.cpp test_service_dds.cpp test_hardening.cpp
-                                test_robot_types_dds.cpp test_threads_dds.cpp)
+                                test_robot_types_dds.cpp test_threads_dds.cpp test_replan_dds.cpp)
 target_link_libraries(cipher_dds_tests PRIVATE cipher_server cipher_client cipher_dds_support GTest::gtest
                                                GTest::gtest_main)
 target_compile_definitions(cipher_dds_tests PRIVATE CIPHER_INSTANCES_DIR="${CIPHER_INSTANCES_DIR}"

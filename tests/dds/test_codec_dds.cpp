@@ -205,7 +205,17 @@ TEST(ResultParts, DirectCodecMatchesTheGeneratedOneBitForBit) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     std::vector<cipher::RobotTypePtr> types;
     cipher::Plan plan = mixedPlan(types, seed, 1 + static_cast<int>(seed % 7), static_cast<int>(seed % 9));
-    plan.reason = std::string(seed % 5, 'm');  // with the client id: every alignment of what follows
+    plan.reason = std::string(seed % 5, 'm');        // with the client id: every alignment of what follows
+    if (seed % 3 == 0 && plan.result.size() >= 2) {  // protocol 6: execution dependencies
+      cipher::ExecutionDependencies deps;
+      for (std::uint32_t k = 0; k < seed % 5 + 1; ++k) deps.dependencies.push_back({1, k + 1, 0, k});
+      if (seed % 2 == 0) deps.couplings.push_back({0, 1, seed % 4});
+      plan.execution = deps;
+    }
+    if (seed % 4 == 0) {  // protocol 6: what a replan continues
+      plan.continuation = cipher::Continuation{std::string(seed % 13, 'b'), 0.1 * seed, 1.0, {0}, {}};
+      if (seed % 8 == 0) plan.continuation->reportedRobots = {0, 2};
+    }
     cipher::protocol::OutgoingResult out = outgoing(plan, types);
     out.header.client_id(std::string(seed % 11, 'c'));
     cipher::Problem problem;

@@ -58,6 +58,34 @@ TEST(DdsConfig, ResultCacheBoundIsReadInMegabytes) {
   std::remove(path.c_str());
 }
 
+// Kept plans for replans (protocol 6): how long, how many, how much memory; the shipped file's
+// values are the defaults.
+TEST(DdsConfig, PlanKeepingIsReadAndBadValuesAreNamed) {
+  const std::string path = ::testing::TempDir() + "cipher-dds-keep-" + std::to_string(getpid()) + ".yaml";
+  const auto load = [&](const std::string& text) {
+    std::ofstream(path) << text;
+    return cipher::server::loadServerConfig(path);
+  };
+  const auto config = load("plan_keep_s: 30\nplan_keep_count: 8\nplan_keep_mb: 1\n");
+  EXPECT_EQ(config.planKeepS, 30.0);
+  EXPECT_EQ(config.planKeepCount, 8u);
+  EXPECT_EQ(config.planKeepBytes, std::size_t{1} << 20);
+  for (const char* bad : {"plan_keep_s: -1\n", "plan_keep_mb: -2\n", "plan_keep_s: soon\n"}) {
+    try {
+      load(bad);
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const cipher::InputError& e) {
+      EXPECT_EQ(std::string(bad).substr(0, e.field().size()), e.field()) << bad;
+    }
+  }
+  const auto shipped = cipher::server::loadServerConfig(CIPHER_SERVER_YAML);
+  const cipher::server::ServerConfig defaults;
+  EXPECT_EQ(shipped.planKeepS, defaults.planKeepS);
+  EXPECT_EQ(shipped.planKeepCount, defaults.planKeepCount);
+  EXPECT_EQ(shipped.planKeepBytes, defaults.planKeepBytes);
+  std::remove(path.c_str());
+}
+
 TEST(DdsService, ServerFromShippedConfigServesOverSharedMemoryProfile) {
   auto config = cipher::server::loadServerConfig(CIPHER_SERVER_YAML);
   config.domain = 121;

@@ -295,7 +295,8 @@ bool waitMatched(dds::DataWriter* writer, Millis timeout) {
   return false;
 }
 
-// A client of protocol 4 gets PROTOCOL_MISMATCH naming both versions (domain 187).
+// A client of protocol 5 (the one before replanning) gets PROTOCOL_MISMATCH naming both versions
+// (domain 187).
 TEST(RobotTypesDds, AnotherProtocolVersionIsRejectedWithAClearMismatch) {
   cipher::server::Server server(serverConfig(187, "v5"));
   protocol::TransportOptions transport = clientOptions(187).transport;
@@ -307,7 +308,7 @@ TEST(RobotTypesDds, AnotherProtocolVersionIsRejectedWithAClearMismatch) {
   msg::Goal goal = wireGoal(fleet(fleetRows(), 2, 10.0));
   goal.server_id("v5");
   goal.client_id("old-client");
-  goal.protocol_version(4);
+  goal.protocol_version(5);
   ASSERT_TRUE(goals->write(&goal));
   msg::GoalResponse response;
   dds::SampleInfo info;
@@ -323,7 +324,7 @@ TEST(RobotTypesDds, AnotherProtocolVersionIsRejectedWithAClearMismatch) {
   EXPECT_EQ(response.error_code(), msg::ERROR_PROTOCOL_MISMATCH);
   EXPECT_EQ(response.error_field(), "protocol_version");
   EXPECT_EQ(response.goal_id().uuid(), goal.goal_id().uuid());
-  EXPECT_NE(response.message().find("protocol version 4 is not this server's 5"), std::string::npos)
+  EXPECT_NE(response.message().find("protocol version 5 is not this server's 6"), std::string::npos)
       << response.message();
 }
 

@@ -266,6 +266,37 @@ TEST_F(Security, GoalsBelongToIdentitiesAndAdminsMayActOnAny) {
   EXPECT_EQ(again->outcome, cipher::client::Outcome::Canceled);
 }
 
+// With DDS-Security a plan is continued only by its identity (another process of it) or an
+// admin: a replan by id from another identity is refused (domain 212).
+TEST_F(Security, OnlyThePlansIdentityMayReplanIt) {
+  cipher::server::Server server(serverConfig(212, "keeper", identity(trusted(), "server")));
+  Client alice(clientOptions(212, identity(trusted(), "client-a")));
+  Client aliceAgain(clientOptions(212, identity(trusted(), "client-a")));
+  Client bob(clientOptions(212, identity(trusted(), "client-b")));
+  for (Client* c : {&alice, &aliceAgain, &bob}) ASSERT_TRUE(c->waitForServers(Millis(15000)));
+  const cipher::Problem problem = cipher::testing::lanes(2, 10.0);
+  const GoalResult first = planThrough(alice, problem);
+  expectSolved(problem, first);
+  cipher::client::ReplanGoal replan;
+  replan.basedOn = first.goalId;
+  replan.input.t0 = 1.0;
+  replan.input.goals[0] = problem.robots[0].start;
+  cipher::client::GoalOptions options;
+  options.serverId = "keeper";
+  cipher::PlanRequest replanRequest;
+  replanRequest.timeLimitS = 10.0;
+  const GoalResult refused =
+      cipher::testing::await(bob.sendReplan(problem, replan, replanRequest, {}, options));
+  EXPECT_EQ(refused.outcome, cipher::client::Outcome::Rejected);
+  EXPECT_EQ(refused.errorCode, "not_owner");
+  EXPECT_EQ(refused.errorField, "replan.based_on");
+  const GoalResult continued =
+      cipher::testing::await(aliceAgain.sendReplan(problem, replan, replanRequest, {}, options));
+  EXPECT_EQ(continued.outcome, cipher::client::Outcome::Succeeded) << continued.message;
+  ASSERT_TRUE(continued.plan.continuation.has_value());
+  EXPECT_EQ(continued.plan.continuation->basedOn, first.goalId);
+}
+
 TEST_F(Security, SecondServerIdentityServesToo) {
   cipher::server::Server first(serverConfig(206, "first", identity(trusted(), "server")));
   cipher::server::Server second(serverConfig(206, "second", identity(trusted(), "server-2")));

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "cipher/client/client.hpp"
+#include "cipher/execution/dependencies.hpp"
 #include "cipher/io/instance_io.hpp"
 #include "cipher/model/robot_types.hpp"
 #include "cipher/planning/registry.hpp"
@@ -448,6 +449,9 @@ TEST(DdsService, KinodynamicPlanWithActionsRoundTripsBitForBit) {
   expected.planningTimeS = result.plan.planningTimeS;
   expected.dt = result.plan.dt;
   expected.stats = result.plan.stats;
+  // The server derives the execution dependencies; they arrive as derived here.
+  ASSERT_TRUE(result.plan.execution.has_value());
+  expected.execution = cipher::deriveDependencies(problem, expected);
   expectSamePlan(expected, result.plan);
   // Re-fetched from the server's cache: the same again.
   const auto again = client.fetchResult(result.goalId, "kino");

@@ -1,6 +1,7 @@
 // Goal (client -> server): one serialized sample decoded as the server's goal reader does, then
 // through admission as the server takes a goal in: the problem and the request from the wire,
-// then admitRequest with the built-in planners and the server's default limits. A refused goal
+// then admitRequest with the built-in planners and the server's default limits, and a replan's
+// input (replanOf; continuationOf when it sends its previous plan). A refused goal
 // throws cipher::InputError (the server answers it with a typed rejection); any other exception,
 // crash or sanitizer report is a finding.
 
@@ -26,6 +27,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const PlanRequest request = protocol::requestOf(goal);
     const Admission admission = admitRequest(problem, request, PlannerRegistry::builtin(), limits);
     (void)admission;
+    if (goal.replan().enabled()) {  // protocol 6: as the server takes a replan in
+      const ReplanInput input = protocol::replanOf(goal.replan(), problem.robots.size());
+      if (!protocol::basedOnOf(goal.replan())) (void)continuationOf(problem, input);
+    }
   } catch (const InputError& e) {
     (void)protocol::toWire(e.code());
   }

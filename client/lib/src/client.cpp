@@ -130,6 +130,16 @@ bool Client::waitForServers(Millis timeout, std::size_t count) {
 
 GoalHandle Client::sendGoal(const Problem& problem, const PlanRequest& request, ProgressCallback progress,
                             const GoalOptions& options) {
+  return send(problem, request, std::move(progress), options, nullptr);
+}
+
+GoalHandle Client::sendReplan(const Problem& problem, const ReplanGoal& replan, const PlanRequest& request,
+                              ProgressCallback progress, const GoalOptions& options) {
+  return send(problem, request, std::move(progress), options, &replan);
+}
+
+GoalHandle Client::send(const Problem& problem, const PlanRequest& request, ProgressCallback progress,
+                        const GoalOptions& options, const ReplanGoal* replan) {
   auto p = std::make_shared<Impl::Pending>();
   p->id = protocol::newGoalId();
   p->idText = protocol::toString(p->id);
@@ -151,22 +161,49 @@ GoalHandle Client::sendGoal(const Problem& problem, const PlanRequest& request, 
   goal.protocol_version(msg::PROTOCOL_VERSION);
   protocol::fillGoal(goal, request);
   goal.problem(protocol::toWire(problem));
+  goal.without_dependencies(options.withoutDependencies);
   for (const Robot& robot : problem.robots) p->types.push_back(robot.type);
-  // A goal travels as one sample (idl/cipher_planning.idl, MAX_GOAL_BYTES): refused here, typed.
-  const std::size_t bytes = 4 + msg::Goal::getCdrSerializedSize(goal);
-  if (bytes > msg::MAX_GOAL_BYTES) {
+  const auto refuse = [&](msg::ErrorCode code, const std::string& field, const std::string& message) {
     GoalResult r;
     r.outcome = Outcome::Rejected;
     r.goalId = p->idText;
-    detail::setError(
-        r, msg::ERROR_LIMIT_EXCEEDED, "problem", -1,
-        fmt::format("field 'problem': the goal encodes to {} bytes, over the limit of {} bytes of one "
-                    "request ({} obstacles, {} robots)",
-                    bytes, msg::MAX_GOAL_BYTES, problem.workspace.obstacles.size(), problem.robots.size()));
+    detail::setError(r, code, field, -1, message);
     r.plan.status = PlanStatus::InvalidRequest;
     r.plan.reason = r.message;
     p->promise.set_value(std::move(r));
     return handle;
+  };
+  if (replan != nullptr) {
+    if (!replan->basedOn.empty()) {
+      p->basedOn = protocol::parseGoalId(replan->basedOn);
+      if (!p->basedOn || protocol::isNil(*p->basedOn)) {
+        return refuse(msg::ERROR_INVALID_VALUE, "based_on",
+                      fmt::format("'{}' is not a goal id (32 hex digits, not all zero)", replan->basedOn));
+      }
+      if (options.serverId.empty()) {
+        return refuse(
+            msg::ERROR_INVALID_VALUE, "server",
+            "a replan by id goes to the server that keeps the plan: name it (GoalOptions::serverId)");
+      }
+      p->resubmit = false;  // another server does not have the plan
+    }
+    protocol::fillReplan(goal.replan(), replan->input, p->basedOn, problem);
+  }
+  // A goal travels as one sample (idl/cipher_planning.idl, MAX_GOAL_BYTES): refused here, typed.
+  const std::size_t bytes = 4 + msg::Goal::getCdrSerializedSize(goal);
+  if (bytes > msg::MAX_GOAL_BYTES) {
+    const bool previous = replan != nullptr && !goal.replan().previous().empty();
+    return refuse(
+        msg::ERROR_LIMIT_EXCEEDED, previous ? "replan.previous" : "problem",
+        previous
+            ? fmt::format("field 'replan.previous': the goal with the previous plan in full encodes to {} "
+                          "bytes, over the limit of {} bytes of one request; name the plan by its goal id "
+                          "on the server that made it instead",
+                          bytes, msg::MAX_GOAL_BYTES)
+            : fmt::format("field 'problem': the goal encodes to {} bytes, over the limit of {} bytes of one "
+                          "request ({} obstacles, {} robots)",
+                          bytes, msg::MAX_GOAL_BYTES, problem.workspace.obstacles.size(),
+                          problem.robots.size()));
   }
 
   std::unique_lock<std::mutex> lock(impl_->mutex);

@@ -105,6 +105,12 @@ void Client::Impl::onResponse(dds::DataReader* reader) {
     if (r.accepted()) {
       p->accepted = true;
       p->deadline = Clock::now() + boundedSeconds(p->timeLimitS) + p->resultMargin;
+      if (p->basedOn) {
+        // A replan of a plan still being made waits on the server for it.
+        if (auto base = pending.find(*p->basedOn); base != pending.end() && base->second->accepted) {
+          p->deadline = std::max(p->deadline, base->second->deadline + boundedSeconds(p->timeLimitS));
+        }
+      }
       spdlog::debug("goal={} accepted by server={} queue_position={}", p->idText, r.server_id(),
                     r.queue_position());
       return;

@@ -79,6 +79,7 @@ struct Client::Impl {
     bool accepted = false;
     unsigned long long nextSequence = 1;
     unsigned long long feedbackReceived = 0;
+    std::optional<GoalIdBytes> basedOn;              // a replan of this goal's plan (by id)
     std::optional<protocol::ReceivedResult> parked;  // result waiting for its last feedback samples
     Clock::time_point parkedAt;
     bool done = false;

@@ -59,6 +59,8 @@ std::string formatPlan(const Plan& plan) {
   out += fmt::format("planning_time_s: {}\n", yamlutil::number(plan.planningTimeS));
   out += fmt::format("dt: {}\n", yamlutil::number(plan.dt));
   if (!plan.reason.empty()) out += fmt::format("reason: {}\n", scalar(plan.reason));
+  if (!plan.planId.empty()) out += fmt::format("plan_id: {}\n", scalar(plan.planId));
+  if (!plan.server.empty()) out += fmt::format("server: {}\n", scalar(plan.server));
   if (const auto& c = plan.continuation) {
     const auto list = [](const std::vector<int>& robots) {
       return fmt::format("[{}]", fmt::join(robots, ", "));
@@ -181,6 +183,8 @@ Plan parseRoot(const YAML::Node& root) {
   if (root["planning_time_s"]) plan.planningTimeS = toDouble(root["planning_time_s"], "planning_time_s", -1);
   if (root["reason"]) plan.reason = toString(root["reason"], "reason", -1);
   plan.dt = toDouble(require(root, "dt", "dt", -1), "dt", -1);
+  if (root["plan_id"]) plan.planId = toString(root["plan_id"], "plan_id", -1);
+  if (root["server"]) plan.server = toString(root["server"], "server", -1);
   if (root["based_on"]) plan.continuation = parseContinuation(root);
   if (root["dependencies"] || root["couplings"]) plan.execution = parseExecution(root);
   const YAML::Node result = root["result"];

@@ -113,6 +113,26 @@ void goals() {
   bad = goal(kCustomTypes, PlanRequest{});
   bad.problem().robot_types()[0].values()[0].values({-1.0});
   write("goal", "custom_type_bad_row", serialized<PS>(bad));
+  // Replans (protocol 6): by id, and with the previous plan sent in full (a straight plan).
+  const Problem two = parseInstance(kTwoRobots);
+  ReplanInput input;
+  input.t0 = 0.2;
+  input.commit = 0.3;
+  input.goals[1] = two.robots[1].start;
+  input.states[0] = two.robots[0].start;
+  msg::Goal replan = goal(kTwoRobots, PlanRequest{});
+  protocol::fillReplan(replan.replan(), input, goalId(2).uuid(), two);
+  write("goal", "replan_by_id", serialized<PS>(replan));
+  input.previous.status = PlanStatus::Solved;
+  input.previous.dt = 0.1;
+  for (const Robot& robot : two.robots) {
+    Trajectory t;
+    for (int k = 0; k <= 10; ++k) t.states.push_back(robot.start + (robot.goal - robot.start) * (k / 10.0));
+    input.previous.result.push_back(t);
+  }
+  input.basedOn = "previous.yaml";
+  protocol::fillReplan(replan.replan(), input, std::nullopt, two);
+  write("goal", "replan_in_full", serialized<PS>(replan));
 }
 
 void goalResponses() {

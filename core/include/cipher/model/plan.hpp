@@ -73,6 +73,10 @@ struct Plan {
   double planningTimeS = 0.0;
   double dt = 0.1;
   std::string reason;  ///< why it is not solved (empty when solved)
+  /// A plan made by a DDS server: the goal id that made it and the server (plan files:
+  /// `plan_id`, `server`); a replan through that server may name the plan by this id.
+  std::string planId;
+  std::string server;
   std::vector<Trajectory> result;
   std::optional<Continuation> continuation;  ///< set on replanned plans only
   /// What each robot waits for when executed with delays (deriveDependencies); written by

@@ -16,6 +16,7 @@
 #include "cipher/model/problem.hpp"
 #include "cipher/planning/progress.hpp"
 #include "cipher/planning/run.hpp"
+#include "cipher/replanning/replan.hpp"
 
 namespace cipher::protocol {
 
@@ -101,5 +102,31 @@ void checkTrajectory(int robot, const std::string& typeName, std::size_t stateDi
 void fillPlanHeader(Plan& plan, const msg::Result& result);
 /// The plan a result describes: fillPlanHeader and every trajectory, checked by checkTrajectory.
 Plan planOf(const msg::Result& result);
+
+// ---- replanning (protocol 6, convert_replan.cpp) ----
+
+/// The nil goal id (all zero): "no id".
+bool isNil(const GoalIdBytes& id);
+
+/// A replan request on the wire: `input`'s t0, commit, goals and states, and the previous plan by
+/// id (`basedOn`, a plan the server keeps) or, without one, in full (`input.previous`, its
+/// trajectories with the state sizes of `problem`'s robot types, and input.basedOn as its name).
+void fillReplan(msg::ReplanRequest& out, const ReplanInput& input, const std::optional<GoalIdBytes>& basedOn,
+                const Problem& problem);
+
+/// The replan request `wire` for a problem of `robots` robots, checked as far as the wire allows:
+/// robot indices in range and not repeated, every number finite, and a previous plan sent in full
+/// with one trajectory per robot of consistent sizes (its status Solved). Throws InputError naming
+/// the field (`replan.t0`, `replan.commit_s`, `replan.goals[i].robot`, `replan.states[i].state`,
+/// `replan.previous`, ...) and the robot. `previous` stays empty when the request names a plan by
+/// id (basedOnOf); continuationOf checks the rest once the previous plan is known.
+ReplanInput replanOf(const msg::ReplanRequest& wire, std::size_t robots);
+/// The id of the kept plan a replan continues; nullopt when it sends the plan in full.
+std::optional<GoalIdBytes> basedOnOf(const msg::ReplanRequest& wire);
+
+/// A plan's execution dependencies and continuation <-> a result's (has_dependencies,
+/// dependencies, couplings, replan). Part of fillResultHeader and fillPlanHeader.
+void fillResultExtras(msg::Result& result, const Plan& plan);
+void fillPlanExtras(Plan& plan, const msg::Result& result);
 
 }  // namespace cipher::protocol

@@ -133,6 +133,11 @@ struct ReceivedResult {
 /// Empty when they fit, otherwise why not (robot named). A null type is not checked.
 std::string checkAgainstRequest(const ReceivedResult& result, const std::vector<RobotTypePtr>& types);
 
+/// Whether a plan's execution dependencies and couplings name only robots and steps it has (a
+/// step is a motion from state k to k + 1). Empty when they do (or there are none), else why not.
+/// Part of checkAgainstRequest.
+std::string checkDependencies(const Plan& plan);
+
 /// Collects the parts of results like ResultAssembler, but decodes each trajectory into the plan
 /// as soon as its bytes are in, so decoding overlaps the transfer of the later parts and no wire
 /// copy of the trajectories is ever made. Not thread-safe.

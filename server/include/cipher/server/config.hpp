@@ -38,6 +38,12 @@ struct ServerConfig {
   double statusPeriodS = 1.0;         ///< ServerStatus heartbeat
   std::size_t resultCacheSize = 256;  ///< finished results kept for ResultRequest / cancel replies
   std::size_t resultCacheBytes = std::size_t{256} << 20;  ///< ... holding at most this much memory
+  /// Solved plans kept for replans by id (ReplanRequest.based_on): this long after they were
+  /// sent, at most planKeepCount of them holding at most planKeepBytes (oldest out first). A
+  /// replan naming one no longer kept is refused with PLAN_EXPIRED.
+  double planKeepS = 600.0;
+  std::size_t planKeepCount = 256;
+  std::size_t planKeepBytes = std::size_t{512} << 20;
   /// How long a reply waits for the client's readers to match (a server discovering many new
   /// clients at once may match a client's readers seconds after receiving its goal); below the
   /// clients' response timeout (10 s) so the reply still reaches a waiting client.

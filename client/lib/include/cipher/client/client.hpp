@@ -15,6 +15,7 @@
 #include "cipher/planning/progress.hpp"
 #include "cipher/planning/run.hpp"
 #include "cipher/protocol/transport_options.hpp"
+#include "cipher/replanning/replan.hpp"
 
 namespace cipher::client {
 
@@ -102,6 +103,19 @@ struct GoalOptions {
   /// to another accepting server, each server at most once; false: fail with TransportError.
   bool resubmit = true;
   ResubmitCallback onResubmit;
+  /// true: the server leaves the plan's execution dependencies out (Plan::execution unset).
+  bool withoutDependencies = false;
+};
+
+/// A replan (protocol 6, idl/README.md "Replanning"): continue the plan the fleet follows from
+/// `input.t0` on it. The plan is named by the id of the goal that made it (`basedOn`: the server
+/// that answered it keeps it, so GoalOptions::serverId must name that server, and the goal is
+/// never resubmitted elsewhere) or sent in full (`basedOn` empty: `input.previous`, recorded in
+/// the new plan as `input.basedOn`; the whole goal must stay within MAX_GOAL_BYTES). The new
+/// plan's Plan::continuation says what it continues and which robots were replanned.
+struct ReplanGoal {
+  std::string basedOn;
+  ReplanInput input;
 };
 
 class Client;
@@ -147,6 +161,10 @@ class Client {
 
   GoalHandle sendGoal(const Problem& problem, const PlanRequest& request, ProgressCallback progress = {},
                       const GoalOptions& options = {});
+  /// Sends a replan of `problem` (the instance the previous plan solves). A bad id, or a replan
+  /// by id without a server named, is Rejected at once (badInput, field `based_on` / `server`).
+  GoalHandle sendReplan(const Problem& problem, const ReplanGoal& replan, const PlanRequest& request,
+                        ProgressCallback progress = {}, const GoalOptions& options = {});
 
   /// Cancels a goal by id: to `serverId`, or to every server when empty. Servers cancel only
   /// goals this client's participant sent (others: NotOwner).
@@ -170,6 +188,8 @@ class Client {
   struct Impl;
 
  private:
+  GoalHandle send(const Problem& problem, const PlanRequest& request, ProgressCallback progress,
+                  const GoalOptions& options, const ReplanGoal* replan);
   friend class GoalHandle;  // asks which server a resubmitted goal is with now
   std::unique_ptr<Impl> impl_;
 };
