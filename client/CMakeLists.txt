@@ -10,7 +10,7 @@ set_target_properties(cipher_client PROPERTIES POSITION_INDEPENDENT_CODE ON)
 cipher_warnings(cipher_client)
 
 # The `cipher` command-line tool (plan, validate, render, status, cancel).
-add_executable(cipher cli/main.cpp cli/cli_common.cpp cli/replan_command.cpp)
+add_executable(cipher cli/main.cpp cli/cli_common.cpp cli/export_command.cpp cli/replan_command.cpp)
 target_link_libraries(cipher PRIVATE cipher_core cipher_client CLI11::CLI11)
 cipher_warnings(cipher)
 

@@ -30,6 +30,7 @@
 #include "cipher/render/svg.hpp"
 #include "cipher/validate/validate.hpp"
 #include "cli_common.hpp"
+#include "export_command.hpp"
 #include "replan_command.hpp"
 
 namespace {
@@ -569,6 +570,8 @@ int main(int argc, char** argv) {
   CLI::App* render = addRenderCommand(app, renderArgs);
   ReplanArgs replanArgs;
   CLI::App* replanCommand = addReplanCommand(app, replanArgs);
+  ExportArgs exportArgs;
+  CLI::App* exportCommand = addExportCommand(app, exportArgs);
   CLI::App* planners = app.add_subcommand("planners", "List planners and their parameters");
   DdsArgs dds;  // status and cancel
   CLI::App* status = addStatusCommand(app, dds);
@@ -598,6 +601,7 @@ int main(int argc, char** argv) {
       std::signal(SIGTERM, onInterrupt);
       return runReplan(replanArgs);
     }
+    if (*exportCommand) return runExport(exportArgs);
     if (*render) return runRender(renderArgs.instance, renderArgs.plan, renderArgs.output);
     if (*status) return runStatus(dds.domain, dds.wait, dds.profiles, dds.shm);
     if (*cancel) {

@@ -269,5 +269,28 @@ if [ -x "$server" ] && bash "$make_identities" "$work/ids" alice >/dev/null 2>&1
   else echo "FAIL secure_server_stops_cleanly: exit $src"; failed=$((failed + 1)); fi
 fi
 
+# cipher export --format rmf (docs/RMF.md): Open-RMF itineraries of the plan written at the top.
+check export_rmf 0 "^participants: 4" -- "$cipher" export "$work/p4.yaml" --instance "$ex4" --format rmf \
+    --start-ns 1000 --map level_2 -o "$work/p4-rmf.yaml"
+check export_rmf_waypoints 0 "time: 1000, position" -- grep -m1 "time: 1000," "$work/p4-rmf.yaml"
+check export_rmf_map 0 "map: \"level_2\"" -- grep -m1 "map:" "$work/p4-rmf.yaml"
+check export_rmf_footprint 0 "circles: \[\{radius: 0.4\}\]" -- grep -m1 "circles:" "$work/p4-rmf.yaml"
+"$cipher" plan "$ex4" --local -q --no-dependencies -o "$work/p4-nodeps.yaml" > /dev/null
+check export_rmf_derives 0 "deriving them" -- "$cipher" export "$work/p4-nodeps.yaml" --instance "$ex4" \
+    --format rmf --start-ns 1000 --map level_2 -o "$work/p4-rmf-derived.yaml"
+check export_rmf_same_dependencies 0 "" -- cmp "$work/p4-rmf.yaml" "$work/p4-rmf-derived.yaml"
+check export_unknown_format 2 "field '--format'.*unknown format 'ros'" -- "$cipher" export "$work/p4.yaml" \
+    --instance "$ex4" --format ros -o "$work/x-rmf.yaml"
+check export_negative_start 2 "field '--start-ns'" -- "$cipher" export "$work/p4.yaml" --instance "$ex4" \
+    --format rmf --start-ns -1 -o "$work/x-rmf.yaml"
+check export_robot_count 2 "field 'result'.*4 robots, the instance 2" -- "$cipher" export "$work/p4.yaml" \
+    --instance "$instances/examples/simple_2_robots.yaml" --format rmf -o "$work/x-rmf.yaml"
+sed 's/^status: solved/status: timeout/' "$work/p4.yaml" > "$work/p4-timeout.yaml"
+check export_unsolved 2 "field 'status'.*timeout" -- "$cipher" export "$work/p4-timeout.yaml" --instance "$ex4" \
+    --format rmf -o "$work/x-rmf.yaml"
+sed 's/^couplings: \[\]/couplings: [[0, 1, 3]]/' "$work/p4.yaml" > "$work/p4-coupled.yaml"
+check export_coupling_refused 2 "field 'couplings\[0\]'.*robots 0 and 1" -- "$cipher" export "$work/p4-coupled.yaml" \
+    --instance "$ex4" --format rmf -o "$work/x-rmf.yaml"
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
