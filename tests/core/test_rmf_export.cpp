@@ -20,10 +20,11 @@
 namespace cipher {
 namespace {
 
-Plan solved(const Problem& problem, const std::string& planner) {
+Plan solved(const Problem& problem, const std::string& planner, const char* clearance = nullptr) {
   PlanRequest request;
   request.planner = planner;
   request.timeLimitS = 30.0;
+  if (clearance != nullptr) request.options["clearance"] = clearance;
   Plan plan = runPlanner(problem, request);
   EXPECT_EQ(plan.status, PlanStatus::Solved) << plan.reason;
   return plan;
@@ -79,24 +80,56 @@ void expectWellFormed(const Plan& plan, const ExecutionDependencies& deps, const
   }
 }
 
-// The curves sampled every dt / 40 (4 samples inside every corner ramp) pass the validator.
-void expectCurvesValid(const Problem& problem, const Plan& plan, const RmfExport& e) {
-  const Plan sampled = sampledPlan(problem, plan, e, plan.dt / 40.0);
+// Inside the corner ramps (segments shorter than half a step, at most dt / 10, often far less):
+// no two robots whose bounding circles are apart in the plan at that instant touch on the curves.
+void expectRampsClear(const Problem& problem, const Plan& plan, const RmfExport& e) {
+  std::vector<double> times;
+  for (const RmfParticipant& p : e.participants) {
+    const std::vector<RmfWaypoint>& w = p.itinerary[0].waypoints;
+    for (std::size_t k = 1; k < w.size(); ++k) {
+      const double from = static_cast<double>(w[k - 1].time - e.startNs) * 1e-9;
+      const double span = static_cast<double>(w[k].time - w[k - 1].time) * 1e-9;
+      if (span >= 0.5 * plan.dt) continue;
+      for (int m = 1; m < 8; ++m) times.push_back(from + span * m / 8.0);
+    }
+  }
+  const std::size_t n = e.participants.size();
+  for (double t : times) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Vector2d ci = sampleRoute(e.participants[i].itinerary[0], t).position.head<2>();
+      for (std::size_t j = i + 1; j < n; ++j) {
+        const double reach = problem.robots[i].radius() + problem.robots[j].radius();
+        const double planned =
+            (plan.result[i].positionAt(t, plan.dt) - plan.result[j].positionAt(t, plan.dt)).norm() - reach;
+        if (planned < 0.0) continue;  // boxes whose bounding circles overlap: the validator checks them
+        const Eigen::Vector2d cj = sampleRoute(e.participants[j].itinerary[0], t).position.head<2>();
+        ASSERT_GE((ci - cj).norm() - reach, -1e-9) << "robots " << i << ", " << j << " at " << t << " s";
+      }
+    }
+  }
+}
+
+// The curves sampled every `step` (default dt / 40: 4 samples inside a full corner ramp) pass the
+// validator, and the ramps keep robots apart.
+void expectCurvesValid(const Problem& problem, const Plan& plan, const RmfExport& e, double step = 0.0) {
+  const Plan sampled = sampledPlan(problem, plan, e, step > 0.0 ? step : plan.dt / 40.0);
   const ValidationReport report = validatePlan(footprintsOnly(problem), sampled);
   ASSERT_TRUE(report.valid()) << report.violations.size()
                               << " violations, first: " << report.violations.front().message;
+  expectRampsClear(problem, plan, e);
 }
 
 struct Family {
   const char* instance;
   const char* planner;
+  const char* clearance;  ///< the planner's clearance option, nullptr: its default (0.02 m)
 };
 
 class RmfExportOnShared : public ::testing::TestWithParam<Family> {};
 
 TEST_P(RmfExportOnShared, SampledCurvesAreValidPlans) {
   const Problem problem = test::loadShared(GetParam().instance);
-  const Plan plan = solved(problem, GetParam().planner);
+  const Plan plan = solved(problem, GetParam().planner, GetParam().clearance);
   ExecutionDependencies deps = deriveDependencies(problem, plan);
   if (!deps.couplings.empty()) {
     EXPECT_THROW(exportRmf(problem, plan, deps), InputError);
@@ -109,14 +142,49 @@ TEST_P(RmfExportOnShared, SampledCurvesAreValidPlans) {
   expectCurvesValid(problem, plan, e);
 }
 
-INSTANTIATE_TEST_SUITE_P(Families, RmfExportOnShared,
-                         ::testing::Values(Family{"rooms_70x70/seeds/16/1.yaml", "cipher"},
-                                           Family{"high_clutter_70x70/seeds/32/1.yaml", "cipher"},
-                                           Family{"boxes_70x70/seeds/16/1.yaml", "cipher"},
-                                           Family{"rooms_70x70_second/seeds/16/1.yaml", "kino-cipher"},
-                                           Family{"medium_clutter_70x70_double/seeds/16/1.yaml",
-                                                  "kino-cipher"},
-                                           Family{"open_70x70_car/seeds/2/1.yaml", "kino-cipher"}));
+// The last two plan with clearance 0: robots pass within 0.04-0.14 mm of each other, closer than a
+// full corner ramp departs from the plan (0.74 mm at 0.5 m/s), so some ramps are shortened.
+INSTANTIATE_TEST_SUITE_P(
+    Families, RmfExportOnShared,
+    ::testing::Values(Family{"rooms_70x70/seeds/16/1.yaml", "cipher", nullptr},
+                      Family{"high_clutter_70x70/seeds/32/1.yaml", "cipher", nullptr},
+                      Family{"boxes_70x70/seeds/16/1.yaml", "cipher", nullptr},
+                      Family{"rooms_70x70_second/seeds/16/1.yaml", "kino-cipher", nullptr},
+                      Family{"medium_clutter_70x70_double/seeds/16/1.yaml", "kino-cipher", nullptr},
+                      Family{"open_70x70_car/seeds/2/1.yaml", "kino-cipher", nullptr},
+                      Family{"high_clutter_70x70/seeds/32/1.yaml", "cipher", "0"},
+                      Family{"open_70x70/seeds/32/1.yaml", "cipher", "0"}));
+
+// Tight following: a follower 0.4 mm behind its leader in a 1 m corridor stops for one step, and
+// arrives 0.4 mm behind the leader at rest. A full ramp (dt / 10) before either stop would put it
+// 0.74 mm ahead of its plan, into the leader; those ramps are shortened to keep the departure
+// within half the gap.
+TEST(RmfExport, TightFollowingShortensTheRamp) {
+  Problem problem = test::openProblem(12.0);
+  problem.workspace.max = Eigen::Vector2d(12.0, 1.0);
+  const double behind = 0.8004;
+  problem.robots = {test::diskRobot(2.0, 0.5, 10.0, 0.5),
+                    test::diskRobot(2.0 - behind, 0.5, 10.0 - behind, 0.5)};
+  Plan plan;
+  plan.status = PlanStatus::Solved;
+  plan.dt = 0.1;
+  plan.result.resize(2);
+  for (int k = 0; k <= 160; ++k)
+    plan.result[0].states.emplace_back(Eigen::Vector3d(2.0 + 0.05 * k, 0.5, 0.0));
+  for (int k = 0; k <= 161; ++k) {
+    const int moved = k <= 80 ? k : k - 1;  // waits one step at state 80
+    plan.result[1].states.emplace_back(Eigen::Vector3d(2.0 - behind + 0.05 * moved, 0.5, 0.0));
+  }
+  ASSERT_TRUE(validatePlan(problem, plan).valid());
+  const RmfExport e = exportRmf(problem, plan, {});
+  EXPECT_EQ(e.shortenedRamps, 2U);  // the stop, and the arrival 0.4 mm behind the leader at rest
+  const std::vector<RmfWaypoint>& w = e.participants[1].itinerary[0].waypoints;
+  const std::size_t stop = e.participants[1].stateWaypoint[80];
+  const std::int64_t ramp = w[stop].time - w[stop - 1].time;
+  EXPECT_LT(ramp, 10'000'000);  // shorter than dt / 10
+  EXPECT_GT(ramp, 1'000'000);
+  expectCurvesValid(problem, plan, e, plan.dt / 400.0);
+}
 
 // First-order unicycles with a box footprint (kinodynamic): in every step the curve moves with the
 // velocity of the step's controls (v cos yaw, v sin yaw, w).

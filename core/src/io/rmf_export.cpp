@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 #include <tuple>
+#include <utility>
 
 #include "cipher/model/errors.hpp"
 #include "yaml_util.hpp"
@@ -92,22 +94,74 @@ void checkInput(const Problem& problem, const Plan& plan, const ExecutionDepende
   }
 }
 
+// Smallest distance between the bounding circles of robot `i` and any other robot over [from, to]
+// (seconds), an interval inside one step of every robot, where each moves on a straight segment.
+double gapDuring(const Problem& problem, const Plan& plan, std::size_t i, double from, double to) {
+  double gap = std::numeric_limits<double>::infinity();
+  const Trajectory& mine = plan.result[i];
+  for (std::size_t j = 0; j < plan.result.size(); ++j) {
+    if (j == i) continue;
+    const Trajectory& other = plan.result[j];
+    const Eigen::Vector2d r0 = other.positionAt(from, plan.dt) - mine.positionAt(from, plan.dt);
+    const Eigen::Vector2d d = other.positionAt(to, plan.dt) - mine.positionAt(to, plan.dt) - r0;
+    const double dd = d.squaredNorm();
+    const double s = dd > 0.0 ? std::clamp(-r0.dot(d) / dd, 0.0, 1.0) : 0.0;
+    gap = std::min(gap, (r0 + s * d).norm() - problem.robots[i].radius() - problem.robots[j].radius());
+  }
+  return gap;
+}
+
+// The ramp (ns) on either side of every state of robot `i` where it stops. Inside a ramp the curve
+// is on the plan's segment but up to 4/27 of the ramp's length ahead of (before the corner) or
+// behind (after it) the plan. Where other robots pass closer than that, the ramp is shortened so
+// the curve departs from the plan by at most half the smallest gap between bounding circles near
+// the corner (the other robot's own ramps take at most the other half), but never below 1 ns
+// (a departure of under 1e-9 m at the speeds of these robots).
+std::vector<std::int64_t> cornerRamps(const Problem& problem, const Plan& plan, std::size_t i,
+                                      const std::vector<Eigen::Vector3d>& pose, std::int64_t longest) {
+  const std::size_t n = pose.size() - 1;
+  std::vector<std::int64_t> out(n + 1, longest);
+  const Footprint& footprint = problem.robots[i].type->footprint;
+  // A footprint point moves at most this fast at velocity v (the yaw turns a box, not a disk).
+  const double arm =
+      footprint.shape == FootprintShape::Disk && !footprint.trailer ? 0.0 : footprint.boundingRadius();
+  const auto pointSpeed = [&](const Eigen::Vector3d& v) {
+    return v.head<2>().norm() + arm * std::abs(v.z());
+  };
+  const double window = static_cast<double>(longest) * 1e-9;
+  for (std::size_t b = 1; b <= n; ++b) {
+    const Eigen::Vector3d in = (pose[b] - pose[b - 1]) / plan.dt;
+    const Eigen::Vector3d next =
+        b < n ? Eigen::Vector3d((pose[b + 1] - pose[b]) / plan.dt) : Eigen::Vector3d::Zero();
+    const double speed = std::max(pointSpeed(in), pointSpeed(next));
+    if (same(in, next) || speed <= 0.0) continue;
+    const double t = static_cast<double>(b) * plan.dt;
+    const double gap =
+        std::min(gapDuring(problem, plan, i, t - window, t), gapDuring(problem, plan, i, t, t + window));
+    const double allowed = gap > 0.0 ? gap / (2.0 * (4.0 / 27.0) * speed) : 0.0;
+    out[b] = std::clamp(static_cast<std::int64_t>(std::floor(std::min(allowed, window) * 1e9)),
+                        std::int64_t{1}, longest);
+  }
+  return out;
+}
+
 // Builds one robot's waypoints. Between consecutive breakpoints (corners, checkpoints, the ends)
 // the plan moves at the constant chord velocity W; the Hermite spline of two waypoints that both
 // carry W is exactly that straight, uniform motion. A corner (or the end) is a waypoint at rest;
-// the runs next to it get an extra waypoint `ramp` seconds away that carries W, so only the ramp
-// itself departs from the plan (along the plan's own segment: never off its path).
+// the runs next to it get an extra waypoint one ramp away that carries W, so only the ramp itself
+// departs from the plan (along the plan's own segment: never off its path).
 class RouteBuilder {
  public:
-  RouteBuilder(const std::vector<Eigen::Vector3d>& pose, double dt, double ramp, std::int64_t startNs)
-      : pose_(pose), dt_(dt), ramp_(ramp), startNs_(startNs) {}
+  RouteBuilder(const std::vector<Eigen::Vector3d>& pose, double dt, std::vector<std::int64_t> rampNs,
+               std::int64_t startNs)
+      : pose_(pose), dt_(dt), rampNs_(std::move(rampNs)), startNs_(startNs) {}
 
   std::vector<RmfWaypoint> build(const std::set<std::size_t>& checkpoints, double makespan,
                                  std::vector<std::size_t>& stateWaypoint) {
     const std::size_t n = pose_.size() - 1;
     std::vector<std::size_t> breaks = {0};
     for (std::size_t k = 1; k < n; ++k) {
-      if (!same(step(k - 1), step(k)) || checkpoints.count(k) != 0) breaks.push_back(k);
+      if (isCorner(k) || checkpoints.count(k) != 0) breaks.push_back(k);
     }
     if (n > 0) breaks.push_back(n);
     stateWaypoint.assign(n + 1, kNotAWaypoint);
@@ -115,40 +169,45 @@ class RouteBuilder {
       const std::size_t from = breaks[b];
       const std::size_t to = breaks[b + 1];
       const Eigen::Vector3d w = (pose_[to] - pose_[from]) / (static_cast<double>(to - from) * dt_);
+      const bool moving = !same(w, Eigen::Vector3d::Zero());
       const bool startsAtRest = from > 0 && isCorner(from);
       const bool endsAtRest = to == n || isCorner(to);
       if (b == 0) add(from, pose_[from], w, stateWaypoint);
-      if (startsAtRest && !same(w, Eigen::Vector3d::Zero()))
-        add(time(from) + ramp_, pose_[from] + w * ramp_, w);
-      if (endsAtRest && !same(w, Eigen::Vector3d::Zero())) add(time(to) - ramp_, pose_[to] - w * ramp_, w);
+      if (startsAtRest && moving) ramp(from, rampNs_[from], w);
+      if (endsAtRest && moving) ramp(to, -rampNs_[to], w);
       add(to, pose_[to], endsAtRest ? Eigen::Vector3d::Zero() : w, stateWaypoint);
     }
     if (n == 0) add(0, pose_[0], Eigen::Vector3d::Zero(), stateWaypoint);
-    if (makespan > time(n)) add(makespan, pose_[n], Eigen::Vector3d::Zero());
+    if (makespan > static_cast<double>(n) * dt_)
+      push(nanoseconds(makespan), pose_[n], Eigen::Vector3d::Zero());
     return std::move(out_);
   }
 
  private:
   Eigen::Vector3d step(std::size_t k) const { return (pose_[k + 1] - pose_[k]) / dt_; }
   bool isCorner(std::size_t k) const { return !same(step(k - 1), step(k)); }
-  double time(std::size_t k) const { return static_cast<double>(k) * dt_; }
+  std::int64_t time(std::size_t k) const { return nanoseconds(static_cast<double>(k) * dt_); }
 
-  void add(double t, const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
+  void push(std::int64_t t, const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
     RmfWaypoint w;
-    w.time = startNs_ + nanoseconds(t);
+    w.time = startNs_ + t;
     w.position = p;
     w.velocity = v;
     out_.push_back(w);
   }
+  // The waypoint `offset` ns from state k (after it when positive), on the plan's straight step.
+  void ramp(std::size_t k, std::int64_t offset, const Eigen::Vector3d& w) {
+    push(time(k) + offset, pose_[k] + w * (static_cast<double>(offset) * 1e-9), w);
+  }
   void add(std::size_t k, const Eigen::Vector3d& p, const Eigen::Vector3d& v,
            std::vector<std::size_t>& index) {
     index[k] = out_.size();
-    add(time(k), p, v);
+    push(time(k), p, v);
   }
 
   const std::vector<Eigen::Vector3d>& pose_;
   double dt_;
-  double ramp_;
+  std::vector<std::int64_t> rampNs_;
   std::int64_t startNs_;
   std::vector<RmfWaypoint> out_;
 };
@@ -220,6 +279,8 @@ RmfExport exportRmf(const Problem& problem, const Plan& plan, const ExecutionDep
   out.dt = plan.dt;
   const std::vector<std::set<std::size_t>> checkpoints = checkpointStates(plan.result.size(), deps);
   const double makespan = plan.makespan();
+  const std::int64_t longest = nanoseconds(options.cornerFraction * plan.dt);
+  std::size_t shortened = 0;
   for (std::size_t i = 0; i < plan.result.size(); ++i) {
     const RobotType& type = *problem.robots[i].type;
     RmfParticipant p;
@@ -228,7 +289,9 @@ RmfExport exportRmf(const Problem& problem, const Plan& plan, const ExecutionDep
     p.owner = options.owner;
     p.radius = type.footprint.boundingRadius();
     const std::vector<Eigen::Vector3d> pose = poses(plan.result[i], type);
-    RouteBuilder builder(pose, plan.dt, options.cornerFraction * plan.dt, options.startNs);
+    std::vector<std::int64_t> ramps = cornerRamps(problem, plan, i, pose, longest);
+    for (std::size_t k = 0; k < ramps.size(); ++k) shortened += ramps[k] < longest ? 1 : 0;
+    RouteBuilder builder(pose, plan.dt, std::move(ramps), options.startNs);
     RmfRoute route;
     route.map = options.map;
     route.waypoints = builder.build(checkpoints[i], makespan, p.stateWaypoint);
@@ -243,6 +306,7 @@ RmfExport exportRmf(const Problem& problem, const Plan& plan, const ExecutionDep
     out.participants.push_back(std::move(p));
   }
   addDependencies(out, deps, options.planId);
+  out.shortenedRamps = shortened;
   return out;
 }
 

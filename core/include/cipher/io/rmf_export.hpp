@@ -59,6 +59,8 @@ struct RmfExport {
   std::int64_t startNs = 0;
   std::uint64_t planId = 0;
   double dt = 0.0;  ///< the plan's dt (s)
+  /// Corners whose ramp is shorter than cornerFraction * dt because another robot passes close.
+  std::size_t shortenedRamps = 0;
   std::vector<RmfParticipant> participants;
 };
 
@@ -68,7 +70,8 @@ struct RmfExportOptions {
   std::uint64_t planId = 0;
   std::string owner = "cipher";
   /// A robot stops at every corner of its plan (a change of velocity): it leaves its constant
-  /// velocity this fraction of dt before the corner and regains it as long after, in (0, 0.5).
+  /// velocity at most this fraction of dt before the corner and regains it as long after, in
+  /// (0, 0.5); less where another robot passes close (docs/RMF.md, "Corners").
   double cornerFraction = 0.1;
 };
 
