@@ -6,7 +6,6 @@
 #include <cstddef>
 #include <fstream>
 
-#include "cipher/execution/dependencies.hpp"
 #include "cipher/io/instance_io.hpp"
 #include "cipher/io/plan_io.hpp"
 #include "cipher/io/rmf_export.hpp"
@@ -47,15 +46,10 @@ int runExport(const ExportArgs& args) {
   options.startNs = args.startNs;
   options.map = args.map;
   options.planId = args.planId;
-  ExecutionDependencies deps;
   try {
-    if (plan.execution) {
-      deps = *plan.execution;
-    } else if (plan.status == PlanStatus::Solved && plan.result.size() == problem.robots.size()) {
+    if (!plan.execution && plan.status == PlanStatus::Solved)
       spdlog::info("{}: no execution dependencies in the plan file, deriving them", args.plan);
-      deps = deriveDependencies(problem, plan);
-    }
-    const RmfExport exported = exportRmf(problem, plan, deps, options);
+    const RmfExport exported = exportRmf(problem, plan, plan.execution, options);
     std::ofstream out(args.output);
     if (!out) throw InputError(InputErrorCode::FileNotFound, "", -1, "cannot write the export", args.output);
     out << formatRmf(exported);

@@ -284,8 +284,9 @@ TEST(RmfExport, FileReadsBack) {
   }
 }
 
-// Bad input names its field: an unsolved plan, another robot count, a negative start, a
-// coupling (RMF cannot make two robots step together).
+// Bad input names its field: an unsolved plan, another robot count, a negative start, a state of
+// the wrong size, a coupling (RMF cannot make two robots step together), a dependency beyond the
+// plan.
 TEST(RmfExport, BadInputNamesTheField) {
   Problem problem = test::openProblem(10.0);
   problem.robots = {test::diskRobot(1.0, 1.0, 2.0, 1.0), test::diskRobot(1.0, 3.0, 2.0, 3.0)};
@@ -317,6 +318,9 @@ TEST(RmfExport, BadInputNamesTheField) {
   ExecutionDependencies coupled;
   coupled.couplings = {{0, 1, 4}};
   EXPECT_EQ(field(plan, coupled, {}), "couplings[0]");
+  Plan shortState = plan;
+  shortState.result[1].states[7] = Eigen::Vector2d(1.0, 3.0);
+  EXPECT_EQ(field(shortState, {}, {}), "result[1].states[7]");
   ExecutionDependencies beyond;
   beyond.dependencies = {{0, 20, 1, 3}};  // robot 0 has no step 20 (21 states)
   EXPECT_EQ(field(plan, beyond, {}), "dependencies[0]");

@@ -10,6 +10,7 @@
 #include <tuple>
 #include <utility>
 
+#include "cipher/execution/dependencies.hpp"
 #include "cipher/model/errors.hpp"
 #include "yaml_util.hpp"
 
@@ -69,9 +70,18 @@ void checkInput(const Problem& problem, const Plan& plan, const ExecutionDepende
                      "the corner ramp must be in (0, 0.5) of dt and at least 1 ns");
   }
   for (std::size_t i = 0; i < plan.result.size(); ++i) {
-    if (plan.result[i].states.empty())
+    const std::vector<Eigen::VectorXd>& states = plan.result[i].states;
+    if (states.empty())
       throw InputError(InputErrorCode::InvalidValue, "result", static_cast<int>(i),
                        "the robot has no states");
+    const int size = problem.robots[i].type->stateDim;
+    for (std::size_t k = 0; k < states.size(); ++k) {
+      if (states[k].size() != size || !states[k].allFinite()) {
+        throw InputError(
+            InputErrorCode::InvalidValue, fmt::format("result[{}].states[{}]", i, k), static_cast<int>(i),
+            fmt::format("a state of {} finite numbers is expected ({})", size, problem.robots[i].type->name));
+      }
+    }
   }
   for (std::size_t k = 0; k < deps.dependencies.size(); ++k) {
     const Dependency& d = deps.dependencies[k];
@@ -270,9 +280,11 @@ std::string vector3(const Eigen::Vector3d& v) {
 
 }  // namespace
 
-RmfExport exportRmf(const Problem& problem, const Plan& plan, const ExecutionDependencies& deps,
-                    const RmfExportOptions& options) {
-  checkInput(problem, plan, deps, options);
+RmfExport exportRmf(const Problem& problem, const Plan& plan,
+                    const std::optional<ExecutionDependencies>& given, const RmfExportOptions& options) {
+  checkInput(problem, plan, given.value_or(ExecutionDependencies{}), options);
+  const ExecutionDependencies deps = given ? *given : deriveDependencies(problem, plan);
+  if (!given) checkInput(problem, plan, deps, options);  // a derived coupling is refused too
   RmfExport out;
   out.startNs = options.startNs;
   out.planId = options.planId;

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -75,14 +76,15 @@ struct RmfExportOptions {
   double cornerFraction = 0.1;
 };
 
-/// The itineraries of a solved `plan` of `problem` with its execution dependencies `deps` (one
-/// route per robot, every robot's trajectory extended to the plan's makespan at rest). Throws
-/// InputError naming the field for an unsolved plan (`status`), another robot count (`result`), a
-/// negative start (`start_ns`), a dependency on a step or state the plan does not have
-/// (`dependencies[k]`), and any coupling (`couplings[k]`): RMF's dependencies cannot make two
-/// robots take a step together.
-RmfExport exportRmf(const Problem& problem, const Plan& plan, const ExecutionDependencies& deps,
-                    const RmfExportOptions& options = {});
+/// The itineraries of a solved `plan` of `problem` (one route per robot, every robot's trajectory
+/// extended to the plan's makespan at rest) with its execution dependencies `deps`, or, without
+/// them, those deriveDependencies finds. Throws InputError naming the field for an unsolved plan
+/// (`status`), another robot count (`result`), a state of the wrong size or not finite
+/// (`result[i].states[k]`), a negative start (`start_ns`), a dependency on a step or state the
+/// plan does not have (`dependencies[k]`), and any coupling (`couplings[0]`): RMF's dependencies
+/// cannot make two robots take a step together.
+RmfExport exportRmf(const Problem& problem, const Plan& plan,
+                    const std::optional<ExecutionDependencies>& deps, const RmfExportOptions& options = {});
 
 /// The YAML file `cipher export --format rmf` writes (docs/RMF.md).
 std::string formatRmf(const RmfExport& exported);
