@@ -59,8 +59,8 @@ int runExport(const ExportArgs& args) {
       waypoints += p.itinerary.front().waypoints.size();
       dependencies += p.itinerary.front().dependencies.size();
     }
-    fmt::print("participants: {}\nwaypoints: {}\ndependencies: {}\nrmf: {}\n", exported.participants.size(),
-               waypoints, dependencies, args.output);
+    fmt::print("participants: {}\nwaypoints: {}\ndependencies: {}\nshortened_ramps: {}\nrmf: {}\n",
+               exported.participants.size(), waypoints, dependencies, exported.shortenedRamps, args.output);
   } catch (const InputError& e) {
     if (!e.file().empty()) throw;
     throw e.inFile(args.plan);
