@@ -317,18 +317,15 @@ int runValidate(const std::string& instancePath, const std::string& planPath, do
   cipher::ValidationOptions options;
   options.goalTolerance = goalTolerance;
   options.yawTolerance = yawTolerance.value_or(-1.0);
-  std::optional<cipher::ReplanInput> replan;
+  std::optional<Continued> replan;
   if (!continues.previous.empty()) {
-    replan = replanInput(problem, continues.previous, continues.from, continues.commit, continues.goals,
-                         continues.states);
-    problem = cipher::continuationOf(problem, *replan).fromT0;
+    replan = continuedFor(problem, continues);
+    problem = replan->fromT0;
   }
   cipher::ValidationReport report = cipher::validatePlan(problem, plan, options);
   if (replan) {
-    std::vector<int> reported;
-    for (const auto& entry : replan->states) reported.push_back(entry.first);
-    const cipher::ValidationReport kept =
-        cipher::validateContinuation(replan->previous, plan, continues.from, continues.commit, reported);
+    const cipher::ValidationReport kept = cipher::validateContinuation(
+        replan->input.previous, plan, continues.from, continues.commit, replan->reported);
     report.violations.insert(report.violations.end(), kept.violations.begin(), kept.violations.end());
   }
   if (report.valid()) {

@@ -6,6 +6,9 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <fstream>
+
 #include "cipher/io/instance_io.hpp"
 #include "cipher/io/plan_io.hpp"
 #include "cipher/io/replan_io.hpp"
@@ -27,6 +30,32 @@ ReplanInput replanInput(const Problem& instance, const std::string& previous, do
   return input;
 }
 
+Continued continued(const Problem& instance, const ReplanInput& input, const FleetChange& change) {
+  Continued out;
+  std::vector<int> added;
+  if (change.empty()) {
+    out.input = input;
+    out.fromT0 = continuationOf(instance, input).fromT0;
+  } else {
+    ChangedFleet changed = applyFleetChange(instance, input, change);
+    out.fromT0 = continuationOf(changed.instance, changed.input).fromT0;
+    out.input = std::move(changed.input);
+    added = changed.added;
+  }
+  for (const auto& entry : out.input.states) {
+    if (std::find(added.begin(), added.end(), entry.first) == added.end())
+      out.reported.push_back(entry.first);
+  }
+  return out;
+}
+
+Continued continuedFor(const Problem& instance, const ContinuesArgs& args) {
+  const ReplanInput input =
+      replanInput(instance, args.previous, args.from, args.commit, args.goals, args.states);
+  return continued(instance, input,
+                   args.fleet.empty() ? FleetChange{} : loadFleetChange(args.fleet, instance));
+}
+
 CLI::App* addReplanCommand(CLI::App& app, ReplanArgs& args) {
   CLI::App* replan = app.add_subcommand(
       "replan", "Replan a plan the robots are following, from a time on it (new goals, reported states)");
@@ -40,7 +69,13 @@ CLI::App* addReplanCommand(CLI::App& app, ReplanArgs& args) {
   replan->add_option(
       "--states", args.states,
       "reported states at t0 of robots off their plan: states: [{robot: 5, state: [...]}, ...]");
+  replan->add_option(
+      "--fleet", args.fleet,
+      "robots leaving and joining at t0: remove: [2, 5], add: [{type: T, start: [...], goal: [...]}]");
   replan->add_option("-o,--output", args.output, "plan file to write")->capture_default_str();
+  replan->add_option(
+      "--instance-out", args.instanceOut,
+      "also write the instance the new plan solves (starts at t0, its goals; the fleet changed)");
   replan->add_option("--planner", args.planner, "planner of a cold replan (default: the previous plan's)");
   replan->add_option("--time-limit", args.timeLimit, "seconds before replanning gives up")
       ->capture_default_str();
@@ -76,6 +111,17 @@ CLI::App* addReplanCommand(CLI::App& app, ReplanArgs& args) {
 
 namespace {
 
+void writeInstanceOut(const ReplanArgs& args, const Continued& c) {
+  if (args.instanceOut.empty()) return;
+  std::ofstream out(args.instanceOut);
+  out << formatInstance(c.fromT0);
+  if (!out) {
+    throw InputError(InputErrorCode::FileNotFound, "--instance-out", -1, "cannot write the file",
+                     args.instanceOut);
+  }
+  fmt::print("instance: {}\n", args.instanceOut);
+}
+
 void printReplan(const Plan& plan, const std::string& output) {
   fmt::print("status: {}\n", toString(plan.status));
   if (!plan.reason.empty()) fmt::print("reason: {}\n", plan.reason);
@@ -83,6 +129,10 @@ void printReplan(const Plan& plan, const std::string& output) {
   if (plan.continuation) {
     fmt::print("based_on: {}\n", plan.continuation->basedOn);
     fmt::print("replanned_robots: [{}]\n", fmt::join(plan.continuation->replannedRobots, ", "));
+    if (!plan.continuation->removedRobots.empty())
+      fmt::print("removed_robots: [{}]\n", fmt::join(plan.continuation->removedRobots, ", "));
+    if (!plan.continuation->addedRobots.empty())
+      fmt::print("added_robots: [{}]\n", fmt::join(plan.continuation->addedRobots, ", "));
     fmt::print("warm: {}\n",
                plan.stats.count("replan_warm") != 0 && plan.stats.at("replan_warm") > 0 ? "yes" : "no");
   }
@@ -94,18 +144,13 @@ void printReplan(const Plan& plan, const std::string& output) {
 // A replan received from a server, checked here as the server checked it: valid from t0 against
 // the instance with the new starts and goals, and continuing the previous plan over the commit
 // horizon. A plan that fails is not written as solved.
-void checkReceived(const Problem& instance, const ReplanInput& input, const PlanRequest& request,
-                   Plan& plan) {
+void checkReceived(const Continued& c, const PlanRequest& request, Plan& plan) {
   if (plan.status != PlanStatus::Solved) return;
-  const ContinuationProblem continuation = continuationOf(instance, input);
   ValidationOptions options;
   options.goalTolerance = request.goalTolerance;
-  ValidationReport report = validatePlan(continuation.fromT0, plan, options);
-  if (report.valid()) {
-    std::vector<int> reported;
-    for (const auto& entry : input.states) reported.push_back(entry.first);
-    report = validateContinuation(input.previous, plan, input.t0, input.commit, reported);
-  }
+  ValidationReport report = validatePlan(c.fromT0, plan, options);
+  if (report.valid())
+    report = validateContinuation(c.input.previous, plan, c.input.t0, c.input.commit, c.reported);
   if (!report.valid()) {
     plan.status = PlanStatus::Failed;
     plan.reason = "replan received from the server fails validation: " + report.violations.front().message;
@@ -117,11 +162,12 @@ void checkReceived(const Problem& instance, const ReplanInput& input, const Plan
 // `cipher replan` through a DDS server: the previous plan by id on the server that made it, or
 // in full; live progress, Ctrl-C cancels.
 int runRemoteReplan(const ReplanArgs& args, const Problem& instance, const ReplanInput& input,
-                    const PlanRequest& request) {
+                    const FleetChange& change, const PlanRequest& request) {
   const auto client = connect(clientOptions(args.domain, args.profiles, args.shm));
   if (!client) return kTransport;
   client::ReplanGoal goal;
   goal.input = input;
+  goal.change = change;
   std::string server = args.server;
   if (!args.sendPlan && !input.previous.planId.empty() && !input.previous.server.empty() &&
       (server.empty() || server == input.previous.server)) {
@@ -143,11 +189,13 @@ int runRemoteReplan(const ReplanArgs& args, const Problem& instance, const Repla
   observer.finish();
   if (const auto exit = exitOfUnanswered(result, args.previous, args.domain)) return *exit;
   Plan plan = result.plan;
-  checkReceived(instance, input, request, plan);
+  const Continued c = continued(instance, input, change);
+  checkReceived(c, request, plan);
   plan.planId = result.goalId;
   plan.server = result.serverId;
-  addDependencies(instance, plan, args.noDependencies);
+  addDependencies(c.fromT0, plan, args.noDependencies);
   writePlan(plan, args.output);
+  writeInstanceOut(args, c);
   fmt::print("goal: {}\nserver: {}\n", result.goalId, result.serverId);
   printReplan(plan, args.output);
   fmt::print("round_trip_s: {:.3f}\n", result.roundTripS);
@@ -166,12 +214,16 @@ int runReplan(const ReplanArgs& args) {
   request.seed = args.seed;
   request.goalTolerance = args.goalTolerance;
   setPlannerOptions(request, args.options);
-  if (!args.local) return runRemoteReplan(args, instance, input, request);
+  const FleetChange change = args.fleet.empty() ? FleetChange{} : loadFleetChange(args.fleet, instance);
+  if (!args.local) return runRemoteReplan(args, instance, input, change, request);
+  const Continued c = continued(instance, input, change);  // bad input named before planning
   ProgressDisplay observer(isatty(STDERR_FILENO) != 0);
-  Plan plan = replan(instance, input, request, args.quiet ? nullptr : &observer, interruptToken());
+  Plan plan =
+      replanFleet(instance, input, change, request, args.quiet ? nullptr : &observer, interruptToken());
   observer.finish();
-  addDependencies(instance, plan, args.noDependencies);
+  addDependencies(c.fromT0, plan, args.noDependencies);
   writePlan(plan, args.output);
+  writeInstanceOut(args, c);
   printReplan(plan, args.output);
   return plan.status == PlanStatus::Solved ? kSolved : kNotSolved;
 }
@@ -184,6 +236,7 @@ void addContinuesOptions(CLI::App& validate, ContinuesArgs& args) {
   validate.add_option("--commit", args.commit, "h of --continues (s)")->capture_default_str();
   validate.add_option("--goals", args.goals, "the new goals of the replan (--continues)");
   validate.add_option("--states", args.states, "the reported states of the replan (--continues)");
+  validate.add_option("--fleet", args.fleet, "the robots the replan removed and added (--continues)");
 }
 
 }  // namespace cipher::cli

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cipher/model/problem.hpp"
+#include "cipher/replanning/fleet_change.hpp"
 #include "cipher/replanning/replan.hpp"
 
 namespace cipher::cli {
@@ -37,7 +38,9 @@ struct ReplanArgs {
   double serverTimeout = 5.0;
   std::string profiles;
   bool shm = false;
-  bool sendPlan = false;  ///< send the previous plan in full even when the server keeps it
+  bool sendPlan = false;    ///< send the previous plan in full even when the server keeps it
+  std::string fleet;        ///< FLEET.yaml: robots removed and added at t0 (optional)
+  std::string instanceOut;  ///< write the instance the new plan solves (starts at t0, its goals)
 };
 
 CLI::App* addReplanCommand(CLI::App& app, ReplanArgs& args);
@@ -50,9 +53,22 @@ struct ContinuesArgs {
   double commit = 1.0;
   std::string goals;
   std::string states;
+  std::string fleet;
 };
 
 void addContinuesOptions(CLI::App& validate, ContinuesArgs& args);
+
+/// What a replan's plan is checked against: the instance from t0 (the fleet changed, starts at t0,
+/// goals new or kept), the replan input of that fleet (its previous plan renumbered), and the
+/// robots exempt from the commit horizon (reported, not added).
+struct Continued {
+  Problem fromT0;
+  ReplanInput input;
+  std::vector<int> reported;
+};
+Continued continued(const Problem& instance, const ReplanInput& input, const FleetChange& change);
+/// `continued` for `cipher validate --continues`: the files of `args` read against `instance`.
+Continued continuedFor(const Problem& instance, const ContinuesArgs& args);
 
 /// The replan input of `args` against `instance` (files read, InputError on bad ones).
 ReplanInput replanInput(const Problem& instance, const std::string& previous, double t0, double commit,

@@ -133,7 +133,7 @@ bool isNil(const GoalIdBytes& id) {
 }
 
 void fillReplan(msg::ReplanRequest& out, const ReplanInput& input, const std::optional<GoalIdBytes>& basedOn,
-                const Problem& problem) {
+                const Problem& problem, const FleetChange& change) {
   out = msg::ReplanRequest();
   out.enabled(true);
   out.t0(input.t0);
@@ -146,10 +146,10 @@ void fillReplan(msg::ReplanRequest& out, const ReplanInput& input, const std::op
     out.previous(trimmedTrajectories(input, problem, out.previous_first_step()));
   }
   for (const auto& [robot, goal] : input.goals) {
-    msg::RobotGoalChange change;
-    change.robot(robot);
-    change.goal().assign(goal.data(), goal.data() + goal.size());
-    out.goals().push_back(std::move(change));
+    msg::RobotGoalChange entry;
+    entry.robot(robot);
+    entry.goal().assign(goal.data(), goal.data() + goal.size());
+    out.goals().push_back(std::move(entry));
   }
   for (const auto& [robot, state] : input.states) {
     msg::RobotStateReport report;
@@ -157,6 +157,31 @@ void fillReplan(msg::ReplanRequest& out, const ReplanInput& input, const std::op
     report.state().assign(state.data(), state.data() + state.size());
     out.states().push_back(std::move(report));
   }
+  out.removed().assign(change.removed.begin(), change.removed.end());
+  if (!change.added.empty()) {
+    Problem joining;
+    joining.robots = change.added;
+    out.added(toWire(joining).robots());
+  }
+}
+
+FleetChange fleetChangeOf(const msg::ReplanRequest& wire, const Problem& problem,
+                          const ProblemWireLimits& limits) {
+  FleetChange change;
+  change.removed.assign(wire.removed().begin(), wire.removed().end());
+  if (wire.added().empty()) return change;
+  // Resolved as the problem's own robots are: against its rows, then the built-in table.
+  Problem rows;
+  rows.robotTypes = problem.robotTypes;
+  msg::Problem carrier = toWire(rows);
+  carrier.robots(wire.added());
+  try {
+    change.added = fromWire(carrier, limits).robots;
+  } catch (const InputError& e) {
+    throw InputError(e.code(), fmt::format("replan.added[{}].{}", std::max(e.robot(), 0), e.field()), -1,
+                     e.detail());
+  }
+  return change;
 }
 
 std::optional<GoalIdBytes> basedOnOf(const msg::ReplanRequest& wire) {
@@ -227,6 +252,8 @@ void fillResultExtras(msg::Result& result, const Plan& plan) {
     replan.commit_s(c.commit);
     replan.replanned_robots(c.replannedRobots);
     replan.reported_robots(c.reportedRobots);
+    replan.removed_robots(c.removedRobots);
+    replan.added_robots(c.addedRobots);
   }
   result.replan(std::move(replan));
 }
@@ -251,6 +278,8 @@ void fillPlanExtras(Plan& plan, const msg::Result& result) {
     c.commit = r.commit_s();
     c.replannedRobots = r.replanned_robots();
     c.reportedRobots = r.reported_robots();
+    c.removedRobots = r.removed_robots();
+    c.addedRobots = r.added_robots();
     plan.continuation = std::move(c);
   }
 }

@@ -84,6 +84,7 @@ struct Server::Impl {
     /// A replan (protocol 6): its input; by id (`basedOn`), `replan->previous` is filled from the
     /// kept plan once that plan exists (`baseLoaded`).
     std::optional<ReplanInput> replan;
+    FleetChange fleet;  // robots the replan removes and adds
     std::optional<GoalIdBytes> basedOn;
     bool baseLoaded = false;
     std::atomic<unsigned long long> feedbackSequence{0};
@@ -249,6 +250,9 @@ struct Server::Impl {
   // A replan by id at admission: its base plan must be kept (then its input is checked against
   // it now) or still being made. Throws ServiceError or InputError.
   void admitReplanBase(Goal& goal, const GuidPrefix_t& prefix);
+  // What continuationOf (with the fleet change applied) refuses of a replan whose previous plan is
+  // known. Throws InputError naming the field and robot.
+  static void checkReplan(const Goal& goal);
 
   // A client that got no GoalResponse in time sends its goal once more (same id); the owner gets
   // the acceptance again, and the result when the goal has finished meanwhile. Idempotent: the
@@ -292,6 +296,9 @@ struct Server::Impl {
   std::map<std::string, std::string> threadsFor(const Goal& goal, std::size_t running) const;
 
   void plan(const std::shared_ptr<Goal>& goal, std::map<std::string, std::string> options);
+  // A planner's plan into the result sent: dependencies derived (unless the goal says not),
+  // header filled, trajectories moved with their robots' types.
+  void finishPlan(const Goal& goal, Plan plan, protocol::OutgoingResult& sent) const;
 
   // ---- status (server_status.cpp) ----
 

@@ -82,7 +82,16 @@ void Server::Impl::admitReplanBase(Goal& goal, const GuidPrefix_t& prefix) {
     std::lock_guard<std::mutex> lock(mutex);
     base = resolveBaseLocked(goal, prefix);
   }
-  if (base == Base::Ready) continuationOf(goal.problem, *goal.replan);  // throws InputError naming the field
+  if (base == Base::Ready) checkReplan(goal);
+}
+
+void Server::Impl::checkReplan(const Goal& goal) {
+  if (goal.fleet.empty()) {
+    continuationOf(goal.problem, *goal.replan);
+    return;
+  }
+  const ChangedFleet changed = applyFleetChange(goal.problem, *goal.replan, goal.fleet);
+  continuationOf(changed.instance, changed.input);
 }
 
 bool Server::Impl::enqueueLocked(const std::shared_ptr<Goal>& goal, detail::Rejection& failed) {

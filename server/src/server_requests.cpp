@@ -117,9 +117,16 @@ std::shared_ptr<Server::Impl::Goal> Server::Impl::admit(const msg::Goal& wire, c
   goal->withoutDependencies = wire.without_dependencies();
   if (wire.replan().enabled()) {
     goal->replan = protocol::replanOf(wire.replan(), goal->problem.robots.size());
+    goal->fleet = protocol::fleetChangeOf(wire.replan(), goal->problem, wireLimits);
+    const std::size_t fleet = goal->problem.robots.size() + goal->fleet.added.size();
+    if (fleet > config.maxRobots + goal->fleet.removed.size()) {
+      throw InputError(InputErrorCode::LimitExceeded, "replan.added", -1,
+                       fmt::format("the fleet would have {} robots, over this server's max_robots = {}",
+                                   fleet - std::min(fleet, goal->fleet.removed.size()), config.maxRobots));
+    }
     goal->basedOn = protocol::basedOnOf(wire.replan());
     goal->baseLoaded = !goal->basedOn;
-    if (goal->baseLoaded) continuationOf(goal->problem, *goal->replan);  // sent in full: check it now
+    if (goal->baseLoaded) checkReplan(*goal);  // sent in full: check it now
   }
   return goal;
 }

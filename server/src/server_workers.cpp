@@ -80,6 +80,26 @@ std::map<std::string, std::string> Server::Impl::threadsFor(const Goal& goal, st
   return options;
 }
 
+void Server::Impl::finishPlan(const Goal& goal, Plan plan, protocol::OutgoingResult& sent) const {
+  msg::Result& result = sent.header;
+  if (plan.status == PlanStatus::Solved && !goal.withoutDependencies) {
+    const auto started = Clock::now();
+    plan.execution = deriveDependencies(goal.problem, plan);
+    plan.stats["dependencies_s"] = secondsSince(started);
+  }
+  protocol::fillResultHeader(result, plan);
+  if (plan.status == PlanStatus::Failed) result.error_code(msg::ERROR_NO_PLAN_FOUND);
+  if (plan.status == PlanStatus::Solved) {
+    // Moved, not copied: encoded straight from here, and kept for re-delivery.
+    for (std::size_t i = 0; i < plan.result.size(); ++i) {
+      const RobotTypePtr type = i < goal.problem.robots.size() ? goal.problem.robots[i].type : nullptr;
+      protocol::shapeOf(i, plan.result[i], type.get());  // throws for mixed state sizes
+      sent.types.push_back(type);
+    }
+    sent.trajectories = std::move(plan.result);
+  }
+}
+
 void Server::Impl::plan(const std::shared_ptr<Goal>& goal, std::map<std::string, std::string> options) {
   goal->request.options = std::move(options);
   spdlog::info("goal={} planning started planner={} threads={}", goal->idText, goal->request.planner,
@@ -88,23 +108,18 @@ void Server::Impl::plan(const std::shared_ptr<Goal>& goal, std::map<std::string,
   msg::Result& result = sent->header;
   FeedbackStream feedback(*this, *goal);
   try {
-    Plan plan = goal->replan ? replan(goal->problem, *goal->replan, goal->request, &feedback, goal->cancel)
-                             : runPlanner(goal->problem, goal->request, registry, &feedback, goal->cancel);
-    if (plan.status == PlanStatus::Solved && !goal->withoutDependencies) {
-      const auto started = Clock::now();
-      plan.execution = deriveDependencies(goal->problem, plan);
-      plan.stats["dependencies_s"] = secondsSince(started);
-    }
-    protocol::fillResultHeader(result, plan);
-    if (plan.status == PlanStatus::Failed) result.error_code(msg::ERROR_NO_PLAN_FOUND);
-    if (plan.status == PlanStatus::Solved) {
-      // Moved, not copied: encoded straight from here, and kept for re-delivery.
-      for (std::size_t i = 0; i < plan.result.size(); ++i) {
-        const RobotTypePtr type = i < goal->problem.robots.size() ? goal->problem.robots[i].type : nullptr;
-        protocol::shapeOf(i, plan.result[i], type.get());  // throws for mixed state sizes
-        sent->types.push_back(type);
-      }
-      sent->trajectories = std::move(plan.result);
+    if (goal->replan && !goal->fleet.empty()) {
+      // The plan is one of the changed fleet: its robots' types (result) and dependencies.
+      Problem changed = applyFleetChange(goal->problem, *goal->replan, goal->fleet).instance;
+      Plan plan =
+          replanFleet(goal->problem, *goal->replan, goal->fleet, goal->request, &feedback, goal->cancel);
+      goal->problem = std::move(changed);
+      finishPlan(*goal, std::move(plan), *sent);
+    } else {
+      finishPlan(*goal,
+                 goal->replan ? replan(goal->problem, *goal->replan, goal->request, &feedback, goal->cancel)
+                              : runPlanner(goal->problem, goal->request, registry, &feedback, goal->cancel),
+                 *sent);
     }
   } catch (const InputError& e) {
     const detail::Rejection r = detail::rejectionOf(e);

@@ -87,6 +87,21 @@ check replan_other_t0_is_caught 1 "commit_mismatch: robot [0-9]+ leaves the prev
 printf 'goals:\n  - {robot: 16, goal: [10, 10, 0]}\n' > "$work/bad-goal.yaml"
 check replan_bad_robot 2 "bad-goal.yaml: field 'goals\[0\].robot': no robot 16: the instance has 16 robots" -- \
     "$cipher" replan "$work/r0.yaml" --instance "$r16" --at 5 --goals "$work/bad-goal.yaml" --local
+# Robots leaving and joining (--fleet): robot 2 leaves at t0, a new robot joins where robot 2
+# started and takes over its goal; the new plan is one of 16 robots (15 kept, then the new one).
+start2=$(awk '/start:/ { if (++n == 3) { sub(/.*start: /, ""); print } }' "$r16")
+goal2=$(awk '/goal:/ { if (++n == 3) { sub(/.*goal: /, ""); print } }' "$r16")
+printf 'remove: [2]\nadd:\n  - {type: unicycle_first_order_0_sphere, start: %s, goal: %s}\n' "$start2" "$goal2" \
+    >"$work/fleet.yaml"
+check replan_fleet 0 "^added_robots: \[15\]" -- "$cipher" replan "$work/r0.yaml" --instance "$r16" --at 5 \
+    --fleet "$work/fleet.yaml" --local -q -o "$work/rf.yaml" --instance-out "$work/rf-instance.yaml"
+check replan_fleet_file 0 "^removed_robots: \[2\]" -- cat "$work/rf.yaml"
+check replan_fleet_continues 0 "^valid: 16 robots" -- "$cipher" validate "$r16" "$work/rf.yaml" \
+    --continues "$work/r0.yaml" --from 5 --fleet "$work/fleet.yaml"
+check replan_fleet_instance 0 "^valid: 16 robots" -- "$cipher" validate "$work/rf-instance.yaml" "$work/rf.yaml"
+printf 'remove: [16]\n' >"$work/bad-fleet.yaml"
+check replan_fleet_bad 2 "field 'remove\[0\]': no robot 16" -- "$cipher" replan "$work/r0.yaml" --instance "$r16" \
+    --at 5 --fleet "$work/bad-fleet.yaml" --local
 check replan_off_step 2 "field 't0'.*not on a step" -- "$cipher" replan "$work/r0.yaml" --instance "$r16" --at 5.05 --local
 # Through a server, a plan made locally is sent in full: 16 robots' plan from t0 = 5 s is too large
 # for one request, refused before any server is looked for (no server on domain 201).

@@ -216,7 +216,7 @@ TEST(Replan, ThePlanFileRecordsWhatItContinues) {
   plan.dt = 0.1;
   plan.result.resize(1);
   plan.result[0].states = {Eigen::Vector3d(1, 2, 0)};
-  plan.continuation = Continuation{"old plan.yaml", 12.5, 1.0, {0, 3}, {3}};
+  plan.continuation = Continuation{"old plan.yaml", 12.5, 1.0, {0, 3}, {3}, {}, {}};
   const std::string text = formatPlan(plan);
   EXPECT_TRUE(test::contains(text,
                              "based_on: \"old plan.yaml\"\nreplanned_from_s: 12.5\ncommit_s: 1\n"

@@ -213,7 +213,7 @@ TEST(ResultParts, DirectCodecMatchesTheGeneratedOneBitForBit) {
       plan.execution = deps;
     }
     if (seed % 4 == 0) {  // protocol 6: what a replan continues
-      plan.continuation = cipher::Continuation{std::string(seed % 13, 'b'), 0.1 * seed, 1.0, {0}, {}};
+      plan.continuation = cipher::Continuation{std::string(seed % 13, 'b'), 0.1 * seed, 1.0, {0}, {}, {}, {}};
       if (seed % 8 == 0) plan.continuation->reportedRobots = {0, 2};
     }
     cipher::protocol::OutgoingResult out = outgoing(plan, types);

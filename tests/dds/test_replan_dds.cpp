@@ -1,8 +1,8 @@
 // Replanning through the service (protocol 6), end to end on domains 190-195: a replan naming a
-// plan the server keeps, one sending the plan in full, one sent while the plan it continues is
-// still being made, plans that expired or never existed, another participant's plan, and bad
-// replan input named by field and robot. Every new plan is validated from t0 and checked to keep
-// the previous plan over the commit horizon.
+// plan the server keeps, robots leaving and joining, one sending the plan in full, one sent while
+// the plan it continues is still being made, plans that expired or never existed, another
+// process with the plan's id, and bad replan input named by field and robot. Every new plan is validated from
+// t0 and checked to keep the previous plan over the commit horizon.
 
 #include <gtest/gtest.h>
 
@@ -12,6 +12,7 @@
 
 #include "cipher/execution/dependencies.hpp"
 #include "cipher/planning/registry.hpp"
+#include "cipher/replanning/fleet_change.hpp"
 #include "cipher/replanning/replan.hpp"
 #include "dds_test_helpers.hpp"
 
@@ -112,6 +113,44 @@ TEST(ReplanDds, ByIdContinuesThePlanTheServerKeeps) {
   again.input.goals[0] = problem.robots[0].start;
   expectContinues(moved, next.plan, again.input,
                   await(client.sendReplan(moved, again, request(10.0, "cipher"), {}, on("keeper"))));
+}
+
+// Robots leaving and joining travel with the replan: the result is a plan of the changed fleet
+// (domain 195), checked against it as a local replan would be.
+TEST(ReplanDds, RobotsLeaveAndJoinThroughTheServer) {
+  cipher::server::Server server(serverConfig(195, "fleet"));
+  Client client(clientOptions(195));
+  ASSERT_TRUE(client.waitForServers(Millis(10000)));
+  const cipher::Problem problem = fleet8();
+  const GoalResult first = planned(client, problem, "fleet");
+  ReplanGoal goal;
+  goal.basedOn = first.goalId;
+  goal.input.t0 = 3.0;
+  goal.change.removed = {1};
+  cipher::Robot joining = problem.robots[1];
+  joining.start = first.plan.result[1].states[30];  // where robot 1 is at t0: it hands over there
+  goal.change.added.push_back(joining);
+  const GoalResult next = await(client.sendReplan(problem, goal, request(10.0, "cipher"), {}, on("fleet")));
+  ASSERT_EQ(next.outcome, Outcome::Succeeded) << next.message;
+  ASSERT_EQ(next.plan.result.size(), problem.robots.size());
+  ReplanInput input = goal.input;
+  input.previous = first.plan;
+  const ChangedFleet changed = applyFleetChange(problem, input, goal.change);
+  const auto valid = validatePlan(continuationOf(changed.instance, changed.input).fromT0, next.plan);
+  EXPECT_TRUE(valid.valid()) << (valid.valid() ? "" : valid.violations.front().message);
+  const auto kept = validateContinuation(changed.input.previous, next.plan, 3.0, 1.0, changed.added);
+  EXPECT_TRUE(kept.valid()) << (kept.valid() ? "" : kept.violations.front().message);
+  ASSERT_TRUE(next.plan.continuation.has_value());
+  EXPECT_EQ(next.plan.continuation->removedRobots, std::vector<int>{1});
+  EXPECT_EQ(next.plan.continuation->addedRobots, std::vector<int>{7});
+  ASSERT_TRUE(next.plan.execution.has_value());
+  EXPECT_EQ(next.plan.execution->dependencies, deriveDependencies(changed.instance, next.plan).dependencies);
+  // A robot index that is not the problem's is named.
+  goal.change.removed = {8};
+  const GoalResult refused =
+      await(client.sendReplan(problem, goal, request(10.0, "cipher"), {}, on("fleet")));
+  EXPECT_EQ(refused.outcome, Outcome::Rejected);
+  EXPECT_EQ(refused.errorField, "remove[0]");
 }
 
 TEST(ReplanDds, ThePreviousPlanSentInFull) {

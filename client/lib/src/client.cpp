@@ -163,6 +163,18 @@ GoalHandle Client::send(const Problem& problem, const PlanRequest& request, Prog
   goal.problem(protocol::toWire(problem));
   goal.without_dependencies(options.withoutDependencies);
   for (const Robot& robot : problem.robots) p->types.push_back(robot.type);
+  if (replan != nullptr && !replan->change.empty()) {
+    // The result is a plan of the changed fleet: its robots' types, in its order.
+    p->types.clear();
+    std::vector<bool> removed(problem.robots.size(), false);
+    for (int r : replan->change.removed) {
+      if (r >= 0 && static_cast<std::size_t>(r) < removed.size()) removed[static_cast<std::size_t>(r)] = true;
+    }
+    for (std::size_t i = 0; i < problem.robots.size(); ++i) {
+      if (!removed[i]) p->types.push_back(problem.robots[i].type);
+    }
+    for (const Robot& robot : replan->change.added) p->types.push_back(robot.type);
+  }
   const auto refuse = [&](msg::ErrorCode code, const std::string& field, const std::string& message) {
     GoalResult r;
     r.outcome = Outcome::Rejected;
@@ -187,7 +199,7 @@ GoalHandle Client::send(const Problem& problem, const PlanRequest& request, Prog
       }
       p->resubmit = false;  // another server does not have the plan
     }
-    protocol::fillReplan(goal.replan(), replan->input, p->basedOn, problem);
+    protocol::fillReplan(goal.replan(), replan->input, p->basedOn, problem, replan->change);
   }
   // A goal travels as one sample (idl/cipher_planning.idl, MAX_GOAL_BYTES): refused here, typed.
   const std::size_t bytes = 4 + msg::Goal::getCdrSerializedSize(goal);

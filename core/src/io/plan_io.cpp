@@ -70,6 +70,8 @@ std::string formatPlan(const Plan& plan) {
     out += fmt::format("commit_s: {}\n", yamlutil::number(c->commit));
     out += fmt::format("replanned_robots: {}\n", list(c->replannedRobots));
     out += fmt::format("reported_robots: {}\n", list(c->reportedRobots));
+    if (!c->removedRobots.empty()) out += fmt::format("removed_robots: {}\n", list(c->removedRobots));
+    if (!c->addedRobots.empty()) out += fmt::format("added_robots: {}\n", list(c->addedRobots));
   }
   if (const auto& e = plan.execution) {
     out +=
@@ -137,6 +139,8 @@ Continuation parseContinuation(const YAML::Node& root) {
   c.commit = toDouble(require(root, "commit_s", "commit_s", -1), "commit_s", -1);
   c.replannedRobots = parseRobotList(root["replanned_robots"], "replanned_robots");
   c.reportedRobots = parseRobotList(root["reported_robots"], "reported_robots");
+  if (root["removed_robots"]) c.removedRobots = parseRobotList(root["removed_robots"], "removed_robots");
+  if (root["added_robots"]) c.addedRobots = parseRobotList(root["added_robots"], "added_robots");
   return c;
 }
 

@@ -36,6 +36,10 @@ struct Continuation {
   double commit = 0.0;               ///< h: seconds of the previous plan kept from t0
   std::vector<int> replannedRobots;  ///< robots whose motion after the commit horizon changed
   std::vector<int> reportedRobots;   ///< robots that started from a reported state instead
+  /// The fleet changed at t0 (fleet_change.hpp): robots of the previous plan no longer in it
+  /// (their indices there) and robots that joined (their indices here, after the others).
+  std::vector<int> removedRobots;
+  std::vector<int> addedRobots;
 };
 
 /// Robot `robot` may take its step `step` (from its state `step` to state `step + 1`) only once

@@ -16,6 +16,7 @@
 #include "cipher/model/problem.hpp"
 #include "cipher/planning/progress.hpp"
 #include "cipher/planning/run.hpp"
+#include "cipher/replanning/fleet_change.hpp"
 #include "cipher/replanning/replan.hpp"
 
 namespace cipher::protocol {
@@ -112,7 +113,7 @@ bool isNil(const GoalIdBytes& id);
 /// id (`basedOn`, a plan the server keeps) or, without one, in full (`input.previous`, its
 /// trajectories with the state sizes of `problem`'s robot types, and input.basedOn as its name).
 void fillReplan(msg::ReplanRequest& out, const ReplanInput& input, const std::optional<GoalIdBytes>& basedOn,
-                const Problem& problem);
+                const Problem& problem, const FleetChange& change = {});
 
 /// The replan request `wire` for a problem of `robots` robots, checked as far as the wire allows:
 /// robot indices in range and not repeated, every number finite, and a previous plan sent in full
@@ -121,6 +122,11 @@ void fillReplan(msg::ReplanRequest& out, const ReplanInput& input, const std::op
 /// `replan.previous`, ...) and the robot. `previous` stays empty when the request names a plan by
 /// id (basedOnOf); continuationOf checks the rest once the previous plan is known.
 ReplanInput replanOf(const msg::ReplanRequest& wire, std::size_t robots);
+/// The robots a replan removes and adds (`removed`, `added`), the added ones' types resolved as
+/// `problem`'s robots are (built-in, or one of its robot_types rows). Throws InputError naming
+/// `replan.added[i].<field>`; applyFleetChange checks the rest.
+FleetChange fleetChangeOf(const msg::ReplanRequest& wire, const Problem& problem,
+                          const ProblemWireLimits& limits = {});
 /// The id of the kept plan a replan continues; nullopt when it sends the plan in full.
 std::optional<GoalIdBytes> basedOnOf(const msg::ReplanRequest& wire);
 

@@ -15,6 +15,7 @@
 #include "cipher/planning/progress.hpp"
 #include "cipher/planning/run.hpp"
 #include "cipher/protocol/transport_options.hpp"
+#include "cipher/replanning/fleet_change.hpp"
 #include "cipher/replanning/replan.hpp"
 
 namespace cipher::client {
@@ -112,10 +113,14 @@ struct GoalOptions {
 /// that answered it keeps it, so GoalOptions::serverId must name that server, and the goal is
 /// never resubmitted elsewhere) or sent in full (`basedOn` empty: `input.previous`, recorded in
 /// the new plan as `input.basedOn`; the whole goal must stay within MAX_GOAL_BYTES). The new
-/// plan's Plan::continuation says what it continues and which robots were replanned.
+/// plan's Plan::continuation says what it continues and which robots were replanned, removed and
+/// added.
 struct ReplanGoal {
   std::string basedOn;
   ReplanInput input;
+  /// Robots leaving and joining at t0; the new plan is then one of the changed fleet
+  /// (applyFleetChange(problem, input, change).instance: kept robots in order, then the added).
+  FleetChange change;
 };
 
 class Client;
