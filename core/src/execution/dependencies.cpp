@@ -39,6 +39,7 @@ struct Element {
   std::size_t last = 0;
   Eigen::Vector2d from = Eigen::Vector2d::Zero();
   Eigen::Vector2d to = Eigen::Vector2d::Zero();
+  double half = 0.0;  ///< half the segment's length
 };
 
 constexpr double kStill = 1e-12;
@@ -68,7 +69,15 @@ class Builder {
   }
 
   ExecutionDependencies build() {
+    waits_.resize(elements_.size());
     findTouchingPairs();
+    std::size_t count = 0;
+    for (const auto& w : waits_) count += w.size();
+    raw_.reserve(count);
+    for (auto& w : waits_) {
+      raw_.insert(raw_.end(), w.begin(), w.end());
+      w = {};
+    }
     orderSameIndexSteps();
     return compress();
   }
@@ -94,7 +103,7 @@ class Builder {
         elements_.back().last = k;
         continue;
       }
-      elements_.push_back({robot, k, k, a, b});
+      elements_.push_back({robot, k, k, a, b, 0.5 * (b - a).norm()});
     }
   }
 
@@ -139,25 +148,51 @@ class Builder {
             const Element& b = elements_[f];
             if (b.robot <= a.robot || seenBy[f] == e) continue;
             seenBy[f] = e;
-            if (segmentDistance(a.from, a.to, b.from, b.to) < reach(a.robot, b.robot)) touching(a, b);
+            if (touch(a, b)) touching(e, f);
           }
         }
       }
     }
   }
 
-  // Steps of `j` in [b0, b1] that come after a touching step of `i` in [a0, a1] wait for it.
-  void after(int i, std::size_t a0, std::size_t a1, int j, std::size_t b0, std::size_t b1) {
-    // From the first such step on; beyond a1 + 1 the state to wait for stays a1 + 1 (implied).
-    const std::size_t first = std::max(b0, a0 + 1);
-    for (std::size_t b = first; b <= b1 && (b == first || b <= a1 + 1); ++b) {
-      raw_.push_back({j, b, i, std::min(a1, b - 1) + 1});
+  // Whether the swept disks of two elements touch: segmentDistance < reach. The midpoints decide
+  // most pairs (the segments' distance is at most theirs, and at least theirs minus both half
+  // lengths), with a margin far above the rounding of either computation; the rest are computed.
+  bool touch(const Element& a, const Element& b) const {
+    constexpr double kSure = 1e-6;
+    const double r = reach(a.robot, b.robot);
+    const double mid = (0.5 * (a.from + a.to) - 0.5 * (b.from + b.to)).norm();
+    if (mid - a.half - b.half >= r + kSure) return false;
+    if (mid < r - kSure) return true;
+    return segmentDistance(a.from, a.to, b.from, b.to) < r;
+  }
+
+  // Steps of element `to`'s robot that come after a touching step of element `from`'s robot
+  // wait for it. Only the largest state to wait for per step and robot is kept (compress keeps
+  // no other), merged into the waiting element's list as the pairs are found.
+  void after(std::size_t from, std::size_t to) {
+    const Element& a = elements_[from];
+    const Element& b = elements_[to];
+    // From the first such step on; beyond a.last + 1 the state to wait for stays a.last + 1 (implied).
+    const std::size_t first = std::max(b.first, a.first + 1);
+    std::vector<Dependency>& waits = waits_[to];
+    for (std::size_t k = first; k <= b.last && (k == first || k <= a.last + 1); ++k) {
+      const std::size_t reached = std::min(a.last, k - 1) + 1;
+      const auto same = std::find_if(waits.begin(), waits.end(),
+                                     [&](const Dependency& d) { return d.after == a.robot && d.step == k; });
+      if (same == waits.end()) {
+        waits.push_back({b.robot, k, a.robot, reached});
+      } else {
+        same->reached = std::max(same->reached, reached);
+      }
     }
   }
 
-  void touching(const Element& a, const Element& b) {
-    after(a.robot, a.first, a.last, b.robot, b.first, b.last);
-    after(b.robot, b.first, b.last, a.robot, a.first, a.last);
+  void touching(std::size_t e, std::size_t f) {
+    after(e, f);
+    after(f, e);
+    const Element& a = elements_[e];
+    const Element& b = elements_[f];
     for (std::size_t m = std::max(a.first, b.first); m <= std::min(a.last, b.last); ++m) {
       sameIndex_[m].push_back({a.robot, b.robot});
     }
@@ -281,6 +316,7 @@ class Builder {
   const Plan& plan_;
   std::vector<double> radius_;
   std::vector<Element> elements_;
+  std::vector<std::vector<Dependency>> waits_;  ///< per element: what its steps wait for
   std::vector<Dependency> raw_;
   std::map<std::size_t, std::vector<std::pair<int, int>>> sameIndex_;
   std::vector<Coupling> couplings_;
