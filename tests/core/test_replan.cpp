@@ -122,6 +122,24 @@ TEST(Replan, EveryGoalChangedIsAColdPlanFromTheEndOfTheCommitHorizon) {
   EXPECT_DOUBLE_EQ(next.continuation->commit, 2.0);
 }
 
+TEST(Replan, WithoutTheWarmAttemptEveryRobotIsPlannedColdFromTheEndOfTheCommitHorizon) {
+  const Fleet f = planned(kRooms16);
+  ReplanInput input = inputFor(f, 5.0);
+  input.goals[3] = startOf(f.instance, 3);
+  input.warm = false;
+  const Plan next = replan(f.instance, input, request());
+  expectContinues(f.instance, input, next);
+  EXPECT_EQ(next.stats.at("replan_warm"), 0.0);
+  EXPECT_EQ(next.planner, "cipher");
+  EXPECT_LT((next.result[3].states.back().head<2>() - input.goals[3].head<2>()).norm(), 0.1);
+  // Nothing changed, no warm attempt: still a cold plan of every robot, not the previous tails.
+  ReplanInput same = inputFor(f, 2.0);
+  same.warm = false;
+  const Plan again = replan(f.instance, same, request());
+  expectContinues(f.instance, same, again);
+  EXPECT_EQ(again.stats.at("replan_warm"), 0.0);
+}
+
 TEST(Replan, AReportedRobotHoldsItsStateOverTheCommitHorizonThenIsReplanned) {
   const Fleet f = planned(kRooms16);
   ReplanInput input = inputFor(f, 5.0);

@@ -9,6 +9,7 @@
 
 #include "cipher/geometry/geometry.hpp"
 #include "cipher/planning/registry.hpp"
+#include "cipher/planning/seeds.hpp"
 #include "cipher/prioritized/prioritized.hpp"
 
 namespace cipher {
@@ -26,6 +27,11 @@ constexpr double kRest = 1e-3;
 constexpr double kMaxCommitSteps = 1e8;
 /// Share of the time limit the warm attempts may use.
 constexpr double kWarmShare = 1.0 / 3.0;
+/// Seeds a warm attempt tries (its robots' RRT paths differ) before it counts as failed.
+constexpr int kWarmSeeds = 4;
+/// First coordinate (after seeds::kRetry) of the seeds of the further warm tries: apart from the
+/// attempt numbers CIPHER uses.
+constexpr std::uint64_t kWarmRetryStream = 1000;
 
 InputError bad(const char* field, int robot, const std::string& detail) {
   return InputError(InputErrorCode::InvalidValue, field, robot, detail);
@@ -279,6 +285,24 @@ PlannerOutput warmAttempt(const ContinuationProblem& c, const std::vector<char>&
   return out;
 }
 
+/// warmAttempt with the request's seed, then, while it fails and there is time, with up to
+/// kWarmSeeds - 1 other seeds (the paths of the robots planned differ, and so whether they can be
+/// scheduled around the kept ones).
+PlannerOutput warmAttempts(const ContinuationProblem& c, const std::vector<char>& keep,
+                           const PlanRequest& request, bool kinodynamic, double dt,
+                           PlanningContext& context) {
+  const std::uint64_t seed = context.seed;
+  PlannerOutput out = warmAttempt(c, keep, request, kinodynamic, dt, context);
+  for (int retry = 1; retry < kWarmSeeds && out.status != PlanStatus::Solved && !context.stop.shouldStop();
+       ++retry) {
+    spdlog::debug("replan: warm attempt failed ({}); trying another seed", out.reason);
+    context.seed = deriveSeed(seed, {seeds::kRetry, kWarmRetryStream, static_cast<std::uint64_t>(retry)});
+    out = warmAttempt(c, keep, request, kinodynamic, dt, context);
+  }
+  context.seed = seed;
+  return out;
+}
+
 /// Releases (keep = 0) the kept robots whose previous tails come within `margin` (plus both
 /// radii) of the straight way of a robot being replanned, from where it starts to its goal: the
 /// robots most likely to stand in its way. Returns how many it released.
@@ -323,10 +347,10 @@ Plan replan(const Problem& instance, const ReplanInput& input, const PlanRequest
   plan.planner = request.planner;
   std::vector<Trajectory> continuation;
   bool warm = false;
-  if (changed.empty()) {
+  if (changed.empty() && input.warm) {
     continuation = c.keptTails;
     warm = true;
-  } else if (changed.size() < n) {
+  } else if (changed.size() < n && input.warm) {
     PlanningContext context{
         // A third of the time at most: a cold plan of all robots gets the rest.
         StopCondition(started + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
@@ -339,14 +363,14 @@ Plan replan(const Problem& instance, const ReplanInput& input, const PlanRequest
     // The robots that must be replanned around all the others; if one cannot be placed, also the
     // kept robots near their way (1 m, then 5 m), before a cold plan of all.
     std::vector<char> keep = c.keepable;
-    PlannerOutput out = warmAttempt(c, keep, request, kinodynamic, dt, context);
+    PlannerOutput out = warmAttempts(c, keep, request, kinodynamic, dt, context);
     for (const double margin : {1.0, 5.0}) {
       if (out.status == PlanStatus::Solved || context.stop.shouldStop()) break;
       const std::size_t released = releaseNear(c, keep, margin);
       if (released == 0) continue;
       spdlog::debug("replan: warm attempt failed ({}); releasing {} kept robots within {} m of their way",
                     out.reason, released, margin);
-      out = warmAttempt(c, keep, request, kinodynamic, dt, context);
+      out = warmAttempts(c, keep, request, kinodynamic, dt, context);
     }
     warm = out.status == PlanStatus::Solved;
     context.emit(events::PhaseFinished{"replan-warm",

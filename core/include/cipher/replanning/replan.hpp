@@ -23,6 +23,9 @@ struct ReplanInput {
   double commit = 1.0;                    ///< h: seconds kept from t0 (rounded up to whole steps)
   std::map<int, Eigen::VectorXd> goals;   ///< new goals by robot index (the others keep theirs)
   std::map<int, Eigen::VectorXd> states;  ///< reported states at t0 of robots off their plan
+  /// false: no warm attempt, every robot is planned from the end of the commit horizon by the
+  /// request's planner (a cold replan, the baseline of `cipher-bench lifelong`).
+  bool warm = true;
 };
 
 /// The pieces a replan is made of, checked (continuationOf).
@@ -55,9 +58,9 @@ ContinuationProblem continuationOf(const Problem& instance, const ReplanInput& i
 /// Replans: the robots whose goals changed or that reported are planned from the end of the
 /// commit horizon around the others, whose previous trajectories are kept (warm: prioritized
 /// planning with them fixed); if that fails, `request`'s planner plans every robot from there
-/// (cold). The result is the prefixes followed by the continuation, validated against
-/// `fromT0` and checked to continue the previous plan (validateContinuation) before it is called
-/// solved; `continuation` records what it continues and which robots were replanned;
+/// (cold; at once when `input.warm` is false). The result is the prefixes followed by the continuation,
+/// validated against `fromT0` and checked to continue the previous plan (validateContinuation) before it is
+/// called solved; `continuation` records what it continues and which robots were replanned;
 /// stats["replan_warm"] is 1 when the warm attempt did it. Bad input throws InputError
 /// (continuationOf).
 Plan replan(const Problem& instance, const ReplanInput& input, const PlanRequest& request,
