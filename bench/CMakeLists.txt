@@ -12,6 +12,8 @@ cipher_warnings(cipher_bench_generator)
 add_executable(cipher-bench
   src/main.cpp
   src/instances.cpp
+  src/lifelong.cpp
+  src/lifelong_report.cpp
   src/plot.cpp
   src/report.cpp
   src/replan_bench.cpp
@@ -36,6 +38,10 @@ if(CIPHER_BUILD_TESTS)
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/bench/smoke_test.sh $<TARGET_FILE:cipher-bench>
                    ${CIPHER_INSTANCES_DIR})
   set_tests_properties(bench.smoke PROPERTIES TIMEOUT 300)
+  # Lifelong replanning: a small run of `cipher-bench lifelong`, safe, tasks done, files written.
+  add_test(NAME bench.lifelong
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/bench/lifelong_test.sh $<TARGET_FILE:cipher-bench>)
+  set_tests_properties(bench.lifelong PROPERTIES TIMEOUT 300)
 
   # The generator's fleets, crowded families and puzzles: unit tests (gtest), and the command line
   # (generate, generate-set; generate-crowded[-set], generate-puzzle[-set]).

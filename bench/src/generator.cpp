@@ -177,6 +177,7 @@ double clutterFraction(InstanceKind kind) {
 std::optional<std::vector<cipher::Box>> drawObstacles(InstanceKind kind, double size, Random& random) {
   std::vector<cipher::Box> boxes;
   if (kind == InstanceKind::Open) return boxes;
+  if (kind == InstanceKind::Warehouse) return warehouseLayout(static_cast<int>(size)).racks;
   if (kind == InstanceKind::Rooms) {
     // As the shared rooms families: walls 0.04 * size thick and 0.28 * size long from the middle
     // of every border, four rooms meeting in an open centre.
@@ -225,6 +226,8 @@ const char* toString(InstanceKind kind) {
       return "medium_clutter";
     case InstanceKind::HighClutter:
       return "high_clutter";
+    case InstanceKind::Warehouse:
+      return "warehouse";
   }
   return "unknown";
 }
@@ -237,7 +240,63 @@ const std::vector<InstanceKind>& allInstanceKinds() {
 }
 
 bool parseInstanceKind(const std::string& text, InstanceKind& out) {
+  if (text == toString(InstanceKind::Warehouse)) {
+    out = InstanceKind::Warehouse;
+    return true;
+  }
   return parseByName(text, allInstanceKinds(), out);
+}
+
+WarehouseLayout warehouseLayout(int size) {
+  if (size < 20) throw std::invalid_argument(fmt::format("a warehouse needs --size >= 20, got {}", size));
+  constexpr double kRackLength = 8.0;
+  constexpr double kRackDepth = 2.4;
+  constexpr double kTooth = 1.025;  ///< four teeth and three pockets of kPocket make a rack face
+  constexpr double kPocket = 1.3;   ///< pocket width (and station width)
+  constexpr double kPocketDepth = 1.1;
+  constexpr double kSpine = kRackDepth - 2.0 * kPocketDepth;
+  constexpr double kSpot = 0.55;  ///< a spot's distance from the pocket's back wall
+  constexpr double kAisle = 3.2;
+  constexpr double kCrossAisle = 3.0;
+  constexpr double kSideMargin = 3.0;
+  constexpr double kStationBand = 4.5;
+  constexpr double kStationPitch = 2.0;
+  const double s = size;
+  const auto columns =
+      static_cast<int>(std::floor((s - 2.0 * kSideMargin + kCrossAisle) / (kRackLength + kCrossAisle)));
+  const auto rows =
+      static_cast<int>(std::floor((s - kSideMargin - kStationBand + kAisle) / (kRackDepth + kAisle)));
+  const double width = columns * kRackLength + (columns - 1) * kCrossAisle;
+  const double height = rows * kRackDepth + (rows - 1) * kAisle;
+  const double x0 = kSideMargin + 0.5 * (s - 2.0 * kSideMargin - width);
+  const double y0 = kStationBand + 0.5 * (s - kSideMargin - kStationBand - height);
+  WarehouseLayout layout;
+  for (int row = 0; row < rows; ++row) {
+    for (int column = 0; column < columns; ++column) {
+      const double left = x0 + column * (kRackLength + kCrossAisle);
+      const double bottom = y0 + row * (kRackDepth + kAisle);
+      layout.racks.push_back(
+          makeBox(left + 0.5 * kRackLength, bottom + 0.5 * kRackDepth, kRackLength, kSpine));
+      for (int tooth = 0; tooth < 4; ++tooth) {
+        const double x = left + tooth * (kTooth + kPocket);
+        layout.racks.push_back(makeBox(x + 0.5 * kTooth, bottom + 0.5 * kRackDepth, kTooth, kRackDepth));
+        if (tooth == 3) continue;
+        const double pocket = x + kTooth + 0.5 * kPocket;
+        layout.taskSpots.emplace_back(round6(pocket), round6(bottom + kPocketDepth - kSpot));
+        layout.taskSpots.emplace_back(round6(pocket), round6(bottom + kRackDepth - kPocketDepth + kSpot));
+      }
+    }
+  }
+  // Stations: pockets in a wall along the bottom border, every 2 m.
+  double wall = 0.0;
+  for (double x = kStationPitch; x <= s - kStationPitch + 1e-9; x += kStationPitch) {
+    const double from = x - 0.5 * kPocket;
+    layout.racks.push_back(makeBox(0.5 * (wall + from), 0.5 * kPocketDepth, from - wall, kPocketDepth));
+    layout.taskSpots.emplace_back(round6(x), round6(kPocketDepth - kSpot));
+    wall = x + 0.5 * kPocket;
+  }
+  layout.racks.push_back(makeBox(0.5 * (wall + s), 0.5 * kPocketDepth, s - wall, kPocketDepth));
+  return layout;
 }
 
 const char* toString(Fleet fleet) {

@@ -11,12 +11,30 @@
 namespace bench {
 
 /// The instance families the generator draws, after the shared ones.
-enum class InstanceKind { Open, Rooms, LowClutter, MediumClutter, HighClutter };
+/// Warehouse is not one of them (not in allInstanceKinds(), so `generate-set` keeps its five by
+/// default); parseInstanceKind knows it.
+enum class InstanceKind { Open, Rooms, LowClutter, MediumClutter, HighClutter, Warehouse };
 
 const char* toString(InstanceKind kind);
-/// "open", "rooms", "low_clutter", "medium_clutter", "high_clutter"; false for anything else.
+/// "open", "rooms", "low_clutter", "medium_clutter", "high_clutter", "warehouse"; false for
+/// anything else.
 bool parseInstanceKind(const std::string& text, InstanceKind& out);
+/// The five kinds of the shared families (not warehouse).
 const std::vector<InstanceKind>& allInstanceKinds();
+
+/// A warehouse-like map of side `size` (at least 20 m), for disks of radius 0.4: double-sided
+/// racks 8 x 2.4 m (a spine and four teeth; between the teeth, three pockets 1.3 m wide and
+/// 1.1 m deep on each face) in rows with 3.2 m aisles between them and 3 m cross-aisles between
+/// columns, a 3 m margin to the left, right and top borders, and along the bottom border a wall
+/// 1.1 m high with a station pocket every 2 m and a 3.4 m free band above it. A robot in a
+/// pocket is out of the aisle: robots pass it.
+struct WarehouseLayout {
+  std::vector<cipher::Box> racks;  ///< the rack and wall boxes
+  /// Where tasks are: in every pocket (racks and stations), 0.55 m from its back wall.
+  std::vector<Eigen::Vector2d> taskSpots;
+};
+/// Throws std::invalid_argument when `size` is below 20.
+WarehouseLayout warehouseLayout(int size);
 
 /// The robots an instance gets (bench/README.md, "Fleets").
 enum class Fleet {

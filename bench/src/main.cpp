@@ -20,6 +20,7 @@
 #include "cipher/planning/registry.hpp"
 #include "generator.hpp"
 #include "instances.hpp"
+#include "lifelong.hpp"
 #include "replan_bench.hpp"
 #include "report.hpp"
 #include "runner.hpp"
@@ -230,8 +231,8 @@ int runOneCommand(const RunOneArgs& args) {
 bench::InstanceKind kindFrom(const std::string& text) {
   bench::InstanceKind kind{};
   if (!bench::parseInstanceKind(text, kind)) {
-    throw UsageError(
-        fmt::format("unknown kind '{}' (open, rooms, low_clutter, medium_clutter, high_clutter)", text));
+    throw UsageError(fmt::format(
+        "unknown kind '{}' (open, rooms, low_clutter, medium_clutter, high_clutter, warehouse)", text));
   }
   return kind;
 }
@@ -459,7 +460,8 @@ CLI::App* addRunOneCommand(CLI::App& app, RunOneArgs& args) {
 /// `generate`: one seeded random instance file.
 CLI::App* addGenerateCommand(CLI::App& app, GenerateArgs& args) {
   CLI::App* generate = app.add_subcommand("generate", "Write one seeded random instance file");
-  generate->add_option("--kind", args.kind, "open, rooms, low_clutter, medium_clutter or high_clutter")
+  generate
+      ->add_option("--kind", args.kind, "open, rooms, low_clutter, medium_clutter, high_clutter or warehouse")
       ->capture_default_str();
   generate->add_option("--size", args.size, "side of the square workspace (m)")->capture_default_str();
   generate->add_option("--robots", args.robots, "number of robots")->capture_default_str();
@@ -617,6 +619,38 @@ CLI::App* addReplanCommand(CLI::App& app, bench::ReplanBenchSettings& s, std::ve
   return replan;
 }
 
+// `cipher-bench lifelong`.
+CLI::App* addLifelongCommand(CLI::App& app, bench::LifelongSettings& s) {
+  CLI::App* lifelong = app.add_subcommand(
+      "lifelong",
+      "Task streams on generated maps, executed with random stops and replanned on every arrival");
+  lifelong->add_option("--kinds", s.kinds, "map kinds, comma-separated (warehouse, rooms, ...)")
+      ->delimiter(',')
+      ->capture_default_str();
+  lifelong->add_option("--modes", s.modes, "warm (replan) and/or cold (every robot replanned)")
+      ->delimiter(',')
+      ->capture_default_str();
+  lifelong->add_option("--robots", s.robots, "robots")->capture_default_str();
+  lifelong->add_option("--size", s.size, "side of the square map (m)")->capture_default_str();
+  lifelong->add_option("--minutes", s.minutes, "simulated minutes per run")->capture_default_str();
+  lifelong->add_option("--seed", s.seed, "map, task, stop and planner seed")->capture_default_str();
+  lifelong->add_option("--planner", s.planner, "planner (first plans and cold replans)")
+      ->capture_default_str();
+  lifelong->add_option("--time-limit", s.timeLimit, "seconds per plan and replan")->capture_default_str();
+  lifelong->add_option("--commit", s.commit, "commit horizon h (s), the latency budget")
+      ->capture_default_str();
+  lifelong->add_option("--stop-probability", s.stopProbability, "chance per robot and time step to stop")
+      ->capture_default_str();
+  lifelong->add_option("--max-stop", s.maxStopSteps, "a stop lasts 1 to this many time steps")
+      ->capture_default_str();
+  lifelong->add_flag("--check-inputs", s.checkInputs, "validate every predicted plan handed to replan");
+  lifelong->add_option("--out", s.out, "folder for runs.csv, replans.csv, summary.md, latency_<kind>.svg")
+      ->required();
+  lifelong->footer(
+      "Exit codes: 0 every run safe, 1 a run collided, deadlocked or did not start, 2 bad input.");
+  return lifelong;
+}
+
 int main(int argc, char** argv) {
   auto logger = spdlog::stderr_color_mt("cipher-bench");
   spdlog::set_default_logger(logger);
@@ -648,6 +682,8 @@ int main(int argc, char** argv) {
   bench::ReplanBenchSettings replanSettings;
   std::vector<std::string> replanPaths;
   CLI::App* replanBench = addReplanCommand(app, replanSettings, replanPaths);
+  bench::LifelongSettings lifelongSettings;
+  CLI::App* lifelong = addLifelongCommand(app, lifelongSettings);
 
   try {
     app.parse(argc, argv);
@@ -670,6 +706,7 @@ int main(int argc, char** argv) {
     if (*puzzleSet) return generatePuzzleSetCommand(puzzleSetArgs);
     if (*simulate) return bench::simulatePlans(simulatePaths, simulateSettings) == 0 ? kOk : 1;
     if (*replanBench) return bench::benchmarkReplans(replanPaths, replanSettings) == 0 ? kOk : 1;
+    if (*lifelong) return bench::lifelongBenchmark(lifelongSettings) == 0 ? kOk : 1;
     return kBadInput;
   });
 }

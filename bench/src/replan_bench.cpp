@@ -26,8 +26,8 @@ double median(std::vector<double> v) {
   return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-/// A free goal for robot `robot`: clear of obstacles and of every other robot's goal (the new
-/// ones too) by a robot's width; nothing after 10000 draws.
+}  // namespace
+
 std::optional<Eigen::VectorXd> freeGoal(const Problem& problem, int robot,
                                         const std::map<int, Eigen::VectorXd>& goals, std::mt19937_64& rng) {
   const Robot& r = problem.robots[static_cast<std::size_t>(robot)];
@@ -54,8 +54,6 @@ std::optional<Eigen::VectorXd> freeGoal(const Problem& problem, int robot,
   }
   return std::nullopt;
 }
-
-}  // namespace
 
 int benchmarkReplans(const std::vector<std::string>& paths, const ReplanBenchSettings& settings) {
   std::filesystem::create_directories(settings.out);
