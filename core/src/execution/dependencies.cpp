@@ -107,7 +107,22 @@ class Builder {
     }
   }
 
-  // Candidate pairs from a uniform grid over the elements' boxes, then the exact test.
+  /// An element as the candidate test reads it, stored in the grid cells side by side: its
+  /// robot, its index, its first cell, its midpoint and half its length.
+  struct Entry {
+    int robot = 0;
+    std::size_t element = 0;
+    std::int64_t x0 = 0;
+    std::int64_t y0 = 0;
+    double mx = 0.0;
+    double my = 0.0;
+    double half = 0.0;
+  };
+
+  // Candidate pairs from a uniform grid over the elements' boxes, then the exact test. A cell's
+  // entries are in element order, so by robot: the robots above the element's own are found by
+  // binary search. A pair is tested in the first cell (row, then column) that the element's
+  // neighbourhood and the other element's box share, once.
   void findTouchingPairs() {
     if (elements_.empty()) return;
     double maxRadius = 0.0;
@@ -126,29 +141,32 @@ class Builder {
       return std::make_pair(static_cast<std::int64_t>(std::floor((p.x() - lo.x()) / cell)),
                             static_cast<std::int64_t>(std::floor((p.y() - lo.y()) / cell)));
     };
-    std::unordered_map<std::int64_t, std::vector<std::size_t>> grid;
+    std::vector<Entry> entries(elements_.size());
+    std::unordered_map<std::int64_t, std::vector<Entry>> grid;
     for (std::size_t e = 0; e < elements_.size(); ++e) {
-      const auto [x0, y0] = cellOf(elements_[e].from.cwiseMin(elements_[e].to));
-      const auto [x1, y1] = cellOf(elements_[e].from.cwiseMax(elements_[e].to));
+      const Element& el = elements_[e];
+      const auto [x0, y0] = cellOf(el.from.cwiseMin(el.to));
+      const auto [x1, y1] = cellOf(el.from.cwiseMax(el.to));
+      const Eigen::Vector2d mid = 0.5 * (el.from + el.to);
+      entries[e] = {el.robot, e, x0, y0, mid.x(), mid.y(), el.half};
       for (std::int64_t y = y0; y <= y1; ++y)
-        for (std::int64_t x = x0; x <= x1; ++x) grid[y * nx + x].push_back(e);
+        for (std::int64_t x = x0; x <= x1; ++x) grid[y * nx + x].push_back(entries[e]);
     }
-    // seenBy[f] == e: the pair (e, f) was tested already (an element lies in several cells).
-    std::vector<std::size_t> seenBy(elements_.size(), elements_.size());
+    const auto byRobot = [](int robot, const Entry& entry) { return robot < entry.robot; };
     for (std::size_t e = 0; e < elements_.size(); ++e) {
       const Element& a = elements_[e];
-      const auto [x0, y0] = cellOf(a.from.cwiseMin(a.to));
+      const Entry& ea = entries[e];
       const auto [x1, y1] = cellOf(a.from.cwiseMax(a.to));
-      for (std::int64_t y = y0 - 1; y <= y1 + 1; ++y) {
-        for (std::int64_t x = x0 - 1; x <= x1 + 1; ++x) {
+      for (std::int64_t y = ea.y0 - 1; y <= y1 + 1; ++y) {
+        for (std::int64_t x = ea.x0 - 1; x <= x1 + 1; ++x) {
           if (x < 0 || y < 0 || x >= nx) continue;
           const auto found = grid.find(y * nx + x);
           if (found == grid.end()) continue;
-          for (const std::size_t f : found->second) {
-            const Element& b = elements_[f];
-            if (b.robot <= a.robot || seenBy[f] == e) continue;
-            seenBy[f] = e;
-            if (touch(a, b)) touching(e, f);
+          const std::vector<Entry>& list = found->second;
+          for (auto it = std::upper_bound(list.begin(), list.end(), a.robot, byRobot); it != list.end();
+               ++it) {
+            if (std::max(it->x0, ea.x0 - 1) != x || std::max(it->y0, ea.y0 - 1) != y) continue;
+            if (touch(ea, *it)) touching(e, it->element);
           }
         }
       }
@@ -158,13 +176,17 @@ class Builder {
   // Whether the swept disks of two elements touch: segmentDistance < reach. The midpoints decide
   // most pairs (the segments' distance is at most theirs, and at least theirs minus both half
   // lengths), with a margin far above the rounding of either computation; the rest are computed.
-  bool touch(const Element& a, const Element& b) const {
+  bool touch(const Entry& a, const Entry& b) const {
     constexpr double kSure = 1e-6;
     const double r = reach(a.robot, b.robot);
-    const double mid = (0.5 * (a.from + a.to) - 0.5 * (b.from + b.to)).norm();
+    const double dx = a.mx - b.mx;
+    const double dy = a.my - b.my;
+    const double mid = std::sqrt(dx * dx + dy * dy);
     if (mid - a.half - b.half >= r + kSure) return false;
     if (mid < r - kSure) return true;
-    return segmentDistance(a.from, a.to, b.from, b.to) < r;
+    const Element& ea = elements_[a.element];
+    const Element& eb = elements_[b.element];
+    return segmentDistance(ea.from, ea.to, eb.from, eb.to) < r;
   }
 
   // Steps of element `to`'s robot that come after a touching step of element `from`'s robot
