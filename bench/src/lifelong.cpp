@@ -146,8 +146,9 @@ class Tasks {
     if (kind == InstanceKind::Warehouse) spots_ = warehouseLayout(size).taskSpots;
   }
 
-  /// A goal for `robot` other than where it is: a warehouse task spot, else a free point.
-  std::optional<Eigen::VectorXd> next(const Problem& problem, int robot,
+  /// A goal for `robot`, more than 2 m from where it is (`at`): a warehouse task spot, else a
+  /// free point.
+  std::optional<Eigen::VectorXd> next(const Problem& problem, int robot, const Eigen::Vector2d& at,
                                       const std::map<int, Eigen::VectorXd>& goals) {
     const Robot& r = problem.robots[static_cast<std::size_t>(robot)];
     for (int draw = 0; draw < 1000; ++draw) {
@@ -160,7 +161,7 @@ class Tasks {
         goal->head<2>() = spots_[std::uniform_int_distribution<std::size_t>(0, spots_.size() - 1)(rng_)];
         if (!clearOfGoals(problem, robot, goals, goal->head<2>())) continue;
       }
-      if ((goal->head<2>() - r.goalPosition()).norm() > 2.0) return goal;
+      if ((goal->head<2>() - at).norm() > 2.0) return goal;
     }
     return std::nullopt;
   }
@@ -208,6 +209,10 @@ class Simulation {
     const std::size_t commitSteps = static_cast<std::size_t>(std::ceil(settings_.commit / dt_ - 1e-6));
     std::size_t retryAt = 0;
     for (now_ = 0; now_ < steps;) {
+      if (stall_ > 0) {
+        hold();
+        continue;
+      }
       if (!tick()) break;
       arrivals();
       if (!pending_.empty() && now_ >= retryAt) {
@@ -226,11 +231,10 @@ class Simulation {
 
  private:
   bool start() {
-    const std::map<int, Eigen::VectorXd> none;
     for (std::size_t i = 0; i < problem_.robots.size(); ++i) {
       std::map<int, Eigen::VectorXd> drawn;
       for (std::size_t j = 0; j < i; ++j) drawn[static_cast<int>(j)] = problem_.robots[j].goal;
-      const auto goal = tasks_.next(problem_, static_cast<int>(i), drawn);
+      const auto goal = tasks_.next(problem_, static_cast<int>(i), problem_.robots[i].startPosition(), drawn);
       if (!goal) {
         run_.error = fmt::format("no first task for robot {}", i);
         return false;
@@ -246,6 +250,7 @@ class Simulation {
       return false;
     }
     dt_ = plan.dt;
+    run_.dt = dt_;
     executor_.reset(plan, deriveDependencies(problem_, plan));
     executed_.resize(problem_.robots.size());
     for (std::size_t i = 0; i < problem_.robots.size(); ++i)
@@ -302,6 +307,17 @@ class Simulation {
     return true;
   }
 
+  /// One time step of a stall: every robot holds its state (stops run on).
+  void hold() {
+    for (std::size_t i = 0; i < executor_.size(); ++i) {
+      executed_[i].states.push_back(executor_.state(i));
+      if (stopLeft_[i] > 0) --stopLeft_[i];
+    }
+    --stall_;
+    ++now_;
+    ++run_.stalledSteps;
+  }
+
   /// Robots that reached their goals: a task done, the next one drawn.
   void arrivals() {
     for (std::size_t i = 0; i < executor_.size(); ++i) {
@@ -312,7 +328,8 @@ class Simulation {
     for (std::size_t i = 0; i < executor_.size(); ++i) {
       const int robot = static_cast<int>(i);
       if (counted_[i] == 0 || pending_.count(robot) != 0) continue;
-      if (auto goal = tasks_.next(problem_, robot, pending_)) pending_[robot] = *goal;
+      if (auto goal = tasks_.next(problem_, robot, executor_.state(i).head<2>(), pending_))
+        pending_[robot] = *goal;
     }
   }
 
@@ -362,6 +379,9 @@ class Simulation {
       pending_.clear();
     }
     record.latencyS = secondsSince(started);
+    // Late: the robots have run through the committed motion; they hold until the plan is there.
+    if (record.latencyS > settings_.commit)
+      stall_ = static_cast<std::size_t>(std::ceil((record.latencyS - settings_.commit) / dt_));
     if (!solved)
       spdlog::warn("lifelong {} {}: replan at {:.1f} s {}", run_.kind, run_.mode, record.time, record.status);
     run_.replans.push_back(record);
@@ -400,6 +420,7 @@ class Simulation {
   LifelongRun run_;
   double dt_ = 0.1;
   std::size_t now_ = 0;
+  std::size_t stall_ = 0;  ///< time steps the fleet still holds for a late replan
   Executor executor_;
   std::vector<Trajectory> executed_;
   std::vector<char> counted_;  ///< the robot's current goal was reached (and counted)

@@ -47,14 +47,16 @@ struct LifelongRun {
   std::string error;  ///< why the run did not start (empty when it ran)
   double initialPlanS = 0.0;
   double simulatedS = 0.0;
+  double dt = 0.1;        ///< the plans' time step
   std::size_t tasks = 0;  ///< goals reached
   std::vector<ReplanRecord> replans;
   std::size_t collisions = 0;  ///< validator violations of the whole executed run
   std::string firstViolation;
   bool deadlock = false;
-  std::size_t stopped = 0;  ///< robot-steps in random stops
-  std::size_t waited = 0;   ///< robot-steps waiting for a dependency
-  std::size_t idle = 0;     ///< robot-steps at a reached goal waiting for its next task's plan
+  std::size_t stopped = 0;       ///< robot-steps in random stops
+  std::size_t waited = 0;        ///< robot-steps waiting for a dependency
+  std::size_t idle = 0;          ///< robot-steps at a reached goal waiting for its next task's plan
+  std::size_t stalledSteps = 0;  ///< time steps the whole fleet held for late replans
   double wallS = 0.0;
 };
 

@@ -62,41 +62,43 @@ void writeLifelongReport(const std::vector<LifelongRun>& runs, const LifelongSet
   fs::create_directories(out);
   std::ofstream csv(out / "runs.csv");
   csv << "kind,mode,robots,size,minutes,error,initial_plan_s,simulated_s,tasks,tasks_per_hour,replans,solved,"
-         "warm,cold,late,p50_s,p99_s,max_s,collisions,deadlock,stopped_steps,waited_steps,idle_steps,wall_s,"
-         "commit\n";
+         "warm,cold,late,stalled_s,p50_s,p99_s,max_s,collisions,deadlock,stopped_steps,waited_steps,idle_"
+         "steps,"
+         "wall_s,commit\n";
   std::ofstream replans(out / "replans.csv");
   replans << "kind,mode,time_s,new_goals,status,warm,replanned,latency_s,replan_s,derive_s,late\n";
   std::string table = fmt::format(
-      "| kind | mode | tasks | tasks / h | replans | solved | warm | cold | late (> {} s) | p50 [s] | p99 "
-      "[s] | "
-      "max [s] | collisions | deadlock "
-      "|\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n",
+      "| kind | mode | tasks | tasks / h | replans | solved | warm | cold | late (> {} s) | stalled [s] | "
+      "p50 [s] | p99 [s] | max [s] | collisions | deadlock |\n"
+      "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n",
       settings.commit);
   std::string problems;
   for (const LifelongRun& r : runs) {
     const RunNumbers n = numbersOf(r, settings.commit);
-    csv << fmt::format(
-        "{},{},{},{},{},\"{}\",{:.4f},{:.1f},{},{:.1f},{},{},{},{},{},{:.4f},{:.4f},{:.4f},{},{},{},{},{},{:."
-        "1f},{}\n",
-        r.kind, r.mode, settings.robots, settings.size, settings.minutes, r.error, r.initialPlanS,
-        r.simulatedS, r.tasks, n.tasksPerHour, r.replans.size(), n.solved, n.warm, n.solved - n.warm, n.late,
-        n.p50, n.p99, n.max, r.collisions, r.deadlock ? 1 : 0, r.stopped, r.waited, r.idle, r.wallS, commit);
+    const double stalled = static_cast<double>(r.stalledSteps) * r.dt;
+    csv << fmt::format("{},{},{},{},{},\"{}\",{:.4f},{:.1f},{},{:.1f},{},{},{},{},{},{:.1f},", r.kind, r.mode,
+                       settings.robots, settings.size, settings.minutes, r.error, r.initialPlanS,
+                       r.simulatedS, r.tasks, n.tasksPerHour, r.replans.size(), n.solved, n.warm,
+                       n.solved - n.warm, n.late, stalled)
+        << fmt::format("{:.4f},{:.4f},{:.4f},{},{},{},{},{},{:.1f},{}\n", n.p50, n.p99, n.max, r.collisions,
+                       r.deadlock ? 1 : 0, r.stopped, r.waited, r.idle, r.wallS, commit);
     for (const ReplanRecord& p : r.replans) {
       replans << fmt::format("{},{},{:.1f},{},{},{},{},{:.4f},{:.4f},{:.4f},{}\n", r.kind, r.mode, p.time,
                              p.goals, p.status, p.warm ? 1 : 0, p.replanned, p.latencyS, p.replanS, p.deriveS,
                              p.latencyS > settings.commit ? 1 : 0);
     }
     table += fmt::format(
-        "| {} | {} | {} | {:.1f} | {} | {} | {} | {} | {} | {:.3f} | {:.3f} | {:.3f} | {} | {} |\n", r.kind,
-        r.mode, r.tasks, n.tasksPerHour, r.replans.size(), n.solved, n.warm, n.solved - n.warm, n.late, n.p50,
-        n.p99, n.max, r.collisions, r.deadlock ? "yes" : "no");
+        "| {} | {} | {} | {:.1f} | {} | {} | {} | {} | {} | {:.1f} | {:.3f} | {:.3f} | {:.3f} | {} | {} |\n",
+        r.kind, r.mode, r.tasks, n.tasksPerHour, r.replans.size(), n.solved, n.warm, n.solved - n.warm,
+        n.late, stalled, n.p50, n.p99, n.max, r.collisions, r.deadlock ? "yes" : "no");
     if (!r.error.empty()) problems += fmt::format("- {} {}: did not run: {}\n", r.kind, r.mode, r.error);
     if (r.collisions > 0)
       problems +=
           fmt::format("- {} {}: {} violations, first: {}\n", r.kind, r.mode, r.collisions, r.firstViolation);
     if (n.solved < r.replans.size())
-      problems += fmt::format("- {} {}: {} replans not solved (the fleet kept its plan, retried 1 s later)\n",
-                              r.kind, r.mode, r.replans.size() - n.solved);
+      problems += fmt::format(
+          "- {} {}: {} replans not solved (the fleet kept its plan, the goals waited, retried 1 s later)\n",
+          r.kind, r.mode, r.replans.size() - n.solved);
   }
   std::map<std::string, std::vector<Series>> plots;
   for (const LifelongRun& r : runs) {
@@ -124,10 +126,13 @@ void writeLifelongReport(const std::vector<LifelongRun>& runs, const LifelongSet
       commit, settings.robots, settings.size, settings.size, settings.minutes, settings.seed,
       settings.planner, settings.timeLimit, settings.commit, settings.stopProbability, settings.maxStopSteps,
       table);
-  summary << "Latency: wall time of one replan (the predicted plan, replan(), deriving the dependencies). "
-             "The simulation stands still while a replan runs; `late` counts the replans that took longer "
-             "than the commit horizon (the robots would have run out of committed plan). Collisions: "
-             "validator violations of the whole executed run (every robot, every step).\n\n";
+  summary
+      << "Latency: wall time of one replan (the predicted plan, replan(), deriving the dependencies). "
+         "The simulated clock stands still while a replan runs, up to the commit horizon h: the robots "
+         "carry out the committed motion meanwhile. A replan longer than h is `late`: every robot holds "
+         "for the rest of its latency (`stalled`, simulated seconds lost; they then depend on the "
+         "machine's load). A replan that is not solved stalls the same way, then the fleet keeps its "
+         "plan. Collisions: validator violations of the whole executed run (every robot, every step).\n\n";
   summary << (problems.empty() ? std::string("Every run ran, every replan was solved.\n") : problems);
   summary << "\n" << links << "\nPer run: runs.csv. Per replan: replans.csv.\n";
   fmt::print("{}", table);
