@@ -76,6 +76,44 @@ TEST(Execution, AFollowerWaitsForItsLeader) {
   expectSafeUnderDelays(problem, plan, 200, 0.1);
 }
 
+// Robot 0 drives from x = 5 to 12 along y = 1 (steps 0-140); robot 1 waits 50 steps at x = 1,
+// then drives to x = 7 along y = 1 + gap, 6.5 m behind: its steps from x = 5 on pass where robot
+// 0 was, at `gap` from it (the footprints' reach is 0.8 m).
+std::pair<Problem, Plan> passingBehind(double gap) {
+  Problem problem = test::openProblem(14.0);
+  problem.workspace.max = Eigen::Vector2d(14.0, 3.0);
+  problem.robots = {test::diskRobot(5.0, 1.0, 12.0, 1.0), test::diskRobot(1.0, 1.0 + gap, 7.0, 1.0 + gap)};
+  Plan plan;
+  plan.status = PlanStatus::Solved;
+  plan.dt = 0.1;
+  plan.result.resize(2);
+  for (int k = 0; k <= 140; ++k)
+    plan.result[0].states.emplace_back(Eigen::Vector3d(5.0 + 0.05 * k, 1.0, 0.0));
+  for (int k = 0; k <= 170; ++k) {
+    const double x = k < 50 ? 1.0 : 1.0 + 0.05 * (k - 50);
+    plan.result[1].states.emplace_back(Eigen::Vector3d(x, 1.0 + gap, 0.0));
+  }
+  return {problem, plan};
+}
+
+// Whether two steps touch is decided exactly at the reach too (most pairs are decided from their
+// midpoints, never those within a micrometre of it): a robot passing behind another waits for it
+// when it passes closer than the reach, by however little, and not when farther.
+TEST(Execution, ARobotPassingBehindWaitsExactlyWhenCloserThanTheReach) {
+  for (const double gap : {0.5, 0.8 - 1e-7, 0.8 + 1e-7, 1.2}) {
+    const auto [problem, plan] = passingBehind(gap);
+    ASSERT_TRUE(validatePlan(problem, plan).valid()) << gap;
+    const ExecutionDependencies deps = deriveDependencies(problem, plan);
+    EXPECT_TRUE(deps.couplings.empty()) << gap;
+    EXPECT_EQ(deps.dependencies.empty(), gap > 0.8) << gap;
+    for (const Dependency& d : deps.dependencies) {
+      EXPECT_EQ(d.robot, 1) << gap;
+      EXPECT_EQ(d.after, 0) << gap;
+    }
+    if (gap < 0.8) expectSafeUnderDelays(problem, plan, 50, 0.1);
+  }
+}
+
 // Without the dependencies the same stops make the follower run into the leader.
 TEST(Execution, WithoutDependenciesStopsMakeRobotsCollide) {
   const auto [problem, plan] = follower();
