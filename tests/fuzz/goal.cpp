@@ -1,7 +1,8 @@
 // Goal (client -> server): one serialized sample decoded as the server's goal reader does, then
 // through admission as the server takes a goal in: the problem and the request from the wire,
 // then admitRequest with the built-in planners and the server's default limits, and a replan's
-// input (replanOf; continuationOf when it sends its previous plan). A refused goal
+// input (replanOf, fleetChangeOf; applyFleetChange and continuationOf when it sends its previous
+// plan). A refused goal
 // throws cipher::InputError (the server answers it with a typed rejection); any other exception,
 // crash or sanitizer report is a finding.
 
@@ -29,7 +30,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)admission;
     if (goal.replan().enabled()) {  // protocol 6: as the server takes a replan in
       const ReplanInput input = protocol::replanOf(goal.replan(), problem.robots.size());
-      if (!protocol::basedOnOf(goal.replan())) (void)continuationOf(problem, input);
+      const FleetChange change = protocol::fleetChangeOf(goal.replan(), problem);
+      if (!protocol::basedOnOf(goal.replan())) {
+        const ChangedFleet changed = applyFleetChange(problem, input, change);
+        (void)continuationOf(changed.instance, changed.input);
+      }
     }
   } catch (const InputError& e) {
     (void)protocol::toWire(e.code());

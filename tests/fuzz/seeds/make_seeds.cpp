@@ -133,6 +133,16 @@ void goals() {
   input.basedOn = "previous.yaml";
   protocol::fillReplan(replan.replan(), input, std::nullopt, two);
   write("goal", "replan_in_full", serialized<PS>(replan));
+  // Robot 0 leaves, a robot joins where robot 1 started.
+  FleetChange change;
+  change.removed = {0};
+  Robot joining = two.robots[0];
+  joining.start = two.robots[1].start;
+  change.added.push_back(joining);
+  input.states.clear();
+  input.goals.clear();
+  protocol::fillReplan(replan.replan(), input, std::nullopt, two, change);
+  write("goal", "replan_fleet_change", serialized<PS>(replan));
 }
 
 void goalResponses() {
