@@ -23,6 +23,17 @@ void read(const YAML::Node& root, const char* key, T& out, const std::string& pa
   }
 }
 
+// A size given in MB (MiB, fractions allowed) into `bytes`.
+void readMegabytes(const YAML::Node& root, const char* key, std::size_t& bytes, const std::string& path) {
+  double mb = static_cast<double>(bytes) / double(1 << 20);
+  read(root, key, mb, path);
+  if (!(mb >= 0.0) || !(mb <= 1e9)) {
+    throw InputError(InputErrorCode::InvalidValue, key, -1,
+                     fmt::format("{} must be a number of MB >= 0, got {}", key, mb), path);
+  }
+  bytes = static_cast<std::size_t>(mb * double(1 << 20));
+}
+
 }  // namespace
 
 ServerConfig loadServerConfig(const std::string& path) {
@@ -90,13 +101,7 @@ ServerConfig loadServerConfig(const std::string& path) {
   read(root, "shutdown_grace_s", config.shutdownGraceS, path);
   read(root, "status_period_s", config.statusPeriodS, path);
   read(root, "result_cache_size", config.resultCacheSize, path);
-  double cacheMb = static_cast<double>(config.resultCacheBytes) / double(1 << 20);
-  read(root, "result_cache_mb", cacheMb, path);
-  if (!(cacheMb >= 0.0) || !(cacheMb <= 1e9)) {
-    throw InputError(InputErrorCode::InvalidValue, "result_cache_mb", -1,
-                     fmt::format("result_cache_mb must be a number of MB >= 0, got {}", cacheMb), path);
-  }
-  config.resultCacheBytes = static_cast<std::size_t>(cacheMb * double(1 << 20));
+  readMegabytes(root, "result_cache_mb", config.resultCacheBytes, path);
   read(root, "plan_keep_s", config.planKeepS, path);
   if (!(config.planKeepS >= 0.0) || !(config.planKeepS <= 1e9)) {
     throw InputError(InputErrorCode::InvalidValue, "plan_keep_s", -1,
@@ -104,13 +109,7 @@ ServerConfig loadServerConfig(const std::string& path) {
                      path);
   }
   read(root, "plan_keep_count", config.planKeepCount, path);
-  double keepMb = static_cast<double>(config.planKeepBytes) / double(1 << 20);
-  read(root, "plan_keep_mb", keepMb, path);
-  if (!(keepMb >= 0.0) || !(keepMb <= 1e9)) {
-    throw InputError(InputErrorCode::InvalidValue, "plan_keep_mb", -1,
-                     fmt::format("plan_keep_mb must be a number of MB >= 0, got {}", keepMb), path);
-  }
-  config.planKeepBytes = static_cast<std::size_t>(keepMb * double(1 << 20));
+  readMegabytes(root, "plan_keep_mb", config.planKeepBytes, path);
   read(root, "client_match_timeout_s", config.clientMatchTimeoutS, path);
   read(root, "unique_id_wait_s", config.uniqueIdWaitS, path);
   read(root, "worker_niceness", config.workerNiceness, path);
