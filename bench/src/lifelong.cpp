@@ -32,37 +32,25 @@ double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-/// Executes a plan step by step as simulateExecution does: a robot takes its next planned step
-/// when it is not stopped, its dependencies hold and its coupled partners take theirs too.
+/// Executes a plan step by step by simulateExecution's rule (ExecutionSchedule): a robot takes its
+/// next planned step when it is not stopped, its dependencies hold and its coupled partners take
+/// theirs too.
 class Executor {
  public:
-  void reset(Plan plan, ExecutionDependencies deps) {
+  void reset(Plan plan, const ExecutionDependencies& deps) {
     plan_ = std::move(plan);
-    deps_ = std::move(deps);
-    const std::size_t n = plan_.result.size();
-    q_.assign(n, 0);
-    last_.assign(n, 0);
-    for (std::size_t i = 0; i < n; ++i) last_[i] = plan_.result[i].states.size() - 1;
-    waitsFor_.assign(n, {});
-    for (std::size_t d = 0; d < deps_.dependencies.size(); ++d) {
-      const Dependency& dep = deps_.dependencies[d];
-      waitsFor_[static_cast<std::size_t>(dep.robot)].emplace(dep.step, d);
-    }
-    partners_.assign(n, {});
-    for (const Coupling& c : deps_.couplings) {
-      partners_[static_cast<std::size_t>(c.a)].emplace(c.step, c.b);
-      partners_[static_cast<std::size_t>(c.b)].emplace(c.step, c.a);
-    }
+    schedule_.emplace(plan_, deps);
+    q_.assign(plan_.result.size(), 0);
   }
 
   const Plan& plan() const { return plan_; }
   std::size_t size() const { return q_.size(); }
-  bool done(std::size_t i) const { return q_[i] >= last_[i]; }
+  bool done(std::size_t i) const { return q_[i] >= schedule_->last(i); }
   const Eigen::VectorXd& state(std::size_t i) const { return plan_.result[i].states[q_[i]]; }
 
   /// One time step; `stopped` robots hold. Returns whether a robot moved; `moving` says which.
   bool tick(const std::vector<char>& stopped, std::vector<char>& moving) {
-    return advance(q_, stopped, moving);
+    return schedule_->advance(q_, stopped, moving);
   }
 
   /// What the fleet does from now on without further stops: a plan from the current states
@@ -77,66 +65,27 @@ class Executor {
     std::size_t remaining = 0;
     for (std::size_t i = 0; i < q.size(); ++i) {
       out.result[i].states.push_back(plan_.result[i].states[q[i]]);
-      remaining = std::max(remaining, last_[i] - std::min(last_[i], q[i]));
+      remaining = std::max(remaining, schedule_->last(i) - std::min(schedule_->last(i), q[i]));
     }
     const std::vector<char> none(q.size(), 0);
     std::vector<char> moving(q.size(), 0);
     for (std::size_t tick = 0; tick < 10 * (remaining + 1); ++tick) {
       bool unfinished = false;
-      for (std::size_t i = 0; i < q.size(); ++i) unfinished = unfinished || q[i] < last_[i];
+      for (std::size_t i = 0; i < q.size(); ++i) unfinished = unfinished || q[i] < schedule_->last(i);
       if (!unfinished) return out;
-      if (!advance(q, none, moving)) return std::nullopt;
+      if (!schedule_->advance(q, none, moving)) return std::nullopt;
       for (std::size_t i = 0; i < q.size(); ++i) {
-        if (q[i] < last_[i] || moving[i] != 0) out.result[i].states.push_back(plan_.result[i].states[q[i]]);
+        if (q[i] < schedule_->last(i) || moving[i] != 0)
+          out.result[i].states.push_back(plan_.result[i].states[q[i]]);
       }
     }
     return std::nullopt;
   }
 
  private:
-  bool advance(std::vector<std::size_t>& q, const std::vector<char>& stopped,
-               std::vector<char>& moving) const {
-    const std::size_t n = q.size();
-    moving.assign(n, 0);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (q[i] >= last_[i] || stopped[i] != 0) continue;
-      moving[i] = 1;
-      const auto range = waitsFor_[i].equal_range(q[i]);
-      for (auto d = range.first; d != range.second; ++d) {
-        const Dependency& dep = deps_.dependencies[d->second];
-        if (q[static_cast<std::size_t>(dep.after)] < dep.reached) moving[i] = 0;
-      }
-    }
-    for (bool changed = true; changed;) {
-      changed = false;
-      for (std::size_t i = 0; i < n; ++i) {
-        if (moving[i] == 0) continue;
-        const auto range = partners_[i].equal_range(q[i]);
-        for (auto p = range.first; p != range.second; ++p) {
-          const auto j = static_cast<std::size_t>(p->second);
-          if (!(moving[j] != 0 && q[j] == q[i]) && q[j] < q[i] + 1) {
-            moving[i] = 0;
-            changed = true;
-            break;
-          }
-        }
-      }
-    }
-    bool any = false;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (moving[i] == 0) continue;
-      ++q[i];
-      any = true;
-    }
-    return any;
-  }
-
   Plan plan_;
-  ExecutionDependencies deps_;
+  std::optional<ExecutionSchedule> schedule_;  // the rule of simulateExecution, for plan_
   std::vector<std::size_t> q_;
-  std::vector<std::size_t> last_;
-  std::vector<std::multimap<std::size_t, std::size_t>> waitsFor_;
-  std::vector<std::multimap<std::size_t, int>> partners_;
 };
 
 /// The seeded task stream: a new goal for a robot, clear of every other robot's goal.
@@ -371,9 +320,9 @@ class Simulation {
       Problem fromNow = problem_;
       for (const auto& [robot, goal] : pending_) fromNow.robots[static_cast<std::size_t>(robot)].goal = goal;
       const auto deriveStarted = Clock::now();
-      ExecutionDependencies deps = deriveDependencies(fromNow, next);
+      const ExecutionDependencies deps = deriveDependencies(fromNow, next);
       record.deriveS = secondsSince(deriveStarted);
-      executor_.reset(std::move(next), std::move(deps));
+      executor_.reset(std::move(next), deps);
       problem_ = std::move(fromNow);
       for (const auto& entry : pending_) counted_[static_cast<std::size_t>(entry.first)] = 0;
       pending_.clear();

@@ -12,21 +12,11 @@
 #include "cipher/geometry/geometry.hpp"
 #include "cipher/replanning/replan.hpp"
 #include "instances.hpp"
+#include "report.hpp"
 
 namespace bench {
 
 using namespace cipher;
-
-namespace {
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-}  // namespace
 
 std::optional<Eigen::VectorXd> freeGoal(const Problem& problem, int robot,
                                         const std::map<int, Eigen::VectorXd>& goals, std::mt19937_64& rng) {
@@ -131,13 +121,14 @@ int benchmarkReplans(const std::vector<std::string>& paths, const ReplanBenchSet
       "- cold plans: {} (median {:.3f} s)\n- not solved replans: **{}**\n\n"
       "| robots changed | replans | warm | median replan [s] | max replan [s] | median replan / cold |\n"
       "|---:|---:|---:|---:|---:|---:|\n",
-      settings.planner, settings.timeLimit, settings.seed, settings.commit, colds.size(), median(colds),
-      failures);
+      settings.planner, settings.timeLimit, settings.seed, settings.commit, colds.size(),
+      median(colds).value_or(0.0), failures);
   for (const auto& [k, t] : times) {
-    summary << fmt::format("| {} | {} | {} | {:.4f} | {:.4f} | {:.4f} |\n", k, t.size(), warm[k], median(t),
-                           *std::max_element(t.begin(), t.end()), median(ratios[k]));
+    summary << fmt::format("| {} | {} | {} | {:.4f} | {:.4f} | {:.4f} |\n", k, t.size(), warm[k],
+                           median(t).value_or(0.0), *std::max_element(t.begin(), t.end()),
+                           median(ratios[k]).value_or(0.0));
     fmt::print("changed {}: {} replans, {} warm, median {:.4f} s, median ratio {:.4f}\n", k, t.size(),
-               warm[k], median(t), median(ratios[k]));
+               warm[k], median(t).value_or(0.0), median(ratios[k]).value_or(0.0));
   }
   summary << "\nMedians count a replan that is not solved as the time limit. Per replan: replan.csv.\n";
   return failures;

@@ -354,81 +354,97 @@ ExecutionDependencies deriveDependencies(const Problem& problem, const Plan& pla
   return Builder(problem, plan).build();
 }
 
+ExecutionSchedule::ExecutionSchedule(const Plan& plan, const ExecutionDependencies& deps) {
+  const std::size_t n = plan.result.size();
+  last_.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) last_[i] = plan.result[i].states.size() - 1;
+  waitsFor_.resize(n);
+  for (const Dependency& d : deps.dependencies)
+    waitsFor_[static_cast<std::size_t>(d.robot)].emplace(d.step, Wait{d.after, d.reached});
+  partners_.resize(n);
+  for (const Coupling& c : deps.couplings) {
+    partners_[static_cast<std::size_t>(c.a)].emplace(c.step, c.b);
+    partners_[static_cast<std::size_t>(c.b)].emplace(c.step, c.a);
+  }
+}
+
+bool ExecutionSchedule::advance(std::vector<std::size_t>& q, const std::vector<char>& stopped,
+                                std::vector<char>& moving) const {
+  const std::size_t n = q.size();
+  moving.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (q[i] >= last_[i] || stopped[i] != 0) continue;
+    moving[i] = 1;
+    const auto range = waitsFor_[i].equal_range(q[i]);
+    for (auto d = range.first; d != range.second; ++d) {
+      if (q[static_cast<std::size_t>(d->second.after)] < d->second.reached) moving[i] = 0;
+    }
+  }
+  // Coupled robots move together or not at all.
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (moving[i] == 0) continue;
+      const auto range = partners_[i].equal_range(q[i]);
+      for (auto p = range.first; p != range.second; ++p) {
+        const auto j = static_cast<std::size_t>(p->second);
+        const bool together = moving[j] != 0 && q[j] == q[i];
+        if (!together && q[j] < q[i] + 1) {
+          moving[i] = 0;
+          changed = true;
+          break;
+        }
+      }
+    }
+  }
+  bool any = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (moving[i] == 0) continue;
+    ++q[i];
+    any = true;
+  }
+  return any;
+}
+
 Execution simulateExecution(const Plan& plan, const ExecutionDependencies& deps,
                             const DelaySettings& delays) {
   const std::size_t n = plan.result.size();
+  const ExecutionSchedule schedule(plan, deps);
   Execution out;
   out.trajectories.resize(n);
   std::vector<std::size_t> q(n, 0);
   std::vector<int> stopLeft(n, 0);
-  std::vector<std::size_t> last(n, 0);
   std::size_t planSteps = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    last[i] = plan.result[i].states.size() - 1;
-    planSteps = std::max(planSteps, last[i]);
+    planSteps = std::max(planSteps, schedule.last(i));
     out.trajectories[i].states.push_back(plan.result[i].states.front());
-  }
-  // Dependencies and couplings by robot and step.
-  std::vector<std::multimap<std::size_t, const Dependency*>> waitsFor(n);
-  for (const Dependency& d : deps.dependencies)
-    waitsFor[static_cast<std::size_t>(d.robot)].emplace(d.step, &d);
-  std::vector<std::multimap<std::size_t, int>> partners(n);
-  for (const Coupling& c : deps.couplings) {
-    partners[static_cast<std::size_t>(c.a)].emplace(c.step, c.b);
-    partners[static_cast<std::size_t>(c.b)].emplace(c.step, c.a);
   }
   std::mt19937_64 rng(delays.seed);
   std::uniform_real_distribution<double> coin(0.0, 1.0);
   std::uniform_int_distribution<int> length(1, std::max(1, delays.maxStopSteps));
   const std::size_t limit =
       10 * (planSteps + 1) + 1000 * static_cast<std::size_t>(std::max(1, delays.maxStopSteps));
+  std::vector<char> stopped(n, 0);
   std::vector<char> moving(n, 0);
   for (std::size_t tick = 0; tick < limit; ++tick) {
     bool unfinished = false;
     bool anyStopped = false;
     for (std::size_t i = 0; i < n; ++i) {
-      moving[i] = 0;
-      if (q[i] >= last[i]) continue;
+      stopped[i] = 0;
+      if (q[i] >= schedule.last(i)) continue;
       unfinished = true;
       if (stopLeft[i] == 0 && coin(rng) < delays.stopProbability) stopLeft[i] = length(rng);
       if (stopLeft[i] > 0) {
         --stopLeft[i];
         ++out.stopped;
         anyStopped = true;
-        continue;
-      }
-      moving[i] = 1;
-      const auto range = waitsFor[i].equal_range(q[i]);
-      for (auto d = range.first; d != range.second; ++d) {
-        if (q[static_cast<std::size_t>(d->second->after)] < d->second->reached) moving[i] = 0;
+        stopped[i] = 1;
       }
     }
     if (!unfinished) break;
-    // Coupled robots move together or not at all.
-    for (bool changed = true; changed;) {
-      changed = false;
-      for (std::size_t i = 0; i < n; ++i) {
-        if (moving[i] == 0) continue;
-        const auto range = partners[i].equal_range(q[i]);
-        for (auto p = range.first; p != range.second; ++p) {
-          const auto j = static_cast<std::size_t>(p->second);
-          const bool together = moving[j] != 0 && q[j] == q[i];
-          if (!together && q[j] < q[i] + 1) {
-            moving[i] = 0;
-            changed = true;
-            break;
-          }
-        }
-      }
-    }
-    bool anyMoved = false;
+    const bool anyMoved = schedule.advance(q, stopped, moving);
     for (std::size_t i = 0; i < n; ++i) {
-      if (moving[i] != 0) {
-        ++q[i];
-        anyMoved = true;
-      } else if (q[i] < last[i] && stopLeft[i] == 0) {
-        ++out.waited;
-      }
+      if (moving[i] == 0 && q[i] < schedule.last(i) && stopLeft[i] == 0) ++out.waited;
       out.trajectories[i].states.push_back(plan.result[i].states[q[i]]);
     }
     ++out.steps;

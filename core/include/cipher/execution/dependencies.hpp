@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <vector>
 
 #include "cipher/model/plan.hpp"
@@ -33,6 +34,30 @@ struct Execution {
   std::size_t stopped = 0;               ///< robot-steps spent in random stops
   std::size_t waited = 0;                ///< robot-steps spent waiting for a dependency
   bool deadlock = false;                 ///< no robot could move while none was stopped (never expected)
+};
+
+/// The rule every executor of a plan follows (simulateExecution, cipher-bench lifelong): from each
+/// robot's progress q (the state it is at), a robot that is not done and not stopped takes its
+/// next planned step when its dependencies hold and its coupled partners take theirs too.
+class ExecutionSchedule {
+ public:
+  ExecutionSchedule(const Plan& plan, const ExecutionDependencies& deps);
+  std::size_t robots() const { return last_.size(); }
+  /// The robot's last state index: it is done at it.
+  std::size_t last(std::size_t robot) const { return last_[robot]; }
+  /// One time step: `moving` says who steps (each moves from q to q + 1), robots `stopped` hold.
+  /// Returns whether any robot moved.
+  bool advance(std::vector<std::size_t>& q, const std::vector<char>& stopped,
+               std::vector<char>& moving) const;
+
+ private:
+  struct Wait {
+    int after = 0;
+    std::size_t reached = 0;
+  };
+  std::vector<std::size_t> last_;
+  std::vector<std::multimap<std::size_t, Wait>> waitsFor_;  // per robot, by step
+  std::vector<std::multimap<std::size_t, int>> partners_;   // per robot, by step
 };
 
 /// Executes `plan` with random stops (`delays`): each time step, every robot that is not stopped
