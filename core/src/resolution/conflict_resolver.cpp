@@ -137,7 +137,7 @@ int ConflictResolver::State::sweep(const std::vector<Conflict>& conflicts, std::
       return c.robotA == robot || c.robotB == robot;
     });
     if (!involved || pending[static_cast<std::size_t>(robot)] != 0 ||
-        kept[static_cast<std::size_t>(robot)] != 0)
+        kept[static_cast<std::size_t>(robot)] != 0 || fixedRobots[static_cast<std::size_t>(robot)] != 0)
       continue;
     pending[static_cast<std::size_t>(robot)] = 1;
     order.push_back(robot);
@@ -145,7 +145,8 @@ int ConflictResolver::State::sweep(const std::vector<Conflict>& conflicts, std::
   failed.clear();
   for (const Conflict& c : conflicts) {
     for (const int robot : {c.robotA, c.robotB}) {
-      if (pending[static_cast<std::size_t>(robot)] != 0 || kept[static_cast<std::size_t>(robot)] != 0)
+      if (pending[static_cast<std::size_t>(robot)] != 0 || kept[static_cast<std::size_t>(robot)] != 0 ||
+          fixedRobots[static_cast<std::size_t>(robot)] != 0)
         continue;
       pending[static_cast<std::size_t>(robot)] = 1;
       order.push_back(robot);
@@ -202,6 +203,7 @@ int ConflictResolver::State::sweep(const std::vector<Conflict>& conflicts, std::
 // Phase 5 repair of one robot: re-time along its path against everyone else; failing that,
 // re-route around the robots that rest on its way and re-time.
 bool ConflictResolver::State::repair(int robot, int round) {
+  if (fixedRobots[static_cast<std::size_t>(robot)] != 0) return false;
   const Robot& r = problem.robots[static_cast<std::size_t>(robot)];
   VelocityTuningOptions tuning;
   tuning.dt = settings.motion.dt;
@@ -248,6 +250,7 @@ ConflictResolver::ConflictResolver(const Problem& problem, const PlanningContext
   state_->trajectories.resize(n);
   state_->tracks.resize(n);
   state_->kept.assign(n, 0);
+  state_->fixedRobots.assign(n, 0);
   for (const Robot& r : problem.robots) state_->radii.push_back(r.radius());
 }
 
@@ -256,6 +259,10 @@ ConflictResolver::~ConflictResolver() = default;
 void ConflictResolver::setPlan(int robot, std::vector<Eigen::Vector2d> path, Trajectory trajectory) {
   state_->paths[static_cast<std::size_t>(robot)] = std::move(path);
   state_->setTrajectory(robot, std::move(trajectory));
+}
+
+void ConflictResolver::setFixed(int robot, bool fixed) {
+  state_->fixedRobots[static_cast<std::size_t>(robot)] = fixed ? 1 : 0;
 }
 
 const std::vector<Trajectory>& ConflictResolver::trajectories() const {

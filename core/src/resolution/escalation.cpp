@@ -238,13 +238,14 @@ std::optional<ConflictResolver::State::LocalArea> ConflictResolver::State::local
   return area;
 }
 
-// The robots of `c` whose centre is inside the area at the conflict, with the stretch of
+// The robots of `c` (not fixed) whose centre is inside the area at the conflict, with the stretch of
 // their trajectory inside it: they become the local MAPF's agents.
 std::vector<ConflictResolver::State::Window> ConflictResolver::State::agentWindows(
     const Conflict& c, const LocalArea& area) const {
   const int conflictStep = static_cast<int>(std::floor(c.time / area.tau));
   std::vector<Window> windows;
   for (const int robot : {c.robotA, c.robotB}) {
+    if (fixedRobots[static_cast<std::size_t>(robot)] != 0) continue;  // background of the local MAPF
     Window w;
     w.robot = robot;
     w.leaves = stepLeaves(robot, area.tau);

@@ -37,7 +37,8 @@ struct ConflictResolver::State {
   std::vector<Trajectory> trajectories;
   std::vector<PositionTrack> tracks;  ///< parallel to trajectories, kept current by setTrajectory
   std::vector<double> radii;
-  std::vector<char> kept;  ///< robots wide re-timing keeps as they are (retimeAround)
+  std::vector<char> kept;         ///< robots wide re-timing keeps as they are (retimeAround)
+  std::vector<char> fixedRobots;  ///< robots phase 5 never changes (setFixed)
   int refinements = 0;
   int expansions = 0;
   int escalated = 0;
@@ -157,7 +158,7 @@ struct ConflictResolver::State {
   // robots of `c` cannot move.
   std::optional<LocalArea> localArea(const Conflict& c, int conflictCell, int rings) const;
 
-  // The robots of `c` whose centre is inside the area at the conflict, with the stretch of
+  // The robots of `c` (not fixed) whose centre is inside the area at the conflict, with the stretch of
   // their trajectory inside it: they become the local MAPF's agents.
   std::vector<Window> agentWindows(const Conflict& c, const LocalArea& area) const;
 

@@ -92,6 +92,11 @@ class ConflictResolver {
 
   /// Robot `robot`'s geometric path and its trajectory along it (phase 3's result).
   void setPlan(int robot, std::vector<Eigen::Vector2d> path, Trajectory trajectory);
+  /// A fixed robot's trajectory is never changed by resolve or retimeAround (no re-timing,
+  /// re-routing or local MAPF of it; the robots it conflicts with are repaired around it as
+  /// around a moving obstacle), e.g. a kept robot of a replan that is moving where the
+  /// continuation starts. setPlan still sets it.
+  void setFixed(int robot, bool fixed = true);
   const std::vector<Trajectory>& trajectories() const;
   const std::vector<std::vector<Eigen::Vector2d>>& paths() const;
   std::vector<Trajectory> takeTrajectories();
