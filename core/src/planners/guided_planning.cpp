@@ -40,7 +40,13 @@ std::vector<omplx::DiskSet::StaticDisk> GuidedPlanning::endpointDisks(int robot)
 }
 
 bool GuidedPlanning::planAll(ConflictResolver& resolver, int threads) {
-  const std::size_t n = problem_.robots.size();
+  std::vector<int> robots(problem_.robots.size());
+  for (std::size_t i = 0; i < robots.size(); ++i) robots[i] = static_cast<int>(i);
+  return plan(resolver, robots, threads);
+}
+
+bool GuidedPlanning::plan(ConflictResolver& resolver, const std::vector<int>& robots, int threads) {
+  const std::size_t n = robots.size();
   std::vector<char> planned(n, 0);  // 0: not attempted (after a failure), 1: planned, 2: failed
   std::vector<double> seconds(n, 0.0);
   std::atomic<std::size_t> next{0};
@@ -48,7 +54,7 @@ bool GuidedPlanning::planAll(ConflictResolver& resolver, int threads) {
   const auto work = [&]() {
     for (std::size_t i = next++; i < n && !failed; i = next++) {
       const auto robotStarted = Clock::now();
-      planned[i] = planAlone(static_cast<int>(i), resolver) ? 1 : 2;
+      planned[i] = planAlone(robots[i], resolver) ? 1 : 2;
       seconds[i] = secondsSince(robotStarted);
       if (planned[i] == 2) failed = true;
     }
@@ -62,8 +68,9 @@ bool GuidedPlanning::planAll(ConflictResolver& resolver, int threads) {
   for (std::size_t i = 0; i < n; ++i) {
     if (planned[i] == 0) continue;
     const bool ok = planned[i] == 1;
-    context_.emit(events::RobotPlanned{static_cast<int>(i), seconds[i],
-                                       ok ? resolver.trajectories()[i].pathLength() : 0.0, ok});
+    const auto robot = static_cast<std::size_t>(robots[i]);
+    context_.emit(events::RobotPlanned{robots[i], seconds[i],
+                                       ok ? resolver.trajectories()[robot].pathLength() : 0.0, ok});
     if (!ok) return false;
   }
   return !failed;

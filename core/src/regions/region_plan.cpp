@@ -87,6 +87,13 @@ std::vector<int> components(const CapacityGraph& graph) {
 
 RegionPlan planRegions(const Problem& problem, const RegionSettings& settings,
                        const PlanningContext& context) {
+  std::vector<int> routed(problem.robots.size());
+  for (std::size_t i = 0; i < routed.size(); ++i) routed[i] = static_cast<int>(i);
+  return planRegions(problem, settings, context, routed);
+}
+
+RegionPlan planRegions(const Problem& problem, const RegionSettings& settings, const PlanningContext& context,
+                       const std::vector<int>& routed) {
   RegionPlan plan;
   const std::size_t n = problem.robots.size();
   double diameter = 0.0;
@@ -118,7 +125,8 @@ RegionPlan planRegions(const Problem& problem, const RegionSettings& settings,
   const std::vector<int> component = components(graph);
   mapf::Problem mp;
   std::vector<std::size_t> agentRobot;  // the robot of each MAPF agent
-  for (std::size_t i = 0; i < n; ++i) {
+  for (const int robot : routed) {
+    const auto i = static_cast<std::size_t>(robot);
     const int s = plan.startCells[i];
     const int g = plan.goalCells[i];
     if (s < 0 || g < 0 || component[static_cast<std::size_t>(s)] < 0 ||
@@ -131,10 +139,10 @@ RegionPlan planRegions(const Problem& problem, const RegionSettings& settings,
     mp.agents.push_back(agent);
     agentRobot.push_back(i);
   }
-  if (agentRobot.size() < n) {
+  if (agentRobot.size() < routed.size()) {
     context.emit(events::Message{
         fmt::format("{} robot(s) without a region path between their start and goal cells sample unguided",
-                    n - agentRobot.size())});
+                    routed.size() - agentRobot.size())});
   }
   if (!mp.agents.empty()) {
     mapf::Options options;

@@ -46,6 +46,9 @@ class GuidedPlanning {
   /// order once all are done (or up to the first robot that could not be planned). False when a
   /// robot could not be planned.
   bool planAll(ConflictResolver& resolver, int threads);
+  /// The same for `robots` only (the others keep what the resolver holds for them, e.g. a
+  /// replan's kept trajectories); the RobotPlanned events in the order of `robots`.
+  bool plan(ConflictResolver& resolver, const std::vector<int>& robots, int threads);
 
   bool usesControl() const { return control_.has_value(); }
   /// Robots whose trajectory the control planner gave, and those it failed (then planned with

@@ -62,5 +62,10 @@ struct RegionPlan {
 /// path could not be found get an empty guide (their planner then samples uniformly).
 RegionPlan planRegions(const Problem& problem, const RegionSettings& settings,
                        const PlanningContext& context);
+/// The same with region paths (MAPF agents) for the robots `routed` only: the others get an
+/// empty guide and no MAPF path (e.g. a replan's kept robots, which are not planned again);
+/// the decomposition is the same.
+RegionPlan planRegions(const Problem& problem, const RegionSettings& settings, const PlanningContext& context,
+                       const std::vector<int>& routed);
 
 }  // namespace cipher
