@@ -136,6 +136,30 @@ TEST(WarmResolution, ReTimesTheKeptRobotInTheWayWherePrioritizedPlanningAroundIt
   EXPECT_TRUE(report.valid()) << report.violations.front().message;
 }
 
+// Through replan(): a warm replan (no cold plan of all robots) that names robots 0 and 1 as
+// replanned, validated from t0 and continuous with the previous plan over the commit horizon.
+TEST(WarmResolution, TheReplanIsWarmAndNamesTheTouchedKeptRobot) {
+  const Doorway d = doorway(3000);
+  const ReplanInput input = newGoalForC(d);
+  const Plan next = replan(d.instance, input, request());
+  ASSERT_EQ(next.status, PlanStatus::Solved) << next.reason;
+  EXPECT_EQ(next.stats.at("replan_warm"), 1.0);
+  EXPECT_EQ(next.stats.at("warm_cipher"), 1.0);
+  EXPECT_EQ(next.planner, "cipher");
+  ASSERT_TRUE(next.continuation.has_value());
+  EXPECT_EQ(next.continuation->replannedRobots, (std::vector<int>{0, 1}));
+  const ContinuationProblem c = continuationOf(d.instance, input);
+  const ValidationReport valid = validatePlan(c.fromT0, next);
+  EXPECT_TRUE(valid.valid()) << valid.violations.front().message;
+  const ValidationReport continues = validateContinuation(d.previous, next, input.t0, input.commit);
+  EXPECT_TRUE(continues.valid()) << continues.violations.front().message;
+  for (const std::size_t i : {2u, 3u}) {
+    ASSERT_EQ(next.result[i].states.size(), std::max<std::size_t>(d.previous.result[i].states.size(), 11))
+        << "robot " << i;
+  }
+  EXPECT_LT((next.result[0].states.back().head<2>() - Eigen::Vector2d(17.0, 8.0)).norm(), 0.1);
+}
+
 /// The door scene's two robots in a resolver: robot 0 planned through the door at top speed
 /// (from (3, 5) to (17, 8), clear of robot 1's goal), robot 1 standing in it for `doorWait` steps.
 struct DoorResolver {

@@ -11,6 +11,7 @@
 #include "cipher/planning/registry.hpp"
 #include "cipher/planning/seeds.hpp"
 #include "cipher/prioritized/prioritized.hpp"
+#include "cipher/replanning/warm_resolution.hpp"
 
 namespace cipher {
 
@@ -364,6 +365,9 @@ Plan replan(const Problem& instance, const ReplanInput& input, const PlanRequest
     // kept robots near their way (1 m, then 5 m), before a cold plan of all.
     std::vector<char> keep = c.keepable;
     PlannerOutput out = warmAttempts(c, keep, request, kinodynamic, dt, context);
+    // Then CIPHER's phases 2-5 around the kept robots, re-timing or re-routing those in the way.
+    if (out.status != PlanStatus::Solved && !context.stop.shouldStop())
+      out = resolveWarm(c, keep, request, kinodynamic, dt, context);
     for (const double margin : {1.0, 5.0}) {
       if (out.status == PlanStatus::Solved || context.stop.shouldStop()) break;
       const std::size_t released = releaseNear(c, keep, margin);
@@ -379,6 +383,8 @@ Plan replan(const Problem& instance, const ReplanInput& input, const PlanRequest
       continuation = std::move(out.trajectories);
       // Prioritized planning without region guides around the kept robots: decoupled RRT's.
       plan.planner = kinodynamic ? "kino-decoupled-rrt" : "decoupled-rrt";
+      if (out.stats.count("warm_cipher") != 0) plan.planner = kinodynamic ? "kino-cipher" : "cipher";
+      plan.stats = std::move(out.stats);
     } else {
       spdlog::info("replan: planning {} robots around the others failed ({}); planning all robots",
                    changed.size(), out.reason);
