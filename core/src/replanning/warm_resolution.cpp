@@ -58,6 +58,7 @@ PrioritizedSettings settingsFor(const PlanRequest& request, bool kinodynamic, do
 }
 
 PlannerOutput failed(PlannerOutput out, const PlanningContext& context, std::string reason) {
+  spdlog::debug("replan: the CIPHER stage failed: {}", reason);
   out.status = context.stop.shouldStop() ? statusFor(context.stop.reason()) : PlanStatus::Failed;
   out.reason = std::move(reason);
   out.trajectories.clear();

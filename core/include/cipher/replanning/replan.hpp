@@ -57,7 +57,9 @@ ContinuationProblem continuationOf(const Problem& instance, const ReplanInput& i
 
 /// Replans: the robots whose goals changed or that reported are planned from the end of the
 /// commit horizon around the others, whose previous trajectories are kept (warm: prioritized
-/// planning with them fixed); if that fails, `request`'s planner plans every robot from there
+/// planning with them fixed, then CIPHER's phases 2-5 around them, resolveWarm, which may re-time
+/// or re-route the kept robots in conflict, then with the kept robots near the changed robots'
+/// way released); if that fails, `request`'s planner plans every robot from there
 /// (cold; at once when `input.warm` is false). The result is the prefixes followed by the continuation,
 /// validated against `fromT0` and checked to continue the previous plan (validateContinuation) before it is
 /// called solved; `continuation` records what it continues and which robots were replanned;
