@@ -108,6 +108,7 @@ PlannerOutput resolveWarm(const ContinuationProblem& c, const std::vector<char>&
   const RegionSettings regionSettings =
       kinodynamic ? RegionSettings::kinodynamicDefaults() : RegionSettings{};
   const RegionPlan regions = planRegions(problem, regionSettings, context, planned);
+  out.stats["warm_cipher_regions_s"] = secondsSince(started);
   ResolutionSettings resolution;
   ConflictResolver resolver(problem, context, settings, regions, *regions.decomposition, resolution);
   const std::vector<char> fixed = movingKeptRobots(c, keep);
@@ -120,7 +121,9 @@ PlannerOutput resolveWarm(const ContinuationProblem& c, const std::vector<char>&
 
   // Phase 3: the robots to plan, each alone along its region path.
   GuidedPlanning guided(problem, context, settings, regions, 1.0, true, std::nullopt);
-  if (!guided.plan(resolver, planned, 1)) {
+  const bool guidedPlanned = guided.plan(resolver, planned, 1);
+  out.stats["warm_cipher_guided_s"] = secondsSince(started) - out.stats["warm_cipher_regions_s"];
+  if (!guidedPlanned) {
     return finish(failed(std::move(out), context, "region-guided planning of a replanned robot failed"));
   }
 
@@ -131,6 +134,7 @@ PlannerOutput resolveWarm(const ContinuationProblem& c, const std::vector<char>&
     conflicts = resolver.resolve(std::move(conflicts),
                                  context.stop.withBudget(kResolutionShare * context.stop.secondsLeft()));
   }
+  out.stats["warm_cipher_resolved_s"] = secondsSince(started);
   const ResolutionStats& stats = resolver.stats();
   out.stats["warm_cipher_unrepaired"] = static_cast<double>(conflicts.size());
   out.stats["repairs"] = stats.repairs;
@@ -167,8 +171,11 @@ PlannerOutput resolveWarm(const ContinuationProblem& c, const std::vector<char>&
     return finish(failed(std::move(out), context,
                          fmt::format("rejected by the validator: {}", report.violations.front().message)));
   }
-  spdlog::debug("replan: CIPHER stage planned {} robot(s), {} conflict(s) repaired, {} kept robot(s) changed",
-                planned.size(), out.stats["warm_cipher_conflicts"], touched);
+  spdlog::debug(
+      "replan: CIPHER stage planned {} robot(s), {} conflict(s) repaired, {} kept robot(s) changed; regions "
+      "{:.4f} s, guided planning {:.4f} s, up to the end of phase 5 {:.4f} s, validated {:.4f} s",
+      planned.size(), out.stats["warm_cipher_conflicts"], touched, out.stats["warm_cipher_regions_s"],
+      out.stats["warm_cipher_guided_s"], out.stats["warm_cipher_resolved_s"], secondsSince(started));
   out.status = PlanStatus::Solved;
   out.trajectories = std::move(check.result);
   return finish(std::move(out));

@@ -26,7 +26,9 @@ namespace cipher {
 /// Failed (or Timeout / Cancelled when `context.stop` fired) with the reason, and the caller goes
 /// on with its next stage. stats: warm_cipher (1), warm_cipher_planned (robots planned by phase
 /// 3), warm_cipher_conflicts (after phase 4), warm_cipher_unrepaired, warm_cipher_touched (kept
-/// robots whose trajectory phase 5 changed), warm_cipher_fixed, repairs, refinements, expansions.
+/// robots whose trajectory phase 5 changed), warm_cipher_fixed, repairs, refinements, expansions,
+/// and the seconds from the start to the end of phases 1-2 (warm_cipher_regions_s), of phase 3
+/// (warm_cipher_guided_s, its own) and to the end of phase 5 (warm_cipher_resolved_s).
 /// `dt`: the previous plan's; `kinodynamic`: follow paths with the types' motion primitives
 /// (trajectories with actions).
 PlannerOutput resolveWarm(const ContinuationProblem& c, const std::vector<char>& keep,
