@@ -48,11 +48,13 @@ std::optional<Eigen::VectorXd> freeGoal(const Problem& problem, int robot,
 int benchmarkReplans(const std::vector<std::string>& paths, const ReplanBenchSettings& settings) {
   std::filesystem::create_directories(settings.out);
   std::ofstream csv(std::filesystem::path(settings.out) / "replan.csv");
-  csv << "family,robots,seed,cold_status,cold_s,changed,trial,t0,status,warm,replan_s,replanned,ratio\n";
+  csv << "family,robots,seed,cold_status,cold_s,changed,trial,t0,status,warm,replan_s,replanned,ratio,lead_s,"
+         "goals\n";
   int failures = 0;
   std::map<int, std::vector<double>> times;
   std::map<int, std::vector<double>> ratios;
   std::map<int, int> warm;
+  std::map<int, int> braked;  // replans whose replanned robots first braked from a moving state
   std::vector<double> colds;
   for (const std::string& path : collectInstanceFiles(paths)) {
     const Instance instance = loadBenchInstance(path);
@@ -65,7 +67,7 @@ int benchmarkReplans(const std::vector<std::string>& paths, const ReplanBenchSet
     request.seed = settings.seed;
     const Plan cold = runPlanner(problem, request);
     if (cold.status != PlanStatus::Solved) {
-      csv << label << "," << toString(cold.status) << "," << cold.planningTimeS << ",,,,,,,,\n";
+      csv << label << "," << toString(cold.status) << "," << cold.planningTimeS << ",,,,,,,,,\n";
       continue;
     }
     colds.push_back(cold.planningTimeS);
@@ -103,14 +105,19 @@ int benchmarkReplans(const std::vector<std::string>& paths, const ReplanBenchSet
         times[k].push_back(solved ? next.planningTimeS : settings.timeLimit);
         ratios[k].push_back(solved ? ratio : settings.timeLimit / std::max(cold.planningTimeS, 1e-9));
         warm[k] += isWarm ? 1 : 0;
+        braked[k] +=
+            next.stats.count("replan_lead_steps") != 0 && next.stats.at("replan_lead_steps") > 0 ? 1 : 0;
         std::string goals;
         for (const auto& [robot, goal] : input.goals) {
           goals += fmt::format("{}{}: {:.3f} {:.3f}", goals.empty() ? "" : " | ", robot, goal[0], goal[1]);
         }
-        csv << fmt::format("{},solved,{:.4f},{},{},{:.1f},{},{},{:.4f},{},{:.4f},\"{}\"\n", label,
-                           cold.planningTimeS, k, trial, input.t0, toString(next.status), isWarm ? 1 : 0,
-                           next.planningTimeS,
-                           next.continuation ? next.continuation->replannedRobots.size() : 0, ratio, goals);
+        // Seconds the replanned robots spent braking to rest (or holding) before being planned.
+        const double lead =
+            next.stats.count("replan_lead_steps") != 0 ? next.stats.at("replan_lead_steps") : 0.0;
+        csv << fmt::format(
+            "{},solved,{:.4f},{},{},{:.1f},{},{},{:.4f},{},{:.4f},{:.1f},\"{}\"\n", label, cold.planningTimeS,
+            k, trial, input.t0, toString(next.status), isWarm ? 1 : 0, next.planningTimeS,
+            next.continuation ? next.continuation->replannedRobots.size() : 0, ratio, lead * cold.dt, goals);
       }
     }
     spdlog::info("{}: cold {:.3f} s; replans done", instance.label(), cold.planningTimeS);
@@ -119,18 +126,22 @@ int benchmarkReplans(const std::vector<std::string>& paths, const ReplanBenchSet
   summary << fmt::format(
       "# Replanning a few robots' goals\n\n- planner: {} (time limit {} s, seed {}), commit {} s\n"
       "- cold plans: {} (median {:.3f} s)\n- not solved replans: **{}**\n\n"
-      "| robots changed | replans | warm | median replan [s] | max replan [s] | median replan / cold |\n"
-      "|---:|---:|---:|---:|---:|---:|\n",
+      "| robots changed | replans | warm | braked first | median replan [s] | max replan [s] | median replan "
+      "/ "
+      "cold |\n"
+      "|---:|---:|---:|---:|---:|---:|---:|\n",
       settings.planner, settings.timeLimit, settings.seed, settings.commit, colds.size(),
       median(colds).value_or(0.0), failures);
   for (const auto& [k, t] : times) {
-    summary << fmt::format("| {} | {} | {} | {:.4f} | {:.4f} | {:.4f} |\n", k, t.size(), warm[k],
-                           median(t).value_or(0.0), *std::max_element(t.begin(), t.end()),
+    summary << fmt::format("| {} | {} | {} | {} | {:.4f} | {:.4f} | {:.4f} |\n", k, t.size(), warm[k],
+                           braked[k], median(t).value_or(0.0), *std::max_element(t.begin(), t.end()),
                            median(ratios[k]).value_or(0.0));
     fmt::print("changed {}: {} replans, {} warm, median {:.4f} s, median ratio {:.4f}\n", k, t.size(),
                warm[k], median(t).value_or(0.0), median(ratios[k]).value_or(0.0));
   }
-  summary << "\nMedians count a replan that is not solved as the time limit. Per replan: replan.csv.\n";
+  summary << "\nMedians count a replan that is not solved as the time limit. Braked first: replans in which "
+             "robots moving at t0 + commit (velocity states) braked to rest before being replanned "
+             "(lead_s in replan.csv). Per replan: replan.csv.\n";
   return failures;
 }
 

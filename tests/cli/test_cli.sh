@@ -102,6 +102,16 @@ check replan_fleet_instance 0 "^valid: 16 robots" -- "$cipher" validate "$work/r
 printf 'remove: [16]\n' >"$work/bad-fleet.yaml"
 check replan_fleet_bad 2 "field 'remove\[0\]': no robot 16" -- "$cipher" replan "$work/r0.yaml" --instance "$r16" \
     --at 5 --fleet "$work/bad-fleet.yaml" --local
+# A second-order unicycle reporting a moving state (v = 0.3 m/s where it starts, at t0 = 0): it
+# brakes to rest and is replanned; the others go on, moving or not.
+s8=$instances/rooms_70x70_second/seeds/8/1.yaml
+check replan_moving_base 0 "^status: solved" -- "$cipher" plan "$s8" --local -q -o "$work/s0.yaml"
+start0=$(awk '/start:/ { sub(/.*start: \[/, ""); sub(/, 0.0\]$/, ""); print; exit }' "$s8")
+printf 'states:\n  - {robot: 0, state: [%s, 0.3, 0]}\n' "$start0" >"$work/moving.yaml"
+check replan_moving 0 "replanned_robots: \[0\]" -- "$cipher" replan "$work/s0.yaml" --instance "$s8" --at 0 \
+    --states "$work/moving.yaml" --local -q -o "$work/s1.yaml"
+check replan_moving_continues 0 "^valid: 8 robots" -- "$cipher" validate "$s8" "$work/s1.yaml" \
+    --continues "$work/s0.yaml" --from 0 --states "$work/moving.yaml"
 check replan_off_step 2 "field 't0'.*not on a step" -- "$cipher" replan "$work/r0.yaml" --instance "$r16" --at 5.05 --local
 # Through a server, a plan made locally is sent in full: 16 robots' plan from t0 = 5 s is too large
 # for one request, refused before any server is looked for (no server on domain 201).

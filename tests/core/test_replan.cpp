@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -195,16 +196,18 @@ TEST(Replan, BadInputIsNamedWithFieldAndRobot) {
   fails(input, "previous", -1, "the previous plan is timeout, not solved");
 }
 
-TEST(Replan, ARobotWithVelocityStatesMustRestAtTheEndOfTheCommitHorizon) {
+TEST(Replan, AMovingFleetWithNothingChangedKeepsItsPlan) {
   const Fleet f = planned("rooms_70x70_second/seeds/8/1.yaml");
-  const auto e = test::thrown([&] { (void)continuationOf(f.instance, inputFor(f, 5.0)); });
-  ASSERT_TRUE(e.has_value());
-  EXPECT_EQ(e->field(), "commit");
-  EXPECT_TRUE(test::contains(e->what(), "is moving at the end of the commit horizon")) << e->what();
-  // At t0 = 0 with no commit every robot is at rest at its start: nothing changes, the plan is kept.
+  const ReplanInput input = inputFor(f, 5.0);
+  const ContinuationProblem c = continuationOf(f.instance, input);
+  EXPECT_GT(std::count(c.moving.begin(), c.moving.end(), static_cast<char>(1)), 0);
+  const Plan next = replan(f.instance, input, request());
+  expectContinues(f.instance, input, next);
+  EXPECT_TRUE(next.continuation->replannedRobots.empty());
+  EXPECT_EQ(next.stats.at("replan_lead_steps"), 0.0);
+  // At t0 = 0 with no commit every robot is at rest at its start: nothing changes either.
   const ReplanInput still = inputFor(f, 0.0, 0.0);
-  const Plan next = replan(f.instance, still, request());
-  expectContinues(f.instance, still, next);
+  expectContinues(f.instance, still, replan(f.instance, still, request()));
 }
 
 TEST(Replan, TheContinuityCheckNamesARobotThatLeavesTheCommitHorizon) {

@@ -64,10 +64,18 @@ PlannerOutput planPrioritized(const Problem& problem, const PlanningContext& con
   PlannerOutput out;
   out.dt = settings.motion.dt;
   const StopCondition& stop = context.stop;
-  if (std::string why = unsupportedReason(problem, settings.motion); !why.empty()) {
-    out.status = PlanStatus::Failed;
-    out.reason = std::move(why);
-    return out;
+  if (!keep.empty() && keep.size() != n)
+    throw std::invalid_argument("planPrioritized: keep needs one entry per robot");
+  // A kept robot is planned only by a restart: without restarts it may be anything its
+  // trajectory is (e.g. moving at its start).
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!keep.empty() && keep[i] != nullptr && settings.maxRestarts == 0) continue;
+    std::string why = MotionModel(problem.robots[i], settings.motion).unsupportedReason(static_cast<int>(i));
+    if (!why.empty()) {
+      out.status = PlanStatus::Failed;
+      out.reason = std::move(why);
+      return out;
+    }
   }
 
   if (order.size() != n) {
@@ -79,7 +87,6 @@ PlannerOutput planPrioritized(const Problem& problem, const PlanningContext& con
   };
   std::size_t keptCount = 0;
   if (!keep.empty()) {
-    if (keep.size() != n) throw std::invalid_argument("planPrioritized: keep needs one entry per robot");
     // The kept robots come first, in their order; the first attempt does not re-plan them.
     keptCount = static_cast<std::size_t>(
         std::stable_partition(order.begin(), order.end(), [&](int robot) { return kept(robot) != nullptr; }) -

@@ -6,8 +6,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "cipher/geometry/geometry.hpp"
+#include "cipher/kinodynamic/steering.hpp"
 #include "cipher/planning/registry.hpp"
 #include "cipher/planning/seeds.hpp"
 #include "cipher/prioritized/prioritized.hpp"
@@ -21,8 +23,10 @@ using Clock = std::chrono::steady_clock;
 /// Tolerance of "t0 is on a step" (in steps) and of equal states.
 constexpr double kOnStep = 1e-6;
 constexpr double kSameState = 1e-9;
-/// Velocity components at most this are at rest (FORMATS.md, final_velocity_nonzero).
-constexpr double kRest = 1e-3;
+/// A reported state this far outside its type's state bounds is refused.
+constexpr double kBoundSlack = 1e-9;
+/// Rounds of releasing the kept robots a braking robot's lead-in would collide with.
+constexpr int kLeadInRounds = 4;
 /// Commit horizons longer than this many steps are refused (no plan is that long).
 constexpr double kMaxCommitSteps = 1e8;
 /// Share of the time limit the warm attempts may use.
@@ -41,17 +45,46 @@ const Eigen::VectorXd& stateAt(const Trajectory& t, std::size_t k) {
   return t.states[std::min(k, t.states.size() - 1)];
 }
 
-/// The action taken at step k: the trajectory's, or none (zero) once it rests at its end.
-Eigen::VectorXd actionAt(const Trajectory& t, std::size_t k) {
+/// The action of a trajectory with actions at step k: its own, or none (zero) once it rests at
+/// its end.
+Eigen::VectorXd restingAction(const Trajectory& t, std::size_t k) {
   if (k < t.actions.size()) return t.actions[k];
-  return Eigen::VectorXd::Zero(t.actions.empty() ? 0 : t.actions.front().size());
+  return Eigen::VectorXd::Zero(t.actions.front().size());
 }
 
-/// The largest velocity component of `state` (0 for types without velocity states).
-double speedOf(const RobotType& type, const Eigen::VectorXd& state) {
-  double v = 0.0;
-  for (const int i : type.velocityIndices) v = std::max(v, std::abs(state[i]));
-  return v;
+/// The action taken at step k: the trajectory's, or none (zero) once it rests at its end.
+Eigen::VectorXd actionAt(const Trajectory& t, std::size_t k, const RobotType& type) {
+  if (k < t.actions.size()) return t.actions[k];
+  return Eigen::VectorXd::Zero(static_cast<Eigen::Index>(type.actionLower.size()));
+}
+
+/// Appends to `t` (which ends at `t.states.back()`) `steps` steps of its type's braking
+/// (kino::brakeToRest, the one braking rule of every planner), holding still (zero actions) once
+/// at rest; with actions when `withActions`. The velocities of a state reached at rest are exactly
+/// zero.
+void appendBraking(Trajectory& t, const RobotType& type, std::size_t steps, bool withActions, double dt) {
+  const auto actionDim = static_cast<Eigen::Index>(type.actionLower.size());
+  std::size_t k = 0;
+  if (!atRest(type, t.states.back())) {
+    const kino::PrimitiveTrack brake = kino::brakeToRest(type, t.states.back(), dt);
+    for (; k < steps && k < brake.actions.size(); ++k) {
+      t.states.push_back(brake.states[k + 1]);
+      if (withActions) t.actions.push_back(brake.actions[k]);
+    }
+    if (atRest(type, t.states.back())) {
+      for (const int c : type.velocityIndices) t.states.back()[c] = 0.0;
+    }
+  }
+  for (; k < steps; ++k) {
+    t.states.push_back(t.states.back());
+    if (withActions) t.actions.push_back(Eigen::VectorXd::Zero(actionDim));
+  }
+}
+
+/// How many steps robot `type` needs to brake to rest from `state` (0 at rest).
+std::size_t brakingSteps(const RobotType& type, const Eigen::VectorXd& state, double dt) {
+  if (atRest(type, state)) return 0;
+  return kino::brakeToRest(type, state, dt).actions.size();
 }
 
 std::size_t checkedStep(const Plan& previous, double t0, const char* field) {
@@ -180,18 +213,20 @@ ContinuationProblem continuationOf(const Problem& instance, const ReplanInput& i
     checkIndex("states", robot, n);
     const RobotType& type = *instance.robots[static_cast<std::size_t>(robot)].type;
     checkSize("states", robot, type, state);
-    if (speedOf(type, state) > kRest) {
-      throw bad(
-          "states", robot,
-          fmt::format("is moving (speed {}); a reported state must be at rest for type '{}' (replanning "
-                      "starts from rest)",
-                      speedOf(type, state), type.name));
+    for (std::size_t k = 0; k < type.stateLower.size() && k < static_cast<std::size_t>(state.size()); ++k) {
+      const double v = state[static_cast<Eigen::Index>(k)];
+      if (v < type.stateLower[k] - kBoundSlack || v > type.stateUpper[k] + kBoundSlack) {
+        throw bad("states", robot,
+                  fmt::format("{} = {} is outside type '{}''s bounds [{}, {}]", type.stateNames[k], v,
+                              type.name, type.stateLower[k], type.stateUpper[k]));
+      }
     }
   }
 
   c.fromT0 = instance;
-  const bool withActions = std::any_of(previous.result.begin(), previous.result.end(),
-                                       [](const Trajectory& t) { return !t.actions.empty(); });
+  c.withActions = std::any_of(previous.result.begin(), previous.result.end(),
+                              [](const Trajectory& t) { return !t.actions.empty(); });
+  const bool withActions = c.withActions;
   for (std::size_t i = 0; i < n; ++i) {
     const int robot = static_cast<int>(i);
     Robot& r = c.fromT0.robots[i];
@@ -201,28 +236,19 @@ ContinuationProblem continuationOf(const Problem& instance, const ReplanInput& i
     if (goal != input.goals.end()) r.goal = goal->second;
     Trajectory prefix;
     if (reported != input.states.end()) {
+      // It holds the reported state, or brakes from it to rest and then holds.
       r.start = reported->second;
-      prefix.states.assign(c.commitSteps + 1, r.start);
-      if (withActions) {
-        const auto dim = static_cast<Eigen::Index>(r.type->actionLower.size());
-        prefix.actions.assign(c.commitSteps, Eigen::VectorXd::Zero(dim));
-      }
+      prefix.states.push_back(r.start);
+      appendBraking(prefix, *r.type, c.commitSteps, withActions, previous.dt);
     } else {
       r.start = stateAt(old, c.firstStep);
       for (std::size_t k = 0; k <= c.commitSteps; ++k) prefix.states.push_back(stateAt(old, c.firstStep + k));
-      if (!old.actions.empty()) {
+      if (withActions) {
         for (std::size_t k = 0; k < c.commitSteps; ++k)
-          prefix.actions.push_back(actionAt(old, c.firstStep + k));
+          prefix.actions.push_back(actionAt(old, c.firstStep + k, *r.type));
       }
     }
-    const Eigen::VectorXd& end = prefix.states.back();
-    if (const double v = speedOf(*r.type, end); v > kRest) {
-      throw bad("commit", robot,
-                fmt::format(
-                    "is moving at the end of the commit horizon (t = {:.6g} s on the previous plan, speed "
-                    "{:.4g}); replanning starts from rest: choose a commit horizon that ends where it rests",
-                    static_cast<double>(c.firstStep + c.commitSteps) * previous.dt, v));
-    }
+    c.moving.push_back(atRest(*r.type, prefix.states.back()) ? 0 : 1);
     const bool sameGoal =
         goal == input.goals.end() || (goal->second - instance.robots[i].goal).norm() <= kSameState;
     c.keepable.push_back(reported == input.states.end() && sameGoal ? 1 : 0);
@@ -242,6 +268,109 @@ ContinuationProblem continuationOf(const Problem& instance, const ReplanInput& i
   c.afterCommit = c.fromT0;
   for (std::size_t i = 0; i < n; ++i) c.afterCommit.robots[i].start = c.prefixes[i].states.back();
   return c;
+}
+
+namespace {
+
+/// withLeadIn, or nothing when no robot `planned` marks is moving (the lead-in is empty: `c`).
+std::optional<ContinuationProblem> leadIn(const ContinuationProblem& c, const std::vector<char>& planned,
+                                          double dt) {
+  const std::size_t n = c.prefixes.size();
+  std::size_t lead = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (planned[i] != 0 && c.moving[i] != 0)
+      lead = std::max(lead, brakingSteps(*c.afterCommit.robots[i].type, c.prefixes[i].states.back(), dt));
+  }
+  if (lead == 0) return std::nullopt;
+  ContinuationProblem out = c;
+  out.leadSteps = c.leadSteps + lead;
+  for (std::size_t i = 0; i < n; ++i) {
+    Trajectory& prefix = out.prefixes[i];
+    Trajectory& tail = out.keptTails[i];
+    const RobotType& type = *out.afterCommit.robots[i].type;
+    if (planned[i] != 0) {
+      appendBraking(prefix, type, lead, c.withActions, dt);
+    } else {
+      for (std::size_t k = 1; k <= lead; ++k) {
+        prefix.states.push_back(stateAt(tail, k));
+        if (c.withActions) prefix.actions.push_back(actionAt(tail, k - 1, type));
+      }
+    }
+    out.moving[i] = atRest(type, prefix.states.back()) ? 0 : 1;
+    if (!tail.states.empty()) {
+      const std::size_t from = std::min(lead, tail.states.size() - 1);
+      tail.states.erase(tail.states.begin(), tail.states.begin() + static_cast<std::ptrdiff_t>(from));
+      tail.actions.erase(tail.actions.begin(), tail.actions.begin() + static_cast<std::ptrdiff_t>(std::min(
+                                                                          from, tail.actions.size())));
+    }
+    out.afterCommit.robots[i].start = prefix.states.back();
+  }
+  return out;
+}
+
+/// The first collision of the prefixes (commit horizon and lead-in) with the workspace's bounds,
+/// an obstacle or each other, or another broken rule of motion; none if there is none.
+std::optional<Violation> prefixViolation(const ContinuationProblem& a, double dt) {
+  Problem held = a.fromT0;
+  for (std::size_t i = 0; i < held.robots.size(); ++i) held.robots[i].goal = a.prefixes[i].states.back();
+  Plan prefix;
+  prefix.status = PlanStatus::Solved;
+  prefix.dt = dt;
+  prefix.result = a.prefixes;
+  ValidationOptions options;
+  options.goalTolerance = 1e-6;
+  options.requireActions = a.withActions;
+  for (Violation& v : validatePlan(held, prefix, options).violations) {
+    // A kept robot may be moving at the end of the lead-in (it goes on along its tail).
+    if (v.kind == ViolationKind::FinalVelocityNonZero || v.kind == ViolationKind::GoalMissed ||
+        v.kind == ViolationKind::GoalYawMissed)
+      continue;
+    return std::move(v);
+  }
+  return std::nullopt;
+}
+
+/// The lead-in of the robots `keep` does not keep (leadIn): where a braking robot would collide
+/// with a kept one, that one is planned too (keep = 0) and the lead-in made again, up to
+/// kLeadInRounds times. `ok` false, with `why`, when it still collides.
+struct LeadIn {
+  std::optional<ContinuationProblem> changed;  ///< none: the continuation itself
+  bool ok = true;
+  std::string why;
+};
+
+LeadIn leadInAround(const ContinuationProblem& c, std::vector<char>& keep, double dt) {
+  LeadIn result;
+  for (int round = 0; round < kLeadInRounds; ++round) {
+    std::vector<char> planned(keep.size());
+    for (std::size_t i = 0; i < keep.size(); ++i) planned[i] = keep[i] != 0 ? 0 : 1;
+    result.changed = leadIn(c, planned, dt);
+    if (!result.changed) return result;  // nobody brakes; continuationOf checked the prefixes
+    const std::optional<Violation> v = prefixViolation(*result.changed, dt);
+    if (!v) return result;
+    result.why = fmt::format("braking to rest before replanning: {}", v->message);
+    bool released = false;
+    if (v->kind == ViolationKind::RobotCollision) {
+      for (const int r : {v->robot, v->otherRobot}) {
+        if (r >= 0 && keep[static_cast<std::size_t>(r)] != 0) {
+          keep[static_cast<std::size_t>(r)] = 0;
+          released = true;
+        }
+      }
+    }
+    if (!released) break;
+    spdlog::debug("replan: {}; planning the kept robot too", result.why);
+  }
+  result.ok = false;
+  result.changed.reset();
+  return result;
+}
+
+}  // namespace
+
+ContinuationProblem withLeadIn(const ContinuationProblem& c, const std::vector<char>& planned, double dt) {
+  std::optional<ContinuationProblem> out = leadIn(c, planned, dt);
+  return out ? std::move(*out) : c;
 }
 
 namespace {
@@ -330,72 +459,108 @@ std::size_t releaseNear(const ContinuationProblem& c, std::vector<char>& keep, d
 
 }  // namespace
 
+namespace {
+
+/// A warm attempt with its lead-in (leadInAround, which may plan more of the kept robots): the
+/// continuation it planned goes to `used`.
+PlannerOutput warmWithLeadIn(const ContinuationProblem& c, std::vector<char>& keep,
+                             const PlanRequest& request, bool kinodynamic, double dt,
+                             PlanningContext& context, LeadIn& used) {
+  LeadIn lead = leadInAround(c, keep, dt);
+  if (!lead.ok) {
+    PlannerOutput failed;
+    failed.status = PlanStatus::Failed;
+    failed.reason = lead.why;
+    return failed;
+  }
+  PlannerOutput out = warmAttempts(lead.changed ? *lead.changed : c, keep, request, kinodynamic, dt, context);
+  used = std::move(lead);
+  return out;
+}
+
+/// The warm ladder: the changed robots around the kept ones, then also the kept robots near
+/// their way (1 m, then 5 m), within a third of the time limit.
+PlannerOutput warmReplan(const ContinuationProblem& c, const PlanRequest& request, bool kinodynamic,
+                         double dt, Clock::time_point started, ProgressObserver* observer,
+                         const CancelToken& cancel, LeadIn& used) {
+  PlanningContext context{
+      // A third of the time at most: a cold plan of all robots gets the rest.
+      StopCondition(started + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                                  std::min(request.timeLimitS, 1e7) * kWarmShare)),
+                    cancel.child()),
+      request.seed,
+      observer,
+      {}};
+  context.emit(events::PhaseStarted{"replan-warm"});
+  std::vector<char> keep = c.keepable;
+  PlannerOutput out = warmWithLeadIn(c, keep, request, kinodynamic, dt, context, used);
+  for (const double margin : {1.0, 5.0}) {
+    if (out.status == PlanStatus::Solved || context.stop.shouldStop()) break;
+    const std::size_t released = releaseNear(c, keep, margin);
+    if (released == 0) continue;
+    spdlog::debug("replan: warm attempt failed ({}); releasing {} kept robots within {} m of their way",
+                  out.reason, released, margin);
+    out = warmWithLeadIn(c, keep, request, kinodynamic, dt, context, used);
+  }
+  context.emit(events::PhaseFinished{"replan-warm",
+                                     std::chrono::duration<double>(Clock::now() - started).count(),
+                                     out.status == PlanStatus::Solved});
+  return out;
+}
+
+}  // namespace
+
 Plan replan(const Problem& instance, const ReplanInput& input, const PlanRequest& request,
             ProgressObserver* observer, CancelToken cancel) {
   const auto started = Clock::now();
   const ContinuationProblem c = continuationOf(instance, input);
   const double dt = input.previous.dt;
   const std::size_t n = instance.robots.size();
-  const bool kinodynamic = std::any_of(input.previous.result.begin(), input.previous.result.end(),
-                                       [](const Trajectory& t) { return !t.actions.empty(); });
-  std::vector<int> changed;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (c.keepable[i] == 0) changed.push_back(static_cast<int>(i));
-  }
+  const bool kinodynamic = c.withActions;
+  const std::size_t changed =
+      static_cast<std::size_t>(std::count(c.keepable.begin(), c.keepable.end(), static_cast<char>(0)));
   Plan plan;
   plan.dt = dt;
   plan.planner = request.planner;
   std::vector<Trajectory> continuation;
+  LeadIn used;  // the lead-in of the continuation planned (none: `c` itself)
   bool warm = false;
-  if (changed.empty() && input.warm) {
+  if (changed == 0 && input.warm) {
     continuation = c.keptTails;
     warm = true;
-  } else if (changed.size() < n && input.warm) {
-    PlanningContext context{
-        // A third of the time at most: a cold plan of all robots gets the rest.
-        StopCondition(started + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
-                                    std::min(request.timeLimitS, 1e7) * kWarmShare)),
-                      cancel.child()),
-        request.seed,
-        observer,
-        {}};
-    context.emit(events::PhaseStarted{"replan-warm"});
-    // The robots that must be replanned around all the others; if one cannot be placed, also the
-    // kept robots near their way (1 m, then 5 m), before a cold plan of all.
-    std::vector<char> keep = c.keepable;
-    PlannerOutput out = warmAttempts(c, keep, request, kinodynamic, dt, context);
-    for (const double margin : {1.0, 5.0}) {
-      if (out.status == PlanStatus::Solved || context.stop.shouldStop()) break;
-      const std::size_t released = releaseNear(c, keep, margin);
-      if (released == 0) continue;
-      spdlog::debug("replan: warm attempt failed ({}); releasing {} kept robots within {} m of their way",
-                    out.reason, released, margin);
-      out = warmAttempts(c, keep, request, kinodynamic, dt, context);
-    }
+  } else if (changed < n && input.warm) {
+    PlannerOutput out = warmReplan(c, request, kinodynamic, dt, started, observer, cancel, used);
     warm = out.status == PlanStatus::Solved;
-    context.emit(events::PhaseFinished{"replan-warm",
-                                       std::chrono::duration<double>(Clock::now() - started).count(), warm});
     if (warm) {
       continuation = std::move(out.trajectories);
       // Prioritized planning without region guides around the kept robots: decoupled RRT's.
       plan.planner = kinodynamic ? "kino-decoupled-rrt" : "decoupled-rrt";
     } else {
-      spdlog::info("replan: planning {} robots around the others failed ({}); planning all robots",
-                   changed.size(), out.reason);
+      spdlog::info("replan: planning {} robots around the others failed ({}); planning all robots", changed,
+                   out.reason);
     }
   }
   if (!warm) {
     PlanRequest cold = request;
-    cold.timeLimitS = request.timeLimitS - std::chrono::duration<double>(Clock::now() - started).count();
+    cold.timeLimitS = request.timeLimitS - secondsSince(started);
     if (!(cold.timeLimitS > 0.0) || cancel.cancelled()) {
       plan.status = cancel.cancelled() ? PlanStatus::Cancelled : PlanStatus::Timeout;
       plan.reason = "stopped before a cold replan of all robots";
-      plan.planningTimeS = std::chrono::duration<double>(Clock::now() - started).count();
+      plan.planningTimeS = secondsSince(started);
       return plan;
     }
-    Plan planned = runPlanner(c.afterCommit, cold, observer, cancel);
+    // Every robot is planned: the moving ones brake to rest first, the others hold still.
+    std::vector<char> none(n, 0);
+    used = leadInAround(c, none, dt);
+    if (!used.ok) {
+      plan.status = PlanStatus::Failed;
+      plan.reason = fmt::format("replanning every robot from rest: {}", used.why);
+      plan.planningTimeS = secondsSince(started);
+      return plan;
+    }
+    Plan planned = runPlanner((used.changed ? *used.changed : c).afterCommit, cold, observer, cancel);
     if (planned.status != PlanStatus::Solved) {
-      planned.planningTimeS = std::chrono::duration<double>(Clock::now() - started).count();
+      planned.planningTimeS = secondsSince(started);
       planned.reason = fmt::format("replanning from t0 + commit: {}", planned.reason);
       return planned;
     }
@@ -403,14 +568,16 @@ Plan replan(const Problem& instance, const ReplanInput& input, const PlanRequest
     plan.stats = std::move(planned.stats);
     continuation = std::move(planned.result);
   }
+  const ContinuationProblem& done = used.changed ? *used.changed : c;
   plan.stats["replan_warm"] = warm ? 1.0 : 0.0;
-  plan.result = stitched(c, continuation);
+  plan.stats["replan_lead_steps"] = static_cast<double>(done.leadSteps);
+  plan.result = stitched(done, continuation);
   Continuation info;
   info.basedOn = input.basedOn;
   info.from = input.t0;
   info.commit = static_cast<double>(c.commitSteps) * dt;
   for (std::size_t i = 0; i < n; ++i) {
-    if (c.keepable[i] == 0 || continuation[i].states != c.keptTails[i].states)
+    if (c.keepable[i] == 0 || continuation[i].states != done.keptTails[i].states)
       info.replannedRobots.push_back(static_cast<int>(i));
   }
   for (const auto& entry : input.states) info.reportedRobots.push_back(entry.first);
@@ -424,7 +591,7 @@ Plan replan(const Problem& instance, const ReplanInput& input, const PlanRequest
   ValidationReport report = validatePlan(c.fromT0, plan, options);
   if (report.valid())
     report = validateContinuation(input.previous, plan, input.t0, input.commit, info.reportedRobots);
-  plan.planningTimeS = std::chrono::duration<double>(Clock::now() - started).count();
+  plan.planningTimeS = secondsSince(started);
   if (!report.valid()) {
     spdlog::error("replanned plan rejected by the validator: {}", report.violations.front().message);
     plan.status = PlanStatus::Failed;
@@ -475,8 +642,13 @@ ValidationReport validateContinuation(const Plan& previous, const Plan& next, do
       const Eigen::VectorXd& sa = stateAt(a, k0 + k);
       const Eigen::VectorXd& sb = stateAt(b, k);
       const bool sameState = sa.size() == sb.size() && (sa - sb).cwiseAbs().maxCoeff() <= kSameState;
-      const bool sameAction = k == steps || a.actions.empty() || b.actions.empty() ||
-                              (actionAt(a, k0 + k) - actionAt(b, k)).cwiseAbs().maxCoeff() <= kSameState;
+      bool sameAction = k == steps || a.actions.empty() || b.actions.empty();
+      if (!sameAction) {
+        const Eigen::VectorXd ua = restingAction(a, k0 + k);
+        const Eigen::VectorXd ub = restingAction(b, k);
+        sameAction =
+            ua.size() == ub.size() && (ua.size() == 0 || (ua - ub).cwiseAbs().maxCoeff() <= kSameState);
+      }
       if (!sameState || !sameAction) {
         add(robot, static_cast<double>(k) * next.dt, sb.head<2>(),
             fmt::format(

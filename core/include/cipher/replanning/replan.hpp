@@ -37,32 +37,50 @@ struct ContinuationProblem {
   Problem afterCommit;
   std::size_t firstStep = 0;    ///< t0 / dt
   std::size_t commitSteps = 0;  ///< ceil(commit / dt)
-  /// Per robot: its motion over the commit horizon (commitSteps + 1 states; actions if the
-  /// previous plan has them), the previous plan's, or resting at the reported state.
+  /// Steps after the commit horizon that the prefixes also cover (withLeadIn): the robots being
+  /// replanned brake to rest, the others go on along their previous trajectories. 0 from
+  /// continuationOf.
+  std::size_t leadSteps = 0;
+  bool withActions = false;  ///< the previous plan carries actions (kinodynamic)
+  /// Per robot: its motion over the commit horizon and the lead-in (commitSteps + leadSteps + 1
+  /// states; actions if the previous plan has them): the previous plan's, or from the reported
+  /// state, which it holds or, moving, brakes from to rest (kino::brakeToRest) and then holds.
   std::vector<Trajectory> prefixes;
-  /// Per robot: its previous trajectory from the end of the commit horizon on (empty for robots
-  /// that reported or got a new goal: it cannot be kept).
+  /// Per robot: its previous trajectory from the end of the prefix on (empty for robots that
+  /// reported or got a new goal: it cannot be kept).
   std::vector<Trajectory> keptTails;
   std::vector<char> keepable;  ///< per robot: the previous tail may be kept (goal and state unchanged)
+  /// Per robot: it is moving (a velocity state not at rest) at the end of its prefix; it can
+  /// keep its tail, or brake first to be replanned (withLeadIn).
+  std::vector<char> moving;
 };
 
 /// Checks `input` against `instance` and builds the continuation. Throws InputError naming the
 /// field (`t0`, `commit`, `goals`, `states`) and the robot for: a previous plan that is not
 /// solved or has another robot count, t0 outside [0, makespan] or not on a step, a negative
-/// commit, a robot index that does not exist, a state of the wrong size, a reported state outside
-/// the workspace, in an obstacle or overlapping another robot at t0, a goal outside the workspace
-/// or in an obstacle, and a robot with velocity states that is moving at the end of the commit
-/// horizon (replanning starts from rest; a longer or shorter commit fixes that).
+/// commit, a robot index that does not exist, a state of the wrong size or outside its type's
+/// state bounds (a velocity), a reported state outside the workspace, in an obstacle or
+/// overlapping another robot at t0 or, holding or braking, over the commit horizon, and a goal
+/// outside the workspace or in an obstacle.
 ContinuationProblem continuationOf(const Problem& instance, const ReplanInput& input);
+
+/// The continuation in which the robots `planned` marks (the others keep their tails) start from
+/// rest: each one moving at the end of its prefix brakes to rest (kino::brakeToRest), and every
+/// prefix is extended by the longest of those brakings (leadSteps; planned robots hold still
+/// once at rest, kept robots go on along their previous trajectories, their tails start that
+/// much later). `c` itself when no planned robot is moving.
+ContinuationProblem withLeadIn(const ContinuationProblem& c, const std::vector<char>& planned, double dt);
 
 /// Replans: the robots whose goals changed or that reported are planned from the end of the
 /// commit horizon around the others, whose previous trajectories are kept (warm: prioritized
 /// planning with them fixed); if that fails, `request`'s planner plans every robot from there
-/// (cold; at once when `input.warm` is false). The result is the prefixes followed by the continuation,
-/// validated against `fromT0` and checked to continue the previous plan (validateContinuation) before it is
-/// called solved; `continuation` records what it continues and which robots were replanned;
-/// stats["replan_warm"] is 1 when the warm attempt did it. Bad input throws InputError
-/// (continuationOf).
+/// (cold; at once when `input.warm` is false). Planned robots that are moving there first brake
+/// to rest (withLeadIn); a kept robot the braking would collide with is planned too, and a
+/// braking that collides otherwise fails the attempt (cold: the replan, with the collision said). The result
+/// is the prefixes followed by the continuation, validated against `fromT0` and checked to continue the
+/// previous plan (validateContinuation) before it is called solved; `continuation` records what it continues
+/// and which robots were replanned; stats["replan_warm"] is 1 when the warm attempt did it. Bad input throws
+/// InputError (continuationOf).
 Plan replan(const Problem& instance, const ReplanInput& input, const PlanRequest& request,
             ProgressObserver* observer = nullptr, CancelToken cancel = {});
 

@@ -1,0 +1,213 @@
+// Replanning robots with velocity states that are moving (core/replanning): a robot moving at
+// the end of the commit horizon, or reporting a moving state, brakes to rest before it is
+// replanned; the robots kept go on along their previous trajectories, moving or not.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "cipher/replanning/replan.hpp"
+#include "core/test_helpers.hpp"
+
+namespace cipher {
+namespace {
+
+struct Fleet {
+  Problem instance;
+  Plan plan;
+};
+
+Fleet planned(const std::string& relative) {
+  Fleet f;
+  f.instance = test::loadShared(relative);
+  PlanRequest request;
+  request.planner = "kino-cipher";
+  request.timeLimitS = 30.0;
+  f.plan = runPlanner(f.instance, request);
+  EXPECT_EQ(f.plan.status, PlanStatus::Solved) << f.plan.reason;
+  return f;
+}
+
+ReplanInput inputFor(const Fleet& f, double t0, double commit = 1.0) {
+  ReplanInput input;
+  input.previous = f.plan;
+  input.basedOn = "previous.yaml";
+  input.t0 = t0;
+  input.commit = commit;
+  return input;
+}
+
+PlanRequest request() {
+  PlanRequest r;
+  r.planner = "kino-cipher";
+  r.timeLimitS = 30.0;
+  return r;
+}
+
+double speedOf(const Robot& r, const Eigen::VectorXd& s) {
+  double v = 0.0;
+  for (const int c : r.type->velocityIndices) v = std::max(v, std::abs(s[c]));
+  return v;
+}
+
+/// The first step k >= `from` of the previous plan such that a robot (`robot`) is moving at
+/// k + 10, the end of a 1 s commit horizon from k: a t0 whose replan of it needs a lead-in.
+std::size_t movingStep(const Fleet& f, std::size_t from, int& robot) {
+  const Trajectory& longest = *std::max_element(
+      f.plan.result.begin(), f.plan.result.end(),
+      [](const Trajectory& a, const Trajectory& b) { return a.states.size() < b.states.size(); });
+  for (std::size_t k = from; k < longest.states.size(); ++k) {
+    for (std::size_t i = 0; i < f.plan.result.size(); ++i) {
+      const Trajectory& t = f.plan.result[i];
+      if (k + 10 < t.states.size() && speedOf(f.instance.robots[i], t.states[k + 10]) > 0.05) {
+        robot = static_cast<int>(i);
+        return k;
+      }
+    }
+  }
+  ADD_FAILURE() << "no robot moves after step " << from;
+  return from;
+}
+
+/// Valid from t0 with every rule (actions included) and continuous over the commit horizon.
+void expectContinues(const Problem& instance, const ReplanInput& input, const Plan& next) {
+  ASSERT_EQ(next.status, PlanStatus::Solved) << next.reason;
+  const ContinuationProblem c = continuationOf(instance, input);
+  ValidationOptions options;
+  options.requireActions = true;
+  const ValidationReport valid = validatePlan(c.fromT0, next, options);
+  EXPECT_TRUE(valid.valid()) << valid.violations.front().message;
+  std::vector<int> reported;
+  for (const auto& entry : input.states) reported.push_back(entry.first);
+  const ValidationReport kept = validateContinuation(input.previous, next, input.t0, input.commit, reported);
+  EXPECT_TRUE(kept.valid()) << kept.violations.front().message;
+}
+
+/// Robot `robot` of `next` slows down monotonically from step `from` until it rests.
+void expectBrakes(const Fleet& f, const Plan& next, int robot, std::size_t from) {
+  const Robot& r = f.instance.robots[static_cast<std::size_t>(robot)];
+  const Trajectory& t = next.result[static_cast<std::size_t>(robot)];
+  ASSERT_LT(from, t.states.size());
+  EXPECT_GT(speedOf(r, t.states[from]), 0.0);
+  double before = speedOf(r, t.states[from]);
+  std::size_t k = from + 1;
+  for (; k < t.states.size() && before > 0.0; ++k) {
+    const double v = speedOf(r, t.states[k]);
+    EXPECT_LE(v, before + 1e-12) << "step " << k;
+    before = v;
+  }
+  EXPECT_EQ(before, 0.0) << "robot " << robot << " never comes to rest";
+}
+
+void replansAMovingRobot(const std::string& relative) {
+  const Fleet f = planned(relative);
+  int robot = -1;
+  const std::size_t k0 = movingStep(f, 30, robot);
+  ReplanInput input = inputFor(f, static_cast<double>(k0) * f.plan.dt);
+  const ContinuationProblem c = continuationOf(f.instance, input);
+  ASSERT_EQ(c.moving[static_cast<std::size_t>(robot)], 1);
+  input.goals[robot] = f.instance.robots[static_cast<std::size_t>(robot)].start;
+  const Plan next = replan(f.instance, input, request());
+  expectContinues(f.instance, input, next);
+  ASSERT_TRUE(next.continuation.has_value());
+  const std::vector<int>& replanned = next.continuation->replannedRobots;
+  EXPECT_NE(std::find(replanned.begin(), replanned.end(), robot), replanned.end());
+  EXPECT_GT(next.stats.at("replan_lead_steps"), 0.0);
+  EXPECT_EQ(next.stats.at("replan_warm"), 1.0);  // around the kept robots, moving ones included
+  expectBrakes(f, next, robot, c.commitSteps);
+  // The robots not replanned keep their previous trajectories whole, moving or not.
+  for (std::size_t i = 0; i < f.instance.robots.size(); ++i) {
+    if (std::find(replanned.begin(), replanned.end(), static_cast<int>(i)) != replanned.end()) continue;
+    const Trajectory& old = f.plan.result[i];
+    const Trajectory& now = next.result[i];
+    ASSERT_EQ(now.states.size() + k0, std::max(old.states.size(), k0 + 1)) << "robot " << i;
+    for (std::size_t k = 0; k < now.states.size(); ++k) EXPECT_EQ(now.states[k], old.states[k0 + k]);
+  }
+}
+
+TEST(ReplanMoving, AUnicycleMovingAtTheEndOfTheCommitHorizonBrakesToRestThenIsReplanned) {
+  replansAMovingRobot("rooms_70x70_second/seeds/8/1.yaml");
+}
+
+TEST(ReplanMoving, ADoubleIntegratorMovingAtTheEndOfTheCommitHorizonBrakesToRestThenIsReplanned) {
+  replansAMovingRobot("open_70x70_double/seeds/8/1.yaml");
+}
+
+TEST(ReplanMoving, AReportedMovingStateBrakesFromWhereTheRobotIs) {
+  const Fleet f = planned("open_70x70_second/seeds/8/1.yaml");
+  int robot = -1;
+  const std::size_t k0 = movingStep(f, 20, robot) + 10;
+  ReplanInput input = inputFor(f, static_cast<double>(k0) * f.plan.dt);
+  // Where the robot really is: 0.2 m to the side of its plan, at its planned velocity.
+  Eigen::VectorXd now = f.plan.result[static_cast<std::size_t>(robot)].states[k0];
+  now[1] += 0.2;
+  input.states[robot] = now;
+  const Plan next = replan(f.instance, input, request());
+  expectContinues(f.instance, input, next);
+  EXPECT_EQ(next.continuation->reportedRobots, (std::vector<int>{robot}));
+  EXPECT_EQ(next.result[static_cast<std::size_t>(robot)].states[0], now);
+  expectBrakes(f, next, robot, 0);
+}
+
+TEST(ReplanMoving, AColdReplanBrakesEveryMovingRobotFirst) {
+  const Fleet f = planned("open_70x70_second/seeds/8/1.yaml");
+  int robot = -1;
+  const std::size_t k0 = movingStep(f, 30, robot);
+  ReplanInput input = inputFor(f, static_cast<double>(k0) * f.plan.dt);
+  input.warm = false;
+  input.goals[robot] = f.instance.robots[static_cast<std::size_t>(robot)].start;
+  const Plan next = replan(f.instance, input, request());
+  expectContinues(f.instance, input, next);
+  EXPECT_EQ(next.stats.at("replan_warm"), 0.0);
+  const ContinuationProblem c = continuationOf(f.instance, input);
+  const ContinuationProblem all = withLeadIn(c, std::vector<char>(f.instance.robots.size(), 1), f.plan.dt);
+  EXPECT_EQ(next.stats.at("replan_lead_steps"), static_cast<double>(all.leadSteps));
+  for (std::size_t i = 0; i < f.instance.robots.size(); ++i) {
+    EXPECT_EQ(all.afterCommit.robots[i].start, next.result[i].states[c.commitSteps + all.leadSteps]);
+    EXPECT_EQ(speedOf(f.instance.robots[i], all.afterCommit.robots[i].start), 0.0) << "robot " << i;
+    if (c.moving[i] != 0) expectBrakes(f, next, static_cast<int>(i), c.commitSteps);
+  }
+}
+
+TEST(ReplanMoving, TheLeadInKeepsTheOthersOnTheirTrajectories) {
+  const Fleet f = planned("rooms_70x70_second/seeds/8/1.yaml");
+  int robot = -1;
+  const std::size_t k0 = movingStep(f, 30, robot);
+  const ContinuationProblem c = continuationOf(f.instance, inputFor(f, static_cast<double>(k0) * f.plan.dt));
+  std::vector<char> planned(f.instance.robots.size(), 0);
+  planned[static_cast<std::size_t>(robot)] = 1;
+  const ContinuationProblem a = withLeadIn(c, planned, f.plan.dt);
+  ASSERT_GT(a.leadSteps, 0u);
+  for (std::size_t i = 0; i < planned.size(); ++i) {
+    const Trajectory& old = f.plan.result[i];
+    ASSERT_EQ(a.prefixes[i].states.size(), c.commitSteps + a.leadSteps + 1);
+    ASSERT_EQ(a.prefixes[i].actions.size(), c.commitSteps + a.leadSteps);
+    EXPECT_EQ(a.afterCommit.robots[i].start, a.prefixes[i].states.back());
+    if (planned[i] != 0) continue;
+    for (std::size_t k = 0; k < a.prefixes[i].states.size(); ++k)
+      EXPECT_EQ(a.prefixes[i].states[k], old.states[std::min(k0 + k, old.states.size() - 1)]);
+    EXPECT_EQ(a.keptTails[i].states.front(), a.prefixes[i].states.back());
+  }
+  // Nobody planned is moving: no lead-in.
+  std::vector<char> resting(planned.size(), 0);
+  EXPECT_EQ(withLeadIn(c, resting, f.plan.dt).leadSteps, 0u);
+}
+
+TEST(ReplanMoving, AReportedVelocityOutsideTheTypesBoundsIsNamed) {
+  const Fleet f = planned("open_70x70_second/seeds/8/1.yaml");
+  ReplanInput input = inputFor(f, 2.0);
+  Eigen::VectorXd now = f.plan.result[3].states[20];
+  now[3] = 0.9;  // v; the type's bound is 0.5
+  input.states[3] = now;
+  const auto e = test::thrown([&] { (void)continuationOf(f.instance, input); });
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->field(), "states");
+  EXPECT_EQ(e->robot(), 3);
+  EXPECT_TRUE(test::contains(e->what(), "v = 0.9 is outside")) << e->what();
+}
+
+}  // namespace
+}  // namespace cipher
