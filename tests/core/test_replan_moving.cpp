@@ -196,6 +196,64 @@ TEST(ReplanMoving, TheLeadInKeepsTheOthersOnTheirTrajectories) {
   EXPECT_EQ(withLeadIn(c, resting, f.plan.dt).leadSteps, 0u);
 }
 
+/// A double integrator's run from `r`'s start along the unit vector `u`: 1 s accelerating at
+/// 1 m/s^2, `cruise` steps at 1 m/s, 1 s braking; `r`'s goal becomes where it stops.
+Trajectory run(Robot& r, const Eigen::Vector2d& u, int cruise, double dt) {
+  Trajectory t;
+  t.states.push_back(r.start);
+  const auto drive = [&](double a, int steps) {
+    for (int k = 0; k < steps; ++k) {
+      t.actions.push_back(a * u);
+      t.states.push_back(r.type->propagate(t.states.back(), t.actions.back(), dt));
+    }
+  };
+  drive(1.0, 10);
+  drive(0.0, cruise);
+  drive(-1.0, 10);
+  t.states.back()[2] = t.states.back()[3] = 0.0;  // exactly at rest (Euler leaves 1e-16)
+  r.goal = t.states.back();
+  return t;
+}
+
+TEST(ReplanMoving, AKeptRobotTheBrakingWouldHitIsReplannedTooInALargeMovingFleet) {
+  // 120 robots cruising along x in lanes (moving at the end of the lead-in: more than the
+  // validator's 100 violations, had the prefix check counted them), robot 120 along x in the top
+  // lane, and robot 121 crossing that lane along y at 3.5-3.9 s, behind robot 120 (0.22 m or
+  // more apart). Robot 120 gets a new goal at t0 = 2 s: braking from t0 + 1 s it would be hit by
+  // robot 121, which is therefore replanned too.
+  Fleet f;
+  f.instance.workspace.max = Eigen::Vector2d(60.0, 130.0);
+  const double dt = 0.1;
+  f.plan.status = PlanStatus::Solved;
+  f.plan.dt = dt;
+  for (int i = 0; i < 120; ++i) {
+    Robot r = test::restingRobot("double_integrator_0", 2.0, 2.0 + i, 2.0, 2.0 + i);
+    f.plan.result.push_back(run(r, Eigen::Vector2d::UnitX(), 40, dt));
+    f.instance.robots.push_back(r);
+  }
+  Robot ahead = test::restingRobot("double_integrator_0", 10.5, 125.0, 10.5, 125.0);
+  f.plan.result.push_back(run(ahead, Eigen::Vector2d::UnitX(), 40, dt));
+  f.instance.robots.push_back(ahead);
+  Robot crossing = test::restingRobot("double_integrator_0", 13.4, 121.8, 13.4, 121.8);
+  f.plan.result.push_back(run(crossing, Eigen::Vector2d::UnitY(), 53, dt));
+  f.instance.robots.push_back(crossing);
+  ValidationOptions all;
+  all.requireActions = true;
+  ASSERT_TRUE(validatePlan(f.instance, f.plan, all).valid())
+      << validatePlan(f.instance, f.plan, all).violations[0].message;
+
+  ReplanInput input = inputFor(f, 2.0);
+  Eigen::VectorXd goal = ahead.goal;
+  goal[0] += 3.0;
+  input.goals[120] = goal;
+  const Plan next = replan(f.instance, input, request());
+  expectContinues(f.instance, input, next);
+  EXPECT_EQ(next.stats.at("replan_warm"), 1.0);
+  EXPECT_EQ(next.continuation->replannedRobots, (std::vector<int>{120, 121}));
+  expectBrakes(f, next, 120, 10);
+  expectBrakes(f, next, 121, 10);
+}
+
 TEST(ReplanMoving, AReportedVelocityOutsideTheTypesBoundsIsNamed) {
   const Fleet f = planned("open_70x70_second/seeds/8/1.yaml");
   ReplanInput input = inputFor(f, 2.0);

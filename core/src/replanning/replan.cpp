@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include "cipher/geometry/geometry.hpp"
@@ -156,24 +157,43 @@ void checkAtT0(const Problem& fromT0, const ReplanInput& input) {
   }
 }
 
-/// Robots holding a reported state over the commit horizon must not touch the others.
-void checkPrefixes(const Problem& fromT0, const ContinuationProblem& c, double dt, const ReplanInput& input) {
-  if (input.states.empty()) return;
+/// The prefixes (every robot's motion from t0 over the commit horizon and any lead-in) checked
+/// by the validator as a plan of their own; a robot may be moving at the end of its prefix (it
+/// goes on), so only the rules of motion and collision apply.
+ValidationReport prefixReport(const Problem& fromT0, const std::vector<Trajectory>& prefixes, double dt,
+                              bool withActions) {
   Problem held = fromT0;
-  for (std::size_t i = 0; i < held.robots.size(); ++i) held.robots[i].goal = c.prefixes[i].states.back();
+  for (std::size_t i = 0; i < held.robots.size(); ++i) held.robots[i].goal = prefixes[i].states.back();
   Plan prefix;
   prefix.status = PlanStatus::Solved;
   prefix.dt = dt;
-  prefix.result = c.prefixes;
+  prefix.result = prefixes;
   ValidationOptions options;
   options.goalTolerance = 1e-6;
-  const ValidationReport report = validatePlan(held, prefix, options);
-  for (const Violation& v : report.violations) {
-    if (v.kind != ViolationKind::RobotCollision) continue;
-    const int robot = input.states.count(v.robot) != 0 ? v.robot : v.otherRobot;
-    throw bad(
-        "states", robot,
-        fmt::format("holding its reported state for the commit horizon it would collide: {}", v.message));
+  options.restTolerance = std::numeric_limits<double>::infinity();
+  options.requireActions = withActions;
+  return validatePlan(held, prefix, options);
+}
+
+/// Robots holding a reported state over the commit horizon, or braking from it, must not touch
+/// the others or leave the free space.
+void checkPrefixes(const Problem& fromT0, const ContinuationProblem& c, double dt, const ReplanInput& input) {
+  if (input.states.empty()) return;
+  for (const Violation& v : prefixReport(fromT0, c.prefixes, dt, c.withActions).violations) {
+    const bool reported = input.states.count(v.robot) != 0;
+    if (v.kind == ViolationKind::RobotCollision) {
+      const int robot = reported ? v.robot : v.otherRobot;
+      throw bad("states", robot,
+                fmt::format("holding or braking from its reported state over the commit horizon it would "
+                            "collide: {}",
+                            v.message));
+    }
+    // The others' prefixes are the previous plan's: the new plan's validation judges them.
+    if (reported) {
+      throw bad(
+          "states", v.robot,
+          fmt::format("holding or braking from its reported state over the commit horizon: {}", v.message));
+    }
   }
 }
 
@@ -311,23 +331,9 @@ std::optional<ContinuationProblem> leadIn(const ContinuationProblem& c, const st
 /// The first collision of the prefixes (commit horizon and lead-in) with the workspace's bounds,
 /// an obstacle or each other, or another broken rule of motion; none if there is none.
 std::optional<Violation> prefixViolation(const ContinuationProblem& a, double dt) {
-  Problem held = a.fromT0;
-  for (std::size_t i = 0; i < held.robots.size(); ++i) held.robots[i].goal = a.prefixes[i].states.back();
-  Plan prefix;
-  prefix.status = PlanStatus::Solved;
-  prefix.dt = dt;
-  prefix.result = a.prefixes;
-  ValidationOptions options;
-  options.goalTolerance = 1e-6;
-  options.requireActions = a.withActions;
-  for (Violation& v : validatePlan(held, prefix, options).violations) {
-    // A kept robot may be moving at the end of the lead-in (it goes on along its tail).
-    if (v.kind == ViolationKind::FinalVelocityNonZero || v.kind == ViolationKind::GoalMissed ||
-        v.kind == ViolationKind::GoalYawMissed)
-      continue;
-    return std::move(v);
-  }
-  return std::nullopt;
+  ValidationReport report = prefixReport(a.fromT0, a.prefixes, dt, a.withActions);
+  if (report.valid()) return std::nullopt;
+  return std::move(report.violations.front());
 }
 
 /// The lead-in of the robots `keep` does not keep (leadIn): where a braking robot would collide
