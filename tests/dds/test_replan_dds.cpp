@@ -1,5 +1,6 @@
-// Replanning through the service (protocol 6), end to end on domains 190-195: a replan naming a
-// plan the server keeps, robots leaving and joining, one sending the plan in full, one sent while
+// Replanning through the service (protocol 6), end to end on domains 190-196: a replan naming a
+// plan the server keeps, robots leaving and joining, robots with velocity states in motion, one
+// sending the plan in full, one sent while
 // the plan it continues is still being made, plans that expired or never existed, another
 // process with the plan's id, and bad replan input named by field and robot. Every new plan is validated from
 // t0 and checked to keep the previous plan over the commit horizon.
@@ -151,6 +152,57 @@ TEST(ReplanDds, RobotsLeaveAndJoinThroughTheServer) {
       await(client.sendReplan(problem, goal, request(10.0, "cipher"), {}, on("fleet")));
   EXPECT_EQ(refused.outcome, Outcome::Rejected);
   EXPECT_EQ(refused.errorField, "remove[0]");
+}
+
+// Second-order unicycles in motion (domain 196): a robot moving at t0 + h gets a new goal and
+// another reports a moving state (its velocities included); the server brakes both to rest and
+// replans them, the others keep their trajectories, and the result is checked as a local one.
+TEST(ReplanDds, MovingRobotsWithVelocityStatesAreReplanned) {
+  cipher::server::Server server(serverConfig(196, "moving"));
+  Client client(clientOptions(196));
+  ASSERT_TRUE(client.waitForServers(Millis(10000)));
+  const cipher::Problem problem = cipher::loadInstance(instance("rooms_70x70_second/seeds/8/1.yaml"));
+  const GoalResult first = await(client.sendGoal(problem, request(10.0, "kino-cipher"), {}, on("moving")));
+  expectValidPlan(problem, first);
+  const auto movingAt = [&](std::size_t robot, std::size_t k) {
+    const auto& states = first.plan.result[robot].states;
+    return k < states.size() && !cipher::atRest(*problem.robots[robot].type, states[k]);
+  };
+  ReplanGoal goal;
+  goal.basedOn = first.goalId;
+  goal.input.t0 = 5.0;
+  int withGoal = -1;
+  int reporting = -1;
+  for (std::size_t i = 0; i < problem.robots.size(); ++i) {
+    if (withGoal < 0 && movingAt(i, 60)) {
+      withGoal = static_cast<int>(i);
+    } else if (reporting < 0 && movingAt(i, 50)) {
+      reporting = static_cast<int>(i);
+    }
+  }
+  ASSERT_GE(withGoal, 0);
+  ASSERT_GE(reporting, 0);
+  goal.input.goals[withGoal] = problem.robots[static_cast<std::size_t>(withGoal)].start;
+  Eigen::VectorXd now = first.plan.result[static_cast<std::size_t>(reporting)].states[50];
+  now[0] += 0.1;  // 10 cm off its plan, at its planned velocities
+  goal.input.states[reporting] = now;
+  const GoalResult next =
+      await(client.sendReplan(problem, goal, request(10.0, "kino-cipher"), {}, on("moving")));
+  ASSERT_EQ(next.outcome, Outcome::Succeeded) << next.errorCode << ": " << next.message;
+  ReplanInput input = goal.input;
+  input.previous = first.plan;
+  cipher::ValidationOptions options;
+  options.requireActions = true;
+  const auto valid = validatePlan(continuationOf(problem, input).fromT0, next.plan, options);
+  EXPECT_TRUE(valid.valid()) << (valid.valid() ? "" : valid.violations.front().message);
+  const auto kept = validateContinuation(first.plan, next.plan, 5.0, 1.0, {reporting});
+  EXPECT_TRUE(kept.valid()) << (kept.valid() ? "" : kept.violations.front().message);
+  ASSERT_TRUE(next.plan.continuation.has_value());
+  EXPECT_EQ(next.plan.continuation->reportedRobots, std::vector<int>{reporting});
+  const auto& replanned = next.plan.continuation->replannedRobots;
+  for (const int robot : {withGoal, reporting})
+    EXPECT_NE(std::find(replanned.begin(), replanned.end(), robot), replanned.end()) << "robot " << robot;
+  EXPECT_EQ(next.plan.result[static_cast<std::size_t>(reporting)].states[0], now);
 }
 
 TEST(ReplanDds, ThePreviousPlanSentInFull) {
