@@ -194,6 +194,10 @@ TEST(ReplanMoving, TheLeadInKeepsTheOthersOnTheirTrajectories) {
   // Nobody planned is moving: no lead-in.
   std::vector<char> resting(planned.size(), 0);
   EXPECT_EQ(withLeadIn(c, resting, f.plan.dt).leadSteps, 0u);
+  // A robot with a new goal has no tail to keep: it brakes whatever `planned` says.
+  ReplanInput changed = inputFor(f, static_cast<double>(k0) * f.plan.dt);
+  changed.goals[robot] = f.instance.robots[static_cast<std::size_t>(robot)].start;
+  EXPECT_EQ(withLeadIn(continuationOf(f.instance, changed), resting, f.plan.dt).leadSteps, a.leadSteps);
 }
 
 /// A double integrator's run from `r`'s start along the unit vector `u`: 1 s accelerating at

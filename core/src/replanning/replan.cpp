@@ -296,9 +296,11 @@ namespace {
 std::optional<ContinuationProblem> leadIn(const ContinuationProblem& c, const std::vector<char>& planned,
                                           double dt) {
   const std::size_t n = c.prefixes.size();
+  // A robot without a tail to keep (a new goal, a reported state) is planned whatever `planned` says.
+  const auto isPlanned = [&](std::size_t i) { return planned[i] != 0 || c.keptTails[i].states.empty(); };
   std::size_t lead = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    if (planned[i] != 0 && c.moving[i] != 0)
+    if (isPlanned(i) && c.moving[i] != 0)
       lead = std::max(lead, brakingSteps(*c.afterCommit.robots[i].type, c.prefixes[i].states.back(), dt));
   }
   if (lead == 0) return std::nullopt;
@@ -308,7 +310,7 @@ std::optional<ContinuationProblem> leadIn(const ContinuationProblem& c, const st
     Trajectory& prefix = out.prefixes[i];
     Trajectory& tail = out.keptTails[i];
     const RobotType& type = *out.afterCommit.robots[i].type;
-    if (planned[i] != 0) {
+    if (isPlanned(i)) {
       appendBraking(prefix, type, lead, c.withActions, dt);
     } else {
       for (std::size_t k = 1; k <= lead; ++k) {

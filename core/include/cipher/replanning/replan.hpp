@@ -64,11 +64,11 @@ struct ContinuationProblem {
 /// outside the workspace or in an obstacle.
 ContinuationProblem continuationOf(const Problem& instance, const ReplanInput& input);
 
-/// The continuation in which the robots `planned` marks (the others keep their tails) start from
-/// rest: each one moving at the end of its prefix brakes to rest (kino::brakeToRest), and every
-/// prefix is extended by the longest of those brakings (leadSteps; planned robots hold still
-/// once at rest, kept robots go on along their previous trajectories, their tails start that
-/// much later). `c` itself when no planned robot is moving.
+/// The continuation in which the robots `planned` marks, and those without a tail to keep, start
+/// from rest (the others keep their tails): each one moving at the end of its prefix brakes to rest
+/// (kino::brakeToRest), and every prefix is extended by the longest of those brakings (leadSteps; planned
+/// robots hold still once at rest, kept robots go on along their previous trajectories, their tails start
+/// that much later). `c` itself when no planned robot is moving.
 ContinuationProblem withLeadIn(const ContinuationProblem& c, const std::vector<char>& planned, double dt);
 
 /// Replans: the robots whose goals changed or that reported are planned from the end of the
