@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -269,6 +270,55 @@ TEST(ReplanMoving, AReportedVelocityOutsideTheTypesBoundsIsNamed) {
   EXPECT_EQ(e->field(), "states");
   EXPECT_EQ(e->robot(), 3);
   EXPECT_TRUE(test::contains(e->what(), "v = 0.9 is outside")) << e->what();
+}
+
+TEST(ReplanMoving, ABrakingThatWouldTakeForEverIsRefused) {
+  // A type made to decelerate at 1e-9 m/s^2 (a custom row may): from 0.5 m/s it would brake for
+  // 5e8 s. Such a robot moving at the end of the commit horizon with a new goal, or reporting
+  // such a state, is refused instead of braking for ever.
+  auto slow = std::make_shared<RobotType>(*findRobotType("double_integrator_0"));
+  slow->name = "slow_brake";
+  slow->actionLower = {-1e-9, -1e-9};
+  slow->actionUpper = {1e-9, 1e-9};
+  Fleet f;
+  f.instance.workspace.max = Eigen::Vector2d(20.0, 20.0);
+  Robot r = test::restingRobot("double_integrator_0", 2.0, 2.0, 2.0, 2.0);
+  r.type = slow;
+  f.plan.status = PlanStatus::Solved;
+  f.plan.dt = 0.1;
+  Trajectory t;
+  for (int k = 0; k <= 30; ++k) {  // cruising along x at 0.5 m/s, as far as this test cares
+    Eigen::VectorXd s = r.start;
+    s[0] += 0.05 * k;
+    s[2] = 0.5;
+    t.states.push_back(s);
+    if (k < 30) t.actions.push_back(Eigen::Vector2d::Zero());
+  }
+  r.goal = t.states.back();
+  f.plan.result.push_back(t);
+  f.instance.robots.push_back(r);
+  const auto refused = [&](const ReplanInput& input, const std::string& field) {
+    const auto e = test::thrown([&] { (void)continuationOf(f.instance, input); });
+    ASSERT_TRUE(e.has_value());
+    EXPECT_EQ(e->field(), field);
+    EXPECT_EQ(e->robot(), 0);
+    EXPECT_TRUE(
+        test::contains(e->what(), "braking to rest at type 'slow_brake''s action bounds would take 5e+08 s"))
+        << e->what();
+  };
+  ReplanInput withGoal = inputFor(f, 1.0);
+  withGoal.goals[0] = r.start;
+  refused(withGoal, "commit");
+  ReplanInput reported = inputFor(f, 1.0, 0.0);
+  reported.states[0] = t.states[10];
+  refused(reported, "states");
+  // Kept, it need not brake (it goes on); a cold replan of every robot cannot have it.
+  ReplanInput kept = inputFor(f, 1.0);
+  EXPECT_EQ(continuationOf(f.instance, kept).moving, std::vector<char>{1});
+  kept.warm = false;
+  const Plan cold = replan(f.instance, kept, request());
+  EXPECT_EQ(cold.status, PlanStatus::Failed);
+  EXPECT_TRUE(test::contains(cold.reason, "robot 0 cannot brake to rest within 1e+04 s")) << cold.reason;
 }
 
 }  // namespace

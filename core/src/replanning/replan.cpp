@@ -28,6 +28,9 @@ constexpr double kSameState = 1e-9;
 constexpr double kBoundSlack = 1e-9;
 /// Rounds of releasing the kept robots a braking robot's lead-in would collide with.
 constexpr int kLeadInRounds = 4;
+/// A moving robot whose braking to rest would take more steps than this is refused (a custom
+/// type's tiny deceleration, or a hostile state): no lead-in is that long.
+constexpr double kMaxBrakingSteps = 1e5;
 /// Commit horizons longer than this many steps are refused (no plan is that long).
 constexpr double kMaxCommitSteps = 1e8;
 /// Share of the time limit the warm attempts may use.
@@ -79,6 +82,31 @@ void appendBraking(Trajectory& t, const RobotType& type, std::size_t steps, bool
   for (; k < steps; ++k) {
     t.states.push_back(t.states.back());
     if (withActions) t.actions.push_back(Eigen::VectorXd::Zero(actionDim));
+  }
+}
+
+/// Steps of kino::brakeToRest from `state` (its rule: every velocity component at its bound's
+/// deceleration, the slowest one deciding), as a number that may be huge or infinite.
+double brakingStepsNeeded(const RobotType& type, const Eigen::VectorXd& state, double dt) {
+  double steps = 0.0;
+  for (std::size_t i = 0; i < type.velocityIndices.size() && i < type.actionLower.size(); ++i) {
+    const double speed = std::abs(state[type.velocityIndices[i]]);
+    const double bound = std::min(-type.actionLower[i], type.actionUpper[i]);
+    if (speed > kRestTolerance)
+      steps = std::max(steps, bound > 0.0 ? speed / (bound * dt) : std::numeric_limits<double>::infinity());
+  }
+  return steps;
+}
+
+/// Refuses a robot whose braking from `state` would take more than kMaxBrakingSteps.
+void checkBraking(const char* field, int robot, const RobotType& type, const Eigen::VectorXd& state,
+                  double dt, const char* what) {
+  const double steps = brakingStepsNeeded(type, state, dt);
+  if (steps > kMaxBrakingSteps) {
+    throw bad(field, robot,
+              fmt::format(
+                  "{}: braking to rest at type '{}''s action bounds would take {:.4g} s, more than {:.4g} s",
+                  what, type.name, steps * dt, kMaxBrakingSteps * dt));
   }
 }
 
@@ -257,6 +285,7 @@ ContinuationProblem continuationOf(const Problem& instance, const ReplanInput& i
     Trajectory prefix;
     if (reported != input.states.end()) {
       // It holds the reported state, or brakes from it to rest and then holds.
+      checkBraking("states", robot, *r.type, reported->second, previous.dt, "reported state");
       r.start = reported->second;
       prefix.states.push_back(r.start);
       appendBraking(prefix, *r.type, c.commitSteps, withActions, previous.dt);
@@ -272,6 +301,10 @@ ContinuationProblem continuationOf(const Problem& instance, const ReplanInput& i
     const bool sameGoal =
         goal == input.goals.end() || (goal->second - instance.robots[i].goal).norm() <= kSameState;
     c.keepable.push_back(reported == input.states.end() && sameGoal ? 1 : 0);
+    // A robot that must be replanned must be able to stop first; a kept one need not.
+    if (c.moving.back() != 0 && c.keepable.back() == 0)
+      checkBraking("commit", robot, *r.type, prefix.states.back(), previous.dt,
+                   "moving at the end of the commit horizon with a new goal");
     Trajectory tail;
     if (c.keepable.back() != 0) {
       const std::size_t from = std::min(c.firstStep + c.commitSteps, old.states.size() - 1);
@@ -347,8 +380,24 @@ struct LeadIn {
   std::string why;
 };
 
-LeadIn leadInAround(const ContinuationProblem& c, std::vector<char>& keep, double dt) {
+LeadIn leadInAround(const ContinuationProblem& c, std::vector<char>& keep, double dt, bool mayKeep) {
   LeadIn result;
+  // A robot that cannot brake within kMaxBrakingSteps keeps its trajectory (continuationOf
+  // refused those that cannot keep it); a cold replan of every robot cannot have it.
+  for (std::size_t i = 0; i < keep.size(); ++i) {
+    const RobotType& type = *c.afterCommit.robots[i].type;
+    if (keep[i] != 0 || c.moving[i] == 0 ||
+        brakingStepsNeeded(type, c.prefixes[i].states.back(), dt) <= kMaxBrakingSteps)
+      continue;
+    if (mayKeep && c.keepable[i] != 0) {
+      keep[i] = 1;
+      continue;
+    }
+    result.ok = false;
+    result.why = fmt::format("robot {} cannot brake to rest within {:.4g} s at type '{}''s action bounds", i,
+                             kMaxBrakingSteps * dt, type.name);
+    return result;
+  }
   for (int round = 0; round < kLeadInRounds; ++round) {
     std::vector<char> planned(keep.size());
     for (std::size_t i = 0; i < keep.size(); ++i) planned[i] = keep[i] != 0 ? 0 : 1;
@@ -474,7 +523,7 @@ namespace {
 PlannerOutput warmWithLeadIn(const ContinuationProblem& c, std::vector<char>& keep,
                              const PlanRequest& request, bool kinodynamic, double dt,
                              PlanningContext& context, LeadIn& used) {
-  LeadIn lead = leadInAround(c, keep, dt);
+  LeadIn lead = leadInAround(c, keep, dt, true);
   if (!lead.ok) {
     PlannerOutput failed;
     failed.status = PlanStatus::Failed;
@@ -559,7 +608,7 @@ Plan replan(const Problem& instance, const ReplanInput& input, const PlanRequest
     }
     // Every robot is planned: the moving ones brake to rest first, the others hold still.
     std::vector<char> none(n, 0);
-    used = leadInAround(c, none, dt);
+    used = leadInAround(c, none, dt, false);
     if (!used.ok) {
       plan.status = PlanStatus::Failed;
       plan.reason = fmt::format("replanning every robot from rest: {}", used.why);
