@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <stdexcept>
 #include <utility>
 
 #include "cipher/model/errors.hpp"
@@ -91,6 +92,29 @@ ChangedFleet applyFleetChange(const Problem& instance, const ReplanInput& input,
     out.input.previous.result.push_back(std::move(resting));
     out.input.states[index] = robot.start;  // it reports where it is, and holds it over the horizon
     out.added.push_back(index);
+  }
+  return out;
+}
+
+std::vector<int> previousIndices(const Continuation& continuation, std::size_t previousRobots) {
+  std::vector<char> removed(previousRobots, 0);
+  for (const int r : continuation.removedRobots) {
+    if (r < 0 || static_cast<std::size_t>(r) >= previousRobots) {
+      throw std::invalid_argument(
+          fmt::format("removed robot {} is not one of the previous plan's {} robots", r, previousRobots));
+    }
+    removed[static_cast<std::size_t>(r)] = 1;
+  }
+  std::vector<int> out;
+  for (std::size_t i = 0; i < previousRobots; ++i) {
+    if (removed[i] == 0) out.push_back(static_cast<int>(i));
+  }
+  for (const int added : continuation.addedRobots) {
+    if (added != static_cast<int>(out.size())) {
+      throw std::invalid_argument(fmt::format("added robot {}: the added robots follow the {} kept ones",
+                                              added, previousRobots - continuation.removedRobots.size()));
+    }
+    out.push_back(-1);
   }
   return out;
 }

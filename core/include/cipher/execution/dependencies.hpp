@@ -21,6 +21,24 @@ namespace cipher {
 /// Proof sketch in the source. Throws std::invalid_argument if `plan` has another robot count.
 ExecutionDependencies deriveDependencies(const Problem& problem, const Plan& plan);
 
+/// deriveDependencies(problem, next), entry for entry, for a plan `next` that continues
+/// `previous` from its step `firstStep` (a replan, docs/FORMATS.md "Replanned plans": t0 / dt),
+/// reusing `previousDeps` = deriveDependencies of `previous` for a problem whose robots have the
+/// bounding radii `previousRadii`. Robots whose positions in `next` are those of `previous` from
+/// `firstStep` on (with the same radius) are kept: their pairs' dependencies are the previous
+/// ones from t0 on, shifted; only pairs with another robot are derived (and the few kept pairs
+/// whose same-index orders change, see the source). `previousIndex`: per robot of `next`, its
+/// index in `previous` (-1: it joined); empty when the fleet is the same. Passing dependencies
+/// of another plan gives wrong ones. Throws std::invalid_argument when the sizes do not fit.
+ExecutionDependencies deriveReplanDependencies(const Problem& problem, const Plan& next, const Plan& previous,
+                                               const ExecutionDependencies& previousDeps,
+                                               const std::vector<double>& previousRadii,
+                                               std::size_t firstStep,
+                                               const std::vector<int>& previousIndex = {});
+
+/// Each robot's bounding radius (what the dependencies are derived with).
+std::vector<double> boundingRadii(const Problem& problem);
+
 /// Random stops while executing a plan.
 struct DelaySettings {
   double stopProbability = 0.02;  ///< per robot and time step, the chance to stop (if not stopped)

@@ -37,6 +37,12 @@ struct ChangedFleet {
 /// against the others at t0 by continuationOf).
 ChangedFleet applyFleetChange(const Problem& instance, const ReplanInput& input, const FleetChange& change);
 
+/// Per robot of a replanned plan whose `continuation` says which robots left and joined, its index
+/// in the previous plan of `previousRobots` robots: the kept robots in their order, then -1 for
+/// each added one (what deriveReplanDependencies takes). Throws std::invalid_argument when the
+/// continuation names a robot the previous plan does not have.
+std::vector<int> previousIndices(const Continuation& continuation, std::size_t previousRobots);
+
 /// replan() of the changed fleet; the plan's continuation records the removed robots (old
 /// indices) and the added ones (new indices).
 Plan replanFleet(const Problem& instance, const ReplanInput& input, const FleetChange& change,
