@@ -87,6 +87,9 @@ struct Server::Impl {
     FleetChange fleet;  // robots the replan removes and adds
     std::optional<GoalIdBytes> basedOn;
     bool baseLoaded = false;
+    /// The kept plan's robots' bounding radii: with `replan->previous.execution` (its
+    /// dependencies), what deriving the replan's dependencies reuses (empty: derived in full).
+    std::vector<double> baseRadii;
     std::atomic<unsigned long long> feedbackSequence{0};
   };
 

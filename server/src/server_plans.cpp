@@ -28,6 +28,27 @@ Plan keptPlanOf(const protocol::OutgoingResult& result) {
   return plan;
 }
 
+/// The kept plan's dependencies and its robots' radii, for the replan's dependencies
+/// (deriveReplanDependencies); nothing when the plan has none or a robot has no type.
+void reuseDependencies(const protocol::OutgoingResult& result, Plan& previous, std::vector<double>& radii) {
+  radii.clear();
+  if (!result.header.has_dependencies() || result.types.size() != result.trajectories.size()) return;
+  for (const RobotTypePtr& type : result.types) {
+    if (!type) {
+      radii.clear();
+      return;
+    }
+    radii.push_back(type->footprint.boundingRadius());
+  }
+  ExecutionDependencies deps;
+  deps.dependencies.reserve(result.header.dependencies().size());
+  for (const msg::ExecutionDependency& d : result.header.dependencies())
+    deps.dependencies.push_back({d.robot(), d.step(), d.after(), d.reached()});
+  for (const msg::ExecutionCoupling& c : result.header.couplings())
+    deps.couplings.push_back({c.a(), c.b(), c.step()});
+  previous.execution = std::move(deps);
+}
+
 }  // namespace
 
 bool Server::Impl::mayContinue(const Owner& owner, const GuidPrefix_t& requester) const {
@@ -54,6 +75,8 @@ Server::Impl::Base Server::Impl::resolveBaseLocked(Goal& goal, const GuidPrefix_
           msg::ERROR_NOT_OWNER, fmt::format("the plan of goal {} belongs to another participant", text)));
     }
     goal.replan->previous = keptPlanOf(*kept->second.result);
+    if (!goal.withoutDependencies)
+      reuseDependencies(*kept->second.result, goal.replan->previous, goal.baseRadii);
     goal.baseLoaded = true;
     return Base::Ready;
   }

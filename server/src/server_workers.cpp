@@ -8,11 +8,14 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <thread>
 
 #include "cipher/execution/dependencies.hpp"
+#include "cipher/replanning/fleet_change.hpp"
 #include "server_impl.hpp"
 
 namespace cipher::server {
@@ -80,11 +83,35 @@ std::map<std::string, std::string> Server::Impl::threadsFor(const Goal& goal, st
   return options;
 }
 
+namespace {
+
+// A replan of a kept plan whose dependencies are at hand: only the pairs the replan changed are
+// derived (deriveReplanDependencies: the same dependencies as deriveDependencies, in less time).
+std::optional<ExecutionDependencies> reusedDependencies(const Problem& problem, const Plan& plan,
+                                                        const std::optional<ReplanInput>& replan,
+                                                        const std::vector<double>& baseRadii) {
+  if (!replan || !replan->previous.execution || baseRadii.empty() || !plan.continuation) return std::nullopt;
+  const Plan& previous = replan->previous;
+  try {
+    const auto first = static_cast<std::size_t>(std::llround(replan->t0 / previous.dt));
+    return deriveReplanDependencies(problem, plan, previous, *previous.execution, baseRadii, first,
+                                    previousIndices(*plan.continuation, previous.result.size()));
+  } catch (const std::invalid_argument& e) {
+    spdlog::warn("replan dependencies derived in full: {}", e.what());
+    return std::nullopt;
+  }
+}
+
+}  // namespace
+
 void Server::Impl::finishPlan(const Goal& goal, Plan plan, protocol::OutgoingResult& sent) const {
   msg::Result& result = sent.header;
   if (plan.status == PlanStatus::Solved && !goal.withoutDependencies) {
     const auto started = Clock::now();
-    plan.execution = deriveDependencies(goal.problem, plan);
+    std::optional<ExecutionDependencies> reused =
+        reusedDependencies(goal.problem, plan, goal.replan, goal.baseRadii);
+    plan.stats["dependencies_reused"] = reused ? 1.0 : 0.0;
+    plan.execution = reused ? std::move(*reused) : deriveDependencies(goal.problem, plan);
     plan.stats["dependencies_s"] = secondsSince(started);
   }
   protocol::fillResultHeader(result, plan);

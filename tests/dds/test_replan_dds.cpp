@@ -102,6 +102,8 @@ TEST(ReplanDds, ByIdContinuesThePlanTheServerKeeps) {
   const GoalResult next = await(client.sendReplan(problem, goal, request(10.0, "cipher"), {}, on("keeper")));
   expectContinues(problem, first.plan, goal.input, next);
   EXPECT_EQ(next.plan.continuation->basedOn, first.goalId);
+  // The kept plan's dependencies were reused (the same as derived in full: expectContinues).
+  EXPECT_EQ(next.plan.stats.at("dependencies_reused"), 1.0);
   // A replan of the replan: the server keeps every solved plan, replans included. Its problem is
   // the instance the replanned plan solves: robots 3 and 5 have their new goals.
   cipher::Problem moved = problem;
@@ -145,6 +147,8 @@ TEST(ReplanDds, RobotsLeaveAndJoinThroughTheServer) {
   EXPECT_EQ(next.plan.continuation->addedRobots, std::vector<int>{7});
   ASSERT_TRUE(next.plan.execution.has_value());
   EXPECT_EQ(next.plan.execution->dependencies, deriveDependencies(changed.instance, next.plan).dependencies);
+  EXPECT_EQ(next.plan.execution->couplings, deriveDependencies(changed.instance, next.plan).couplings);
+  EXPECT_EQ(next.plan.stats.at("dependencies_reused"), 1.0);
   // A robot index that is not the problem's is named.
   goal.change.removed = {8};
   const GoalResult refused =
@@ -169,6 +173,7 @@ TEST(ReplanDds, ThePreviousPlanSentInFull) {
   const GoalResult next = await(client.sendReplan(problem, goal, request(10.0, "cipher")));
   expectContinues(problem, first.plan, goal.input, next);
   EXPECT_EQ(next.plan.continuation->basedOn, "fleet8-first.yaml");
+  EXPECT_EQ(next.plan.stats.at("dependencies_reused"), 0.0);  // a plan sent has no dependencies
   // Eight robots' plan does not fit in one goal: refused by the client, naming the field.
   const cipher::Problem eight = fleet8();
   const GoalResult big = planned(client, eight, "full");
@@ -202,6 +207,8 @@ TEST(ReplanDds, AReplanWhileThePreviousGoalIsStillPlanningWaitsForItsPlan) {
   const GoalResult next = await(replan);
   expectContinues(problem, first.plan, goal.input, next);
   EXPECT_EQ(next.plan.continuation->basedOn, first.goalId);
+  // The kept plan's dependencies were reused (the same as derived in full: expectContinues).
+  EXPECT_EQ(next.plan.stats.at("dependencies_reused"), 1.0);
 
   // The base fails (a goal no planner reaches, given little time): the waiting replan is refused
   // when it ends, saying so.
