@@ -555,20 +555,42 @@ std::string checkAgainstRequest(const ReceivedResult& result, const std::vector<
 
 std::string checkDependencies(const Plan& plan) {
   if (!plan.execution) return {};
-  // Steps and states up to the plan's longest trajectory (a robot that arrived rests there).
-  std::size_t states = 0;
-  for (const Trajectory& t : plan.result) states = std::max(states, t.states.size());
-  const auto robot = [&](int r) { return r >= 0 && static_cast<std::size_t>(r) < plan.result.size(); };
+  const std::size_t n = plan.result.size();
+  const auto robot = [&](int r) { return r >= 0 && static_cast<std::size_t>(r) < n; };
+  const auto states = [&](int r) { return plan.result[static_cast<std::size_t>(r)].states.size(); };
+  // Robot r's steps are 0 .. states(r) - 2 (step k: state k -> k + 1); a robot never takes a step
+  // past its last state, nor is it ever at a state past it: a wait for either would never end.
+  const auto noStep = [&](int r, std::size_t step) { return step + 1 >= states(r); };
   for (const Dependency& d : plan.execution->dependencies) {
-    if (!robot(d.robot) || !robot(d.after) || d.robot == d.after || d.step >= states || d.reached >= states) {
-      return fmt::format("dependency [{}, {}, {}, {}] names a robot or step the plan does not have", d.robot,
-                         d.step, d.after, d.reached);
+    const std::string entry = fmt::format("dependency [{}, {}, {}, {}]", d.robot, d.step, d.after, d.reached);
+    if (!robot(d.robot) || !robot(d.after) || d.robot == d.after) {
+      return fmt::format(
+          "{} names robots {} and {}: the plan has robots 0 to {}, and a robot does not wait "
+          "for itself",
+          entry, d.robot, d.after, static_cast<long long>(n) - 1);
+    }
+    if (noStep(d.robot, d.step)) {
+      return fmt::format("{}: robot {} has no step {} (its trajectory has {} states)", entry, d.robot, d.step,
+                         states(d.robot));
+    }
+    if (d.reached >= states(d.after)) {
+      return fmt::format("{}: robot {} has no state {} to reach (its trajectory has {} states)", entry,
+                         d.after, d.reached, states(d.after));
     }
   }
   for (const Coupling& c : plan.execution->couplings) {
-    if (!robot(c.a) || !robot(c.b) || c.a == c.b || c.step >= states) {
-      return fmt::format("coupling [{}, {}, {}] names a robot or step the plan does not have", c.a, c.b,
-                         c.step);
+    const std::string entry = fmt::format("coupling [{}, {}, {}]", c.a, c.b, c.step);
+    if (!robot(c.a) || !robot(c.b) || c.a == c.b) {
+      return fmt::format(
+          "{} names robots {} and {}: the plan has robots 0 to {}, and a robot is not coupled "
+          "to itself",
+          entry, c.a, c.b, static_cast<long long>(n) - 1);
+    }
+    for (const int r : {c.a, c.b}) {
+      if (noStep(r, c.step)) {
+        return fmt::format("{}: robot {} has no step {} (its trajectory has {} states)", entry, r, c.step,
+                           states(r));
+      }
     }
   }
   return {};

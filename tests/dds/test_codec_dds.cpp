@@ -16,6 +16,7 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "cipher/model/robot_types.hpp"
@@ -306,6 +307,70 @@ TEST(ResultParts, ReceiverRefusesInconsistentTrajectories) {
   cipher::msg::ResultPart part;
   splitter.fill(1, part);
   EXPECT_THROW(third.add(part), std::runtime_error);  // part 2 without part 1
+}
+
+// A hostile (or broken) server's execution dependencies: each entry must name two robots the plan
+// has, a step of its robot's own trajectory and a state the robot it waits for reaches (a wait for
+// a step or state past a trajectory would never end). Others are refused naming the entry and the
+// robot, also when the step exists in a longer trajectory; the client's check of a result against
+// its request (checkAgainstRequest) refuses a result carrying one.
+TEST(ResultParts, DependenciesNamingARobotOrStepThePlanLacksAreRefused) {
+  using cipher::protocol::checkDependencies;
+  // Three robots with 5, 3 and 4 states: steps 0-3, 0-1 and 0-2.
+  cipher::Plan plan;
+  plan.status = cipher::PlanStatus::Solved;
+  plan.dt = 0.1;
+  for (const int count : {5, 3, 4}) {
+    cipher::Trajectory t;
+    for (int k = 0; k < count; ++k) t.states.emplace_back(Eigen::Vector3d(k, 2.0 * count, 0.0));
+    plan.result.push_back(t);
+  }
+  EXPECT_EQ(checkDependencies(plan), "");  // none
+  plan.execution =
+      cipher::ExecutionDependencies{{{0, 3, 1, 2}, {1, 1, 2, 3}, {2, 2, 0, 4}}, {{0, 2, 2}, {0, 1, 1}}};
+  EXPECT_EQ(checkDependencies(plan), "");  // the last step and state of each robot are its own
+  const auto refusal = [&](std::vector<cipher::Dependency> dependencies,
+                           std::vector<cipher::Coupling> couplings) {
+    cipher::Plan hostile = plan;
+    hostile.execution = cipher::ExecutionDependencies{std::move(dependencies), std::move(couplings)};
+    return checkDependencies(hostile);
+  };
+  const std::vector<std::pair<cipher::Dependency, std::string>> badDependencies = {
+      {{3, 0, 1, 1}, "dependency [3, 0, 1, 1] names robots 3 and 1: the plan has robots 0 to 2"},
+      {{0, 0, -1, 1}, "dependency [0, 0, -1, 1] names robots 0 and -1"},
+      {{2, 0, 2, 1}, "dependency [2, 0, 2, 1] names robots 2 and 2"},
+      {{0, 4, 1, 1}, "dependency [0, 4, 1, 1]: robot 0 has no step 4 (its trajectory has 5 states)"},
+      {{1, 2, 0, 1}, "dependency [1, 2, 0, 1]: robot 1 has no step 2 (its trajectory has 3 states)"},
+      {{0, 1, 1, 3},
+       "dependency [0, 1, 1, 3]: robot 1 has no state 3 to reach (its trajectory has 3 states)"},
+  };
+  for (const auto& [bad, says] : badDependencies) {
+    const std::string why = refusal({plan.execution->dependencies.front(), bad}, {});
+    EXPECT_NE(why.find(says), std::string::npos) << why;
+  }
+  const std::vector<std::pair<cipher::Coupling, std::string>> badCouplings = {
+      {{0, 3, 1}, "coupling [0, 3, 1] names robots 0 and 3: the plan has robots 0 to 2"},
+      {{1, 1, 0}, "coupling [1, 1, 0] names robots 1 and 1"},
+      {{0, 2, 3}, "coupling [0, 2, 3]: robot 2 has no step 3 (its trajectory has 4 states)"},
+      {{0, 1, 2}, "coupling [0, 1, 2]: robot 1 has no step 2 (its trajectory has 3 states)"},
+  };
+  for (const auto& [bad, says] : badCouplings) {
+    const std::string why = refusal({}, {bad});
+    EXPECT_NE(why.find(says), std::string::npos) << why;
+  }
+  // Through the wire: the result decodes, and the client's check against its request refuses it.
+  const auto type = cipher::findRobotType("unicycle_first_order_0_sphere");
+  const std::vector<cipher::RobotTypePtr> types(3, type);
+  cipher::Plan hostile = plan;
+  hostile.execution->dependencies.push_back({2, 1, 1, 7});
+  const auto got = receiveAll(outgoing(hostile, types), 60000);
+  ASSERT_TRUE(got.has_value());
+  ASSERT_TRUE(got->error.empty()) << got->error;
+  ASSERT_TRUE(got->plan.execution.has_value());
+  EXPECT_EQ(got->plan.execution->dependencies.size(), 4u);
+  const std::string why = cipher::protocol::checkAgainstRequest(*got, types);
+  EXPECT_NE(why.find("dependency [2, 1, 1, 7]: robot 1 has no state 7 to reach"), std::string::npos) << why;
+  EXPECT_EQ(cipher::protocol::checkAgainstRequest(*receiveAll(outgoing(plan, types), 60000), types), "");
 }
 
 // The same plan (3-, 4- and 5-number states, actions) through DDS itself: the server's result

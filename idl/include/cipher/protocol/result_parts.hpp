@@ -133,9 +133,11 @@ struct ReceivedResult {
 /// Empty when they fit, otherwise why not (robot named). A null type is not checked.
 std::string checkAgainstRequest(const ReceivedResult& result, const std::vector<RobotTypePtr>& types);
 
-/// Whether a plan's execution dependencies and couplings name only robots and steps it has (a
-/// step is a motion from state k to k + 1). Empty when they do (or there are none), else why not.
-/// Part of checkAgainstRequest.
+/// Whether a plan's execution dependencies and couplings name only robots and steps it has: each
+/// entry's robots exist and differ, each step is one of its robot's own (a motion from state k to
+/// k + 1 of its trajectory), each state to wait for one the robot waited for reaches (an entry
+/// past a trajectory would make an executor wait for ever). Empty when they do (or there are
+/// none), else why not, the entry and robot named. Part of checkAgainstRequest.
 std::string checkDependencies(const Plan& plan);
 
 /// Collects the parts of results like ResultAssembler, but decodes each trajectory into the plan
