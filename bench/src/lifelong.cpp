@@ -37,19 +37,25 @@ double secondsSince(Clock::time_point start) {
 /// theirs too.
 class Executor {
  public:
-  void reset(Plan plan, const ExecutionDependencies& deps) {
+  void reset(Plan plan, ExecutionDependencies deps) {
     plan_ = std::move(plan);
-    schedule_.emplace(plan_, deps);
+    deps_ = std::move(deps);
+    schedule_.emplace(plan_, deps_);
     q_.assign(plan_.result.size(), 0);
+    ticks_ = 0;
   }
 
   const Plan& plan() const { return plan_; }
+  const ExecutionDependencies& dependencies() const { return deps_; }
+  /// Time steps executed since reset: a robot never held since then is at this step of plan().
+  std::size_t ticks() const { return ticks_; }
   std::size_t size() const { return q_.size(); }
   bool done(std::size_t i) const { return q_[i] >= schedule_->last(i); }
   const Eigen::VectorXd& state(std::size_t i) const { return plan_.result[i].states[q_[i]]; }
 
   /// One time step; `stopped` robots hold. Returns whether a robot moved; `moving` says which.
   bool tick(const std::vector<char>& stopped, std::vector<char>& moving) {
+    ++ticks_;
     return schedule_->advance(q_, stopped, moving);
   }
 
@@ -84,8 +90,10 @@ class Executor {
 
  private:
   Plan plan_;
+  ExecutionDependencies deps_;
   std::optional<ExecutionSchedule> schedule_;  // the rule of simulateExecution, for plan_
   std::vector<std::size_t> q_;
+  std::size_t ticks_ = 0;
 };
 
 /// The seeded task stream: a new goal for a robot, clear of every other robot's goal.
@@ -320,9 +328,17 @@ class Simulation {
       Problem fromNow = problem_;
       for (const auto& [robot, goal] : pending_) fromNow.robots[static_cast<std::size_t>(robot)].goal = goal;
       const auto deriveStarted = Clock::now();
-      const ExecutionDependencies deps = deriveDependencies(fromNow, next);
+      // The replan continued the predicted plan, whose dependencies are not known; the robots
+      // never held since the executed plan started are at its step ticks() and keep it from there
+      // (deriveReplanDependencies finds which): their pairs' dependencies are the executed plan's.
+      ExecutionDependencies deps =
+          settings_.deriveInFull
+              ? deriveDependencies(fromNow, next)
+              : deriveReplanDependencies(fromNow, next, executor_.plan(), executor_.dependencies(),
+                                         boundingRadii(problem_), executor_.ticks());
       record.deriveS = secondsSince(deriveStarted);
-      executor_.reset(std::move(next), deps);
+      if (settings_.checkInputs && !settings_.deriveInFull) checkDependencies(fromNow, next, deps);
+      executor_.reset(std::move(next), std::move(deps));
       problem_ = std::move(fromNow);
       for (const auto& entry : pending_) counted_[static_cast<std::size_t>(entry.first)] = 0;
       pending_.clear();
@@ -345,6 +361,14 @@ class Simulation {
     if (!report.valid())
       throw std::runtime_error(
           fmt::format("predicted plan at {} is not valid: {}", now_, report.violations.front().message));
+  }
+
+  /// The dependencies derived from the executed plan's are those derived from scratch.
+  void checkDependencies(const Problem& fromNow, const Plan& next, const ExecutionDependencies& deps) const {
+    const ExecutionDependencies scratch = deriveDependencies(fromNow, next);
+    if (scratch.dependencies != deps.dependencies || scratch.couplings != deps.couplings)
+      throw std::runtime_error(
+          fmt::format("replan dependencies at {} differ from those derived from scratch", now_));
   }
 
   /// The whole executed run against the map: footprints, continuous in time.

@@ -24,7 +24,12 @@ struct LifelongSettings {
   double commit = 1.0;            ///< commit horizon h (s): also the latency budget of a replan
   double stopProbability = 0.01;  ///< per robot and time step, the chance to stop
   int maxStopSteps = 20;          ///< a stop lasts 1 to this many time steps
-  bool checkInputs = false;       ///< validate every predicted plan handed to replan (slower)
+  /// Validate every predicted plan handed to replan, and compare each replan's dependencies
+  /// with those derived from scratch (slower).
+  bool checkInputs = false;
+  /// Derive each replan's dependencies from scratch, not from the executed plan's
+  /// (deriveReplanDependencies: the same dependencies, in less time).
+  bool deriveInFull = false;
   std::string out;
 };
 
@@ -37,7 +42,7 @@ struct ReplanRecord {
   std::size_t replanned = 0;  ///< robots whose trajectories changed
   double latencyS = 0.0;      ///< wall time: prediction + replan + dependencies
   double replanS = 0.0;       ///< wall time of replan() alone
-  double deriveS = 0.0;       ///< wall time of deriveDependencies
+  double deriveS = 0.0;       ///< wall time of deriving the dependencies
 };
 
 /// One run (map kind x mode).

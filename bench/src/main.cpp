@@ -643,7 +643,11 @@ CLI::App* addLifelongCommand(CLI::App& app, bench::LifelongSettings& s) {
       ->capture_default_str();
   lifelong->add_option("--max-stop", s.maxStopSteps, "a stop lasts 1 to this many time steps")
       ->capture_default_str();
-  lifelong->add_flag("--check-inputs", s.checkInputs, "validate every predicted plan handed to replan");
+  lifelong->add_flag("--check-inputs", s.checkInputs,
+                     "validate every predicted plan handed to replan, compare every replan's dependencies "
+                     "with those derived from scratch");
+  lifelong->add_flag("--derive-in-full", s.deriveInFull,
+                     "derive every replan's dependencies from scratch (the same ones, slower)");
   lifelong->add_option("--out", s.out, "folder for runs.csv, replans.csv, summary.md, latency_<kind>.svg")
       ->required();
   lifelong->footer(
