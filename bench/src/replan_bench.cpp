@@ -4,11 +4,14 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <random>
 
+#include "cipher/execution/dependencies.hpp"
 #include "cipher/geometry/geometry.hpp"
 #include "cipher/replanning/replan.hpp"
 #include "instances.hpp"
@@ -45,14 +48,53 @@ std::optional<Eigen::VectorXd> freeGoal(const Problem& problem, int robot,
   return std::nullopt;
 }
 
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct DependencyTimes {
+  double fullS = 0.0;    ///< deriveDependencies
+  double replanS = 0.0;  ///< deriveReplanDependencies from the previous plan's
+  bool equal = false;
+};
+
+/// Both derivations of a replan's dependencies, timed in turn (`scratchFirst`: which one first,
+/// alternated so that neither always finds the caches warm).
+DependencyTimes timeDependencies(const Problem& problem, const Plan& next, const Plan& previous,
+                                 const ExecutionDependencies& previousDeps, const std::vector<double>& radii,
+                                 double t0, bool scratchFirst) {
+  DependencyTimes out;
+  ExecutionDependencies full;
+  ExecutionDependencies reused;
+  const auto first = static_cast<std::size_t>(std::llround(t0 / previous.dt));
+  for (int pass = 0; pass < 2; ++pass) {
+    const auto started = Clock::now();
+    if ((pass == 0) == scratchFirst) {
+      full = deriveDependencies(problem, next);
+      out.fullS = std::chrono::duration<double>(Clock::now() - started).count();
+    } else {
+      reused = deriveReplanDependencies(problem, next, previous, previousDeps, radii, first);
+      out.replanS = std::chrono::duration<double>(Clock::now() - started).count();
+    }
+  }
+  out.equal = full.dependencies == reused.dependencies && full.couplings == reused.couplings;
+  return out;
+}
+
+}  // namespace
+
 int benchmarkReplans(const std::vector<std::string>& paths, const ReplanBenchSettings& settings) {
   std::filesystem::create_directories(settings.out);
   std::ofstream csv(std::filesystem::path(settings.out) / "replan.csv");
-  csv << "family,robots,seed,cold_status,cold_s,changed,trial,t0,status,warm,replan_s,replanned,ratio\n";
+  csv << "family,robots,seed,cold_status,cold_s,changed,trial,t0,status,warm,replan_s,replanned,ratio,"
+         "deps_full_s,deps_replan_s,deps_equal,goals\n";
   int failures = 0;
   std::map<int, std::vector<double>> times;
   std::map<int, std::vector<double>> ratios;
   std::map<int, int> warm;
+  std::map<int, std::vector<double>> fullDeps;
+  std::map<int, std::vector<double>> replanDeps;
+  int unequal = 0;
   std::vector<double> colds;
   for (const std::string& path : collectInstanceFiles(paths)) {
     const Instance instance = loadBenchInstance(path);
@@ -65,9 +107,11 @@ int benchmarkReplans(const std::vector<std::string>& paths, const ReplanBenchSet
     request.seed = settings.seed;
     const Plan cold = runPlanner(problem, request);
     if (cold.status != PlanStatus::Solved) {
-      csv << label << "," << toString(cold.status) << "," << cold.planningTimeS << ",,,,,,,,\n";
+      csv << label << "," << toString(cold.status) << "," << cold.planningTimeS << ",,,,,,,,,,,\n";
       continue;
     }
+    const ExecutionDependencies coldDeps = deriveDependencies(problem, cold);
+    const std::vector<double> radii = boundingRadii(problem);
     colds.push_back(cold.planningTimeS);
     std::mt19937_64 rng(settings.seed * 1000003u + std::hash<std::string>{}(instance.label()));
     const std::size_t steps = static_cast<std::size_t>(std::llround(cold.makespan() / cold.dt));
@@ -103,14 +147,28 @@ int benchmarkReplans(const std::vector<std::string>& paths, const ReplanBenchSet
         times[k].push_back(solved ? next.planningTimeS : settings.timeLimit);
         ratios[k].push_back(solved ? ratio : settings.timeLimit / std::max(cold.planningTimeS, 1e-9));
         warm[k] += isWarm ? 1 : 0;
+        // The replan's dependencies from scratch and from the cold plan's, timed; they must be equal.
+        DependencyTimes deps;
+        if (solved) {
+          deps = timeDependencies(problem, next, cold, coldDeps, radii, input.t0, trial % 2 == 1);
+          fullDeps[k].push_back(deps.fullS);
+          replanDeps[k].push_back(deps.replanS);
+          if (!deps.equal) {
+            ++unequal;
+            spdlog::error(
+                "{} replan {}/{}: dependencies from the previous plan's differ from those from scratch",
+                instance.label(), k, trial);
+          }
+        }
         std::string goals;
         for (const auto& [robot, goal] : input.goals) {
           goals += fmt::format("{}{}: {:.3f} {:.3f}", goals.empty() ? "" : " | ", robot, goal[0], goal[1]);
         }
-        csv << fmt::format("{},solved,{:.4f},{},{},{:.1f},{},{},{:.4f},{},{:.4f},\"{}\"\n", label,
-                           cold.planningTimeS, k, trial, input.t0, toString(next.status), isWarm ? 1 : 0,
-                           next.planningTimeS,
-                           next.continuation ? next.continuation->replannedRobots.size() : 0, ratio, goals);
+        csv << fmt::format("{},solved,{:.4f},{},{},{:.1f},{},{},{:.4f},{},{:.4f},{:.5f},{:.5f},{},\"{}\"\n",
+                           label, cold.planningTimeS, k, trial, input.t0, toString(next.status),
+                           isWarm ? 1 : 0, next.planningTimeS,
+                           next.continuation ? next.continuation->replannedRobots.size() : 0, ratio,
+                           deps.fullS, deps.replanS, solved ? (deps.equal ? 1 : 0) : -1, goals);
       }
     }
     spdlog::info("{}: cold {:.3f} s; replans done", instance.label(), cold.planningTimeS);
@@ -118,20 +176,29 @@ int benchmarkReplans(const std::vector<std::string>& paths, const ReplanBenchSet
   std::ofstream summary(std::filesystem::path(settings.out) / "summary.md");
   summary << fmt::format(
       "# Replanning a few robots' goals\n\n- planner: {} (time limit {} s, seed {}), commit {} s\n"
-      "- cold plans: {} (median {:.3f} s)\n- not solved replans: **{}**\n\n"
-      "| robots changed | replans | warm | median replan [s] | max replan [s] | median replan / cold |\n"
-      "|---:|---:|---:|---:|---:|---:|\n",
+      "- cold plans: {} (median {:.3f} s)\n- not solved replans: **{}**\n"
+      "- replans whose dependencies from the previous plan's differ from those from scratch: **{}**\n\n"
+      "| robots changed | replans | warm | median replan [s] | max replan [s] | median replan / cold | "
+      "median dependencies from scratch [s] | median from the previous plan's [s] |\n"
+      "|---:|---:|---:|---:|---:|---:|---:|---:|\n",
       settings.planner, settings.timeLimit, settings.seed, settings.commit, colds.size(),
-      median(colds).value_or(0.0), failures);
+      median(colds).value_or(0.0), failures, unequal);
   for (const auto& [k, t] : times) {
-    summary << fmt::format("| {} | {} | {} | {:.4f} | {:.4f} | {:.4f} |\n", k, t.size(), warm[k],
-                           median(t).value_or(0.0), *std::max_element(t.begin(), t.end()),
-                           median(ratios[k]).value_or(0.0));
-    fmt::print("changed {}: {} replans, {} warm, median {:.4f} s, median ratio {:.4f}\n", k, t.size(),
-               warm[k], median(t).value_or(0.0), median(ratios[k]).value_or(0.0));
+    summary << fmt::format("| {} | {} | {} | {:.4f} | {:.4f} | {:.4f} | {:.4f} | {:.4f} |\n", k, t.size(),
+                           warm[k], median(t).value_or(0.0), *std::max_element(t.begin(), t.end()),
+                           median(ratios[k]).value_or(0.0), median(fullDeps[k]).value_or(0.0),
+                           median(replanDeps[k]).value_or(0.0));
+    fmt::print(
+        "changed {}: {} replans, {} warm, median {:.4f} s, median ratio {:.4f}, dependencies median {:.4f} s "
+        "from "
+        "scratch, {:.4f} s from the previous plan's\n",
+        k, t.size(), warm[k], median(t).value_or(0.0), median(ratios[k]).value_or(0.0),
+        median(fullDeps[k]).value_or(0.0), median(replanDeps[k]).value_or(0.0));
   }
-  summary << "\nMedians count a replan that is not solved as the time limit. Per replan: replan.csv.\n";
-  return failures;
+  summary
+      << "\nMedians count a replan that is not solved as the time limit (the dependencies: solved replans "
+         "only). Per replan: replan.csv.\n";
+  return failures + unequal;
 }
 
 }  // namespace bench

@@ -30,7 +30,8 @@ struct ReplanBenchSettings {
 std::optional<Eigen::VectorXd> freeGoal(const cipher::Problem& problem, int robot,
                                         const std::map<int, Eigen::VectorXd>& goals, std::mt19937_64& rng);
 
-/// Returns the number of replans that did not come back solved.
+/// Returns the number of replans that did not come back solved or whose dependencies derived
+/// from the cold plan's (deriveReplanDependencies) differ from those derived from scratch.
 int benchmarkReplans(const std::vector<std::string>& paths, const ReplanBenchSettings& settings);
 
 }  // namespace bench
