@@ -112,6 +112,9 @@ void sortCouplings(std::vector<Coupling>& couplings) {
 
 DependencyBuilder::DependencyBuilder(const Plan& plan, std::vector<double> radius)
     : plan_(plan), radius_(std::move(radius)) {
+  std::size_t steps = 0;
+  for (const Trajectory& t : plan.result) steps += t.states.empty() ? 0 : t.states.size() - 1;
+  elements_.reserve(steps);  // at most one element a step: one allocation, never moved
   for (std::size_t i = 0; i < plan.result.size(); ++i) {
     robotElements_.push_back(elements_.size());
     appendElements(plan.result[i], static_cast<int>(i), elements_);

@@ -167,6 +167,7 @@ ExecutionDependencies deriveReplanDependencies(const Problem& problem, const Pla
   const std::vector<Dependency> derived = execution_detail::compress(std::move(raw));
   // The other kept pairs: the previous entries from t0 on.
   std::vector<Dependency> shifted;
+  shifted.reserve(previousDeps.dependencies.size());
   for (const Dependency& d : previousDeps.dependencies) {
     if (d.step < firstStep || d.reached <= firstStep) continue;
     const int robot = keptIndex(d.robot);
