@@ -137,6 +137,22 @@ TEST(Execution, TheAlcoveSwapStaysSafeUnderStops) {
   }
 }
 
+// Three disks that never move: robots 1 and 2 stand 0.5 nm more than a footprint apart, within the
+// reach (two radii + 1e-9 m), robot 0 far off to the left and below so that in a grid of cells two
+// radii wide the two would fall in cells two apart. They touch, so their steps are coupled.
+TEST(Execution, RobotsThatNeverMoveJustWithinReachAreCoupled) {
+  Problem problem = test::openProblem(20.0);
+  const double x = 5.0 + 0.8 - 0.25e-9;
+  problem.robots = {test::diskRobot(5.0, 5.0, 5.0, 5.0), test::diskRobot(x, 10.0, x, 10.0),
+                    test::diskRobot(x + 0.8 + 0.5e-9, 10.0, x + 0.8 + 0.5e-9, 10.0)};
+  Plan plan;
+  plan.status = PlanStatus::Solved;
+  plan.dt = 0.1;
+  for (const Robot& r : problem.robots) plan.result.push_back({std::vector<Eigen::VectorXd>(4, r.start), {}});
+  const ExecutionDependencies deps = deriveDependencies(problem, plan);
+  EXPECT_EQ(deps.couplings, (std::vector<Coupling>{{1, 2, 0}, {1, 2, 1}, {1, 2, 2}}));
+}
+
 struct Family {
   const char* instance;
   const char* planner;

@@ -213,7 +213,12 @@ void DependencyBuilder::findTouchingPairs(const std::vector<std::size_t>& member
     hi = hi.cwiseMax(el.from.cwiseMax(el.to));
   }
   for (double r : radius_) maxRadius = std::max(maxRadius, r);
-  const double cell = std::max({2.0 * maxRadius + maxStep, (hi - lo).maxCoeff() / 2048.0, 1e-6});
+  // Wider than any reach (two radii and kSlack), so every element within reach of another's box
+  // is in a cell next to it: the pairs found are all touching pairs, whichever elements the grid
+  // holds (deriveReplanDependencies' grid holds only some). Without the 2 kSlack, a plan in which
+  // no robot moves had cells of exactly two radii and missed pairs just within reach.
+  const double cell =
+      std::max({2.0 * maxRadius + std::max(maxStep, 2.0 * kSlack), (hi - lo).maxCoeff() / 2048.0, 1e-6});
   const auto nx = static_cast<std::int64_t>(std::floor((hi.x() - lo.x()) / cell)) + 1;
   const auto ny = static_cast<std::int64_t>(std::floor((hi.y() - lo.y()) / cell)) + 1;
   const auto cellOf = [&](const Eigen::Vector2d& p) {
