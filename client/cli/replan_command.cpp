@@ -30,30 +30,11 @@ ReplanInput replanInput(const Problem& instance, const std::string& previous, do
   return input;
 }
 
-Continued continued(const Problem& instance, const ReplanInput& input, const FleetChange& change) {
-  Continued out;
-  std::vector<int> added;
-  if (change.empty()) {
-    out.input = input;
-    out.fromT0 = continuationOf(instance, input).fromT0;
-  } else {
-    ChangedFleet changed = applyFleetChange(instance, input, change);
-    out.fromT0 = continuationOf(changed.instance, changed.input).fromT0;
-    out.input = std::move(changed.input);
-    added = changed.added;
-  }
-  for (const auto& entry : out.input.states) {
-    if (std::find(added.begin(), added.end(), entry.first) == added.end())
-      out.reported.push_back(entry.first);
-  }
-  return out;
-}
-
 Continued continuedFor(const Problem& instance, const ContinuesArgs& args) {
   const ReplanInput input =
       replanInput(instance, args.previous, args.from, args.commit, args.goals, args.states);
-  return continued(instance, input,
-                   args.fleet.empty() ? FleetChange{} : loadFleetChange(args.fleet, instance));
+  return checkReplan(instance, input,
+                     args.fleet.empty() ? FleetChange{} : loadFleetChange(args.fleet, instance));
 }
 
 CLI::App* addReplanCommand(CLI::App& app, ReplanArgs& args) {
@@ -189,7 +170,7 @@ int runRemoteReplan(const ReplanArgs& args, const Problem& instance, const Repla
   observer.finish();
   if (const auto exit = exitOfUnanswered(result, args.previous, args.domain)) return *exit;
   Plan plan = result.plan;
-  const Continued c = continued(instance, input, change);
+  const Continued c = checkReplan(instance, input, change);
   checkReceived(c, request, plan);
   plan.planId = result.goalId;
   plan.server = result.serverId;
@@ -216,7 +197,7 @@ int runReplan(const ReplanArgs& args) {
   setPlannerOptions(request, args.options);
   const FleetChange change = args.fleet.empty() ? FleetChange{} : loadFleetChange(args.fleet, instance);
   if (!args.local) return runRemoteReplan(args, instance, input, change, request);
-  const Continued c = continued(instance, input, change);  // bad input named before planning
+  const Continued c = checkReplan(instance, input, change);  // bad input named before planning
   ProgressDisplay observer(isatty(STDERR_FILENO) != 0);
   Plan plan =
       replanFleet(instance, input, change, request, args.quiet ? nullptr : &observer, interruptToken());

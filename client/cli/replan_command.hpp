@@ -58,16 +58,9 @@ struct ContinuesArgs {
 
 void addContinuesOptions(CLI::App& validate, ContinuesArgs& args);
 
-/// What a replan's plan is checked against: the instance from t0 (the fleet changed, starts at t0,
-/// goals new or kept), the replan input of that fleet (its previous plan renumbered), and the
-/// robots exempt from the commit horizon (reported, not added).
-struct Continued {
-  Problem fromT0;
-  ReplanInput input;
-  std::vector<int> reported;
-};
-Continued continued(const Problem& instance, const ReplanInput& input, const FleetChange& change);
-/// `continued` for `cipher validate --continues`: the files of `args` read against `instance`.
+/// What a replan's plan is checked against (cipher::checkReplan).
+using Continued = CheckedReplan;
+/// checkReplan for `cipher validate --continues`: the files of `args` read against `instance`.
 Continued continuedFor(const Problem& instance, const ContinuesArgs& args);
 
 /// The replan input of `args` against `instance` (files read, InputError on bad ones).

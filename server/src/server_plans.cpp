@@ -109,12 +109,7 @@ void Server::Impl::admitReplanBase(Goal& goal, const GuidPrefix_t& prefix) {
 }
 
 void Server::Impl::checkReplan(const Goal& goal) {
-  if (goal.fleet.empty()) {
-    continuationOf(goal.problem, *goal.replan);
-    return;
-  }
-  const ChangedFleet changed = applyFleetChange(goal.problem, *goal.replan, goal.fleet);
-  continuationOf(changed.instance, changed.input);
+  (void)cipher::checkReplan(goal.problem, *goal.replan, goal.fleet);
 }
 
 bool Server::Impl::enqueueLocked(const std::shared_ptr<Goal>& goal, detail::Rejection& failed) {

@@ -137,10 +137,9 @@ void Server::Impl::plan(const std::shared_ptr<Goal>& goal, std::map<std::string,
   try {
     if (goal->replan && !goal->fleet.empty()) {
       // The plan is one of the changed fleet: its robots' types (result) and dependencies.
-      Problem changed = applyFleetChange(goal->problem, *goal->replan, goal->fleet).instance;
-      Plan plan =
-          replanFleet(goal->problem, *goal->replan, goal->fleet, goal->request, &feedback, goal->cancel);
-      goal->problem = std::move(changed);
+      ChangedFleet changed = applyFleetChange(goal->problem, *goal->replan, goal->fleet);
+      Plan plan = replanFleet(changed, goal->fleet.removed, goal->request, &feedback, goal->cancel);
+      goal->problem = std::move(changed.instance);
       finishPlan(*goal, std::move(plan), *sent);
     } else {
       finishPlan(*goal,

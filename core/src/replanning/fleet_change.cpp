@@ -119,13 +119,37 @@ std::vector<int> previousIndices(const Continuation& continuation, std::size_t p
   return out;
 }
 
+CheckedReplan checkReplan(const Problem& instance, const ReplanInput& input, const FleetChange& change) {
+  CheckedReplan out;
+  std::vector<int> added;
+  if (change.empty()) {
+    out.input = input;
+    out.fromT0 = continuationOf(instance, input).fromT0;
+  } else {
+    ChangedFleet changed = applyFleetChange(instance, input, change);
+    out.fromT0 = continuationOf(changed.instance, changed.input).fromT0;
+    out.input = std::move(changed.input);
+    added = std::move(changed.added);
+  }
+  for (const auto& entry : out.input.states) {
+    if (std::find(added.begin(), added.end(), entry.first) == added.end())
+      out.reported.push_back(entry.first);
+  }
+  return out;
+}
+
 Plan replanFleet(const Problem& instance, const ReplanInput& input, const FleetChange& change,
                  const PlanRequest& request, ProgressObserver* observer, CancelToken cancel) {
   if (change.empty()) return replan(instance, input, request, observer, std::move(cancel));
-  const ChangedFleet changed = applyFleetChange(instance, input, change);
+  return replanFleet(applyFleetChange(instance, input, change), change.removed, request, observer,
+                     std::move(cancel));
+}
+
+Plan replanFleet(const ChangedFleet& changed, const std::vector<int>& removed, const PlanRequest& request,
+                 ProgressObserver* observer, CancelToken cancel) {
   Plan plan = replan(changed.instance, changed.input, request, observer, std::move(cancel));
   if (plan.continuation) {
-    plan.continuation->removedRobots = change.removed;
+    plan.continuation->removedRobots = removed;
     std::sort(plan.continuation->removedRobots.begin(), plan.continuation->removedRobots.end());
     plan.continuation->addedRobots = changed.added;
     // An added robot is planned, not a robot that deviated from its plan: it is listed as added.

@@ -43,9 +43,26 @@ ChangedFleet applyFleetChange(const Problem& instance, const ReplanInput& input,
 /// continuation names a robot the previous plan does not have.
 std::vector<int> previousIndices(const Continuation& continuation, std::size_t previousRobots);
 
+/// What a replan's plan is checked against, the request checked: the instance from t0 of the
+/// fleet it plans (changed, starts at t0, goals new or kept), the replan input of that fleet (its
+/// previous plan renumbered) and the robots exempt from the commit horizon (reported, not added).
+struct CheckedReplan {
+  Problem fromT0;
+  ReplanInput input;
+  std::vector<int> reported;
+};
+
+/// applyFleetChange (if `change` is not empty), then continuationOf: throws InputError naming the
+/// field and robot as they do. What a server checks on admission and the CLI before it replans or
+/// validates a replan.
+CheckedReplan checkReplan(const Problem& instance, const ReplanInput& input, const FleetChange& change);
+
 /// replan() of the changed fleet; the plan's continuation records the removed robots (old
 /// indices) and the added ones (new indices).
 Plan replanFleet(const Problem& instance, const ReplanInput& input, const FleetChange& change,
                  const PlanRequest& request, ProgressObserver* observer = nullptr, CancelToken cancel = {});
+/// The same for a change already applied (`changed` from applyFleetChange, `removed` the change's).
+Plan replanFleet(const ChangedFleet& changed, const std::vector<int>& removed, const PlanRequest& request,
+                 ProgressObserver* observer = nullptr, CancelToken cancel = {});
 
 }  // namespace cipher
