@@ -12,6 +12,7 @@
 
 #include "cipher/io/plan_io.hpp"
 #include "cipher/io/replan_io.hpp"
+#include "core/replan_test_helpers.hpp"
 #include "core/test_helpers.hpp"
 
 namespace cipher {
@@ -19,51 +20,17 @@ namespace {
 
 constexpr const char* kRooms16 = "rooms_70x70/seeds/16/1.yaml";
 
-struct Fleet {
-  Problem instance;
-  Plan plan;
-};
+using test::expectContinues;
+using test::Fleet;
+using test::inputFor;
 
-/// A solved plan of `instance` by `planner` (checked).
+/// A solved plan of `relative` by `planner` (checked).
 Fleet planned(const std::string& relative, const std::string& planner = "cipher") {
-  Fleet f;
-  f.instance = test::loadShared(relative);
-  PlanRequest request;
-  request.planner = planner;
-  request.timeLimitS = 30.0;
-  f.plan = runPlanner(f.instance, request);
-  EXPECT_EQ(f.plan.status, PlanStatus::Solved) << f.plan.reason;
-  return f;
-}
-
-ReplanInput inputFor(const Fleet& f, double t0, double commit = 1.0) {
-  ReplanInput input;
-  input.previous = f.plan;
-  input.basedOn = "previous.yaml";
-  input.t0 = t0;
-  input.commit = commit;
-  return input;
+  return test::planned(relative, planner);
 }
 
 PlanRequest request() {
-  PlanRequest r;
-  r.timeLimitS = 30.0;
-  return r;
-}
-
-/// The plan is valid from t0 (starts there, new goals) and keeps the commit horizon.
-void expectContinues(const Problem& instance, const ReplanInput& input, const Plan& next) {
-  ASSERT_EQ(next.status, PlanStatus::Solved) << next.reason;
-  const ContinuationProblem c = continuationOf(instance, input);
-  ValidationOptions options;
-  options.requireActions = std::any_of(next.result.begin(), next.result.end(),
-                                       [](const Trajectory& t) { return !t.actions.empty(); });
-  const ValidationReport valid = validatePlan(c.fromT0, next, options);
-  EXPECT_TRUE(valid.valid()) << valid.violations.front().message;
-  std::vector<int> reported;
-  for (const auto& entry : input.states) reported.push_back(entry.first);
-  const ValidationReport kept = validateContinuation(input.previous, next, input.t0, input.commit, reported);
-  EXPECT_TRUE(kept.valid()) << kept.violations.front().message;
+  return test::replanRequest();
 }
 
 /// A free spot for robot `robot` of `instance`'s goal: its own start (free at the end of a plan

@@ -11,41 +11,22 @@
 #include <vector>
 
 #include "cipher/replanning/replan.hpp"
+#include "core/replan_test_helpers.hpp"
 #include "core/test_helpers.hpp"
 
 namespace cipher {
 namespace {
 
-struct Fleet {
-  Problem instance;
-  Plan plan;
-};
+using test::expectContinues;
+using test::Fleet;
+using test::inputFor;
 
 Fleet planned(const std::string& relative) {
-  Fleet f;
-  f.instance = test::loadShared(relative);
-  PlanRequest request;
-  request.planner = "kino-cipher";
-  request.timeLimitS = 30.0;
-  f.plan = runPlanner(f.instance, request);
-  EXPECT_EQ(f.plan.status, PlanStatus::Solved) << f.plan.reason;
-  return f;
-}
-
-ReplanInput inputFor(const Fleet& f, double t0, double commit = 1.0) {
-  ReplanInput input;
-  input.previous = f.plan;
-  input.basedOn = "previous.yaml";
-  input.t0 = t0;
-  input.commit = commit;
-  return input;
+  return test::planned(relative, "kino-cipher");
 }
 
 PlanRequest request() {
-  PlanRequest r;
-  r.planner = "kino-cipher";
-  r.timeLimitS = 30.0;
-  return r;
+  return test::replanRequest("kino-cipher");
 }
 
 double speedOf(const Robot& r, const Eigen::VectorXd& s) {
@@ -71,20 +52,6 @@ std::size_t movingStep(const Fleet& f, std::size_t from, int& robot) {
   }
   ADD_FAILURE() << "no robot moves after step " << from;
   return from;
-}
-
-/// Valid from t0 with every rule (actions included) and continuous over the commit horizon.
-void expectContinues(const Problem& instance, const ReplanInput& input, const Plan& next) {
-  ASSERT_EQ(next.status, PlanStatus::Solved) << next.reason;
-  const ContinuationProblem c = continuationOf(instance, input);
-  ValidationOptions options;
-  options.requireActions = true;
-  const ValidationReport valid = validatePlan(c.fromT0, next, options);
-  EXPECT_TRUE(valid.valid()) << valid.violations.front().message;
-  std::vector<int> reported;
-  for (const auto& entry : input.states) reported.push_back(entry.first);
-  const ValidationReport kept = validateContinuation(input.previous, next, input.t0, input.commit, reported);
-  EXPECT_TRUE(kept.valid()) << kept.violations.front().message;
 }
 
 /// Robot `robot` of `next` slows down monotonically from step `from` until it rests.
