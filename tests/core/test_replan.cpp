@@ -5,12 +5,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
 
 #include "cipher/io/plan_io.hpp"
 #include "cipher/io/replan_io.hpp"
+#include "core/replan_test_helpers.hpp"
 #include "core/test_helpers.hpp"
 
 namespace cipher {
@@ -18,51 +20,17 @@ namespace {
 
 constexpr const char* kRooms16 = "rooms_70x70/seeds/16/1.yaml";
 
-struct Fleet {
-  Problem instance;
-  Plan plan;
-};
+using test::expectContinues;
+using test::Fleet;
+using test::inputFor;
 
-/// A solved plan of `instance` by `planner` (checked).
+/// A solved plan of `relative` by `planner` (checked).
 Fleet planned(const std::string& relative, const std::string& planner = "cipher") {
-  Fleet f;
-  f.instance = test::loadShared(relative);
-  PlanRequest request;
-  request.planner = planner;
-  request.timeLimitS = 30.0;
-  f.plan = runPlanner(f.instance, request);
-  EXPECT_EQ(f.plan.status, PlanStatus::Solved) << f.plan.reason;
-  return f;
-}
-
-ReplanInput inputFor(const Fleet& f, double t0, double commit = 1.0) {
-  ReplanInput input;
-  input.previous = f.plan;
-  input.basedOn = "previous.yaml";
-  input.t0 = t0;
-  input.commit = commit;
-  return input;
+  return test::planned(relative, planner);
 }
 
 PlanRequest request() {
-  PlanRequest r;
-  r.timeLimitS = 30.0;
-  return r;
-}
-
-/// The plan is valid from t0 (starts there, new goals) and keeps the commit horizon.
-void expectContinues(const Problem& instance, const ReplanInput& input, const Plan& next) {
-  ASSERT_EQ(next.status, PlanStatus::Solved) << next.reason;
-  const ContinuationProblem c = continuationOf(instance, input);
-  ValidationOptions options;
-  options.requireActions = std::any_of(next.result.begin(), next.result.end(),
-                                       [](const Trajectory& t) { return !t.actions.empty(); });
-  const ValidationReport valid = validatePlan(c.fromT0, next, options);
-  EXPECT_TRUE(valid.valid()) << valid.violations.front().message;
-  std::vector<int> reported;
-  for (const auto& entry : input.states) reported.push_back(entry.first);
-  const ValidationReport kept = validateContinuation(input.previous, next, input.t0, input.commit, reported);
-  EXPECT_TRUE(kept.valid()) << kept.violations.front().message;
+  return test::replanRequest();
 }
 
 /// A free spot for robot `robot` of `instance`'s goal: its own start (free at the end of a plan
@@ -195,16 +163,18 @@ TEST(Replan, BadInputIsNamedWithFieldAndRobot) {
   fails(input, "previous", -1, "the previous plan is timeout, not solved");
 }
 
-TEST(Replan, ARobotWithVelocityStatesMustRestAtTheEndOfTheCommitHorizon) {
+TEST(Replan, AMovingFleetWithNothingChangedKeepsItsPlan) {
   const Fleet f = planned("rooms_70x70_second/seeds/8/1.yaml");
-  const auto e = test::thrown([&] { (void)continuationOf(f.instance, inputFor(f, 5.0)); });
-  ASSERT_TRUE(e.has_value());
-  EXPECT_EQ(e->field(), "commit");
-  EXPECT_TRUE(test::contains(e->what(), "is moving at the end of the commit horizon")) << e->what();
-  // At t0 = 0 with no commit every robot is at rest at its start: nothing changes, the plan is kept.
+  const ReplanInput input = inputFor(f, 5.0);
+  const ContinuationProblem c = continuationOf(f.instance, input);
+  EXPECT_GT(std::count(c.moving.begin(), c.moving.end(), static_cast<char>(1)), 0);
+  const Plan next = replan(f.instance, input, request());
+  expectContinues(f.instance, input, next);
+  EXPECT_TRUE(next.continuation->replannedRobots.empty());
+  EXPECT_EQ(next.stats.at("replan_lead_steps"), 0.0);
+  // At t0 = 0 with no commit every robot is at rest at its start: nothing changes either.
   const ReplanInput still = inputFor(f, 0.0, 0.0);
-  const Plan next = replan(f.instance, still, request());
-  expectContinues(f.instance, still, next);
+  expectContinues(f.instance, still, replan(f.instance, still, request()));
 }
 
 TEST(Replan, TheContinuityCheckNamesARobotThatLeavesTheCommitHorizon) {

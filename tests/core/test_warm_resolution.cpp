@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "cipher/replanning/replan.hpp"
 #include "cipher/resolution/conflict_resolver.hpp"
 #include "cipher/validate/validate.hpp"
+#include "core/replan_test_helpers.hpp"
 #include "core/test_helpers.hpp"
 
 namespace cipher {
@@ -209,6 +211,62 @@ TEST(WarmResolution, PhaseFiveNeverChangesAFixedRobot) {
   const auto left = free.resolver->resolve(free.resolver->findAll(), free.context.stop.withBudget(5.0));
   EXPECT_TRUE(left.empty());
   EXPECT_NE(free.resolver->trajectories()[1].states, free.standing.states);
+}
+
+// Second-order unicycles in motion (kino-cipher's plan of a shared rooms instance): a replan at
+// a step where a robot drives on past the commit horizon, another robot (one at rest there if
+// there is one) given a new goal. The CIPHER stage plans it and leaves every kept robot that is
+// moving where the continuation starts exactly on its previous trajectory.
+TEST(WarmResolution, KeptRobotsMovingWhereTheContinuationStartsAreNeverChanged) {
+  const test::Fleet f = test::planned("rooms_70x70_second/seeds/8/1.yaml", "kino-cipher");
+  const std::size_t n = f.instance.robots.size();
+  const auto stateAt = [&f](std::size_t i, std::size_t k) {
+    const Trajectory& t = f.plan.result[i];
+    return t.states[std::min(k, t.states.size() - 1)];
+  };
+  std::size_t k0 = 30;
+  int moving = -1;
+  for (; k0 < 400 && moving < 0; ++k0) {
+    for (std::size_t i = 0; i < n && moving < 0; ++i) {
+      if (!atRest(*f.instance.robots[i].type, stateAt(i, k0 + 10))) moving = static_cast<int>(i);
+    }
+  }
+  ASSERT_GE(moving, 0);
+  --k0;
+  int changed = (moving + 1) % static_cast<int>(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (static_cast<int>(i) != moving && atRest(*f.instance.robots[i].type, stateAt(i, k0 + 10))) {
+      changed = static_cast<int>(i);
+      break;
+    }
+  }
+  ReplanInput input = test::inputFor(f, static_cast<double>(k0) * f.plan.dt);
+  input.goals[changed] = f.instance.robots[static_cast<std::size_t>(changed)].start;
+  std::vector<char> planned(n, 0);
+  planned[static_cast<std::size_t>(changed)] = 1;
+  const ContinuationProblem c = withLeadIn(continuationOf(f.instance, input), planned, f.plan.dt);
+  const std::vector<char> fixed = movingKeptRobots(c, c.keepable);
+  ASSERT_GE(std::count(fixed.begin(), fixed.end(), 1), 1);
+  EXPECT_EQ(fixed[static_cast<std::size_t>(changed)], 0);
+
+  PlanningContext context = contextFor(20.0);
+  const PlannerOutput out =
+      resolveWarm(c, c.keepable, test::replanRequest("kino-cipher"), true, f.plan.dt, context);
+  ASSERT_EQ(out.status, PlanStatus::Solved) << out.reason;
+  EXPECT_GE(out.stats.at("warm_cipher_fixed"), 1.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (fixed[i] != 0) {
+      EXPECT_EQ(out.trajectories[i].states, c.keptTails[i].states) << "robot " << i;
+    }
+  }
+  Plan continuation;
+  continuation.status = PlanStatus::Solved;
+  continuation.dt = f.plan.dt;
+  continuation.result = out.trajectories;
+  ValidationOptions options;
+  options.requireActions = true;
+  const ValidationReport report = validatePlan(c.afterCommit, continuation, options);
+  EXPECT_TRUE(report.valid()) << report.violations.front().message;
 }
 
 // A kept robot of a type with velocity states whose tail starts moving is fixed; one at rest is

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <stdexcept>
 #include <utility>
 
 #include "cipher/model/errors.hpp"
@@ -95,13 +96,60 @@ ChangedFleet applyFleetChange(const Problem& instance, const ReplanInput& input,
   return out;
 }
 
+std::vector<int> previousIndices(const Continuation& continuation, std::size_t previousRobots) {
+  std::vector<char> removed(previousRobots, 0);
+  for (const int r : continuation.removedRobots) {
+    if (r < 0 || static_cast<std::size_t>(r) >= previousRobots) {
+      throw std::invalid_argument(
+          fmt::format("removed robot {} is not one of the previous plan's {} robots", r, previousRobots));
+    }
+    removed[static_cast<std::size_t>(r)] = 1;
+  }
+  std::vector<int> out;
+  for (std::size_t i = 0; i < previousRobots; ++i) {
+    if (removed[i] == 0) out.push_back(static_cast<int>(i));
+  }
+  for (const int added : continuation.addedRobots) {
+    if (added != static_cast<int>(out.size())) {
+      throw std::invalid_argument(fmt::format("added robot {}: the added robots follow the {} kept ones",
+                                              added, previousRobots - continuation.removedRobots.size()));
+    }
+    out.push_back(-1);
+  }
+  return out;
+}
+
+CheckedReplan checkReplan(const Problem& instance, const ReplanInput& input, const FleetChange& change) {
+  CheckedReplan out;
+  std::vector<int> added;
+  if (change.empty()) {
+    out.input = input;
+    out.fromT0 = continuationOf(instance, input).fromT0;
+  } else {
+    ChangedFleet changed = applyFleetChange(instance, input, change);
+    out.fromT0 = continuationOf(changed.instance, changed.input).fromT0;
+    out.input = std::move(changed.input);
+    added = std::move(changed.added);
+  }
+  for (const auto& entry : out.input.states) {
+    if (std::find(added.begin(), added.end(), entry.first) == added.end())
+      out.reported.push_back(entry.first);
+  }
+  return out;
+}
+
 Plan replanFleet(const Problem& instance, const ReplanInput& input, const FleetChange& change,
                  const PlanRequest& request, ProgressObserver* observer, CancelToken cancel) {
   if (change.empty()) return replan(instance, input, request, observer, std::move(cancel));
-  const ChangedFleet changed = applyFleetChange(instance, input, change);
+  return replanFleet(applyFleetChange(instance, input, change), change.removed, request, observer,
+                     std::move(cancel));
+}
+
+Plan replanFleet(const ChangedFleet& changed, const std::vector<int>& removed, const PlanRequest& request,
+                 ProgressObserver* observer, CancelToken cancel) {
   Plan plan = replan(changed.instance, changed.input, request, observer, std::move(cancel));
   if (plan.continuation) {
-    plan.continuation->removedRobots = change.removed;
+    plan.continuation->removedRobots = removed;
     std::sort(plan.continuation->removedRobots.begin(), plan.continuation->removedRobots.end());
     plan.continuation->addedRobots = changed.added;
     // An added robot is planned, not a robot that deviated from its plan: it is listed as added.
