@@ -73,14 +73,16 @@ ContinuationProblem withLeadIn(const ContinuationProblem& c, const std::vector<c
 
 /// Replans: the robots whose goals changed or that reported are planned from the end of the
 /// commit horizon around the others, whose previous trajectories are kept (warm: prioritized
-/// planning with them fixed); if that fails, `request`'s planner plans every robot from there
-/// (cold; at once when `input.warm` is false). Planned robots that are moving there first brake
-/// to rest (withLeadIn); a kept robot the braking would collide with is planned too, and a
-/// braking that collides otherwise fails the attempt (cold: the replan, with the collision said). The result
-/// is the prefixes followed by the continuation, validated against `fromT0` and checked to continue the
-/// previous plan (validateContinuation) before it is called solved; `continuation` records what it continues
-/// and which robots were replanned; stats["replan_warm"] is 1 when the warm attempt did it. Bad input throws
-/// InputError (continuationOf).
+/// planning with them fixed, then CIPHER's phases 2-5 around them, resolveWarm, which may re-time
+/// or re-route the kept robots in conflict but never one that is moving there, then with the kept
+/// robots near the changed robots' way released); if that fails, `request`'s planner plans every robot from
+/// there (cold; at once when `input.warm` is false). Planned robots that are moving there first brake to rest
+/// (withLeadIn); a kept robot the braking would collide with is planned too, and a braking that collides
+/// otherwise fails the attempt (cold: the replan, with the collision said). The result is the prefixes
+/// followed by the continuation, validated against `fromT0` and checked to continue the previous plan
+/// (validateContinuation) before it is called solved; `continuation` records what it continues and which
+/// robots were replanned; stats["replan_warm"] is 1 when the warm attempt did it. Bad input throws InputError
+/// (continuationOf).
 Plan replan(const Problem& instance, const ReplanInput& input, const PlanRequest& request,
             ProgressObserver* observer = nullptr, CancelToken cancel = {});
 
