@@ -67,6 +67,7 @@ class Executor {
     out.status = PlanStatus::Solved;
     out.dt = plan_.dt;
     out.planner = plan_.planner;
+    out.decomposition = plan_.decomposition;  // the same workspace: the replan's CIPHER stage starts from it
     out.result.resize(q.size());
     std::size_t remaining = 0;
     for (std::size_t i = 0; i < q.size(); ++i) {

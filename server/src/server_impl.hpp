@@ -90,6 +90,9 @@ struct Server::Impl {
     /// The kept plan's robots' bounding radii: with `replan->previous.execution` (its
     /// dependencies), what deriving the replan's dependencies reuses (empty: derived in full).
     std::vector<double> baseRadii;
+    /// The solved plan's refined decomposition (Plan::decomposition, in memory only), set by the
+    /// planning thread before the result is published: kept with the plan for replans by id.
+    std::shared_ptr<const Decomposition> decomposition;
     std::atomic<unsigned long long> feedbackSequence{0};
   };
 
@@ -166,6 +169,7 @@ struct Server::Impl {
   // is told the plan expired, not that it never existed.
   struct KeptPlan {
     std::shared_ptr<const protocol::OutgoingResult> result;  // its trajectories are the plan
+    std::shared_ptr<const Decomposition> decomposition;      // the plan's, may be null (not sent)
     Owner owner;
     Clock::time_point expires;
     std::size_t bytes = 0;
@@ -300,8 +304,9 @@ struct Server::Impl {
 
   void plan(const std::shared_ptr<Goal>& goal, std::map<std::string, std::string> options);
   // A planner's plan into the result sent: dependencies derived (unless the goal says not),
-  // header filled, trajectories moved with their robots' types.
-  void finishPlan(const Goal& goal, Plan plan, protocol::OutgoingResult& sent) const;
+  // header filled, trajectories moved with their robots' types; the plan's decomposition to the
+  // goal (kept with the plan).
+  void finishPlan(Goal& goal, Plan plan, protocol::OutgoingResult& sent) const;
 
   // ---- status (server_status.cpp) ----
 

@@ -75,6 +75,7 @@ Server::Impl::Base Server::Impl::resolveBaseLocked(Goal& goal, const GuidPrefix_
           msg::ERROR_NOT_OWNER, fmt::format("the plan of goal {} belongs to another participant", text)));
     }
     goal.replan->previous = keptPlanOf(*kept->second.result);
+    goal.replan->previous.decomposition = kept->second.decomposition;
     if (!goal.withoutDependencies)
       reuseDependencies(*kept->second.result, goal.replan->previous, goal.baseRadii);
     goal.baseLoaded = true;
@@ -137,7 +138,7 @@ void Server::Impl::keepPlanLocked(const Goal& goal,
   const std::size_t bytes = result->memoryBytes();
   const auto keep =
       std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config.planKeepS));
-  keptPlans[goal.id] = {result, goal.owner, Clock::now() + keep, bytes};
+  keptPlans[goal.id] = {result, goal.decomposition, goal.owner, Clock::now() + keep, bytes};
   keptOrder.push_back(goal.id);
   keptBytes += bytes;
   while (!keptOrder.empty() &&

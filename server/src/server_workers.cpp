@@ -104,7 +104,7 @@ std::optional<ExecutionDependencies> reusedDependencies(const Problem& problem, 
 
 }  // namespace
 
-void Server::Impl::finishPlan(const Goal& goal, Plan plan, protocol::OutgoingResult& sent) const {
+void Server::Impl::finishPlan(Goal& goal, Plan plan, protocol::OutgoingResult& sent) const {
   msg::Result& result = sent.header;
   if (plan.status == PlanStatus::Solved && !goal.withoutDependencies) {
     const auto started = Clock::now();
@@ -124,6 +124,7 @@ void Server::Impl::finishPlan(const Goal& goal, Plan plan, protocol::OutgoingRes
       sent.types.push_back(type);
     }
     sent.trajectories = std::move(plan.result);
+    goal.decomposition = std::move(plan.decomposition);
   }
 }
 

@@ -21,60 +21,11 @@
 namespace cipher {
 namespace {
 
-constexpr double kDt = 0.1;
-constexpr double kSpeed = 0.5;  // unicycle_first_order_0_sphere's top speed
-
-/// Waits `waitSteps` steps at the first point, then drives along the polyline `points` at (just
-/// under) top speed.
-Trajectory waitThenDrive(const std::vector<Eigen::Vector2d>& points, std::size_t waitSteps) {
-  Trajectory t;
-  const Eigen::Vector2d& first = points.front();
-  t.states.assign(waitSteps + 1, Eigen::Vector3d(first.x(), first.y(), 0.0));
-  for (std::size_t s = 1; s < points.size(); ++s) {
-    const Eigen::Vector2d from = points[s - 1];
-    const Eigen::Vector2d to = points[s];
-    const auto steps =
-        static_cast<std::size_t>(std::ceil((to - from).norm() / (kSpeed * kDt * (1.0 - 1e-6))));
-    for (std::size_t k = 1; k <= steps; ++k) {
-      const Eigen::Vector2d p = from + (to - from) * (static_cast<double>(k) / static_cast<double>(steps));
-      t.states.emplace_back(Eigen::Vector3d(p.x(), p.y(), 0.0));
-    }
-  }
-  return t;
-}
-
-/// A 20 x 10 m workspace split by a wall at x = 9.5-10.5 with one door (y 4.3-5.7) that one
-/// disk passes at a time. Robot 1 (K) stands in the door for `doorWait` steps and then drives
-/// east to its goal; robot 0 (C) rests at (3, 5) in the west; robot 2 rests in the west corner
-/// and robot 3 drives along the east side's south edge, far from the door.
-struct Doorway {
-  Problem instance;
-  Plan previous;
-};
-
-Doorway doorway(std::size_t doorWait) {
-  Doorway d;
-  d.instance.workspace.min = Eigen::Vector2d(0.0, 0.0);
-  d.instance.workspace.max = Eigen::Vector2d(20.0, 10.0);
-  d.instance.workspace.obstacles = {test::wall(9.5, 0.0, 10.5, 4.3), test::wall(9.5, 5.7, 10.5, 10.0)};
-  d.instance.robots = {test::diskRobot(3, 5, 3, 5), test::diskRobot(10, 5, 15, 5),
-                       test::diskRobot(2, 1, 2, 1), test::diskRobot(15, 1, 18, 1)};
-  d.previous.status = PlanStatus::Solved;
-  d.previous.dt = kDt;
-  d.previous.result = {waitThenDrive({{3, 5}}, 0), waitThenDrive({{10, 5}, {15, 5}}, doorWait),
-                       waitThenDrive({{2, 1}}, 0), waitThenDrive({{15, 1}, {18, 1}}, 0)};
-  return d;
-}
-
-ReplanInput newGoalForC(const Doorway& d) {
-  ReplanInput input;
-  input.previous = d.previous;
-  input.basedOn = "doorway";
-  input.t0 = 0.0;
-  input.commit = 1.0;
-  input.goals[0] = Eigen::Vector3d(17.0, 8.0, 0.0);
-  return input;
-}
+constexpr double kDt = test::kDoorwayDt;
+using test::doorway;
+using test::Doorway;
+using test::newGoalForC;
+using test::waitThenDrive;
 
 PlanRequest request(double timeLimit = 30.0) {
   PlanRequest r;

@@ -226,6 +226,8 @@ PlannerOutput CipherPlanner::solveOnce(const Problem& problem, const PlanningCon
   if (resolved) {
     out.status = PlanStatus::Solved;
     out.trajectories = resolver.takeTrajectories();
+    // The object stays where it is: the resolver's reference to it remains valid.
+    out.decomposition = std::move(regions.decomposition);
     return out;
   }
   if (context.stop.shouldStop()) {

@@ -112,6 +112,7 @@ Plan runPlanner(const Problem& problem, const PlanRequest& request, const Planne
   plan.stats = std::move(output.stats);
   if (output.status == PlanStatus::Solved) {
     plan.result = std::move(output.trajectories);
+    plan.decomposition = std::move(output.decomposition);
     ValidationOptions vopts;
     vopts.goalTolerance = request.goalTolerance;
     vopts.requireActions = planner->kinodynamic();
@@ -128,6 +129,7 @@ Plan runPlanner(const Problem& problem, const PlanRequest& request, const Planne
       plan.reason =
           fmt::format("plan rejected by the validator ({} violations): {}", ev.violations, ev.firstViolation);
       plan.result.clear();
+      plan.decomposition.reset();
     }
   } else if (plan.reason.empty()) {
     plan.reason = output.status == PlanStatus::Failed ? "no plan found" : toString(output.status);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 namespace cipher {
 
@@ -83,7 +84,31 @@ std::vector<int> components(const CapacityGraph& graph) {
   return component;
 }
 
+bool near(double a, double b) {
+  return std::abs(a - b) <= 1e-12;
+}
+
+bool near(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return near(a.x(), b.x()) && near(a.y(), b.y());
+}
+
 }  // namespace
+
+bool reusableFor(const Decomposition& dec, const Workspace& ws, double cellSize, double blockedThreshold,
+                 double minCellSize) {
+  const Workspace& own = dec.workspace();
+  if (!near(dec.cellSize(), cellSize) || !near(dec.blockedThreshold(), blockedThreshold) ||
+      !near(dec.minCellSize(), minCellSize) || !near(own.min, ws.min) || !near(own.max, ws.max) ||
+      own.obstacles.size() != ws.obstacles.size()) {
+    return false;
+  }
+  for (std::size_t k = 0; k < ws.obstacles.size(); ++k) {
+    if (!near(own.obstacles[k].center, ws.obstacles[k].center) ||
+        !near(own.obstacles[k].size, ws.obstacles[k].size))
+      return false;
+  }
+  return true;
+}
 
 RegionPlan planRegions(const Problem& problem, const RegionSettings& settings,
                        const PlanningContext& context) {
@@ -93,7 +118,7 @@ RegionPlan planRegions(const Problem& problem, const RegionSettings& settings,
 }
 
 RegionPlan planRegions(const Problem& problem, const RegionSettings& settings, const PlanningContext& context,
-                       const std::vector<int>& routed) {
+                       const std::vector<int>& routed, const Decomposition* reuse) {
   RegionPlan plan;
   const std::size_t n = problem.robots.size();
   double diameter = 0.0;
@@ -101,9 +126,13 @@ RegionPlan planRegions(const Problem& problem, const RegionSettings& settings, c
 
   auto started = std::chrono::steady_clock::now();
   context.emit(events::PhaseStarted{"decomposition"});
-  plan.decomposition =
-      std::make_unique<Decomposition>(problem.workspace, settings.regionSize * diameter,
-                                      settings.blockedThreshold, settings.minCellFactor * diameter);
+  const double cellSize = settings.regionSize * diameter;
+  const double minCellSize = settings.minCellFactor * diameter;
+  plan.reused = reuse != nullptr &&
+                reusableFor(*reuse, problem.workspace, cellSize, settings.blockedThreshold, minCellSize);
+  plan.decomposition = plan.reused ? std::make_unique<Decomposition>(*reuse)
+                                   : std::make_unique<Decomposition>(problem.workspace, cellSize,
+                                                                     settings.blockedThreshold, minCellSize);
   Decomposition& dec = *plan.decomposition;
   for (const Robot& r : problem.robots) {
     plan.startCells.push_back(freeCellAt(dec, r.startPosition()));

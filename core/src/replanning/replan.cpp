@@ -538,9 +538,10 @@ PlannerOutput warmWithLeadIn(const ContinuationProblem& c, std::vector<char>& ke
 
 /// The warm ladder: the changed robots around the kept ones, then also the kept robots near
 /// their way (1 m, then 5 m), within a third of the time limit.
+/// `previous`: the previous plan's decomposition (may be null), for the CIPHER stage.
 PlannerOutput warmReplan(const ContinuationProblem& c, const PlanRequest& request, bool kinodynamic,
                          double dt, Clock::time_point started, ProgressObserver* observer,
-                         const CancelToken& cancel, LeadIn& used) {
+                         const CancelToken& cancel, LeadIn& used, const Decomposition* previous) {
   PlanningContext context{
       // A third of the time at most: a cold plan of all robots gets the rest.
       StopCondition(started + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
@@ -554,7 +555,7 @@ PlannerOutput warmReplan(const ContinuationProblem& c, const PlanRequest& reques
   PlannerOutput out = warmWithLeadIn(c, keep, request, kinodynamic, dt, context, used);
   // Then CIPHER's phases 2-5 around the kept robots, re-timing or re-routing those in the way.
   if (out.status != PlanStatus::Solved && !context.stop.shouldStop())
-    out = resolveWarm(used.changed ? *used.changed : c, keep, request, kinodynamic, dt, context);
+    out = resolveWarm(used.changed ? *used.changed : c, keep, request, kinodynamic, dt, context, previous);
   for (const double margin : {1.0, 5.0}) {
     if (out.status == PlanStatus::Solved || context.stop.shouldStop()) break;
     const std::size_t released = releaseNear(c, keep, margin);
@@ -589,11 +590,16 @@ Plan replan(const Problem& instance, const ReplanInput& input, const PlanRequest
   if (changed == 0 && input.warm) {
     continuation = c.keptTails;
     warm = true;
+    plan.decomposition = input.previous.decomposition;  // the same workspace
   } else if (changed < n && input.warm) {
-    PlannerOutput out = warmReplan(c, request, kinodynamic, dt, started, observer, cancel, used);
+    PlannerOutput out = warmReplan(c, request, kinodynamic, dt, started, observer, cancel, used,
+                                   input.previous.decomposition.get());
     warm = out.status == PlanStatus::Solved;
     if (warm) {
       continuation = std::move(out.trajectories);
+      // The CIPHER stage's refined decomposition; the previous one when prioritized planning
+      // around the kept robots solved it (the same workspace).
+      plan.decomposition = out.decomposition ? std::move(out.decomposition) : input.previous.decomposition;
       // Prioritized planning without region guides around the kept robots: decoupled RRT's.
       plan.planner = kinodynamic ? "kino-decoupled-rrt" : "decoupled-rrt";
       if (out.stats.count("warm_cipher") != 0) plan.planner = kinodynamic ? "kino-cipher" : "cipher";
@@ -629,6 +635,7 @@ Plan replan(const Problem& instance, const ReplanInput& input, const PlanRequest
     }
     plan.planner = planned.planner;
     plan.stats = std::move(planned.stats);
+    plan.decomposition = std::move(planned.decomposition);
     continuation = std::move(planned.result);
   }
   const ContinuationProblem& done = used.changed ? *used.changed : c;
@@ -661,6 +668,7 @@ Plan replan(const Problem& instance, const ReplanInput& input, const PlanRequest
     plan.reason = fmt::format("plan rejected by the validator ({} violations): {}", report.violations.size(),
                               report.violations.front().message);
     plan.result.clear();
+    plan.decomposition.reset();
   }
   return plan;
 }

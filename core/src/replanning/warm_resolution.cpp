@@ -78,7 +78,8 @@ std::vector<char> movingKeptRobots(const ContinuationProblem& c, const std::vect
 }
 
 PlannerOutput resolveWarm(const ContinuationProblem& c, const std::vector<char>& keep,
-                          const PlanRequest& request, bool kinodynamic, double dt, PlanningContext& context) {
+                          const PlanRequest& request, bool kinodynamic, double dt, PlanningContext& context,
+                          const Decomposition* previous) {
   const auto started = Clock::now();
   const Problem& problem = c.afterCommit;
   const std::size_t n = problem.robots.size();
@@ -107,7 +108,10 @@ PlannerOutput resolveWarm(const ContinuationProblem& c, const std::vector<char>&
   // Phases 1-2: the decomposition, region paths for the robots to plan only.
   const RegionSettings regionSettings =
       kinodynamic ? RegionSettings::kinodynamicDefaults() : RegionSettings{};
-  const RegionPlan regions = planRegions(problem, regionSettings, context, planned);
+  RegionPlan regions = planRegions(problem, regionSettings, context, planned, previous);
+  out.stats["warm_cipher_reused_decomposition"] = regions.reused ? 1.0 : 0.0;
+  out.stats["warm_cipher_leaves_start"] =
+      regions.reused ? previous->leafCount() : regions.decomposition->rows() * regions.decomposition->cols();
   out.stats["warm_cipher_regions_s"] = secondsSince(started);
   ResolutionSettings resolution;
   ConflictResolver resolver(problem, context, settings, regions, *regions.decomposition, resolution);
@@ -172,12 +176,17 @@ PlannerOutput resolveWarm(const ContinuationProblem& c, const std::vector<char>&
                          fmt::format("rejected by the validator: {}", report.violations.front().message)));
   }
   spdlog::debug(
-      "replan: CIPHER stage planned {} robot(s), {} conflict(s) repaired, {} kept robot(s) changed; regions "
+      "replan: CIPHER stage planned {} robot(s), {} conflict(s) repaired, {} kept robot(s) changed; "
+      "decomposition reused {}, {} leaves at the start, {} at the end; regions "
       "{:.4f} s, guided planning {:.4f} s, up to the end of phase 5 {:.4f} s, validated {:.4f} s",
-      planned.size(), out.stats["warm_cipher_conflicts"], touched, out.stats["warm_cipher_regions_s"],
-      out.stats["warm_cipher_guided_s"], out.stats["warm_cipher_resolved_s"], secondsSince(started));
+      planned.size(), out.stats["warm_cipher_conflicts"], touched, regions.reused ? "yes" : "no",
+      out.stats["warm_cipher_leaves_start"], regions.decomposition->leafCount(),
+      out.stats["warm_cipher_regions_s"], out.stats["warm_cipher_guided_s"],
+      out.stats["warm_cipher_resolved_s"], secondsSince(started));
   out.status = PlanStatus::Solved;
   out.trajectories = std::move(check.result);
+  // The resolver is done with it (and the object does not move).
+  out.decomposition = std::move(regions.decomposition);
   return finish(std::move(out));
 }
 

@@ -3,11 +3,14 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace cipher {
+
+class Decomposition;
 
 /// Outcome of a planning request, as written in plan files.
 enum class PlanStatus { Solved, Failed, Timeout, Cancelled, InvalidRequest };
@@ -89,6 +92,9 @@ struct Plan {
   /// Planner statistics by name (e.g. "conflicts", "refinements", "fallback"); not part of the
   /// plan file, reported by benchmarks and the service.
   std::map<std::string, double> stats;
+  /// In memory only (neither plan files nor DDS carry it): the refined decomposition the plan
+  /// was made on, which a warm replan's CIPHER stage starts from; empty when none.
+  std::shared_ptr<const Decomposition> decomposition;
 
   /// (longest states.size() - 1) * dt.
   double makespan() const;

@@ -44,6 +44,9 @@ struct PlannerOutput {
   double dt = 0.1;
   std::vector<Trajectory> trajectories;
   std::map<std::string, double> stats;  ///< copied into Plan::stats
+  /// In memory only: the refined decomposition the plan was made on (Plan::decomposition),
+  /// empty when none.
+  std::shared_ptr<const Decomposition> decomposition;
 };
 
 /// The status of a run that `reason` stopped: Cancelled, Timeout, or Failed when nothing stopped it.

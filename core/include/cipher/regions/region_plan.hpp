@@ -49,6 +49,8 @@ class CapacityGraph {
 /// The outcome of phases 1-2.
 struct RegionPlan {
   std::unique_ptr<Decomposition> decomposition;
+  /// The decomposition started as a copy of the one handed in to reuse (planRegions).
+  bool reused = false;
   mapf::Result mapf;
   std::vector<int> startCells;
   std::vector<int> goalCells;
@@ -64,8 +66,16 @@ RegionPlan planRegions(const Problem& problem, const RegionSettings& settings,
                        const PlanningContext& context);
 /// The same with region paths (MAPF agents) for the robots `routed` only: the others get an
 /// empty guide and no MAPF path (e.g. a replan's kept robots, which are not planned again);
-/// the decomposition is the same.
+/// the decomposition is the same. With `reuse` (e.g. a previous plan's refined decomposition)
+/// compatible with the fresh one (reusableFor), the decomposition starts as a copy of it, its
+/// refinements included, instead of the coarse grid; the rest is the same.
 RegionPlan planRegions(const Problem& problem, const RegionSettings& settings, const PlanningContext& context,
-                       const std::vector<int>& routed);
+                       const std::vector<int>& routed, const Decomposition* reuse = nullptr);
+
+/// Whether `dec` is what a fresh decomposition of `ws` with these settings would refine: the same
+/// workspace bounds and obstacle boxes, cell size, blocked threshold and minimum cell size
+/// (within 1e-12).
+bool reusableFor(const Decomposition& dec, const Workspace& ws, double cellSize, double blockedThreshold,
+                 double minCellSize);
 
 }  // namespace cipher

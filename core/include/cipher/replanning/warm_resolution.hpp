@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "cipher/decomposition/decomposition.hpp"
 #include "cipher/planning/planner.hpp"
 #include "cipher/planning/run.hpp"
 #include "cipher/replanning/replan.hpp"
@@ -30,9 +31,14 @@ namespace cipher {
 /// and the seconds from the start to the end of phases 1-2 (warm_cipher_regions_s), of phase 3
 /// (warm_cipher_guided_s, its own) and to the end of phase 5 (warm_cipher_resolved_s).
 /// `dt`: the previous plan's; `kinodynamic`: follow paths with the types' motion primitives
-/// (trajectories with actions).
+/// (trajectories with actions). `previous`: the previous plan's refined decomposition (may be
+/// null): phases 1-2 start from a copy of it when it fits (planRegions), so the cells phase 5
+/// refined for that plan need not be refined again; stats warm_cipher_reused_decomposition (1 or
+/// 0) and warm_cipher_leaves_start (its leaf count, or the coarse grid's). A solved output carries
+/// the decomposition after phase 5 (PlannerOutput::decomposition).
 PlannerOutput resolveWarm(const ContinuationProblem& c, const std::vector<char>& keep,
-                          const PlanRequest& request, bool kinodynamic, double dt, PlanningContext& context);
+                          const PlanRequest& request, bool kinodynamic, double dt, PlanningContext& context,
+                          const Decomposition* previous = nullptr);
 
 /// The robots of `c` kept by `keep` whose tail starts moving: resolveWarm never changes them.
 std::vector<char> movingKeptRobots(const ContinuationProblem& c, const std::vector<char>& keep);
