@@ -91,6 +91,21 @@ double pointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, 
   return (a + t * d - p).norm();
 }
 
+void appendPolylineVertex(std::vector<Eigen::Vector2d>& polyline, const Eigen::Vector2d& p) {
+  if (!polyline.empty() && (polyline.back() - p).norm() <= 1e-9) return;
+  if (polyline.size() >= 2) {
+    const Eigen::Vector2d a = polyline[polyline.size() - 2];
+    const Eigen::Vector2d ab = polyline.back() - a;
+    const Eigen::Vector2d ap = p - a;
+    const double cross = ap.x() * ab.y() - ap.y() * ab.x();
+    if (ab.dot(p - polyline.back()) > 0.0 && std::abs(cross) <= 1e-6 * ap.norm()) {
+      polyline.back() = p;
+      return;
+    }
+  }
+  polyline.push_back(p);
+}
+
 ClosestApproach closestApproach(const Eigen::Vector2d& a0, const Eigen::Vector2d& a1,
                                 const Eigen::Vector2d& b0, const Eigen::Vector2d& b1) {
   // Relative position a(s) - b(s) = d0 + s * dv.

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "cipher/geometry/geometry.hpp"
 #include "cipher/motion/motion_model.hpp"
 #include "cipher/planners/guided_planning.hpp"
 #include "cipher/prioritized/prioritized.hpp"
@@ -29,21 +30,7 @@ constexpr double kResolutionShare = 0.5;
 /// (within a micrometre), so that re-timing it follows the same route; at least two vertices.
 std::vector<Eigen::Vector2d> pathOf(const Trajectory& tail) {
   std::vector<Eigen::Vector2d> path;
-  for (const Eigen::VectorXd& s : tail.states) {
-    const Eigen::Vector2d p = s.head<2>();
-    if (!path.empty() && (path.back() - p).norm() <= 1e-9) continue;
-    if (path.size() >= 2) {
-      const Eigen::Vector2d a = path[path.size() - 2];
-      const Eigen::Vector2d ab = path.back() - a;
-      const Eigen::Vector2d ap = p - a;
-      const double cross = ap.x() * ab.y() - ap.y() * ab.x();
-      if (ab.dot(p - path.back()) > 0.0 && std::abs(cross) <= 1e-6 * ap.norm()) {
-        path.back() = p;
-        continue;
-      }
-    }
-    path.push_back(p);
-  }
+  for (const Eigen::VectorXd& s : tail.states) geometry::appendPolylineVertex(path, s.head<2>());
   if (path.size() < 2) path.push_back(path.back());
   return path;
 }

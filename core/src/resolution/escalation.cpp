@@ -100,25 +100,6 @@ std::optional<std::vector<Eigen::Vector2d>> ConflictResolver::State::pathThrough
   return out;
 }
 
-// Appends p to a polyline, dropping repeated points and points inside a straight run (the
-// states of a trajectory along one segment of its path): for a robot with velocity states
-// every vertex is a stop.
-void ConflictResolver::State::appendVertex(std::vector<Eigen::Vector2d>& polyline, const Eigen::Vector2d& p) {
-  if (!polyline.empty() && (polyline.back() - p).norm() <= 1e-9) return;
-  if (polyline.size() >= 2) {
-    const Eigen::Vector2d a = polyline[polyline.size() - 2];
-    const Eigen::Vector2d ab = polyline.back() - a;
-    const Eigen::Vector2d ap = p - a;
-    // The last vertex lies on the segment from the one before to p, within a micrometre.
-    const double cross = ap.x() * ab.y() - ap.y() * ab.x();
-    if (ab.dot(p - polyline.back()) > 0.0 && std::abs(cross) <= 1e-6 * ap.norm()) {
-      polyline.back() = p;
-      return;
-    }
-  }
-  polyline.push_back(p);
-}
-
 // Whether robot r's braking from `state` keeps its bounding disk clear of the boxes and inside
 // the workspace (checked along the chords between steps, with 1 mm for the arcs they cut).
 bool ConflictResolver::State::brakingClear(const Robot& r, const Eigen::VectorXd& state) const {
@@ -153,24 +134,26 @@ std::optional<ConflictResolver::State::Continuation> ConflictResolver::State::co
   if (!brakingClear(r, states[c.fromStep])) {
     while (c.fromStep > 0 && !atRest(*r.type, states[c.fromStep])) --c.fromStep;
   }
-  for (std::size_t k = 0; k <= c.fromStep; ++k) appendVertex(c.fullPath, states[k].head<2>());
+  for (std::size_t k = 0; k <= c.fromStep; ++k)
+    geometry::appendPolylineVertex(c.fullPath, states[k].head<2>());
   if (settings.motion.kinodynamic) {  // the braking, step by step (on a primitive: along its segment)
     for (const Eigen::VectorXd& s : settings.motionOf(r).brake(states[c.fromStep]).states) {
-      appendVertex(c.fullPath, s.head<2>());
+      geometry::appendPolylineVertex(c.fullPath, s.head<2>());
     }
   }
   const Eigen::Vector2d exitPoint = w.rests ? r.goalPosition() : positionAt(w.robot, exitTime);
   auto middle =
       pathThrough(w.robot, settings.motionOf(r).restPosition(states[c.fromStep]), exitPoint, cells, round);
   if (!middle) return std::nullopt;
-  for (const auto& p : *middle) appendVertex(c.path, p);
+  for (const auto& p : *middle) geometry::appendPolylineVertex(c.path, p);
   if (!w.rests) {
     for (std::size_t k = 0; k < states.size(); ++k) {
-      if (static_cast<double>(k) * settings.motion.dt > exitTime) appendVertex(c.path, states[k].head<2>());
+      if (static_cast<double>(k) * settings.motion.dt > exitTime)
+        geometry::appendPolylineVertex(c.path, states[k].head<2>());
     }
   }
-  appendVertex(c.path, r.goalPosition());
-  for (const auto& p : c.path) appendVertex(c.fullPath, p);
+  geometry::appendPolylineVertex(c.path, r.goalPosition());
+  for (const auto& p : c.path) geometry::appendPolylineVertex(c.fullPath, p);
   return c;
 }
 

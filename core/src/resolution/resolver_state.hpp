@@ -119,11 +119,6 @@ struct ConflictResolver::State {
     std::vector<Eigen::Vector2d> fullPath;  ///< from the start to the goal
   };
 
-  // Appends p to a polyline, dropping repeated points and points inside a straight run (the
-  // states of a trajectory along one segment of its path): for a robot with velocity states
-  // every vertex is a stop.
-  static void appendVertex(std::vector<Eigen::Vector2d>& polyline, const Eigen::Vector2d& p);
-
   // Whether robot r's braking from `state` keeps its bounding disk clear of the boxes and inside
   // the workspace (checked along the chords between steps, with 1 mm for the arcs they cut).
   bool brakingClear(const Robot& r, const Eigen::VectorXd& state) const;

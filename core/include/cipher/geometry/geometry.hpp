@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <optional>
+#include <vector>
 
 #include "cipher/model/problem.hpp"
 
@@ -18,6 +19,11 @@ double segmentBoxDistance(const Eigen::Vector2d& a, const Eigen::Vector2d& b, co
 
 /// Smallest distance between a point and the segment [a, b].
 double pointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b);
+
+/// Appends `p` to `polyline`, dropping a point equal to the last one (within 1e-9) and merging
+/// points inside a straight run into its end (the last vertex dropped when it lies on the segment
+/// from the one before to `p`, within a micrometre): the route of a trajectory's positions.
+void appendPolylineVertex(std::vector<Eigen::Vector2d>& polyline, const Eigen::Vector2d& p);
 
 /// Two points moving linearly over the same interval s in [0, 1], from a0 to a1 and b0 to b1:
 /// the smallest distance between them and the s at which it occurs.
