@@ -330,13 +330,12 @@ PrimitiveTrack brakeToRest(const RobotType& type, const Eigen::VectorXd& state, 
   }
   Builder b(type, state, dt);
   const int actionDim = static_cast<int>(type.actionLower.size());
-  int steps = 0;
-  for (std::size_t i = 0; i < type.velocityIndices.size() && static_cast<int>(i) < actionDim; ++i) {
-    const double speed = std::abs(state[type.velocityIndices[i]]);
-    const double bound = symmetricBound(type.actionLower, type.actionUpper, i);
-    if (speed > kRestTolerance)
-      steps = std::max(steps, static_cast<int>(std::ceil(speed / (bound * dt) - 1e-9)));
+  const double count = brakingStepCount(type, state, dt);
+  if (!(count <= static_cast<double>(std::numeric_limits<int>::max()))) {
+    throw std::invalid_argument(fmt::format(
+        "braking to rest would take {:.4g} steps at type '{}''s action bounds", count, type.name));
   }
+  const auto steps = static_cast<int>(count);
   if (steps == 0) return b.take();
   Eigen::VectorXd action = Eigen::VectorXd::Zero(actionDim);
   for (std::size_t i = 0; i < type.velocityIndices.size() && static_cast<int>(i) < actionDim; ++i) {
@@ -346,6 +345,18 @@ PrimitiveTrack brakeToRest(const RobotType& type, const Eigen::VectorXd& state, 
   PrimitiveTrack track = b.take();
   track.restable.front() = 0;  // moving: it cannot wait there
   return track;
+}
+
+double brakingStepCount(const RobotType& type, const Eigen::VectorXd& state, double dt) {
+  double steps = 0.0;
+  for (std::size_t i = 0; i < type.velocityIndices.size() && i < type.actionLower.size(); ++i) {
+    const double speed = std::abs(state[type.velocityIndices[i]]);
+    const double bound = symmetricBound(type.actionLower, type.actionUpper, i);
+    if (speed <= kRestTolerance) continue;
+    steps = std::max(steps, bound > 0.0 ? std::ceil(speed / (bound * dt) - 1e-9)
+                                        : std::numeric_limits<double>::infinity());
+  }
+  return steps;
 }
 
 PrimitiveTrack continueAlong(const RobotType& type, const Eigen::VectorXd& state,

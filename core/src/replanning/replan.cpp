@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 
 #include "cipher/geometry/geometry.hpp"
 #include "cipher/kinodynamic/steering.hpp"
@@ -50,17 +51,15 @@ const Eigen::VectorXd& stateAt(const Trajectory& t, std::size_t k) {
   return t.states[std::min(k, t.states.size() - 1)];
 }
 
-/// The action of a trajectory with actions at step k: its own, or none (zero) once it rests at
-/// its end.
-Eigen::VectorXd restingAction(const Trajectory& t, std::size_t k) {
+/// The action taken at step k: the trajectory's, or none (zero, `dim` numbers) once it rests at its end.
+Eigen::VectorXd actionAt(const Trajectory& t, std::size_t k, Eigen::Index dim) {
   if (k < t.actions.size()) return t.actions[k];
-  return Eigen::VectorXd::Zero(t.actions.front().size());
+  return Eigen::VectorXd::Zero(dim);
 }
 
-/// The action taken at step k: the trajectory's, or none (zero) once it rests at its end.
-Eigen::VectorXd actionAt(const Trajectory& t, std::size_t k, const RobotType& type) {
-  if (k < t.actions.size()) return t.actions[k];
-  return Eigen::VectorXd::Zero(static_cast<Eigen::Index>(type.actionLower.size()));
+/// The number of action components of `type`.
+Eigen::Index actionDim(const RobotType& type) {
+  return static_cast<Eigen::Index>(type.actionLower.size());
 }
 
 /// Appends to `t` (which ends at `t.states.back()`) `steps` steps of its type's braking
@@ -68,7 +67,6 @@ Eigen::VectorXd actionAt(const Trajectory& t, std::size_t k, const RobotType& ty
 /// at rest; with actions when `withActions`. The velocities of a state reached at rest are exactly
 /// zero.
 void appendBraking(Trajectory& t, const RobotType& type, std::size_t steps, bool withActions, double dt) {
-  const auto actionDim = static_cast<Eigen::Index>(type.actionLower.size());
   std::size_t k = 0;
   if (!atRest(type, t.states.back())) {
     const kino::PrimitiveTrack brake = kino::brakeToRest(type, t.states.back(), dt);
@@ -82,39 +80,20 @@ void appendBraking(Trajectory& t, const RobotType& type, std::size_t steps, bool
   }
   for (; k < steps; ++k) {
     t.states.push_back(t.states.back());
-    if (withActions) t.actions.push_back(Eigen::VectorXd::Zero(actionDim));
+    if (withActions) t.actions.push_back(Eigen::VectorXd::Zero(actionDim(type)));
   }
-}
-
-/// Steps of kino::brakeToRest from `state` (its rule: every velocity component at its bound's
-/// deceleration, the slowest one deciding), as a number that may be huge or infinite.
-double brakingStepsNeeded(const RobotType& type, const Eigen::VectorXd& state, double dt) {
-  double steps = 0.0;
-  for (std::size_t i = 0; i < type.velocityIndices.size() && i < type.actionLower.size(); ++i) {
-    const double speed = std::abs(state[type.velocityIndices[i]]);
-    const double bound = std::min(-type.actionLower[i], type.actionUpper[i]);
-    if (speed > kRestTolerance)
-      steps = std::max(steps, bound > 0.0 ? speed / (bound * dt) : std::numeric_limits<double>::infinity());
-  }
-  return steps;
 }
 
 /// Refuses a robot whose braking from `state` would take more than kMaxBrakingSteps.
 void checkBraking(const char* field, int robot, const RobotType& type, const Eigen::VectorXd& state,
                   double dt, const char* what) {
-  const double steps = brakingStepsNeeded(type, state, dt);
+  const double steps = kino::brakingStepCount(type, state, dt);
   if (steps > kMaxBrakingSteps) {
     throw bad(field, robot,
               fmt::format(
                   "{}: braking to rest at type '{}''s action bounds would take {:.4g} s, more than {:.4g} s",
                   what, type.name, steps * dt, kMaxBrakingSteps * dt));
   }
-}
-
-/// How many steps robot `type` needs to brake to rest from `state` (0 at rest).
-std::size_t brakingSteps(const RobotType& type, const Eigen::VectorXd& state, double dt) {
-  if (atRest(type, state)) return 0;
-  return kino::brakeToRest(type, state, dt).actions.size();
 }
 
 std::size_t checkedStep(const Plan& previous, double t0, const char* field) {
@@ -295,7 +274,7 @@ ContinuationProblem continuationOf(const Problem& instance, const ReplanInput& i
       for (std::size_t k = 0; k <= c.commitSteps; ++k) prefix.states.push_back(stateAt(old, c.firstStep + k));
       if (withActions) {
         for (std::size_t k = 0; k < c.commitSteps; ++k)
-          prefix.actions.push_back(actionAt(old, c.firstStep + k, *r.type));
+          prefix.actions.push_back(actionAt(old, c.firstStep + k, actionDim(*r.type)));
       }
     }
     c.moving.push_back(atRest(*r.type, prefix.states.back()) ? 0 : 1);
@@ -334,8 +313,12 @@ std::optional<ContinuationProblem> leadIn(const ContinuationProblem& c, const st
   const auto isPlanned = [&](std::size_t i) { return planned[i] != 0 || c.keptTails[i].states.empty(); };
   std::size_t lead = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    if (isPlanned(i) && c.moving[i] != 0)
-      lead = std::max(lead, brakingSteps(*c.afterCommit.robots[i].type, c.prefixes[i].states.back(), dt));
+    if (!isPlanned(i) || c.moving[i] == 0) continue;
+    const double steps =
+        kino::brakingStepCount(*c.afterCommit.robots[i].type, c.prefixes[i].states.back(), dt);
+    if (!(steps <= kMaxBrakingSteps))
+      throw std::invalid_argument(fmt::format("withLeadIn: robot {} needs {:.4g} steps to brake", i, steps));
+    lead = std::max(lead, static_cast<std::size_t>(steps));
   }
   if (lead == 0) return std::nullopt;
   ContinuationProblem out = c;
@@ -349,7 +332,7 @@ std::optional<ContinuationProblem> leadIn(const ContinuationProblem& c, const st
     } else {
       for (std::size_t k = 1; k <= lead; ++k) {
         prefix.states.push_back(stateAt(tail, k));
-        if (c.withActions) prefix.actions.push_back(actionAt(tail, k - 1, type));
+        if (c.withActions) prefix.actions.push_back(actionAt(tail, k - 1, actionDim(type)));
       }
     }
     out.moving[i] = atRest(type, prefix.states.back()) ? 0 : 1;
@@ -388,7 +371,7 @@ LeadIn leadInAround(const ContinuationProblem& c, std::vector<char>& keep, doubl
   for (std::size_t i = 0; i < keep.size(); ++i) {
     const RobotType& type = *c.afterCommit.robots[i].type;
     if (keep[i] != 0 || c.moving[i] == 0 ||
-        brakingStepsNeeded(type, c.prefixes[i].states.back(), dt) <= kMaxBrakingSteps)
+        kino::brakingStepCount(type, c.prefixes[i].states.back(), dt) <= kMaxBrakingSteps)
       continue;
     if (mayKeep && c.keepable[i] != 0) {
       keep[i] = 1;
@@ -514,10 +497,6 @@ std::size_t releaseNear(const ContinuationProblem& c, std::vector<char>& keep, d
   }
   return released;
 }
-
-}  // namespace
-
-namespace {
 
 /// A warm attempt with its lead-in (leadInAround, which may plan more of the kept robots): the
 /// continuation it planned goes to `used`.
@@ -715,8 +694,8 @@ ValidationReport validateContinuation(const Plan& previous, const Plan& next, do
       const bool sameState = sa.size() == sb.size() && (sa - sb).cwiseAbs().maxCoeff() <= kSameState;
       bool sameAction = k == steps || a.actions.empty() || b.actions.empty();
       if (!sameAction) {
-        const Eigen::VectorXd ua = restingAction(a, k0 + k);
-        const Eigen::VectorXd ub = restingAction(b, k);
+        const Eigen::VectorXd ua = actionAt(a, k0 + k, a.actions.front().size());
+        const Eigen::VectorXd ub = actionAt(b, k, b.actions.front().size());
         sameAction =
             ua.size() == ub.size() && (ua.size() == 0 || (ua - ub).cwiseAbs().maxCoeff() <= kSameState);
       }

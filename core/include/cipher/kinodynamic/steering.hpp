@@ -63,6 +63,10 @@ PrimitiveTrack followPolyline(const RobotType& type, const Eigen::VectorXd& star
 /// followPolyline.
 PrimitiveTrack brakeToRest(const RobotType& type, const Eigen::VectorXd& state, double dt);
 
+/// How many steps brakeToRest takes from `state` (0 at rest), as a number: huge or infinite when
+/// the type's deceleration is tiny or zero (brakeToRest then throws std::invalid_argument).
+double brakingStepCount(const RobotType& type, const Eigen::VectorXd& state, double dt);
+
 /// Continues from any `state`: brakeToRest, then followPolyline from where it stops (the first
 /// vertex of `polyline` must be that position).
 PrimitiveTrack continueAlong(const RobotType& type, const Eigen::VectorXd& state,
